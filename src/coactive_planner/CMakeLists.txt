@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.10)
+project(coactive_planner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs geometry_msgs shape_msgs trajectory_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES coactive_scene coactive_planner_ros
+  CATKIN_DEPENDS roscpp coactive_msgs geometry_msgs shape_msgs trajectory_msgs
+  DEPENDS EIGEN3
+)
+
+# ROS-free core: scene model and task files.
+add_library(coactive_scene src/status.cpp src/scene.cpp src/trajectory.cpp src/scene_yaml.cpp)
+target_include_directories(coactive_scene PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(coactive_scene PUBLIC yaml-cpp)
+
+# Glue: coactive_msgs <-> core types.
+add_library(coactive_planner_ros src/ros/conversions.cpp)
+target_include_directories(coactive_planner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(coactive_planner_ros PUBLIC coactive_scene ${catkin_LIBRARIES})
+add_dependencies(coactive_planner_ros ${catkin_EXPORTED_TARGETS})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_scene test/test_scene.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(test_scene coactive_scene GTest::gtest_main)
+endif()
+
+install(TARGETS coactive_scene coactive_planner_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
