@@ -1,0 +1,112 @@
+#pragma once
+// Kinematic model of one serial chain of a URDF robot: forward kinematics, Jacobian, IK within joint limits,
+// and the collision primitives of the chain (moving) and of the rest of the robot (static obstacles).
+// ROS-free: built from URDF text with urdfdom; takes every setting as an argument.
+// Thread safety: a RobotModel is immutable after construction; all const methods may run concurrently.
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "coactive_planner/scene.h"
+#include "coactive_planner/status.h"
+
+namespace coactive {
+
+struct JointLimits {
+  double lower = 0.0;     ///< rad (or m for prismatic joints)
+  double upper = 0.0;
+  double velocity = 1.0;  ///< rad/s from the URDF <limit velocity>; positive
+  bool continuous = false;  ///< continuous joints get lower/upper = -pi/pi for planning
+};
+
+/// One collision primitive of the robot.
+struct RobotCollisionGeometry {
+  std::string link;  ///< URDF link it belongs to
+  Shape shape;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in the frame it is attached to (see below)
+};
+
+/// Which chain frames give the arm points the learner's phi_robot features use (SPEC section 4).
+struct ArmPointSettings {
+  /// Index of the chain joint whose origin is the shoulder / elbow / wrist. -1 picks defaults for a
+  /// 7-DoF chain (1, 3, 5: Baxter s1/e1/w1, PR2 shoulder_lift/elbow_flex/wrist_flex) and proportional
+  /// indices for other lengths.
+  int shoulder_joint = -1;
+  int elbow_joint = -1;
+  int wrist_joint = -1;
+};
+
+struct ArmPoints {
+  Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();
+  Eigen::Vector3d elbow = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wrist = Eigen::Vector3d::Zero();
+};
+
+struct IkSettings {
+  int max_iterations = 200;       ///< per attempt
+  int max_attempts = 20;          ///< the first attempt starts at the seed, later ones at random configurations
+  double position_tolerance = 1e-4;   ///< m
+  double orientation_tolerance = 1e-3;  ///< rad
+  double damping = 1e-3;          ///< damped least squares lambda
+  bool position_only = false;     ///< ignore orientation
+};
+
+class RobotModel {
+ public:
+  /// Parses `urdf_xml` and extracts the chain from `base_link` to `tip_link`. Fails with kUnknownLink when a
+  /// link is missing or tip is not below base, kInvalidArgument on malformed URDF or a chain without
+  /// movable joints. Collision meshes are skipped: each skipped link is listed in warnings(), never a crash.
+  static Result<RobotModel> fromUrdf(const std::string& urdf_xml, const std::string& base_link,
+                                     const std::string& tip_link, const ArmPointSettings& arm_points = {});
+  static Result<RobotModel> fromUrdfFile(const std::string& path, const std::string& base_link,
+                                         const std::string& tip_link, const ArmPointSettings& arm_points = {});
+
+  const std::string& name() const;
+  const std::string& baseLink() const;
+  const std::string& tipLink() const;
+  int dof() const;
+  const std::vector<std::string>& jointNames() const;
+  const std::vector<JointLimits>& limits() const;
+  /// Human-readable warnings from loading (skipped meshes, unsupported geometry).
+  const std::vector<std::string>& warnings() const;
+
+  /// Pose of every moving body frame in the base frame: entry i is the child link frame of chain joint i.
+  void forwardKinematics(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>* joint_frames) const;
+  /// Tip link pose in the base frame.
+  Eigen::Isometry3d toolPose(const Eigen::VectorXd& q) const;
+  ArmPoints armPoints(const Eigen::VectorXd& q) const;
+  /// Geometric Jacobian of the tip link origin (rows: linear x y z, angular x y z) in the base frame.
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
+
+  /// Damped least-squares IK from `seed`, with random restarts drawn from `rng`; the solution lies within the
+  /// joint limits. kTargetUnreachable when no attempt converges.
+  Result<Eigen::VectorXd> inverseKinematics(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
+                                            std::mt19937& rng, const IkSettings& settings = {}) const;
+
+  bool withinLimits(const Eigen::VectorXd& q, double tolerance = 1e-9) const;
+  /// Uniform random configuration within the limits.
+  Eigen::VectorXd randomConfiguration(std::mt19937& rng) const;
+  Eigen::VectorXd clampToLimits(const Eigen::VectorXd& q) const;
+
+  /// Collision primitives attached to chain joint frames; `attached_joint[k]` is the forwardKinematics index
+  /// the k-th geometry moves with.
+  const std::vector<RobotCollisionGeometry>& movingGeometry() const;
+  const std::vector<int>& movingGeometryJoint() const;
+  /// Collision primitives of links not moved by the chain, with origin in the base frame (zero configuration
+  /// of any joint outside the chain).
+  const std::vector<RobotCollisionGeometry>& staticGeometry() const;
+  /// True when two links should not be checked against each other (adjacent in the kinematic tree, or both
+  /// fixed to the same chain body).
+  bool ignoreCollision(const std::string& link_a, const std::string& link_b) const;
+
+ private:
+  RobotModel() = default;
+  struct Data;
+  std::shared_ptr<const Data> data_;
+};
+
+}  // namespace coactive
