@@ -8,7 +8,7 @@ JOBS ?= 2
 CATKIN := cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release -j$(JOBS)
 ROSENV := source $(WS)/devel/setup.bash
 
-.PHONY: all deps build test clean
+.PHONY: all deps build test bench clean
 
 all: build
 
@@ -21,6 +21,10 @@ build: deps
 test: build
 	$(CATKIN) run_tests
 	cd $(WS) && catkin_test_results --verbose build/test_results
+
+# Benchmarks (not part of the tests): every bench_* binary, results under results/bench/.
+bench: build
+	$(ROSENV) && bash $(ROOT)/scripts/run_benchmarks.sh
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel
