@@ -11,10 +11,11 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs geometry_msgs shape_msgs trajectory_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES coactive_scene coactive_planner_ros
+  LIBRARIES coactive_scene coactive_planner_core coactive_planner_ros
   CATKIN_DEPENDS roscpp coactive_msgs geometry_msgs shape_msgs trajectory_msgs
   DEPENDS EIGEN3
 )
@@ -23,6 +24,11 @@ catkin_package(
 add_library(coactive_scene src/status.cpp src/scene.cpp src/trajectory.cpp src/scene_yaml.cpp)
 target_include_directories(coactive_scene PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(coactive_scene PUBLIC yaml-cpp)
+
+# ROS-free core: robot model (urdfdom), collision world (FCL), sampler (OMPL).
+add_library(coactive_planner_core src/robot_model.cpp)
+target_include_directories(coactive_planner_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(coactive_planner_core PUBLIC coactive_scene ${urdfdom_LIBRARIES})
 
 # Glue: coactive_msgs <-> core types.
 add_library(coactive_planner_ros src/ros/conversions.cpp)
@@ -35,7 +41,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scene coactive_scene GTest::gtest_main)
 endif()
 
-install(TARGETS coactive_scene coactive_planner_ros
+install(TARGETS coactive_scene coactive_planner_core coactive_planner_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

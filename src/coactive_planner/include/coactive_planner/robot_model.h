@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <map>
 #include <memory>
 #include <random>
 #include <string>
@@ -40,6 +41,14 @@ struct ArmPointSettings {
   int wrist_joint = -1;
 };
 
+/// How the model is built besides the chain ends.
+struct RobotModelOptions {
+  ArmPointSettings arm_points;
+  /// Positions of joints outside the planning chain (e.g. Baxter's left arm, PR2's head), by joint name.
+  /// Joints not listed sit at 0 (clamped into their limits). They fix where the static obstacles are.
+  std::map<std::string, double> other_joint_positions;
+};
+
 struct ArmPoints {
   Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();
   Eigen::Vector3d elbow = Eigen::Vector3d::Zero();
@@ -61,9 +70,9 @@ class RobotModel {
   /// link is missing or tip is not below base, kInvalidArgument on malformed URDF or a chain without
   /// movable joints. Collision meshes are skipped: each skipped link is listed in warnings(), never a crash.
   static Result<RobotModel> fromUrdf(const std::string& urdf_xml, const std::string& base_link,
-                                     const std::string& tip_link, const ArmPointSettings& arm_points = {});
+                                     const std::string& tip_link, const RobotModelOptions& options = {});
   static Result<RobotModel> fromUrdfFile(const std::string& path, const std::string& base_link,
-                                         const std::string& tip_link, const ArmPointSettings& arm_points = {});
+                                         const std::string& tip_link, const RobotModelOptions& options = {});
 
   const std::string& name() const;
   const std::string& baseLink() const;
@@ -71,6 +80,8 @@ class RobotModel {
   int dof() const;
   const std::vector<std::string>& jointNames() const;
   const std::vector<JointLimits>& limits() const;
+  /// Positions used for the joints outside the chain, by name (every non-fixed joint outside the chain).
+  const std::map<std::string, double>& otherJointPositions() const;
   /// Human-readable warnings from loading (skipped meshes, unsupported geometry).
   const std::vector<std::string>& warnings() const;
 

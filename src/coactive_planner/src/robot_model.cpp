@@ -1,0 +1,451 @@
+#include "coactive_planner/robot_model.h"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+namespace coactive {
+namespace {
+
+enum class JointType { kRevolute, kPrismatic };
+
+/// One movable chain joint: child frame = previous frame * origin * motion(axis, q).
+struct ChainJoint {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< from the previous movable joint frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+};
+
+Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
+  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
+  result.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  double x = 0, y = 0, z = 0, w = 1;
+  pose.rotation.getQuaternion(x, y, z, w);
+  Eigen::Quaterniond q(w, x, y, z);
+  if (q.norm() > 1e-12) result.linear() = q.normalized().toRotationMatrix();
+  return result;
+}
+
+Eigen::Isometry3d jointMotion(JointType type, const Eigen::Vector3d& axis, double q) {
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  if (type == JointType::kRevolute) {
+    motion.linear() = Eigen::AngleAxisd(q, axis).toRotationMatrix();
+  } else {
+    motion.translation() = q * axis;
+  }
+  return motion;
+}
+
+bool isMovable(const urdf::Joint& joint) {
+  return joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS ||
+         joint.type == urdf::Joint::PRISMATIC;
+}
+
+Eigen::Isometry3d jointTransform(const urdf::Joint& joint, double q) {
+  const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+  Eigen::Isometry3d transform = toEigen(joint.parent_to_joint_origin_transform);
+  if (!isMovable(joint) || axis.norm() < 1e-12) return transform;
+  const JointType type = joint.type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+  return transform * jointMotion(type, axis.normalized(), q);
+}
+
+double wrapAngle(double angle) { return std::remainder(angle, 2.0 * M_PI); }
+
+}  // namespace
+
+struct RobotModel::Data {
+  std::string name;
+  std::string base_link;
+  std::string tip_link;
+  std::vector<std::string> joint_names;
+  std::vector<JointLimits> limits;
+  std::vector<ChainJoint> joints;
+  Eigen::Isometry3d tip_offset = Eigen::Isometry3d::Identity();  ///< last joint frame -> tip link
+  int shoulder = 0;
+  int elbow = 0;
+  int wrist = 0;
+  std::vector<RobotCollisionGeometry> moving;
+  std::vector<int> moving_joint;
+  std::vector<RobotCollisionGeometry> static_geometry;
+  std::map<std::string, double> other_positions;
+  std::unordered_map<std::string, int> body_of_link;  ///< links joined by fixed joints share a body
+  std::set<std::pair<int, int>> adjacent_bodies;
+  std::vector<std::string> warnings;
+};
+
+Result<RobotModel> RobotModel::fromUrdfFile(const std::string& path, const std::string& base_link,
+                                            const std::string& tip_link, const RobotModelOptions& options) {
+  std::ifstream file(path);
+  if (!file) return Status::error(StatusCode::kInvalidArgument, "cannot open URDF file '" + path + "'");
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  return fromUrdf(buffer.str(), base_link, tip_link, options);
+}
+
+Result<RobotModel> RobotModel::fromUrdf(const std::string& urdf_xml, const std::string& base_link,
+                                        const std::string& tip_link, const RobotModelOptions& options) {
+  if (urdf_xml.find_first_not_of(" \t\r\n") == std::string::npos) {
+    return Status::error(StatusCode::kInvalidArgument, "robot description is empty");
+  }
+  urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(urdf_xml);
+  if (!urdf_model) return Status::error(StatusCode::kInvalidArgument, "robot description is not a valid URDF");
+  if (!urdf_model->getLink(base_link)) {
+    return Status::error(StatusCode::kUnknownLink, "base link '" + base_link + "' is not in robot '" +
+                                                       urdf_model->getName() + "'");
+  }
+  if (!urdf_model->getLink(tip_link)) {
+    return Status::error(StatusCode::kUnknownLink, "tip link '" + tip_link + "' is not in robot '" +
+                                                       urdf_model->getName() + "'");
+  }
+
+  // Walk up from the tip to the base; every joint on the way is part of the chain.
+  std::vector<urdf::JointConstSharedPtr> chain;
+  for (urdf::LinkConstSharedPtr link = urdf_model->getLink(tip_link); link->name != base_link;) {
+    urdf::JointConstSharedPtr parent_joint = link->parent_joint;
+    if (!parent_joint) {
+      return Status::error(StatusCode::kUnknownLink,
+                           "tip link '" + tip_link + "' is not below base link '" + base_link + "'");
+    }
+    chain.push_back(parent_joint);
+    link = urdf_model->getLink(parent_joint->parent_link_name);
+  }
+  std::reverse(chain.begin(), chain.end());
+
+  auto data = std::make_shared<Data>();
+  data->name = urdf_model->getName();
+  data->base_link = base_link;
+  data->tip_link = tip_link;
+
+  std::set<std::string> chain_joint_names;
+  Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
+  for (const urdf::JointConstSharedPtr& joint : chain) {
+    pending = pending * toEigen(joint->parent_to_joint_origin_transform);
+    const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+    if (!isMovable(*joint)) continue;
+    if (axis.norm() < 1e-12) {
+      return Status::error(StatusCode::kInvalidArgument, "joint '" + joint->name + "' has a zero axis");
+    }
+    ChainJoint chain_joint;
+    chain_joint.name = joint->name;
+    chain_joint.type = joint->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+    chain_joint.origin = pending;
+    chain_joint.axis = axis.normalized();
+    pending = Eigen::Isometry3d::Identity();
+
+    JointLimits limits;
+    if (joint->type == urdf::Joint::CONTINUOUS) {
+      limits.continuous = true;
+      limits.lower = -M_PI;
+      limits.upper = M_PI;
+    } else if (joint->limits) {
+      limits.lower = joint->limits->lower;
+      limits.upper = joint->limits->upper;
+    }
+    if (joint->limits && joint->limits->velocity > 0.0) {
+      limits.velocity = joint->limits->velocity;
+    } else {
+      data->warnings.push_back("joint '" + joint->name + "' has no positive velocity limit; using 1.0");
+    }
+    if (!(limits.lower < limits.upper)) {
+      return Status::error(StatusCode::kInvalidArgument, "joint '" + joint->name + "' has an empty position range [" +
+                                                             std::to_string(limits.lower) + ", " +
+                                                             std::to_string(limits.upper) + "]");
+    }
+    data->joints.push_back(chain_joint);
+    data->joint_names.push_back(joint->name);
+    data->limits.push_back(limits);
+    chain_joint_names.insert(joint->name);
+  }
+  data->tip_offset = pending;
+  const int dof = static_cast<int>(data->joints.size());
+  if (dof == 0) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "chain '" + base_link + "' -> '" + tip_link + "' has no movable joint");
+  }
+
+  const int n = dof - 1;
+  auto pick = [&](int requested, int fraction_of_six) {
+    if (requested >= 0) return std::min(requested, n);
+    return static_cast<int>(std::lround(fraction_of_six * n / 6.0));
+  };
+  data->shoulder = pick(options.arm_points.shoulder_joint, 1);
+  data->elbow = pick(options.arm_points.elbow_joint, 3);
+  data->wrist = pick(options.arm_points.wrist_joint, 5);
+
+  // Positions of joints outside the chain.
+  for (const auto& entry : options.other_joint_positions) {
+    urdf::JointConstSharedPtr joint = urdf_model->getJoint(entry.first);
+    if (!joint) {
+      return Status::error(StatusCode::kUnknownJoint, "other joint '" + entry.first + "' is not in the robot");
+    }
+    if (chain_joint_names.count(entry.first)) {
+      return Status::error(StatusCode::kInvalidArgument,
+                           "other joint '" + entry.first + "' is part of the planning chain");
+    }
+    if (!std::isfinite(entry.second)) {
+      return Status::error(StatusCode::kNonFinite, "other joint '" + entry.first + "' position is not finite");
+    }
+  }
+  for (const auto& entry : urdf_model->joints_) {
+    const urdf::Joint& joint = *entry.second;
+    if (!isMovable(joint) || chain_joint_names.count(joint.name)) continue;
+    auto it = options.other_joint_positions.find(joint.name);
+    double q = it == options.other_joint_positions.end() ? 0.0 : it->second;
+    if (joint.type != urdf::Joint::CONTINUOUS && joint.limits) {
+      q = std::clamp(q, joint.limits->lower, joint.limits->upper);
+    }
+    data->other_positions[joint.name] = q;
+  }
+
+  // Poses of every link relative to the root with the chain at zero, and which chain joint moves each link.
+  std::unordered_map<std::string, Eigen::Isometry3d> root_pose;
+  std::unordered_map<std::string, int> moved_by;  // index of the deepest chain joint above the link, -1 none
+  std::unordered_map<std::string, int> chain_index;
+  for (int i = 0; i < dof; ++i) chain_index[data->joint_names[i]] = i;
+  std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&, int)> visit =
+      [&](const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& pose, int mover) {
+        root_pose[link->name] = pose;
+        moved_by[link->name] = mover;
+        for (const urdf::JointSharedPtr& joint : link->child_joints) {
+          urdf::LinkConstSharedPtr child = urdf_model->getLink(joint->child_link_name);
+          if (!child) continue;
+          auto chain_it = chain_index.find(joint->name);
+          const bool in_chain = chain_it != chain_index.end();
+          double q = 0.0;
+          if (!in_chain) {
+            auto other = data->other_positions.find(joint->name);
+            if (other != data->other_positions.end()) q = other->second;
+          }
+          visit(child, pose * jointTransform(*joint, q), in_chain ? chain_it->second : mover);
+        }
+      };
+  visit(urdf_model->getRoot(), Eigen::Isometry3d::Identity(), -1);
+
+  const Eigen::Isometry3d base_inverse = root_pose.at(base_link).inverse();
+  std::vector<Eigen::Isometry3d> joint_frames_root(dof);
+  for (int i = 0; i < dof; ++i) {
+    const urdf::JointConstSharedPtr joint = urdf_model->getJoint(data->joint_names[i]);
+    joint_frames_root[i] = root_pose.at(joint->child_link_name);
+  }
+  // Links above the base move with the base only if the base is in their subtree; a link whose mover is
+  // a chain joint moves with it; everything else is static in the base frame.
+  for (const auto& entry : urdf_model->links_) {
+    const urdf::Link& link = *entry.second;
+    const int mover = moved_by.count(link.name) ? moved_by.at(link.name) : -1;
+    const Eigen::Isometry3d link_root = root_pose.count(link.name) ? root_pose.at(link.name)
+                                                                   : Eigen::Isometry3d::Identity();
+    const Eigen::Isometry3d attach =
+        mover >= 0 ? joint_frames_root[mover].inverse() * link_root : base_inverse * link_root;
+    for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
+      if (!collision || !collision->geometry) continue;
+      RobotCollisionGeometry geometry;
+      geometry.link = link.name;
+      geometry.origin = attach * toEigen(collision->origin);
+      switch (collision->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& box = static_cast<const urdf::Box&>(*collision->geometry);
+          geometry.shape = Shape::box(box.dim.x, box.dim.y, box.dim.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& cylinder = static_cast<const urdf::Cylinder&>(*collision->geometry);
+          geometry.shape = Shape::cylinder(cylinder.radius, cylinder.length);
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& sphere = static_cast<const urdf::Sphere&>(*collision->geometry);
+          geometry.shape = Shape::sphere(sphere.radius);
+          break;
+        }
+        case urdf::Geometry::MESH: {
+          const auto& mesh = static_cast<const urdf::Mesh&>(*collision->geometry);
+          data->warnings.push_back("link '" + link.name + "': collision mesh '" + mesh.filename +
+                                   "' cannot be loaded (only primitives are supported); that geometry is left out");
+          continue;
+        }
+        default:
+          data->warnings.push_back("link '" + link.name + "': unsupported collision geometry left out");
+          continue;
+      }
+      if (!geometry.shape.validate("link '" + link.name + "'").ok()) {
+        data->warnings.push_back("link '" + link.name + "': collision primitive with a non-positive size left out");
+        continue;
+      }
+      if (mover >= 0) {
+        data->moving.push_back(geometry);
+        data->moving_joint.push_back(mover);
+      } else {
+        data->static_geometry.push_back(geometry);
+      }
+    }
+  }
+
+  // Rigid bodies: links joined through fixed joints (or held joints outside the chain are still separate
+  // bodies, so that neighbours across any non-fixed joint count as adjacent).
+  std::unordered_map<std::string, std::string> parent_of;
+  for (const auto& entry : urdf_model->links_) data->body_of_link[entry.first] = -1;
+  int next_body = 0;
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> assign = [&](const urdf::LinkConstSharedPtr& link,
+                                                                         int body) {
+    data->body_of_link[link->name] = body;
+    for (const urdf::JointSharedPtr& joint : link->child_joints) {
+      urdf::LinkConstSharedPtr child = urdf_model->getLink(joint->child_link_name);
+      if (!child) continue;
+      if (joint->type == urdf::Joint::FIXED) {
+        assign(child, body);
+      } else {
+        const int child_body = next_body++;
+        data->adjacent_bodies.insert({std::min(body, child_body), std::max(body, child_body)});
+        assign(child, child_body);
+      }
+    }
+  };
+  assign(urdf_model->getRoot(), next_body++);
+
+  RobotModel model;
+  model.data_ = data;
+  return model;
+}
+
+const std::string& RobotModel::name() const { return data_->name; }
+const std::string& RobotModel::baseLink() const { return data_->base_link; }
+const std::string& RobotModel::tipLink() const { return data_->tip_link; }
+int RobotModel::dof() const { return static_cast<int>(data_->joints.size()); }
+const std::vector<std::string>& RobotModel::jointNames() const { return data_->joint_names; }
+const std::vector<JointLimits>& RobotModel::limits() const { return data_->limits; }
+const std::map<std::string, double>& RobotModel::otherJointPositions() const { return data_->other_positions; }
+const std::vector<std::string>& RobotModel::warnings() const { return data_->warnings; }
+const std::vector<RobotCollisionGeometry>& RobotModel::movingGeometry() const { return data_->moving; }
+const std::vector<int>& RobotModel::movingGeometryJoint() const { return data_->moving_joint; }
+const std::vector<RobotCollisionGeometry>& RobotModel::staticGeometry() const { return data_->static_geometry; }
+
+void RobotModel::forwardKinematics(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>* joint_frames) const {
+  const int n = dof();
+  joint_frames->resize(n);
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < n; ++i) {
+    const ChainJoint& joint = data_->joints[i];
+    frame = frame * joint.origin * jointMotion(joint.type, joint.axis, q[i]);
+    (*joint_frames)[i] = frame;
+  }
+}
+
+Eigen::Isometry3d RobotModel::toolPose(const Eigen::VectorXd& q) const {
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < dof(); ++i) {
+    const ChainJoint& joint = data_->joints[i];
+    frame = frame * joint.origin * jointMotion(joint.type, joint.axis, q[i]);
+  }
+  return frame * data_->tip_offset;
+}
+
+ArmPoints RobotModel::armPoints(const Eigen::VectorXd& q) const {
+  std::vector<Eigen::Isometry3d> frames;
+  forwardKinematics(q, &frames);
+  ArmPoints points;
+  points.shoulder = frames[data_->shoulder].translation();
+  points.elbow = frames[data_->elbow].translation();
+  points.wrist = frames[data_->wrist].translation();
+  return points;
+}
+
+Eigen::MatrixXd RobotModel::jacobian(const Eigen::VectorXd& q) const {
+  std::vector<Eigen::Isometry3d> frames;
+  forwardKinematics(q, &frames);
+  const Eigen::Vector3d tip = (frames.back() * data_->tip_offset).translation();
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(6, dof());
+  for (int i = 0; i < dof(); ++i) {
+    const Eigen::Vector3d axis = frames[i].linear() * data_->joints[i].axis;
+    if (data_->joints[i].type == JointType::kRevolute) {
+      jacobian.block<3, 1>(0, i) = axis.cross(tip - frames[i].translation());
+      jacobian.block<3, 1>(3, i) = axis;
+    } else {
+      jacobian.block<3, 1>(0, i) = axis;
+    }
+  }
+  return jacobian;
+}
+
+bool RobotModel::withinLimits(const Eigen::VectorXd& q, double tolerance) const {
+  if (q.size() != dof()) return false;
+  for (int i = 0; i < dof(); ++i) {
+    if (!std::isfinite(q[i]) || q[i] < data_->limits[i].lower - tolerance || q[i] > data_->limits[i].upper + tolerance) {
+      return false;
+    }
+  }
+  return true;
+}
+
+Eigen::VectorXd RobotModel::randomConfiguration(std::mt19937& rng) const {
+  Eigen::VectorXd q(dof());
+  for (int i = 0; i < dof(); ++i) {
+    std::uniform_real_distribution<double> uniform(data_->limits[i].lower, data_->limits[i].upper);
+    q[i] = uniform(rng);
+  }
+  return q;
+}
+
+Eigen::VectorXd RobotModel::clampToLimits(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd clamped = q;
+  for (int i = 0; i < dof(); ++i) {
+    const JointLimits& limits = data_->limits[i];
+    if (limits.continuous) clamped[i] = wrapAngle(clamped[i]);
+    clamped[i] = std::clamp(clamped[i], limits.lower, limits.upper);
+  }
+  return clamped;
+}
+
+Result<Eigen::VectorXd> RobotModel::inverseKinematics(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
+                                                      std::mt19937& rng, const IkSettings& settings) const {
+  if (seed.size() != dof()) {
+    return Status::error(StatusCode::kWrongJointCount, "IK seed has " + std::to_string(seed.size()) +
+                                                           " values for " + std::to_string(dof()) + " joints");
+  }
+  if (!isFinite(target) || !seed.allFinite()) {
+    return Status::error(StatusCode::kNonFinite, "IK target or seed contains NaN or infinity");
+  }
+  const int rows = settings.position_only ? 3 : 6;
+  const double lambda2 = settings.damping * settings.damping;
+  for (int attempt = 0; attempt < settings.max_attempts; ++attempt) {
+    Eigen::VectorXd q = attempt == 0 ? clampToLimits(seed) : randomConfiguration(rng);
+    for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
+      const Eigen::Isometry3d current = toolPose(q);
+      Eigen::Matrix<double, 6, 1> error;
+      error.head<3>() = target.translation() - current.translation();
+      const Eigen::AngleAxisd rotation_error(target.linear() * current.linear().transpose());
+      error.tail<3>() = rotation_error.angle() * rotation_error.axis();
+      const bool position_ok = error.head<3>().norm() < settings.position_tolerance;
+      const bool orientation_ok = settings.position_only || rotation_error.angle() < settings.orientation_tolerance;
+      if (position_ok && orientation_ok) return q;
+
+      const Eigen::MatrixXd jacobian = this->jacobian(q).topRows(rows);
+      const Eigen::MatrixXd jjt = jacobian * jacobian.transpose() +
+                                  lambda2 * Eigen::MatrixXd::Identity(rows, rows);
+      Eigen::VectorXd step = jacobian.transpose() * jjt.ldlt().solve(error.head(rows));
+      // Limit the step so that linearisation stays valid far from the target.
+      const double max_step = 0.5;
+      if (step.cwiseAbs().maxCoeff() > max_step) step *= max_step / step.cwiseAbs().maxCoeff();
+      q = clampToLimits(q + step);
+    }
+  }
+  return Status::error(StatusCode::kTargetUnreachable, "no IK solution within the joint limits after " +
+                                                           std::to_string(settings.max_attempts) + " attempts");
+}
+
+bool RobotModel::ignoreCollision(const std::string& link_a, const std::string& link_b) const {
+  auto a = data_->body_of_link.find(link_a);
+  auto b = data_->body_of_link.find(link_b);
+  if (a == data_->body_of_link.end() || b == data_->body_of_link.end()) return false;
+  if (a->second == b->second) return true;
+  return data_->adjacent_bodies.count({std::min(a->second, b->second), std::max(a->second, b->second)}) > 0;
+}
+
+}  // namespace coactive
