@@ -39,6 +39,23 @@ add_dependencies(coactive_planner_ros ${catkin_EXPORTED_TARGETS})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_scene test/test_scene.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_scene coactive_scene GTest::gtest_main)
+
+  # Robot models and task files (urdf/, tasks/). The reference robots are in ../shared beside the repository.
+  get_filename_component(COACTIVE_PACKAGE_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  get_filename_component(COACTIVE_REPO_DIR "${COACTIVE_PACKAGE_REAL_DIR}/../.." ABSOLUTE)
+  get_filename_component(COACTIVE_REFERENCE_DIR "${COACTIVE_REPO_DIR}/../shared/reference" ABSOLUTE)
+  set(COACTIVE_MODEL_PATHS COACTIVE_REPO_DIR="${COACTIVE_REPO_DIR}" COACTIVE_REFERENCE_DIR="${COACTIVE_REFERENCE_DIR}")
+  catkin_add_gtest(test_urdf_models test/test_urdf_models.cpp)
+  target_compile_definitions(test_urdf_models PRIVATE ${COACTIVE_MODEL_PATHS})
+  target_include_directories(test_urdf_models PRIVATE ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(test_urdf_models ${urdfdom_LIBRARIES} GTest::gtest_main)
+  find_package(kdl_parser REQUIRED)
+  find_package(orocos_kdl REQUIRED)
+  catkin_add_gtest(test_robot_model test/test_robot_model.cpp)
+  target_compile_definitions(test_robot_model PRIVATE ${COACTIVE_MODEL_PATHS})
+  target_include_directories(test_robot_model PRIVATE ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(test_robot_model coactive_planner_core ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES}
+    GTest::gtest_main)
 endif()
 
 install(TARGETS coactive_scene coactive_planner_core coactive_planner_ros
