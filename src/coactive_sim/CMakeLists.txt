@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.10)
+project(coactive_sim)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS coactive_planner)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES coactive_sim_users
+  CATKIN_DEPENDS coactive_planner
+  DEPENDS EIGEN3
+)
+
+# ROS-free simulated users: the hidden expert score s*, labels, feedback simulators. It must never include or link
+# the learner's feature code (coactive_learner); test_independence checks that on the built library.
+add_library(coactive_sim_users src/expert_geometry.cpp src/expert.cpp src/profiles.cpp src/feedback.cpp)
+target_include_directories(coactive_sim_users PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(coactive_sim_users PUBLIC coactive_planner_core coactive_scene)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_expert test/test_expert.cpp)
+  target_link_libraries(test_expert coactive_sim_users GTest::gtest_main)
+
+  catkin_add_gtest(test_feedback test/test_feedback.cpp)
+  target_link_libraries(test_feedback coactive_sim_users GTest::gtest_main)
+
+  # What the independence test inspects: the users library's sources, link items, include path and built file.
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/users_library_manifest.txt CONTENT
+"source_dir=${CMAKE_CURRENT_SOURCE_DIR}
+sources=$<JOIN:$<TARGET_PROPERTY:coactive_sim_users,SOURCES>,;>
+link=$<JOIN:$<TARGET_PROPERTY:coactive_sim_users,LINK_LIBRARIES>,;>
+include_dirs=$<JOIN:$<TARGET_PROPERTY:coactive_sim_users,INCLUDE_DIRECTORIES>,;>
+library=$<TARGET_FILE:coactive_sim_users>
+")
+  catkin_add_gtest(test_independence test/test_independence.cpp)
+  target_link_libraries(test_independence GTest::gtest_main)
+  target_compile_definitions(test_independence PRIVATE
+    COACTIVE_SIM_MANIFEST="${CMAKE_CURRENT_BINARY_DIR}/users_library_manifest.txt")
+  add_dependencies(test_independence coactive_sim_users)
+endif()
+
+install(TARGETS coactive_sim_users
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -1,0 +1,16 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>coactive_sim</name>
+  <version>0.1.0</version>
+  <description>
+    Simulated users of the coactive stack (a hidden expert score s* written independently of the learner's
+    features, Likert labels, noisy re-rank and waypoint-correction feedback) and the experiment harness that
+    reproduces the paper's evaluation.
+  </description>
+  <maintainer email="dev@coactive.invalid">coactive developers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>coactive_planner</depend>
+  <depend>eigen</depend>
+  <test_depend>rosunit</test_depend>
+</package>
