@@ -1,0 +1,203 @@
+#include "coactive_markers/marker_server.h"
+
+#include <sensor_msgs/JointState.h>
+#include <urdf_parser/urdf_parser.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "coactive_markers/animation.h"
+#include "coactive_markers/names.h"
+#include "coactive_planner/conversions.h"
+#include "coactive_planner/scene_yaml.h"
+
+namespace coactive {
+namespace markers {
+namespace {
+
+constexpr char kLogger[] = "markers";
+
+}  // namespace
+
+MarkerServer::MarkerServer(ros::NodeHandle nh, ros::NodeHandle private_nh, MarkerServerSettings settings,
+                           CoactiveServices& services)
+    : nh_(nh),
+      private_nh_(private_nh),
+      settings_(std::move(settings)),
+      session_(services, settings_.session),
+      server_(marker_names::kServerTopicNamespace, "", false) {
+  feedback_sub_ = nh_.subscribe(std::string(marker_names::kServerTopicNamespace) + marker_names::kFeedbackTopicSuffix,
+                                100, &MarkerServer::onFeedback, this);
+  scene_pub_ = private_nh_.advertise<visualization_msgs::MarkerArray>(marker_names::kSceneMarkersTopic, 1, true);
+  state_pub_ = private_nh_.advertise<coactive_msgs::DisplayState>(marker_names::kDisplayStateTopic, 1, true);
+  if (settings_.animate) {
+    joint_pub_ = nh_.advertise<sensor_msgs::JointState>(marker_names::kJointStatesTopic, 10);
+    held_object_pub_ = private_nh_.advertise<visualization_msgs::Marker>("held_object", 10);
+    animation_timer_ =
+        nh_.createTimer(ros::Duration(1.0 / settings_.animation_rate), &MarkerServer::onAnimationTimer, this);
+  }
+  state_.task_count = static_cast<std::uint32_t>(settings_.task_files.size());
+  state_.profile = settings_.session.profile;
+}
+
+Status MarkerServer::loadTask(std::size_t index) {
+  if (index >= settings_.task_files.size()) {
+    return Status::error(StatusCode::kIndexOutOfRange, "no task " + std::to_string(index + 1) + " (the list has " +
+                                                           std::to_string(settings_.task_files.size()) + ")");
+  }
+  const std::string& file = settings_.task_files[index];
+  Result<Scene> scene = loadSceneFile(file);
+  Status status = scene.status();
+  if (scene.ok())
+    status = session_.startTask(scene.value(), settings_.session.sampling.seed + static_cast<std::uint32_t>(index));
+  if (!status.ok()) {
+    ROS_ERROR_NAMED(kLogger, "task %s: %s", file.c_str(), status.toString().c_str());
+    state_.last_status = conversions::toMsg(status);
+    publishDisplayState();
+    return status;
+  }
+  task_index_ = index;
+  held_joints_.clear();
+  std::string urdf_xml;
+  if (nh_.getParam(marker_names::kRobotDescriptionParam, urdf_xml)) {
+    urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
+    if (model) {
+      held_joints_ = heldJointPositions(*model, session_.scene().joint_names, settings_.held_joint_positions);
+    } else {
+      ROS_WARN_NAMED(kLogger, "robot_description does not parse; joint_states carries the arm joints only");
+    }
+  } else if (settings_.animate) {
+    ROS_WARN_NAMED(kLogger, "no robot_description; joint_states carries the arm joints only");
+  }
+  ROS_INFO_NAMED(kLogger, "task %zu/%zu %s: %s", index + 1, settings_.task_files.size(), file.c_str(),
+                 status.message.c_str());
+  state_.last_status = conversions::toMsg(status);
+  scene_pub_.publish(sceneMarkers(session_.scene(), settings_.display));
+  redraw();
+  publishDisplayState();
+  return status;
+}
+
+void MarkerServer::onFeedback(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) {
+  handleFeedback(*feedback);
+}
+
+void MarkerServer::handleFeedback(const visualization_msgs::InteractiveMarkerFeedback& feedback) {
+  ++state_.feedback_messages;
+  const FeedbackCommand command =
+      session_.hasTask()
+          ? parseFeedback(feedback, display_.registry, session_.scene().frame_id)
+          : FeedbackCommand{Rejected{"feedback on marker '" + feedback.marker_name + "': no task loaded"}};
+  if (const auto* rejected = std::get_if<Rejected>(&command)) {
+    ROS_WARN_NAMED(kLogger, "ignored %s", rejected->reason.c_str());
+    ++state_.rejected_messages;
+    state_.last_rejection = rejected->reason;
+    publishDisplayState();
+    return;
+  }
+  if (const auto* noop = std::get_if<NoOpCommand>(&command)) {
+    ROS_DEBUG_NAMED(kLogger, "%s on %s", noop->what.c_str(), feedback.marker_name.c_str());
+    return;
+  }
+  const Status status = execute(command);
+  if (status.ok()) {
+    ROS_INFO_NAMED(kLogger, "%s on %s: %s", commandName(command), feedback.marker_name.c_str(), status.message.c_str());
+  } else {
+    ROS_WARN_NAMED(kLogger, "%s on %s failed: %s", commandName(command), feedback.marker_name.c_str(),
+                   status.toString().c_str());
+  }
+  state_.last_status = conversions::toMsg(status);
+  // A failed drag leaves the marker where Rviz dropped it; redrawing puts it back on the path.
+  if (std::holds_alternative<CorrectWaypointCommand>(command) || session_.revision() != drawn_revision_) redraw();
+  publishDisplayState();
+}
+
+Status MarkerServer::execute(const FeedbackCommand& command) {
+  if (const auto* prefer = std::get_if<PreferCommand>(&command)) return session_.prefer(prefer->rank);
+  if (const auto* drag = std::get_if<CorrectWaypointCommand>(&command)) {
+    return session_.correctWaypoint(drag->waypoint, drag->object_pose);
+  }
+  if (std::holds_alternative<SubmitCorrectionCommand>(command)) return session_.submitCorrection();
+  if (std::holds_alternative<DiscardCorrectionCommand>(command)) {
+    return session_.discardCorrection() ? Status::success("correction discarded")
+                                        : Status::error(StatusCode::kInvalidArgument, "no correction pending");
+  }
+  if (std::holds_alternative<NextTaskCommand>(command)) {
+    if (task_index_ + 1 >= settings_.task_files.size()) {
+      return Status::error(StatusCode::kIndexOutOfRange, "already at the last task");
+    }
+    return loadTask(task_index_ + 1);
+  }
+  return Status::error(StatusCode::kInternalError, "unhandled command");
+}
+
+void MarkerServer::redraw() {
+  display_ = buildDisplay(session_.scene(), session_.top(3), session_.correction(), settings_.display);
+  server_.clear();
+  for (const auto& marker : display_.markers) server_.insert(marker);
+  server_.applyChanges();
+  drawn_revision_ = session_.revision();
+  animation_start_ = ros::WallTime::now();
+}
+
+void MarkerServer::publishDisplayState() {
+  state_.header.stamp = ros::Time::now();
+  state_.revision = static_cast<std::uint32_t>(drawn_revision_);
+  state_.top.clear();
+  state_.top_scores.clear();
+  state_.waypoint_markers.clear();
+  state_.waypoint_indices.clear();
+  state_.corrected = coactive_msgs::Trajectory();
+  state_.corrected_waypoints.clear();
+  state_.correction_pending = false;
+  if (session_.hasTask()) {
+    const Scene& scene = session_.scene();
+    state_.header.frame_id = scene.frame_id;
+    state_.scene = conversions::toMsg(scene);
+    state_.task_index = static_cast<std::uint32_t>(task_index_);
+    state_.task_file = settings_.task_files[task_index_];
+    state_.weight_version = session_.ranking().weight_version;
+    state_.num_candidates = static_cast<std::uint32_t>(session_.candidates().size());
+    state_.feedback_count = static_cast<std::uint32_t>(session_.feedbackCount());
+    const auto& order = session_.ranking().order;
+    const auto& scores = session_.ranking().scores;
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, order.size()); ++i) {
+      state_.top.push_back(conversions::toMsg(session_.candidates()[order[i]]));
+      state_.top_scores.push_back(order[i] < scores.size() ? scores[order[i]] : 0.0);
+    }
+    for (const auto& [name, info] : display_.registry) {
+      if (info.kind != MarkerKind::kWaypoint) continue;
+      state_.waypoint_markers.push_back(name);
+      state_.waypoint_indices.push_back(static_cast<std::uint32_t>(info.waypoint));
+    }
+    if (session_.correction()) {
+      state_.correction_pending = true;
+      state_.corrected = conversions::toMsg(session_.correction()->corrected);
+      for (std::size_t j : session_.correction()->moved)
+        state_.corrected_waypoints.push_back(static_cast<std::uint32_t>(j));
+    }
+  }
+  state_pub_.publish(state_);
+}
+
+void MarkerServer::onAnimationTimer(const ros::TimerEvent&) {
+  if (!session_.hasTask() || !session_.topTrajectory()) return;
+  const Trajectory& shown = session_.correction() ? session_.correction()->corrected : *session_.topTrajectory();
+  if (shown.waypoints.empty()) return;
+  const double t =
+      loopedTime((ros::WallTime::now() - animation_start_).toSec(), playbackDuration(shown), settings_.animation_pause);
+  const TrajectorySample sample = sampleTrajectory(shown, t);
+  sensor_msgs::JointState joints;
+  joints.header.stamp = ros::Time::now();
+  for (std::size_t i = 0; i < shown.joint_names.size() && i < static_cast<std::size_t>(sample.positions.size()); ++i) {
+    joints.name.push_back(shown.joint_names[i]);
+    joints.position.push_back(sample.positions[static_cast<Eigen::Index>(i)]);
+  }
+  for (const auto& [name, position] : held_joints_) {
+    joints.name.push_back(name);
+    joints.position.push_back(position);
+  }
+  joint_pub_.publish(joints);
+  held_object_pub_.publish(heldObjectMarker(session_.scene(), sample.object));
+}
+
+}  // namespace markers
+}  // namespace coactive

@@ -1,0 +1,143 @@
+#include <xmlrpcpp/XmlRpcValue.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "coactive_markers/marker_server.h"
+#include "coactive_markers/names.h"
+
+namespace coactive {
+namespace markers {
+namespace {
+
+using XmlRpc::XmlRpcValue;
+
+Status badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& why) {
+  return Status::error(StatusCode::kInvalidArgument, "parameter " + nh.resolveName(key) + ": " + why);
+}
+
+bool isNumber(const XmlRpcValue& v) {
+  return v.getType() == XmlRpcValue::TypeDouble || v.getType() == XmlRpcValue::TypeInt;
+}
+
+double toDouble(XmlRpcValue& v) {
+  return v.getType() == XmlRpcValue::TypeInt ? static_cast<double>(static_cast<int>(v)) : static_cast<double>(v);
+}
+
+Status readDouble(const ros::NodeHandle& nh, const std::string& key, double min, double max, double* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (!isNumber(v)) return badParam(nh, key, "must be a number");
+  const double value = toDouble(v);
+  if (!std::isfinite(value) || value < min || value > max) {
+    return badParam(nh, key,
+                    std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  *out = value;
+  return Status::success();
+}
+
+Status readInt(const ros::NodeHandle& nh, const std::string& key, int min, int max, int* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeInt) return badParam(nh, key, "must be an integer");
+  const int value = static_cast<int>(v);
+  if (value < min || value > max) {
+    return badParam(nh, key,
+                    std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  *out = value;
+  return Status::success();
+}
+
+Status readBool(const ros::NodeHandle& nh, const std::string& key, bool* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeBoolean) return badParam(nh, key, "must be true or false");
+  *out = static_cast<bool>(v);
+  return Status::success();
+}
+
+Status readString(const ros::NodeHandle& nh, const std::string& key, std::string* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeString) return badParam(nh, key, "must be a string");
+  *out = static_cast<std::string>(v);
+  return Status::success();
+}
+
+Status readTaskFiles(const ros::NodeHandle& nh, std::vector<std::string>* out) {
+  XmlRpcValue v;
+  if (nh.getParam(marker_names::kTaskFilesParam, v)) {
+    if (v.getType() == XmlRpcValue::TypeString) {
+      // roslaunch passes a space-separated list as one string when given through an <arg>.
+      std::istringstream words(static_cast<std::string>(v));
+      for (std::string file; words >> file;) out->push_back(file);
+    } else if (v.getType() == XmlRpcValue::TypeArray) {
+      for (int i = 0; i < v.size(); ++i) {
+        if (v[i].getType() != XmlRpcValue::TypeString) {
+          return badParam(nh, marker_names::kTaskFilesParam, "entry " + std::to_string(i) + " is not a string");
+        }
+        out->push_back(static_cast<std::string>(v[i]));
+      }
+    } else {
+      return badParam(nh, marker_names::kTaskFilesParam, "must be a list of file paths");
+    }
+  } else {
+    std::string file;
+    Status status = readString(nh, marker_names::kTaskFileParam, &file);
+    if (!status.ok()) return status;
+    if (!file.empty()) out->push_back(file);
+  }
+  if (out->empty()) {
+    return badParam(nh, marker_names::kTaskFilesParam,
+                    std::string("missing: set it (a list) or ~") + marker_names::kTaskFileParam);
+  }
+  return Status::success();
+}
+
+Status readHeldJoints(const ros::NodeHandle& nh, std::map<std::string, double>* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(marker_names::kHeldJointsParam, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeStruct) return badParam(nh, marker_names::kHeldJointsParam, "must be a map");
+  for (auto& [name, value] : v) {
+    if (!isNumber(value) || !std::isfinite(toDouble(value))) {
+      return badParam(nh, marker_names::kHeldJointsParam, "joint " + name + " needs a finite number");
+    }
+    (*out)[name] = toDouble(value);
+  }
+  return Status::success();
+}
+
+}  // namespace
+
+Result<MarkerServerSettings> loadMarkerServerSettings(const ros::NodeHandle& nh) {
+  namespace n = marker_names;
+  MarkerServerSettings s;
+  int count = static_cast<int>(s.session.sampling.count);
+  int seed = static_cast<int>(s.session.sampling.seed);
+  int waypoints = static_cast<int>(s.session.sampling.num_waypoints);
+  for (const Status& status : {
+           readTaskFiles(nh, &s.task_files),
+           readString(nh, n::kProfileParam, &s.session.profile),
+           readInt(nh, n::kNumCandidatesParam, 1, 10000, &count),
+           readInt(nh, n::kSeedParam, 0, 1 << 30, &seed),
+           readDouble(nh, n::kTimeBudgetParam, 0.0, 600.0, &s.session.sampling.time_budget),
+           readInt(nh, n::kNumWaypointsParam, 0, 10000, &waypoints),
+           readInt(nh, n::kWaypointStrideParam, 1, 1000, &s.display.waypoint_stride),
+           readBool(nh, n::kAnimateParam, &s.animate),
+           readDouble(nh, n::kAnimationRateParam, 0.1, 200.0, &s.animation_rate),
+           readHeldJoints(nh, &s.held_joint_positions),
+           readDouble(nh, n::kServiceTimeoutParam, 0.0, 3600.0, &s.service_timeout),
+       }) {
+    if (!status.ok()) return status;
+  }
+  if (s.session.profile.empty()) return badParam(nh, n::kProfileParam, "must not be empty");
+  s.session.sampling.count = static_cast<std::uint32_t>(count);
+  s.session.sampling.seed = static_cast<std::uint32_t>(seed);
+  s.session.sampling.num_waypoints = static_cast<std::uint32_t>(waypoints);
+  return s;
+}
+
+}  // namespace markers
+}  // namespace coactive

@@ -1,0 +1,162 @@
+#include "coactive_markers/session.h"
+
+#include <algorithm>
+
+namespace coactive {
+namespace markers {
+namespace {
+
+Status checkRanking(const Ranking& ranking, std::size_t num_candidates) {
+  if (ranking.order.size() != num_candidates) {
+    return Status::error(StatusCode::kInternalError, "ranking.order has " + std::to_string(ranking.order.size()) +
+                                                         " entries for " + std::to_string(num_candidates) +
+                                                         " candidates");
+  }
+  std::vector<bool> seen(num_candidates, false);
+  for (std::size_t index : ranking.order) {
+    if (index >= num_candidates || seen[index]) {
+      return Status::error(StatusCode::kInternalError,
+                           "ranking.order is not a permutation (entry " + std::to_string(index) + ")");
+    }
+    seen[index] = true;
+  }
+  return Status::success();
+}
+
+}  // namespace
+
+const char* feedbackTypeName(FeedbackType type) {
+  switch (type) {
+    case FeedbackType::kRerank:
+      return "RERANK";
+    case FeedbackType::kZeroG:
+      return "ZERO_G";
+    case FeedbackType::kInteractive:
+      return "INTERACTIVE";
+  }
+  return "?";
+}
+
+InteractionSession::InteractionSession(CoactiveServices& services, SessionSettings settings)
+    : services_(services), settings_(std::move(settings)) {}
+
+Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
+  SamplingSettings sampling = settings_.sampling;
+  sampling.seed = seed;
+  Result<std::vector<Trajectory>> sampled = services_.sampleTrajectories(scene, sampling);
+  if (!sampled.ok()) return sampled.status();
+  if (sampled->empty()) return Status::error(StatusCode::kPlanningFailed, "the planner returned no trajectories");
+  Result<Ranking> ranking = services_.rankTrajectories(settings_.profile, scene, sampled.value());
+  if (!ranking.ok()) return ranking.status();
+  Status valid = checkRanking(ranking.value(), sampled->size());
+  if (!valid.ok()) return valid;
+
+  scene_ = scene;
+  candidates_ = std::move(sampled).value();
+  ranking_ = std::move(ranking).value();
+  correction_.reset();
+  feedback_count_ = 0;
+  ++revision_;
+  return Status::success("task " + scene.id + ": " + std::to_string(candidates_.size()) + " candidates");
+}
+
+std::vector<const Trajectory*> InteractionSession::top(std::size_t k) const {
+  std::vector<const Trajectory*> result;
+  for (std::size_t i = 0; i < std::min(k, ranking_.order.size()); ++i)
+    result.push_back(&candidates_[ranking_.order[i]]);
+  return result;
+}
+
+const Trajectory* InteractionSession::topTrajectory() const {
+  return ranking_.order.empty() ? nullptr : &candidates_[ranking_.order.front()];
+}
+
+Status InteractionSession::rerank() {
+  Result<Ranking> ranking = services_.rankTrajectories(settings_.profile, *scene_, candidates_);
+  if (!ranking.ok()) return ranking.status();
+  Status valid = checkRanking(ranking.value(), candidates_.size());
+  if (!valid.ok()) return valid;
+  ranking_ = std::move(ranking).value();
+  ++revision_;
+  return Status::success();
+}
+
+Status InteractionSession::prefer(int rank) {
+  if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");
+  const std::size_t shown_count = std::min<std::size_t>(3, ranking_.order.size());
+  if (rank < 2 || static_cast<std::size_t>(rank) > shown_count) {
+    return Status::error(
+        StatusCode::kIndexOutOfRange,
+        "rank " + std::to_string(rank) + " is not a shown lower rank (2.." + std::to_string(shown_count) + ")");
+  }
+  const Trajectory& shown = candidates_[ranking_.order[0]];
+  const Trajectory& better = candidates_[ranking_.order[rank - 1]];
+  Result<std::uint64_t> version =
+      services_.submitFeedback(settings_.profile, *scene_, shown, better, FeedbackType::kRerank);
+  if (!version.ok()) return version.status();
+  ++feedback_count_;
+  correction_.reset();
+  ++revision_;
+  Status ranked = rerank();
+  if (!ranked.ok()) {
+    return Status::error(ranked.code, "feedback accepted (version " + std::to_string(version.value()) +
+                                          ") but the re-rank failed: " + ranked.message);
+  }
+  return Status::success("re-rank feedback accepted, weight version " + std::to_string(version.value()));
+}
+
+Status InteractionSession::correctWaypoint(std::size_t waypoint, const Eigen::Isometry3d& object_pose) {
+  if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");
+  const Trajectory& base = correction_ ? correction_->corrected : *topTrajectory();
+  if (waypoint == 0 || waypoint + 1 >= base.size()) {
+    return Status::error(StatusCode::kIndexOutOfRange, "waypoint " + std::to_string(waypoint) +
+                                                           " is the start, the goal or beyond the " +
+                                                           std::to_string(base.size()) + " waypoints");
+  }
+  if (!isFinite(object_pose)) return Status::error(StatusCode::kNonFinite, "object pose is not finite");
+  const Eigen::Isometry3d tool_pose = object_pose * scene_->held.grasp.inverse();
+  Result<Trajectory> corrected = services_.correctWaypointToolPose(*scene_, base, waypoint, tool_pose);
+  if (!corrected.ok()) return corrected.status();
+  if (corrected->size() != base.size()) {
+    return Status::error(StatusCode::kWaypointCountMismatch, "corrected trajectory has " +
+                                                                 std::to_string(corrected->size()) +
+                                                                 " waypoints, expected " + std::to_string(base.size()));
+  }
+  Correction next;
+  next.corrected = std::move(corrected).value();
+  next.corrected.id = topTrajectory()->id + "_corrected_" + std::to_string(++correction_serial_);
+  next.corrected.scene_id = scene_->id;
+  if (correction_) next.moved = correction_->moved;
+  if (std::find(next.moved.begin(), next.moved.end(), waypoint) == next.moved.end()) next.moved.push_back(waypoint);
+  correction_ = std::move(next);
+  ++revision_;
+  return Status::success("waypoint " + std::to_string(waypoint) + " corrected");
+}
+
+Status InteractionSession::submitCorrection() {
+  if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");
+  if (!correction_) return Status::error(StatusCode::kInvalidArgument, "no correction pending");
+  Result<std::uint64_t> version = services_.submitFeedback(settings_.profile, *scene_, *topTrajectory(),
+                                                           correction_->corrected, FeedbackType::kInteractive);
+  if (!version.ok()) return version.status();
+  ++feedback_count_;
+  candidates_.push_back(correction_->corrected);
+  correction_.reset();
+  ++revision_;
+  Status ranked = rerank();
+  if (!ranked.ok()) {
+    return Status::error(ranked.code, "feedback accepted (version " + std::to_string(version.value()) +
+                                          ") but the re-rank failed: " + ranked.message);
+  }
+  return Status::success("interactive feedback accepted, weight version " + std::to_string(version.value()));
+}
+
+bool InteractionSession::discardCorrection() {
+  if (!correction_) return false;
+  correction_.reset();
+  ++revision_;
+  return true;
+}
+
+}  // namespace markers
+}  // namespace coactive

@@ -1,0 +1,216 @@
+// The interaction session against fake planner/learner services: what each command sends, and that failures change
+// nothing.
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "coactive_markers/session.h"
+#include "support/fixtures.h"
+
+namespace coactive {
+namespace markers {
+namespace {
+
+/// A planner and a perceptron-style learner on one feature (mean object height), recording every call.
+class FakeServices : public CoactiveServices {
+ public:
+  struct FeedbackCall {
+    std::string shown, better;
+    FeedbackType type;
+  };
+
+  Result<std::vector<Trajectory>> sampleTrajectories(const Scene&, const SamplingSettings& settings) override {
+    ++sample_calls;
+    last_seed = settings.seed;
+    if (fail_sample) return Status::error(StatusCode::kPlanningFailed, "fake planner failure");
+    std::vector<Trajectory> set;
+    for (std::uint32_t i = 0; i < settings.count; ++i) {
+      set.push_back(testing::makeTrajectory("t" + std::to_string(i), 12, 0.05 * i));
+    }
+    return set;
+  }
+
+  Result<Ranking> rankTrajectories(const std::string&, const Scene&, const std::vector<Trajectory>& set) override {
+    ++rank_calls;
+    if (fail_rank) return Status::error(StatusCode::kInternalError, "fake learner failure");
+    Ranking r;
+    for (const auto& t : set) r.scores.push_back(weight * height(t) - 1e-6 * static_cast<double>(r.scores.size()));
+    r.order.resize(set.size());
+    std::iota(r.order.begin(), r.order.end(), 0);
+    std::stable_sort(r.order.begin(), r.order.end(),
+                     [&](std::size_t a, std::size_t b) { return r.scores[a] > r.scores[b]; });
+    if (broken_order) r.order.back() = r.order.front();
+    r.weight_version = version;
+    return r;
+  }
+
+  Result<std::uint64_t> submitFeedback(const std::string& profile, const Scene&, const Trajectory& shown,
+                                       const Trajectory& better, FeedbackType type) override {
+    if (fail_feedback) return Status::error(StatusCode::kSceneMismatch, "fake rejection");
+    last_profile = profile;
+    feedback.push_back({shown.id, better.id, type});
+    weight += height(better) - height(shown);
+    return ++version;
+  }
+
+  Result<Trajectory> correctWaypointToolPose(const Scene&, const Trajectory& trajectory, std::size_t waypoint,
+                                             const Eigen::Isometry3d& tool_pose) override {
+    last_tool_pose = tool_pose;
+    correction_bases.push_back(trajectory.id);
+    if (fail_correct) return Status::error(StatusCode::kTargetUnreachable, "fake IK failure");
+    Trajectory corrected = trajectory;
+    corrected.waypoints[waypoint].tool = tool_pose;
+    corrected.waypoints[waypoint].object = tool_pose * Eigen::Translation3d(0.0, 0.0, 0.08);
+    return corrected;
+  }
+
+  static double height(const Trajectory& t) {
+    double sum = 0.0;
+    for (const auto& w : t.waypoints) sum += w.object.translation().z();
+    return sum / static_cast<double>(t.size());
+  }
+
+  double weight = -0.01;  // starts preferring low carries
+  std::uint64_t version = 0;
+  int sample_calls = 0, rank_calls = 0;
+  std::uint32_t last_seed = 0;
+  std::string last_profile;
+  std::vector<FeedbackCall> feedback;
+  std::vector<std::string> correction_bases;
+  Eigen::Isometry3d last_tool_pose = Eigen::Isometry3d::Identity();
+  bool fail_sample = false, fail_rank = false, fail_feedback = false, fail_correct = false, broken_order = false;
+};
+
+class SessionTest : public ::testing::Test {
+ protected:
+  SessionTest() : session_(services_, settings()) {}
+  static SessionSettings settings() {
+    SessionSettings s;
+    s.profile = "alice@pr2";
+    s.sampling.count = 6;
+    return s;
+  }
+  std::vector<std::string> topIds() const {
+    std::vector<std::string> ids;
+    for (const Trajectory* t : session_.top(3)) ids.push_back(t->id);
+    return ids;
+  }
+
+  FakeServices services_;
+  InteractionSession session_;
+  Scene scene_ = testing::makeScene();
+};
+
+TEST_F(SessionTest, StartTaskSamplesAndRanks) {
+  ASSERT_TRUE(session_.startTask(scene_, 7).ok());
+  EXPECT_EQ(services_.last_seed, 7u);
+  EXPECT_EQ(session_.candidates().size(), 6u);
+  EXPECT_EQ(topIds(), (std::vector<std::string>{"t0", "t1", "t2"}));
+  EXPECT_EQ(session_.feedbackCount(), 0);
+}
+
+TEST_F(SessionTest, PreferSendsRerankWithTopAsShownAndMovesTheClickedUp) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  const std::uint64_t before = session_.revision();
+  const Status status = session_.prefer(3);
+  ASSERT_TRUE(status.ok()) << status.toString();
+  ASSERT_EQ(services_.feedback.size(), 1u);
+  EXPECT_EQ(services_.feedback[0].shown, "t0");
+  EXPECT_EQ(services_.feedback[0].better, "t2");
+  EXPECT_EQ(services_.feedback[0].type, FeedbackType::kRerank);
+  EXPECT_EQ(services_.last_profile, "alice@pr2");
+  EXPECT_EQ(session_.ranking().weight_version, 1u);
+  EXPECT_GT(session_.revision(), before);
+  EXPECT_EQ(session_.feedbackCount(), 1);
+  // The fake learner's weight turned positive: higher carries now lead, t2 is above t0.
+  const auto ids = topIds();
+  EXPECT_EQ(std::find(ids.begin(), ids.end(), "t0"), ids.end());
+}
+
+TEST_F(SessionTest, PreferOnTopOrHiddenRankSendsNothing) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  EXPECT_EQ(session_.prefer(1).code, StatusCode::kIndexOutOfRange);
+  EXPECT_EQ(session_.prefer(4).code, StatusCode::kIndexOutOfRange);
+  EXPECT_TRUE(services_.feedback.empty());
+}
+
+TEST_F(SessionTest, RejectedFeedbackChangesNothing) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  const auto ids = topIds();
+  const std::uint64_t revision = session_.revision();
+  services_.fail_feedback = true;
+  EXPECT_EQ(session_.prefer(2).code, StatusCode::kSceneMismatch);
+  EXPECT_EQ(topIds(), ids);
+  EXPECT_EQ(session_.revision(), revision);
+  EXPECT_EQ(session_.feedbackCount(), 0);
+}
+
+TEST_F(SessionTest, FailedTaskLoadKeepsThePreviousTask) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  Scene other = scene_;
+  other.id = "test/other";
+  services_.fail_sample = true;
+  EXPECT_FALSE(session_.startTask(other, 2).ok());
+  EXPECT_EQ(session_.scene().id, scene_.id);
+  services_.fail_sample = false;
+  services_.broken_order = true;
+  EXPECT_EQ(session_.startTask(other, 2).code, StatusCode::kInternalError);
+  EXPECT_EQ(session_.scene().id, scene_.id);
+}
+
+TEST_F(SessionTest, CorrectionConvertsObjectPoseToToolPoseAndAccumulates) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
+  object.translation() = Eigen::Vector3d(0.5, 0.1, 0.4);
+  ASSERT_TRUE(session_.correctWaypoint(5, object).ok());
+  EXPECT_TRUE(services_.last_tool_pose.translation().isApprox(Eigen::Vector3d(0.5, 0.1, 0.32)));
+  ASSERT_TRUE(session_.correction().has_value());
+  const std::string first_id = session_.correction()->corrected.id;
+  EXPECT_NE(first_id, "t0");
+  EXPECT_EQ(session_.correction()->moved, (std::vector<std::size_t>{5}));
+  ASSERT_TRUE(session_.correctWaypoint(7, object).ok());
+  EXPECT_EQ(services_.correction_bases.back(), first_id);
+  EXPECT_EQ(session_.correction()->moved, (std::vector<std::size_t>{5, 7}));
+}
+
+TEST_F(SessionTest, CorrectionOfStartGoalOrMissingWaypointRefused) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  const Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  EXPECT_EQ(session_.correctWaypoint(0, pose).code, StatusCode::kIndexOutOfRange);
+  EXPECT_EQ(session_.correctWaypoint(11, pose).code, StatusCode::kIndexOutOfRange);
+  EXPECT_EQ(session_.correctWaypoint(40, pose).code, StatusCode::kIndexOutOfRange);
+  EXPECT_TRUE(services_.correction_bases.empty());
+  services_.fail_correct = true;
+  EXPECT_EQ(session_.correctWaypoint(3, pose).code, StatusCode::kTargetUnreachable);
+  EXPECT_FALSE(session_.correction().has_value());
+}
+
+TEST_F(SessionTest, SubmitSendsInteractiveAndAddsTheCorrectedCandidate) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  EXPECT_EQ(session_.submitCorrection().code, StatusCode::kInvalidArgument);
+  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
+  object.translation() = Eigen::Vector3d(0.5, 0.0, 0.9);
+  ASSERT_TRUE(session_.correctWaypoint(6, object).ok());
+  const std::string corrected_id = session_.correction()->corrected.id;
+  const Status status = session_.submitCorrection();
+  ASSERT_TRUE(status.ok()) << status.toString();
+  ASSERT_EQ(services_.feedback.size(), 1u);
+  EXPECT_EQ(services_.feedback[0].type, FeedbackType::kInteractive);
+  EXPECT_EQ(services_.feedback[0].shown, "t0");
+  EXPECT_EQ(services_.feedback[0].better, corrected_id);
+  EXPECT_EQ(session_.candidates().size(), 7u);
+  EXPECT_EQ(session_.candidates().back().id, corrected_id);
+  EXPECT_FALSE(session_.correction().has_value());
+}
+
+TEST_F(SessionTest, PreferDiscardsAPendingCorrection) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  ASSERT_TRUE(session_.correctWaypoint(4, Eigen::Isometry3d::Identity()).ok());
+  ASSERT_TRUE(session_.prefer(2).ok());
+  EXPECT_FALSE(session_.correction().has_value());
+  EXPECT_FALSE(session_.discardCorrection());
+}
+
+}  // namespace
+}  // namespace markers
+}  // namespace coactive

@@ -1,0 +1,23 @@
+# What the interactive-marker server (coactive_markers) shows now; latched on ~display_state and republished on
+# every change and after every feedback message it handled. A simulated user reads it the way a person looks at Rviz.
+std_msgs/Header header          # stamp: when this state was published; frame_id: the scene frame
+string task_file                # task file of the current task
+uint32 task_index               # 0-based index of the current task in the server's task list
+uint32 task_count               # number of tasks in the list
+Scene scene                     # the current task
+string profile                  # learner profile the feedback goes to
+uint64 weight_version           # learner weight version the shown ranking was made with
+uint32 num_candidates           # size of the candidate set being ranked
+Trajectory[] top                # the shown paths in rank order (markers path_rank_1 .. path_rank_3)
+float64[] top_scores            # s(x, y) of each shown path, same order
+string[] waypoint_markers       # names of the 6-DoF waypoint markers shown (on the top or the corrected path)
+uint32[] waypoint_indices       # waypoint index of each of those markers, same order
+bool correction_pending         # a corrected path is shown and can be submitted
+Trajectory corrected            # the pending corrected trajectory; empty unless correction_pending
+uint32[] corrected_waypoints    # waypoint indices moved so far in the pending correction
+uint32 feedback_count           # feedbacks the learner accepted for the current task
+uint32 feedback_messages        # InteractiveMarkerFeedback messages handled since start (every event type)
+uint32 rejected_messages        # of those, how many were ignored as malformed or inapplicable
+string last_rejection           # why the last one was ignored (empty when none was)
+Status last_status              # outcome of the last command (task load, re-rank, correction, submit)
+uint32 revision                 # increments whenever the shown content changes
