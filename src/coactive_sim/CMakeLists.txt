@@ -20,7 +20,8 @@ catkin_package(
 
 # ROS-free simulated users: the hidden expert score s*, labels, feedback simulators. It must never include or link
 # the learner's feature code (coactive_learner); test_independence checks that on the built library.
-add_library(coactive_sim_users src/expert_geometry.cpp src/expert.cpp src/profiles.cpp src/feedback.cpp)
+add_library(coactive_sim_users src/expert_geometry.cpp src/expert.cpp src/profiles.cpp src/feedback.cpp
+  src/correction.cpp)
 target_include_directories(coactive_sim_users PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(coactive_sim_users PUBLIC coactive_planner_core coactive_scene)
 
@@ -30,6 +31,9 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_feedback test/test_feedback.cpp)
   target_link_libraries(test_feedback coactive_sim_users GTest::gtest_main)
+
+  catkin_add_gtest(test_correction test/test_correction.cpp)
+  target_link_libraries(test_correction coactive_sim_users GTest::gtest_main)
 
   # What the independence test inspects: the users library's sources, link items, include path and built file.
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/users_library_manifest.txt CONTENT
