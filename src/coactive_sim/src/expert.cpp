@@ -11,8 +11,8 @@ namespace sim {
 namespace {
 
 constexpr std::array<const char*, kNumPenalties> kPenaltyNames = {
-    "tilt", "human_clearance", "above_hazard", "lift_height", "jerk",
-    "arm_posture", "joint_limits", "detour", "insert_approach"};
+    "tilt",        "human_clearance", "above_hazard", "lift_height",    "jerk",
+    "arm_posture", "joint_limits",    "detour",       "insert_approach"};
 
 constexpr int idx(Penalty p) { return static_cast<int>(p); }
 
@@ -253,8 +253,7 @@ PenaltyBreakdown SimulatedExpert::evaluate(const Scene& scene, const Trajectory&
   }
 
   if (const double w = out.weight[idx(Penalty::kJointLimits)]; w > 0.0 && !limits_.empty()) {
-    const std::vector<std::string>& names =
-        trajectory.joint_names.empty() ? scene.joint_names : trajectory.joint_names;
+    const std::vector<std::string>& names = trajectory.joint_names.empty() ? scene.joint_names : trajectory.joint_names;
     std::vector<const JointLimits*> limit(names.size(), nullptr);
     for (std::size_t k = 0; k < names.size(); ++k) {
       const auto it = limits_.find(names[k]);

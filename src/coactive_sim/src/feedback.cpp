@@ -17,16 +17,19 @@ Status fieldError(const std::string& field, const std::string& why) {
 
 const char* strategyName(RerankStrategy strategy) {
   switch (strategy) {
-    case RerankStrategy::kClickOneToReplaceTop: return "click_one_to_replace_top";
-    case RerankStrategy::kClickOneFromFive: return "click_one_from_5";
-    case RerankStrategy::kApproximateArgmax: return "approximate_argmax";
+    case RerankStrategy::kClickOneToReplaceTop:
+      return "click_one_to_replace_top";
+    case RerankStrategy::kClickOneFromFive:
+      return "click_one_from_5";
+    case RerankStrategy::kApproximateArgmax:
+      return "approximate_argmax";
   }
   return "unknown";
 }
 
 std::optional<RerankStrategy> strategyFromName(const std::string& name) {
-  for (RerankStrategy s : {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
-                           RerankStrategy::kApproximateArgmax}) {
+  for (RerankStrategy s :
+       {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive, RerankStrategy::kApproximateArgmax}) {
     if (name == strategyName(s)) return s;
   }
   return std::nullopt;
@@ -34,9 +37,12 @@ std::optional<RerankStrategy> strategyFromName(const std::string& name) {
 
 const char* outcomeName(FeedbackResponse::Outcome outcome) {
   switch (outcome) {
-    case FeedbackResponse::Outcome::kBetter: return "better";
-    case FeedbackResponse::Outcome::kSatisfied: return "satisfied";
-    case FeedbackResponse::Outcome::kNoBetter: return "no_better";
+    case FeedbackResponse::Outcome::kBetter:
+      return "better";
+    case FeedbackResponse::Outcome::kSatisfied:
+      return "satisfied";
+    case FeedbackResponse::Outcome::kNoBetter:
+      return "no_better";
   }
   return "unknown";
 }

@@ -103,7 +103,8 @@ TEST(Correction, SatisfiedWithAGoodTopAndNoWorseFeedbackFromAPerfectOne) {
   EXPECT_EQ(CorrectionSimulator(careful(), settings).respond(cupScene(), carry(-1), moveWaypoint, rng).outcome,
             FeedbackResponse::Outcome::kSatisfied);
   settings.stop_when_satisfied = false;
-  const CorrectionResponse r = CorrectionSimulator(careful(), settings).respond(cupScene(), carry(-1), moveWaypoint, rng);
+  const CorrectionResponse r =
+      CorrectionSimulator(careful(), settings).respond(cupScene(), carry(-1), moveWaypoint, rng);
   // Every move of a waypoint on a perfect straight carry makes it worse, so a noise-free user gives nothing.
   EXPECT_EQ(r.outcome, FeedbackResponse::Outcome::kNoBetter);
 }

@@ -47,9 +47,9 @@ Scene scene(Shape held_shape, std::initializer_list<Attribute> held_attrs) {
   return s;
 }
 
-using PathFn = std::function<Eigen::Vector3d(double)>;        // u in [0, 1] -> object centre
-using OrientFn = std::function<Eigen::Matrix3d(double)>;      // u in [0, 1] -> object rotation
-using TimeFn = std::function<double(double)>;                 // u in [0, 1] -> time
+using PathFn = std::function<Eigen::Vector3d(double)>;    // u in [0, 1] -> object centre
+using OrientFn = std::function<Eigen::Matrix3d(double)>;  // u in [0, 1] -> object rotation
+using TimeFn = std::function<double(double)>;             // u in [0, 1] -> time
 
 Eigen::Matrix3d upright(double) { return Eigen::Matrix3d::Identity(); }
 double evenTime(double u) { return 3.0 * u; }
@@ -184,10 +184,9 @@ TEST(Expert, CupAboveTheLaptopScoresBelowCupBesideIt) {
   // Heavy over fragile: a metal box over a glass table.
   Scene h = scene(Shape::box(0.2, 0.2, 0.15), {Attribute::kHeavy});
   h.objects.push_back(object("glass_table", Shape::box(0.4, 0.4, 0.02), {0.6, 0.0, 0.3}, {Attribute::kFragile}));
-  EXPECT_GT(penalty(e.evaluate(h, trajectory(line({0.6, -0.5, 0.5}, {0.6, 0.5, 0.5}))), Penalty::kAboveHazard),
-            0.5);
-  EXPECT_DOUBLE_EQ(
-      penalty(e.evaluate(h, trajectory(line({1.1, -0.5, 0.5}, {1.1, 0.5, 0.5}))), Penalty::kAboveHazard), 0.0);
+  EXPECT_GT(penalty(e.evaluate(h, trajectory(line({0.6, -0.5, 0.5}, {0.6, 0.5, 0.5}))), Penalty::kAboveHazard), 0.5);
+  EXPECT_DOUBLE_EQ(penalty(e.evaluate(h, trajectory(line({1.1, -0.5, 0.5}, {1.1, 0.5, 0.5}))), Penalty::kAboveHazard),
+                   0.0);
 }
 
 TEST(Expert, JerkyEggCartonScoresBelowSmoothOne) {
@@ -223,9 +222,8 @@ TEST(Expert, EggCartonLiftedHighScoresBelowOneKeptLow) {
   const SimulatedExpert e = careful();
   const Eigen::Vector3d a(0.6, -0.4, 0.05), b(0.6, 0.4, 0.05);
   const Trajectory low = trajectory(line(a, b));
-  const Trajectory high = trajectory([a, b](double u) -> Eigen::Vector3d {
-    return a + u * (b - a) + Eigen::Vector3d(0, 0, 0.4 * std::sin(kPi * u));
-  });
+  const Trajectory high = trajectory(
+      [a, b](double u) -> Eigen::Vector3d { return a + u * (b - a) + Eigen::Vector3d(0, 0, 0.4 * std::sin(kPi * u)); });
   const PenaltyBreakdown bl = e.evaluate(s, low);
   const PenaltyBreakdown bh = e.evaluate(s, high);
   // Low: bottom 1.5 cm above the counter, inside the 10 cm tolerance.

@@ -66,8 +66,8 @@ TEST(Rerank, ApproximateArgmaxClicksTheBestOfFiveRandomOthers) {
 TEST(Rerank, NoBetterWhenTheTopIsBestAndSatisfiedWhenGoodEnough) {
   std::mt19937 rng(1);
   const std::vector<int> best_first = {3, 2, 5, 1, 6, 4, 7, 0};
-  for (RerankStrategy s : {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
-                           RerankStrategy::kApproximateArgmax}) {
+  for (RerankStrategy s :
+       {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive, RerankStrategy::kApproximateArgmax}) {
     EXPECT_EQ(RerankSimulator(s, exact()).respond(kScores, best_first, rng).outcome, Outcome::kNoBetter)
         << strategyName(s);
   }
@@ -87,8 +87,8 @@ TEST(Rerank, NoisyUsersMostlyClickTrulyBetterTrajectoriesAndAreReproducible) {
   std::uniform_real_distribution<double> score(-1.5, 0.0);
   FeedbackSettings noisy;
   noisy.judgement_noise = 0.05;
-  for (RerankStrategy strategy : {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
-                                  RerankStrategy::kApproximateArgmax}) {
+  for (RerankStrategy strategy :
+       {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive, RerankStrategy::kApproximateArgmax}) {
     const RerankSimulator sim(strategy, noisy);
     int better = 0;
     int truly_better = 0;
@@ -120,8 +120,8 @@ TEST(Rerank, SettingsAndNamesAreChecked) {
   s = FeedbackSettings{};
   s.shown = 1;
   EXPECT_NE(s.validate().message.find("shown"), std::string::npos);
-  for (RerankStrategy r : {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
-                           RerankStrategy::kApproximateArgmax}) {
+  for (RerankStrategy r :
+       {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive, RerankStrategy::kApproximateArgmax}) {
     EXPECT_EQ(strategyFromName(strategyName(r)), r);
   }
   EXPECT_FALSE(strategyFromName("click_all").has_value());
@@ -129,7 +129,7 @@ TEST(Rerank, SettingsAndNamesAreChecked) {
 
 TEST(Informativeness, HandComputedAlphaAndSlack) {
   InformativenessMeter m;
-  m.add(0.0, 0.5, 1.0);   // gap 1.0, gain 0.5
+  m.add(0.0, 0.5, 1.0);     // gap 1.0, gain 0.5
   m.add(-1.0, -0.8, -0.6);  // gap 0.4, gain 0.2
   Informativeness s = m.summary();
   EXPECT_EQ(s.rounds, 2);
@@ -158,8 +158,8 @@ TEST(Informativeness, StrategiesOnRandomRankingsAreInformative) {
   FeedbackSettings settings;
   settings.judgement_noise = 0.05;
   std::vector<double> alpha;
-  for (RerankStrategy strategy : {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
-                                  RerankStrategy::kApproximateArgmax}) {
+  for (RerankStrategy strategy :
+       {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive, RerankStrategy::kApproximateArgmax}) {
     const RerankSimulator sim(strategy, settings);
     InformativenessMeter meter;
     std::mt19937 rng(9);

@@ -17,7 +17,6 @@
 // Thread safety: respond() is const; the corrector is called from the calling thread only.
 
 #include <Eigen/Geometry>
-
 #include <functional>
 #include <random>
 
@@ -49,9 +48,9 @@ struct CorrectionSettings {
 
 struct CorrectionResponse {
   FeedbackResponse::Outcome outcome = FeedbackResponse::Outcome::kNoBetter;
-  Trajectory corrected;      ///< the feedback trajectory (kBetter only)
-  int waypoint = -1;         ///< the waypoint the user moved
-  int targets = 0;           ///< tool poses sent to the corrector
+  Trajectory corrected;        ///< the feedback trajectory (kBetter only)
+  int waypoint = -1;           ///< the waypoint the user moved
+  int targets = 0;             ///< tool poses sent to the corrector
   int corrector_failures = 0;  ///< of those, how many the planner could not realise
 };
 

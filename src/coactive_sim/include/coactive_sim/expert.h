@@ -131,16 +131,16 @@ struct UserProfile {
   std::string name;
   std::string description;
   std::array<double, kNumPenalties> weights{};  ///< indexed by Penalty, >= 0
-  double tilt_tolerance = 0.0;                   ///< rad
-  double human_safe_distance = 0.0;              ///< m, > 0
-  double lift_tolerance = 0.0;                   ///< m
-  double accel_tolerance = 0.0;                  ///< m/s^2
-  double jerk_tolerance = 0.0;                   ///< m/s^3
-  double elbow_tolerance = 0.0;                  ///< rad of upper-arm elevation
-  double limit_margin = 0.0;                     ///< fraction of a joint's range, > 0
-  double detour_tolerance = 0.0;                 ///< path length / straight line
-  double approach_tolerance = 0.0;               ///< rad from straight down
-  double satisfied_score = 0.0;                  ///< perceived s* at or above which the top is good enough
+  double tilt_tolerance = 0.0;                  ///< rad
+  double human_safe_distance = 0.0;             ///< m, > 0
+  double lift_tolerance = 0.0;                  ///< m
+  double accel_tolerance = 0.0;                 ///< m/s^2
+  double jerk_tolerance = 0.0;                  ///< m/s^3
+  double elbow_tolerance = 0.0;                 ///< rad of upper-arm elevation
+  double limit_margin = 0.0;                    ///< fraction of a joint's range, > 0
+  double detour_tolerance = 0.0;                ///< path length / straight line
+  double approach_tolerance = 0.0;              ///< rad from straight down
+  double satisfied_score = 0.0;                 ///< perceived s* at or above which the top is good enough
 
   /// kInvalidArgument naming the field unless weights are finite and >= 0 and tolerances finite and in range.
   Status validate() const;

@@ -4,7 +4,6 @@
 // All functions are pure and thread-safe.
 
 #include <Eigen/Geometry>
-
 #include <vector>
 
 #include "coactive_planner/scene.h"
