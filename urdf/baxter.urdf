@@ -8,7 +8,7 @@
   reproduces its forward kinematics (checked by test_robot_model).
 
   Geometry: the reference's collision primitives for the arm links (cylinders of radius 0.06 on the joint axes,
-  the hand cylinder, the gripper boxes) and its two head spheres, with two changes to avoid self-contact of
+  the hand cylinder, the gripper boxes) and its two head spheres, with three changes to avoid self-contact of
   non-adjacent links inside the joint limits (noted at the links). The torso and the pedestal, which are meshes in
   the reference, are approximated by boxes here. Visual geometry repeats the collision primitives, plus two
   visual-only gripper fingers (they carry no collision, so a held object between them is not in contact).
@@ -187,22 +187,22 @@
   </joint>
   <link name="right_upper_elbow">
     <visual>
-      <origin xyz="0 0 -0.0535" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.107"/></geometry>
+      <origin xyz="0 0 -0.02" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.04"/></geometry>
       <material name="baxter_red"/>
     </visual>
     <visual>
-      <origin xyz="0 0 0.1365" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.263"/></geometry>
+      <origin xyz="0 0 0.1415" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.273"/></geometry>
       <material name="baxter_red"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.0535" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.107"/></geometry>
+      <origin xyz="0 0 -0.02" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.04"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.1365" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.263"/></geometry>
+      <origin xyz="0 0 0.1415" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.273"/></geometry>
     </collision>
   </link>
   <joint name="right_e0" type="revolute">
@@ -232,19 +232,10 @@
   </joint>
   <link name="right_upper_forearm">
     <visual>
-      <origin xyz="0 0 -0.044" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.088"/></geometry>
-      <material name="baxter_red"/>
-    </visual>
-    <visual>
       <origin xyz="0 0 0.095" rpy="0 0 0"/>
       <geometry><cylinder radius="0.06" length="0.19"/></geometry>
       <material name="baxter_red"/>
     </visual>
-    <collision>
-      <origin xyz="0 0 -0.044" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.088"/></geometry>
-    </collision>
     <collision>
       <origin xyz="0 0 0.095" rpy="0 0 0"/>
       <geometry><cylinder radius="0.06" length="0.19"/></geometry>
@@ -396,22 +387,22 @@
   </joint>
   <link name="left_upper_elbow">
     <visual>
-      <origin xyz="0 0 -0.0535" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.107"/></geometry>
+      <origin xyz="0 0 -0.02" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.04"/></geometry>
       <material name="baxter_red"/>
     </visual>
     <visual>
-      <origin xyz="0 0 0.1365" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.263"/></geometry>
+      <origin xyz="0 0 0.1415" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.273"/></geometry>
       <material name="baxter_red"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.0535" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.107"/></geometry>
+      <origin xyz="0 0 -0.02" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.04"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0 0 0.1365" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.263"/></geometry>
+      <origin xyz="0 0 0.1415" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.06" length="0.273"/></geometry>
     </collision>
   </link>
   <joint name="left_e0" type="revolute">
@@ -441,19 +432,10 @@
   </joint>
   <link name="left_upper_forearm">
     <visual>
-      <origin xyz="0 0 -0.044" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.088"/></geometry>
-      <material name="baxter_red"/>
-    </visual>
-    <visual>
       <origin xyz="0 0 0.095" rpy="0 0 0"/>
       <geometry><cylinder radius="0.06" length="0.19"/></geometry>
       <material name="baxter_red"/>
     </visual>
-    <collision>
-      <origin xyz="0 0 -0.044" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.088"/></geometry>
-    </collision>
     <collision>
       <origin xyz="0 0 0.095" rpy="0 0 0"/>
       <geometry><cylinder radius="0.06" length="0.19"/></geometry>
