@@ -1,14 +1,14 @@
 // RobotModel on our Baxter and PR2 and on the reference Baxter: FK against the reference and against KDL, Jacobian
 // against finite differences, IK round trips within limits, mesh links skipped with a warning, bad inputs.
 #include <gtest/gtest.h>
-#include <kdl/chain.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/tree.hpp>
-#include <kdl_parser/kdl_parser.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
 #include <random>
 #include <sstream>
 #include <string>
@@ -238,10 +238,9 @@ TEST(RobotModel, IkRejectsUnreachableAndBadSeeds) {
   quick.max_attempts = 3;
   EXPECT_EQ(model.inverseKinematics(far, Eigen::VectorXd::Zero(7), rng, quick).status().code,
             StatusCode::kTargetUnreachable);
-  EXPECT_EQ(model.inverseKinematics(model.toolPose(Eigen::VectorXd::Zero(7)), Eigen::VectorXd::Zero(6), rng)
-                .status()
-                .code,
-            StatusCode::kWrongJointCount);
+  EXPECT_EQ(
+      model.inverseKinematics(model.toolPose(Eigen::VectorXd::Zero(7)), Eigen::VectorXd::Zero(6), rng).status().code,
+      StatusCode::kWrongJointCount);
   Eigen::VectorXd nan_seed = Eigen::VectorXd::Zero(7);
   nan_seed[2] = std::nan("");
   EXPECT_EQ(model.inverseKinematics(far, nan_seed, rng).status().code, StatusCode::kNonFinite);
@@ -311,8 +310,7 @@ TEST(RobotModel, BadInputsGetTheRightStatus) {
   EXPECT_EQ(RobotModel::fromUrdf(xml, "base", "no_such_tip").status().code, StatusCode::kUnknownLink);
   // Tip above the base, and tip on another branch.
   EXPECT_EQ(RobotModel::fromUrdf(xml, "right_gripper", "base").status().code, StatusCode::kUnknownLink);
-  EXPECT_EQ(RobotModel::fromUrdf(xml, "left_upper_shoulder", "right_gripper").status().code,
-            StatusCode::kUnknownLink);
+  EXPECT_EQ(RobotModel::fromUrdf(xml, "left_upper_shoulder", "right_gripper").status().code, StatusCode::kUnknownLink);
   // A chain with no movable joint.
   EXPECT_EQ(RobotModel::fromUrdf(xml, "base", "torso").status().code, StatusCode::kInvalidArgument);
   // Malformed XML, a truncated file, an empty description, a missing file.

@@ -4,7 +4,6 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -120,8 +119,8 @@ TEST(UrdfModels, BaxterJointsEqualTheReference) {
 
   std::vector<std::string> names = {"torso_t0", "head_pan"};
   for (const std::string side : {"right", "left"}) {
-    for (const std::string joint : {"torso_arm_mount", "s0", "s1", "e0", "e1", "w0", "w1", "w2", "hand",
-                                    "gripper_base", "endpoint"}) {
+    for (const std::string joint :
+         {"torso_arm_mount", "s0", "s1", "e0", "e1", "w0", "w1", "w2", "hand", "gripper_base", "endpoint"}) {
       names.push_back(side + "_" + joint);
     }
   }
@@ -150,8 +149,8 @@ TEST(UrdfModels, BaxterHasPrimitiveObstaclesAndArmLinks) {
     EXPECT_FALSE(ours->getLink(link)->collision_array.empty()) << link << " is an obstacle";
   }
   for (const std::string side : {"right", "left"}) {
-    for (const std::string link : {"upper_shoulder", "lower_shoulder", "upper_elbow", "lower_elbow",
-                                   "upper_forearm", "lower_forearm", "wrist", "hand", "gripper_base"}) {
+    for (const std::string link : {"upper_shoulder", "lower_shoulder", "upper_elbow", "lower_elbow", "upper_forearm",
+                                   "lower_forearm", "wrist", "hand", "gripper_base"}) {
       ASSERT_TRUE(ours->getLink(side + "_" + link)) << side << "_" << link;
       EXPECT_FALSE(ours->getLink(side + "_" + link)->collision_array.empty()) << side << "_" << link;
     }
@@ -185,16 +184,48 @@ TEST(UrdfModels, Pr2ArmJointsEqualTheMacros) {
   const Eigen::Vector3d o = Eigen::Vector3d::Zero();
   const int rev = urdf::Joint::REVOLUTE, cont = urdf::Joint::CONTINUOUS;
   const std::vector<ExpectedJoint> expected = {
-      {"r_shoulder_pan_joint", rev, "torso_lift_link", "r_shoulder_pan_link", {0, -0.188, 0}, z,
-       reflect * M_PI / 4 - 1.5, reflect * M_PI / 4 + 1.5, scale * 3.48, 30},
-      {"r_shoulder_lift_joint", rev, "r_shoulder_pan_link", "r_shoulder_lift_link", {0.1, 0, 0}, y, -0.5236, 1.3963,
-       scale * 3.47, 30},
+      {"r_shoulder_pan_joint",
+       rev,
+       "torso_lift_link",
+       "r_shoulder_pan_link",
+       {0, -0.188, 0},
+       z,
+       reflect * M_PI / 4 - 1.5,
+       reflect * M_PI / 4 + 1.5,
+       scale * 3.48,
+       30},
+      {"r_shoulder_lift_joint",
+       rev,
+       "r_shoulder_pan_link",
+       "r_shoulder_lift_link",
+       {0.1, 0, 0},
+       y,
+       -0.5236,
+       1.3963,
+       scale * 3.47,
+       30},
       {"r_upper_arm_roll_joint", rev, "r_shoulder_lift_link", "r_upper_arm_roll_link", o, x, reflect * 1.55 - 2.35,
        reflect * 1.55 + 2.35, scale * 5.45, 30},
-      {"r_elbow_flex_joint", rev, "r_upper_arm_link", "r_elbow_flex_link", {0.4, 0, 0}, y, -2.3213, 0.0, scale * 5.5,
+      {"r_elbow_flex_joint",
+       rev,
+       "r_upper_arm_link",
+       "r_elbow_flex_link",
+       {0.4, 0, 0},
+       y,
+       -2.3213,
+       0.0,
+       scale * 5.5,
        30},
       {"r_forearm_roll_joint", cont, "r_elbow_flex_link", "r_forearm_roll_link", o, x, 0, 0, scale * 6, 30},
-      {"r_wrist_flex_joint", rev, "r_forearm_link", "r_wrist_flex_link", {0.321, 0, 0}, y, -2.18, 0.0, scale * 5.13,
+      {"r_wrist_flex_joint",
+       rev,
+       "r_forearm_link",
+       "r_wrist_flex_link",
+       {0.321, 0, 0},
+       y,
+       -2.18,
+       0.0,
+       scale * 5.13,
        10},
       {"r_wrist_roll_joint", cont, "r_wrist_flex_link", "r_wrist_roll_link", o, x, 0, 0, scale * 6, 10},
   };
