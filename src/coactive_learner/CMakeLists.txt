@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.10)
+project(coactive_learner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS coactive_planner)
+find_package(Eigen3 REQUIRED)
+find_package(fcl REQUIRED)
+
+# The core links the planner's ROS-free scene library only, never coactive_planner_ros. Inside one catkin_make
+# tree it is a target; in an isolated build it is the library file catkin found.
+set(COACTIVE_SCENE_LIBRARY ${coactive_planner_LIBRARIES})
+list(FILTER COACTIVE_SCENE_LIBRARY INCLUDE REGEX "coactive_scene")
+if(NOT COACTIVE_SCENE_LIBRARY)
+  message(FATAL_ERROR "coactive_planner does not export the coactive_scene library")
+endif()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES coactive_learner
+  CATKIN_DEPENDS coactive_planner
+  DEPENDS EIGEN3
+)
+
+# ---------------------------------------------------------------------------------------------------------------
+# ROS-free core: features, rankers, metrics.
+add_library(coactive_learner
+  src/feature_layout.cpp
+  src/distance.cpp
+  src/spectrum.cpp
+  src/features.cpp
+  src/candidate_set.cpp
+  src/ranker.cpp
+  src/tpp.cpp
+  src/metrics.cpp
+)
+target_include_directories(coactive_learner PUBLIC include ${coactive_planner_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(coactive_learner PUBLIC ${COACTIVE_SCENE_LIBRARY} PRIVATE fcl)
+
+# Synthetic scenes, trajectories and a hidden preference for the tests and the benchmarks (not installed).
+add_library(coactive_learner_synthetic STATIC test/support/synthetic.cpp)
+target_include_directories(coactive_learner_synthetic PUBLIC test/support)
+target_link_libraries(coactive_learner_synthetic PUBLIC coactive_learner)
+
+# ---------------------------------------------------------------------------------------------------------------
+# Tests (no roscore).
+if(CATKIN_ENABLE_TESTING)
+  foreach(name test_distance test_features test_ranker test_metrics)
+    catkin_add_gtest(${name} test/${name}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+    target_link_libraries(${name} coactive_learner_synthetic coactive_learner fcl GTest::gtest_main)
+  endforeach()
+endif()
+
+# ---------------------------------------------------------------------------------------------------------------
+# Benchmarks: bench_learner lands in devel/lib/coactive_learner/, where scripts/run_benchmarks.sh finds it.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_learner bench/bench_learner.cpp)
+  target_link_libraries(bench_learner coactive_learner_synthetic coactive_learner benchmark::benchmark)
+  set_target_properties(bench_learner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+install(TARGETS coactive_learner
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
