@@ -22,7 +22,7 @@ endif()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES coactive_learner
+  LIBRARIES coactive_learner coactive_weight_store
   CATKIN_DEPENDS coactive_planner
   DEPENDS EIGEN3
 )
@@ -64,6 +64,24 @@ if(benchmark_FOUND)
   target_link_libraries(bench_learner coactive_learner_synthetic coactive_learner benchmark::benchmark)
   set_target_properties(bench_learner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
+
+# ---------------------------------------------------------------------------------------------------------------
+# Weight store (ROS-free core): versioned weights per profile, journal, snapshots, recovery (weight_store.h).
+add_library(coactive_weight_store src/store_format.cpp src/store_io.cpp src/weight_store.cpp)
+target_include_directories(coactive_weight_store PUBLIC include ${coactive_planner_INCLUDE_DIRS})
+target_link_libraries(coactive_weight_store PUBLIC ${COACTIVE_SCENE_LIBRARY})
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_weight_store test/test_weight_store.cpp)
+  target_link_libraries(test_weight_store coactive_weight_store GTest::gtest_main)
+endif()
+if(TARGET benchmark::benchmark)
+  add_executable(bench_store bench/bench_store.cpp)
+  target_link_libraries(bench_store coactive_weight_store benchmark::benchmark)
+  set_target_properties(bench_store PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+install(TARGETS coactive_weight_store
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 install(TARGETS coactive_learner
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
