@@ -15,6 +15,8 @@
   <depend>roscpp</depend>
   <depend>coactive_msgs</depend>
   <depend>coactive_planner</depend>
+  <depend>coactive_learner</depend>
+  <depend>coactive_sim</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>

@@ -145,6 +145,8 @@ const char* menuEntryTitle(std::uint32_t id) {
       return "submit correction";
     case kDiscardCorrectionEntry:
       return "discard correction";
+    case kExecuteEntry:
+      return "execute on robot";
     default:
       return "?";
   }
@@ -178,9 +180,10 @@ Display buildDisplay(const Scene& scene, const std::vector<const Trajectory*>& t
     MarkerInfo info;
     info.kind = MarkerKind::kPath;
     info.rank = rank;
-    addMenu(&marker, &info,
-            rank == 1 ? std::vector<std::uint32_t>{kNextTaskEntry}
-                      : std::vector<std::uint32_t>{kPreferEntry, kNextTaskEntry});
+    std::vector<std::uint32_t> entries = {kNextTaskEntry};
+    if (rank > 1) entries.insert(entries.begin(), kPreferEntry);
+    if (rank == 1 && settings.robot_menu) entries.push_back(kExecuteEntry);
+    addMenu(&marker, &info, entries);
     display.registry[marker.name] = info;
     display.markers.push_back(std::move(marker));
   }
@@ -240,9 +243,10 @@ Display buildDisplay(const Scene& scene, const std::vector<const Trajectory*>& t
   menu.controls.push_back(menuControl({label}));
   MarkerInfo info;
   info.kind = MarkerKind::kTaskMenu;
-  addMenu(&menu, &info,
-          correction ? std::vector<std::uint32_t>{kNextTaskEntry, kSubmitCorrectionEntry, kDiscardCorrectionEntry}
-                     : std::vector<std::uint32_t>{kNextTaskEntry});
+  std::vector<std::uint32_t> entries = {kNextTaskEntry};
+  if (correction) entries.insert(entries.end(), {kSubmitCorrectionEntry, kDiscardCorrectionEntry});
+  if (settings.robot_menu) entries.push_back(kExecuteEntry);
+  addMenu(&menu, &info, entries);
   display.registry[menu.name] = info;
   display.markers.push_back(std::move(menu));
   return display;

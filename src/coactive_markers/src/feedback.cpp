@@ -56,7 +56,8 @@ Rejected reject(const InteractiveMarkerFeedback& f, const std::string& why) {
 
 const char* commandName(const FeedbackCommand& command) {
   static const char* const kNames[] = {
-      "prefer", "correct_waypoint", "submit_correction", "discard_correction", "next_task", "no_op", "rejected"};
+      "prefer", "correct_waypoint", "submit_correction", "discard_correction", "next_task", "execute",
+      "no_op",  "rejected"};
   return kNames[command.index()];
 }
 
@@ -90,6 +91,8 @@ FeedbackCommand parseFeedback(const InteractiveMarkerFeedback& f, const MarkerRe
           return SubmitCorrectionCommand{};
         case kDiscardCorrectionEntry:
           return DiscardCorrectionCommand{};
+        case kExecuteEntry:
+          return ExecuteCommand{};
         default:
           return reject(f, "menu_entry_id " + std::to_string(f.menu_entry_id) + " has no command");
       }

@@ -151,6 +151,30 @@ Status InteractionSession::submitCorrection() {
   return Status::success("interactive feedback accepted, weight version " + std::to_string(version.value()));
 }
 
+Status InteractionSession::addExternalCorrection(Trajectory better) {
+  if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");
+  if (better.scene_id != scene_->id) {
+    return Status::error(StatusCode::kSceneMismatch,
+                         "trajectory.scene_id '" + better.scene_id + "' is not the task '" + scene_->id + "'");
+  }
+  if (!candidates_.empty() && better.size() != candidates_.front().size()) {
+    return Status::error(StatusCode::kWaypointCountMismatch,
+                         "the corrected trajectory has " + std::to_string(better.size()) + " waypoints");
+  }
+  const std::string base_id = better.id;
+  auto taken = [&](const std::string& id) {
+    return std::any_of(candidates_.begin(), candidates_.end(), [&](const Trajectory& t) { return t.id == id; });
+  };
+  for (int n = 2; taken(better.id); ++n) better.id = base_id + "_" + std::to_string(n);
+  ++feedback_count_;
+  candidates_.push_back(std::move(better));
+  correction_.reset();
+  ++revision_;
+  Status ranked = rerank();
+  if (!ranked.ok()) return ranked;
+  return Status::success("external correction " + candidates_.back().id + " added");
+}
+
 bool InteractionSession::discardCorrection() {
   if (!correction_) return false;
   correction_.reset();

@@ -77,6 +77,15 @@ TEST_F(DisplayTest, OnlyLowerRanksOfferPrefer) {
   EXPECT_EQ(find(display, "path_rank_3")->menu_entries.at(0).title, "prefer this trajectory");
 }
 
+TEST_F(DisplayTest, RobotMenuOffersExecuteOnTheTopAndTheTaskMenu) {
+  settings_.robot_menu = true;
+  const Display display = buildDisplay(scene_, {&a_, &b_, &c_}, std::nullopt, settings_);
+  EXPECT_EQ(menuIds(*find(display, "path_rank_1")), (std::vector<std::uint32_t>{kNextTaskEntry, kExecuteEntry}));
+  EXPECT_EQ(menuIds(*find(display, "path_rank_2")), (std::vector<std::uint32_t>{kPreferEntry, kNextTaskEntry}));
+  EXPECT_EQ(menuIds(*find(display, kTaskMenuMarker)), (std::vector<std::uint32_t>{kNextTaskEntry, kExecuteEntry}));
+  EXPECT_EQ(find(display, "path_rank_1")->menu_entries.back().title, "execute on robot");
+}
+
 TEST_F(DisplayTest, FewerCandidatesFewerPaths) {
   const Display display = buildDisplay(scene_, {&a_, &b_}, std::nullopt, settings_);
   EXPECT_NE(find(display, "path_rank_2"), nullptr);

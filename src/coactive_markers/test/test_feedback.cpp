@@ -92,6 +92,16 @@ TEST_F(FeedbackTest, SubmitOnlyWhileACorrectionIsShown) {
   EXPECT_NE(rejection(parseFeedback(menu("waypoint_10", kSubmitCorrectionEntry), shown_, "base")), "");
 }
 
+TEST_F(FeedbackTest, ExecuteOnlyWhereOffered) {
+  DisplaySettings robot;
+  robot.robot_menu = true;
+  const MarkerRegistry with_robot = buildDisplay(scene_, {&a_, &b_, &c_}, std::nullopt, robot).registry;
+  EXPECT_TRUE(
+      std::holds_alternative<ExecuteCommand>(parseFeedback(menu("path_rank_1", kExecuteEntry), with_robot, "base")));
+  EXPECT_NE(rejection(parseFeedback(menu("path_rank_2", kExecuteEntry), with_robot, "base")), "");
+  EXPECT_NE(rejection(parseFeedback(menu("path_rank_1", kExecuteEntry), shown_, "base")), "");
+}
+
 TEST_F(FeedbackTest, HarmlessEventsAreNoOps) {
   EXPECT_TRUE(std::holds_alternative<NoOpCommand>(
       parseFeedback(feedback("path_rank_2", InteractiveMarkerFeedback::KEEP_ALIVE), shown_, "base")));

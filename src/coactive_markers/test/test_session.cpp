@@ -203,6 +203,23 @@ TEST_F(SessionTest, SubmitSendsInteractiveAndAddsTheCorrectedCandidate) {
   EXPECT_FALSE(session_.correction().has_value());
 }
 
+TEST_F(SessionTest, ExternalCorrectionJoinsWithAUniqueIdAndReranks) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  const int ranks = services_.rank_calls;
+  Trajectory zero_g = testing::makeTrajectory("t3", 12, 0.9);
+  ASSERT_TRUE(session_.addExternalCorrection(zero_g).ok());
+  EXPECT_EQ(session_.candidates().size(), 7u);
+  EXPECT_EQ(session_.candidates().back().id, "t3_2");
+  EXPECT_EQ(session_.feedbackCount(), 1);
+  EXPECT_EQ(services_.rank_calls, ranks + 1);
+  EXPECT_TRUE(services_.feedback.empty());  // the robot already sent it
+  zero_g.scene_id = "elsewhere";
+  EXPECT_EQ(session_.addExternalCorrection(zero_g).code, StatusCode::kSceneMismatch);
+  EXPECT_EQ(session_.addExternalCorrection(testing::makeTrajectory("short", 5, 0.1)).code,
+            StatusCode::kWaypointCountMismatch);
+  EXPECT_EQ(session_.candidates().size(), 7u);
+}
+
 TEST_F(SessionTest, PreferDiscardsAPendingCorrection) {
   ASSERT_TRUE(session_.startTask(scene_, 1).ok());
   ASSERT_TRUE(session_.correctWaypoint(4, Eigen::Isometry3d::Identity()).ok());

@@ -10,6 +10,8 @@ uint64 weight_version           # learner weight version the shown ranking was m
 uint32 num_candidates           # size of the candidate set being ranked
 Trajectory[] top                # the shown paths in rank order (markers path_rank_1 .. path_rank_3)
 float64[] top_scores            # s(x, y) of each shown path, same order
+Trajectory[] ranked             # every candidate in rank order (ranked[0..2] are the shown paths)
+float64[] ranked_scores         # s(x, y) of each, same order
 string[] waypoint_markers       # names of the 6-DoF waypoint markers shown (on the top or the corrected path)
 uint32[] waypoint_indices       # waypoint index of each of those markers, same order
 bool correction_pending         # a corrected path is shown and can be submitted
@@ -19,5 +21,8 @@ uint32 feedback_count           # feedbacks the learner accepted for the current
 uint32 feedback_messages        # InteractiveMarkerFeedback messages handled since start (every event type)
 uint32 rejected_messages        # of those, how many were ignored as malformed or inapplicable
 string last_rejection           # why the last one was ignored (empty when none was)
-Status last_status              # outcome of the last command (task load, re-rank, correction, submit)
+Status last_status              # outcome of the last command (task load, re-rank, correction, submit, execution)
+string robot_namespace          # namespace of the robot that executes the top trajectory; empty when none
+uint32 robot_execution_id       # the robot's execution id of the last top trajectory sent; 0 when none
+string executed_trajectory_id   # id of the trajectory last sent to the robot
 uint32 revision                 # increments whenever the shown content changes

@@ -18,6 +18,6 @@ string[] joint_names            # the planning chain's joints
 float64[] positions             # their positions now (rad or m), joint_names order
 geometry_msgs/Pose tool_pose    # tool (tip link) pose now, in header.frame_id
 bool in_collision               # the current configuration collides (never true unless something is wrong)
-uint32 corrections              # zero-G corrections accepted (validated and learned) during this execution
+uint32 corrections              # zero-G corrections the planner validated during this execution (now played)
 uint64 weight_version           # learner weight version after the last accepted ZERO_G feedback; 0 if none yet
 Status last_status              # outcome of the last correction (validation + feedback), or of the request

@@ -26,12 +26,18 @@ bool allFinite(const Eigen::VectorXd& v) { return v.allFinite(); }
 
 const char* executionPhaseName(ExecutionPhase phase) {
   switch (phase) {
-    case ExecutionPhase::kIdle: return "IDLE";
-    case ExecutionPhase::kExecuting: return "EXECUTING";
-    case ExecutionPhase::kHeld: return "HELD";
-    case ExecutionPhase::kValidating: return "VALIDATING";
-    case ExecutionPhase::kFinished: return "FINISHED";
-    case ExecutionPhase::kAborted: return "ABORTED";
+    case ExecutionPhase::kIdle:
+      return "IDLE";
+    case ExecutionPhase::kExecuting:
+      return "EXECUTING";
+    case ExecutionPhase::kHeld:
+      return "HELD";
+    case ExecutionPhase::kValidating:
+      return "VALIDATING";
+    case ExecutionPhase::kFinished:
+      return "FINISHED";
+    case ExecutionPhase::kAborted:
+      return "ABORTED";
   }
   return "?";
 }
@@ -103,7 +109,8 @@ Status BaxterSim::execute(const Scene& scene, const Trajectory& trajectory, doub
     if (!allFinite(q) || !std::isfinite(trajectory.waypoints[i].time)) {
       return Status::error(StatusCode::kNonFinite, where + " is not finite");
     }
-    if (!model_.withinLimits(q, 1e-6)) return Status::error(StatusCode::kLimitsViolated, where + " is outside the limits");
+    if (!model_.withinLimits(q, 1e-6))
+      return Status::error(StatusCode::kLimitsViolated, where + " is outside the limits");
   }
   world_ = std::make_unique<CollisionWorld>(model_, disabled_, scene, collision_settings_);
   trajectory_ = trajectory;
@@ -221,9 +228,9 @@ void BaxterSim::retrace(double dt) {
 Status BaxterSim::grasp() {
   if (phase_ == ExecutionPhase::kHeld) return Status::success("already held");
   if (phase_ != ExecutionPhase::kExecuting || !retrace_.empty()) {
-    return Status::error(StatusCode::kInvalidArgument,
-                         std::string("cannot take the wrist while ") + executionPhaseName(phase_) +
-                             (retrace_.empty() ? "" : " (retracing)"));
+    return Status::error(StatusCode::kInvalidArgument, std::string("cannot take the wrist while ") +
+                                                           executionPhaseName(phase_) +
+                                                           (retrace_.empty() ? "" : " (retracing)"));
   }
   held_path_ = {q_};
   force_.setZero();

@@ -1,4 +1,5 @@
-// Simulated Baxter core: playback, zero-G admittance (follows wrench/target, limits, collisions), release/accept/reject.
+// Simulated Baxter core: playback, zero-G admittance (follows wrench/target, limits, collisions),
+// release/accept/reject.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,8 +16,8 @@ namespace {
 
 const RobotModel& baxter() {
   static const RobotModel model = [] {
-    Result<RobotModel> m = RobotModel::fromUrdfFile(std::string(COACTIVE_REPO_DIR) + "/urdf/baxter.urdf", "base",
-                                                    "right_gripper");
+    Result<RobotModel> m =
+        RobotModel::fromUrdfFile(std::string(COACTIVE_REPO_DIR) + "/urdf/baxter.urdf", "base", "right_gripper");
     if (!m.ok()) throw std::runtime_error(m.status().toString());
     return m.value();
   }();
@@ -58,8 +59,8 @@ Scene makeScene(bool with_obstacle_ahead_of = false, const Eigen::Vector3d& tool
   if (with_obstacle_ahead_of) {
     SceneObject wall;
     wall.id = "wall";
-    wall.shape = Shape::box(0.05, 0.6, 0.6);
-    wall.pose.translation() = tool + Eigen::Vector3d(0.0, 0.0, 0.2);
+    wall.shape = Shape::box(0.3, 0.04, 0.3);
+    wall.pose.translation() = tool + Eigen::Vector3d(0.0, -0.14, 0.05);
     scene.objects.push_back(wall);
   }
   return scene;
@@ -163,13 +164,15 @@ TEST(BaxterSim, PushingForeverStopsAtTheLimits) {
 }
 
 TEST(BaxterSim, PushingIntoAnObstacleNeverCollides) {
-  const Eigen::Vector3d tool = baxter().toolPose(0.13 / 0.4 / 10.0 * (kGoal - kStart) * 10.0 + kStart).translation();
+  // Where startAndGrasp takes the wrist: t = 1.3 s of 4 s.
+  const Eigen::Vector3d tool = baxter().toolPose(kStart + 0.325 * (kGoal - kStart)).translation();
   const Scene scene = makeScene(true, tool);
   BaxterSim sim = makeSim();
   startAndGrasp(sim, scene);
   CollisionWorld check(baxter(), disabledPairs(), scene);
+  ASSERT_FALSE(check.inCollision(sim.positions()));
   const Eigen::Vector3d before = sim.toolPose().translation();
-  sim.setWrench(Eigen::Vector3d(0.0, 0.0, 10.0), Eigen::Vector3d::Zero());
+  sim.setWrench(Eigen::Vector3d(0.0, -10.0, 0.0), Eigen::Vector3d::Zero());
   bool blocked = false;
   for (int i = 0; i < 200; ++i) {
     sim.step(0.02);
@@ -177,7 +180,9 @@ TEST(BaxterSim, PushingIntoAnObstacleNeverCollides) {
     ASSERT_FALSE(check.inCollision(sim.positions())) << "step " << i;
   }
   EXPECT_TRUE(blocked);
-  EXPECT_LT(sim.toolPose().translation().z() - before.z(), 0.2);
+  const double pushed = before.y() - sim.toolPose().translation().y();
+  EXPECT_GT(pushed, 0.01);  // it moved towards the wall
+  EXPECT_LT(pushed, 0.14);  // and stopped before reaching its centre plane
 }
 
 TEST(BaxterSim, FollowsAWristTarget) {

@@ -5,12 +5,14 @@
 //
 // Marker names and menu entry ids are the protocol with Rviz (and with any client that publishes
 // visualization_msgs/InteractiveMarkerFeedback the way Rviz does):
-//   path_rank_<k>    k = 1, 2, 3; MENU control; entries kPreferEntry (k > 1 only) and kNextTaskEntry
+//   path_rank_<k>    k = 1, 2, 3; MENU control; entries kPreferEntry (k > 1 only) and kNextTaskEntry (and
+//                    kExecuteEntry on k = 1 when DisplaySettings::robot_menu)
 //   waypoint_<j>     j = waypoint index (two digits); 6-DoF move/rotate controls on the held object's pose at j;
 //                    entries kSubmitCorrectionEntry, kDiscardCorrectionEntry (only while a correction is pending)
 //                    and kNextTaskEntry
 //   corrected_path   only while a correction is pending; entries kSubmitCorrectionEntry, kDiscardCorrectionEntry
-//   task_menu        a label above the goal; entries kNextTaskEntry (+ submit/discard while a correction is pending)
+//   task_menu        a label above the goal; entries kNextTaskEntry (+ submit/discard while a correction is pending,
+//                    + kExecuteEntry with robot_menu)
 // buildDisplay() returns the markers together with a MarkerRegistry describing exactly those markers, which is what
 // parseFeedback() checks incoming feedback against.
 
@@ -37,6 +39,7 @@ enum MenuEntryId : std::uint32_t {
   kNextTaskEntry = 2,           ///< "next task"
   kSubmitCorrectionEntry = 3,   ///< "submit correction": interactive feedback, better = the corrected path
   kDiscardCorrectionEntry = 4,  ///< "discard correction"
+  kExecuteEntry = 5,            ///< "execute on robot": play the top trajectory on the robot (robot_menu only)
 };
 /// Title of a menu entry as Rviz shows it.
 const char* menuEntryTitle(std::uint32_t id);
@@ -52,6 +55,7 @@ struct DisplaySettings {
   int waypoint_stride = 5;       ///< a waypoint marker on every stride-th interior waypoint (>= 1)
   bool show_labels = true;       ///< object names above the scene objects
   double goal_alpha = 0.35;      ///< opacity of the held object drawn at its goal
+  bool robot_menu = false;       ///< offer "execute on robot" (a robot executes the top trajectory)
 };
 
 /// A correction being prepared: the top trajectory with one or more waypoints moved (and re-validated by the

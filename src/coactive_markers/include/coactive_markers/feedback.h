@@ -30,6 +30,8 @@ struct CorrectWaypointCommand {
 struct SubmitCorrectionCommand {};
 struct DiscardCorrectionCommand {};
 struct NextTaskCommand {};
+/// "execute on robot": play the top trajectory on the robot.
+struct ExecuteCommand {};
 /// Well-formed feedback that needs no action (KEEP_ALIVE, MOUSE_DOWN, POSE_UPDATE previews, clicks on paths).
 struct NoOpCommand {
   std::string what;
@@ -40,7 +42,7 @@ struct Rejected {
 };
 
 using FeedbackCommand = std::variant<PreferCommand, CorrectWaypointCommand, SubmitCorrectionCommand,
-                                     DiscardCorrectionCommand, NextTaskCommand, NoOpCommand, Rejected>;
+                                     DiscardCorrectionCommand, NextTaskCommand, ExecuteCommand, NoOpCommand, Rejected>;
 
 /// Name of the command alternative, e.g. "prefer" or "rejected", for logs.
 const char* commandName(const FeedbackCommand& command);

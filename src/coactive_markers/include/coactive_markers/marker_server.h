@@ -13,8 +13,15 @@
 // callbacks, because the server silently drops feedback for names it does not know; this way every message is
 // parsed, and malformed ones are logged (logger "markers") and counted on ~display_state. Every redraw re-inserts
 // every marker, so a pose the server recorded from a rejected POSE_UPDATE is overwritten before it is published.
+//
+// With a robot (~robot_namespace, e.g. the simulated Baxter "baxter_sim"), the top trajectory is played on it
+// (<ns>/execute_trajectory) whenever it changes and the wrist is not being held, and on "execute on robot". A zero-G
+// correction the robot validated and the learner accepted (<ns>/state, <ns>/trajectory) joins the candidate set
+// and everything is re-ranked.
 
 #include <coactive_msgs/DisplayState.h>
+#include <coactive_msgs/ExecutionState.h>
+#include <coactive_msgs/Trajectory.h>
 #include <interactive_markers/interactive_marker_server.h>
 #include <ros/ros.h>
 #include <visualization_msgs/InteractiveMarkerFeedback.h>
@@ -40,6 +47,8 @@ struct MarkerServerSettings {
   double animation_pause = 1.0;                        ///< s held at the goal before the animation loops
   std::map<std::string, double> held_joint_positions;  ///< joints outside the trajectory
   double service_timeout = 60.0;                       ///< s to wait for the planner and learner at start
+  std::string robot_namespace;                         ///< robot executing the top trajectory; empty: none
+  double robot_speed = 1.0;                            ///< playback speed factor sent with each execution
 };
 
 /// Reads the private parameters of names.h; the Status names the parameter at fault (missing, wrong type, range).
@@ -59,6 +68,11 @@ class MarkerServer {
  private:
   void onFeedback(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback);
   void onAnimationTimer(const ros::TimerEvent& event);
+  void onRobotState(const coactive_msgs::ExecutionStateConstPtr& state);
+  void onRobotTrajectory(const coactive_msgs::TrajectoryConstPtr& trajectory);
+  /// Plays the top trajectory on the robot when it changed (or always with `force`) unless the wrist is held.
+  Status executeTop(bool force);
+  void incorporateRobotCorrection();
   Status execute(const FeedbackCommand& command);
   void redraw();
   void publishDisplayState();
@@ -75,6 +89,16 @@ class MarkerServer {
   ros::Publisher joint_pub_;
   ros::Timer animation_timer_;
   std::vector<std::pair<std::string, double>> held_joints_;
+  ros::ServiceClient execute_client_;
+  ros::Subscriber robot_state_sub_;
+  ros::Subscriber robot_trajectory_sub_;
+  std::uint8_t robot_phase_ = coactive_msgs::ExecutionState::IDLE;
+  std::uint32_t robot_execution_id_ = 0;
+  std::uint32_t robot_corrections_seen_ = 0;
+  std::uint64_t robot_weight_version_ = 0;
+  std::string executed_id_;          ///< id of the trajectory last sent to (or corrected on) the robot
+  std::string robot_correction_id_;  ///< id of a learned zero-G correction waiting to be incorporated
+  coactive_msgs::TrajectoryConstPtr robot_trajectory_;
 
   Display display_;
   std::size_t task_index_ = 0;

@@ -26,6 +26,12 @@ constexpr char kAnimateParam[] = "animate";                  ///< private: publi
 constexpr char kHeldJointsParam[] = "held_joint_positions";  ///< private: {joint: position} outside the trajectory
 constexpr char kServiceTimeoutParam[] = "service_timeout";   ///< private: seconds to wait for the services at start
 constexpr char kRobotDescriptionParam[] = "robot_description";  ///< global URDF, as robot_state_publisher reads it
+constexpr char kRobotNamespaceParam[] = "robot_namespace";      ///< private: robot node namespace (empty: no robot)
+constexpr char kRobotSpeedParam[] = "robot_speed";              ///< private: playback speed factor on the robot
+/// Below the robot namespace (coactive_sim's baxter_sim_names.h names them for the simulated Baxter).
+constexpr char kRobotExecuteService[] = "execute_trajectory";
+constexpr char kRobotStateTopic[] = "state";
+constexpr char kRobotTrajectoryTopic[] = "trajectory";
 
 }  // namespace marker_names
 }  // namespace coactive

@@ -79,6 +79,10 @@ class InteractionSession {
   Status submitCorrection();
   /// Drops the pending correction (no feedback). False when there was none.
   bool discardCorrection();
+  /// A correction made elsewhere and already accepted by the learner (zero-G on the robot): `better` joins the
+  /// candidate set (its id made unique), the feedback counts, a pending correction is dropped, and everything is
+  /// re-ranked.
+  Status addExternalCorrection(Trajectory better);
 
   bool hasTask() const { return scene_.has_value(); }
   const Scene& scene() const { return *scene_; }

@@ -1,5 +1,6 @@
 #include "coactive_markers/marker_server.h"
 
+#include <coactive_msgs/ExecuteTrajectory.h>
 #include <sensor_msgs/JointState.h>
 #include <urdf_parser/urdf_parser.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -33,6 +34,15 @@ MarkerServer::MarkerServer(ros::NodeHandle nh, ros::NodeHandle private_nh, Marke
     held_object_pub_ = private_nh_.advertise<visualization_msgs::Marker>("held_object", 10);
     animation_timer_ =
         nh_.createTimer(ros::Duration(1.0 / settings_.animation_rate), &MarkerServer::onAnimationTimer, this);
+  }
+  if (!settings_.robot_namespace.empty()) {
+    const std::string& ns = settings_.robot_namespace;
+    execute_client_ =
+        nh_.serviceClient<coactive_msgs::ExecuteTrajectory>(ns + "/" + marker_names::kRobotExecuteService);
+    robot_state_sub_ = nh_.subscribe(ns + "/" + marker_names::kRobotStateTopic, 50, &MarkerServer::onRobotState, this);
+    robot_trajectory_sub_ =
+        nh_.subscribe(ns + "/" + marker_names::kRobotTrajectoryTopic, 5, &MarkerServer::onRobotTrajectory, this);
+    state_.robot_namespace = nh_.resolveName(ns);
   }
   state_.task_count = static_cast<std::uint32_t>(settings_.task_files.size());
   state_.profile = settings_.session.profile;
@@ -72,6 +82,12 @@ Status MarkerServer::loadTask(std::size_t index) {
   state_.last_status = conversions::toMsg(status);
   scene_pub_.publish(sceneMarkers(session_.scene(), settings_.display));
   redraw();
+  executed_id_.clear();
+  robot_correction_id_.clear();
+  if (execute_client_) {
+    const Status executed = executeTop(false);
+    if (!executed.ok()) state_.last_status = conversions::toMsg(executed);
+  }
   publishDisplayState();
   return status;
 }
@@ -107,6 +123,10 @@ void MarkerServer::handleFeedback(const visualization_msgs::InteractiveMarkerFee
   state_.last_status = conversions::toMsg(status);
   // A failed drag leaves the marker where Rviz dropped it; redrawing puts it back on the path.
   if (std::holds_alternative<CorrectWaypointCommand>(command) || session_.revision() != drawn_revision_) redraw();
+  if (execute_client_ && status.ok() && !std::holds_alternative<ExecuteCommand>(command)) {
+    const Status executed = executeTop(false);
+    if (!executed.ok()) state_.last_status = conversions::toMsg(executed);
+  }
   publishDisplayState();
 }
 
@@ -120,6 +140,10 @@ Status MarkerServer::execute(const FeedbackCommand& command) {
     return session_.discardCorrection() ? Status::success("correction discarded")
                                         : Status::error(StatusCode::kInvalidArgument, "no correction pending");
   }
+  if (std::holds_alternative<ExecuteCommand>(command)) {
+    if (!execute_client_) return Status::error(StatusCode::kInvalidArgument, "no robot is configured");
+    return executeTop(true);
+  }
   if (std::holds_alternative<NextTaskCommand>(command)) {
     if (task_index_ + 1 >= settings_.task_files.size()) {
       return Status::error(StatusCode::kIndexOutOfRange, "already at the last task");
@@ -127,6 +151,76 @@ Status MarkerServer::execute(const FeedbackCommand& command) {
     return loadTask(task_index_ + 1);
   }
   return Status::error(StatusCode::kInternalError, "unhandled command");
+}
+
+Status MarkerServer::executeTop(bool force) {
+  const Trajectory* top = session_.hasTask() ? session_.topTrajectory() : nullptr;
+  if (!top) return Status::error(StatusCode::kInvalidArgument, "no top trajectory");
+  if (!force && top->id == executed_id_) return Status::success("the robot already played " + top->id);
+  if (robot_phase_ == coactive_msgs::ExecutionState::HELD ||
+      robot_phase_ == coactive_msgs::ExecutionState::VALIDATING) {
+    return Status::success("the wrist is held; " + top->id + " plays once it is released");
+  }
+  coactive_msgs::ExecuteTrajectory srv;
+  srv.request.profile = settings_.session.profile;
+  srv.request.scene = conversions::toMsg(session_.scene());
+  srv.request.trajectory = conversions::toMsg(*top);
+  srv.request.speed = settings_.robot_speed;
+  if (!execute_client_.call(srv)) {
+    return Status::error(StatusCode::kInternalError,
+                         "service " + execute_client_.getService() + " could not be called");
+  }
+  const Status status = conversions::fromMsg(srv.response.status);
+  if (!status.ok()) return status;
+  executed_id_ = top->id;
+  robot_execution_id_ = srv.response.execution_id;
+  robot_corrections_seen_ = 0;
+  robot_phase_ = coactive_msgs::ExecutionState::EXECUTING;
+  state_.robot_execution_id = robot_execution_id_;
+  state_.executed_trajectory_id = executed_id_;
+  ROS_INFO_NAMED(kLogger, "robot executes %s (execution %u)", executed_id_.c_str(), robot_execution_id_);
+  return Status::success("the robot executes " + executed_id_);
+}
+
+void MarkerServer::onRobotState(const coactive_msgs::ExecutionStateConstPtr& state) {
+  if (state->execution_id != robot_execution_id_ || robot_execution_id_ == 0) return;
+  const std::uint8_t previous = robot_phase_;
+  robot_phase_ = state->state;
+  if (state->corrections > robot_corrections_seen_ && state->weight_version > robot_weight_version_) {
+    robot_corrections_seen_ = state->corrections;
+    robot_weight_version_ = state->weight_version;
+    robot_correction_id_ = state->trajectory_id;
+    executed_id_ = state->trajectory_id;
+    incorporateRobotCorrection();
+  }
+  if (state->state == coactive_msgs::ExecutionState::FINISHED && previous != robot_phase_) {
+    const Status executed = executeTop(false);
+    if (!executed.ok()) ROS_WARN_NAMED(kLogger, "%s", executed.toString().c_str());
+    publishDisplayState();
+  }
+}
+
+void MarkerServer::onRobotTrajectory(const coactive_msgs::TrajectoryConstPtr& trajectory) {
+  robot_trajectory_ = trajectory;
+  incorporateRobotCorrection();
+}
+
+void MarkerServer::incorporateRobotCorrection() {
+  if (robot_correction_id_.empty() || !robot_trajectory_ || robot_trajectory_->id != robot_correction_id_) return;
+  robot_correction_id_.clear();
+  Result<Trajectory> corrected = conversions::trajectoryFromMsg(*robot_trajectory_);
+  Status status = corrected.status();
+  if (corrected.ok()) status = session_.addExternalCorrection(std::move(corrected).value());
+  if (status.ok()) {
+    ROS_INFO_NAMED(kLogger, "zero-G correction %s from the robot re-ranked: %s", robot_trajectory_->id.c_str(),
+                   status.message.c_str());
+  } else {
+    ROS_WARN_NAMED(kLogger, "zero-G correction %s from the robot not added: %s", robot_trajectory_->id.c_str(),
+                   status.toString().c_str());
+  }
+  state_.last_status = conversions::toMsg(status);
+  redraw();
+  publishDisplayState();
 }
 
 void MarkerServer::redraw() {
@@ -159,9 +253,15 @@ void MarkerServer::publishDisplayState() {
     state_.feedback_count = static_cast<std::uint32_t>(session_.feedbackCount());
     const auto& order = session_.ranking().order;
     const auto& scores = session_.ranking().scores;
-    for (std::size_t i = 0; i < std::min<std::size_t>(3, order.size()); ++i) {
-      state_.top.push_back(conversions::toMsg(session_.candidates()[order[i]]));
-      state_.top_scores.push_back(order[i] < scores.size() ? scores[order[i]] : 0.0);
+    state_.ranked.clear();
+    state_.ranked_scores.clear();
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      state_.ranked.push_back(conversions::toMsg(session_.candidates()[order[i]]));
+      state_.ranked_scores.push_back(order[i] < scores.size() ? scores[order[i]] : 0.0);
+      if (i < 3) {
+        state_.top.push_back(state_.ranked.back());
+        state_.top_scores.push_back(state_.ranked_scores.back());
+      }
     }
     for (const auto& [name, info] : display_.registry) {
       if (info.kind != MarkerKind::kWaypoint) continue;

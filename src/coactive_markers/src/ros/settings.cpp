@@ -5,66 +5,14 @@
 
 #include "coactive_markers/marker_server.h"
 #include "coactive_markers/names.h"
+#include "params.h"
 
 namespace coactive {
 namespace markers {
 namespace {
 
 using XmlRpc::XmlRpcValue;
-
-Status badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& why) {
-  return Status::error(StatusCode::kInvalidArgument, "parameter " + nh.resolveName(key) + ": " + why);
-}
-
-bool isNumber(const XmlRpcValue& v) {
-  return v.getType() == XmlRpcValue::TypeDouble || v.getType() == XmlRpcValue::TypeInt;
-}
-
-double toDouble(XmlRpcValue& v) {
-  return v.getType() == XmlRpcValue::TypeInt ? static_cast<double>(static_cast<int>(v)) : static_cast<double>(v);
-}
-
-Status readDouble(const ros::NodeHandle& nh, const std::string& key, double min, double max, double* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (!isNumber(v)) return badParam(nh, key, "must be a number");
-  const double value = toDouble(v);
-  if (!std::isfinite(value) || value < min || value > max) {
-    return badParam(nh, key,
-                    std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-  }
-  *out = value;
-  return Status::success();
-}
-
-Status readInt(const ros::NodeHandle& nh, const std::string& key, int min, int max, int* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeInt) return badParam(nh, key, "must be an integer");
-  const int value = static_cast<int>(v);
-  if (value < min || value > max) {
-    return badParam(nh, key,
-                    std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-  }
-  *out = value;
-  return Status::success();
-}
-
-Status readBool(const ros::NodeHandle& nh, const std::string& key, bool* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeBoolean) return badParam(nh, key, "must be true or false");
-  *out = static_cast<bool>(v);
-  return Status::success();
-}
-
-Status readString(const ros::NodeHandle& nh, const std::string& key, std::string* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeString) return badParam(nh, key, "must be a string");
-  *out = static_cast<std::string>(v);
-  return Status::success();
-}
+using namespace params;
 
 Status readTaskFiles(const ros::NodeHandle& nh, std::vector<std::string>* out) {
   XmlRpcValue v;
@@ -129,10 +77,13 @@ Result<MarkerServerSettings> loadMarkerServerSettings(const ros::NodeHandle& nh)
            readDouble(nh, n::kAnimationRateParam, 0.1, 200.0, &s.animation_rate),
            readHeldJoints(nh, &s.held_joint_positions),
            readDouble(nh, n::kServiceTimeoutParam, 0.0, 3600.0, &s.service_timeout),
+           readString(nh, n::kRobotNamespaceParam, &s.robot_namespace),
+           readDouble(nh, n::kRobotSpeedParam, 0.01, 10.0, &s.robot_speed),
        }) {
     if (!status.ok()) return status;
   }
   if (s.session.profile.empty()) return badParam(nh, n::kProfileParam, "must not be empty");
+  s.display.robot_menu = !s.robot_namespace.empty();
   s.session.sampling.count = static_cast<std::uint32_t>(count);
   s.session.sampling.seed = static_cast<std::uint32_t>(seed);
   s.session.sampling.num_waypoints = static_cast<std::uint32_t>(waypoints);

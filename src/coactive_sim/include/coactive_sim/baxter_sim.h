@@ -9,7 +9,6 @@
 // Threading: not thread-safe; one owner thread calls every method.
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <memory>
 #include <optional>

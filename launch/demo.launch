@@ -1,0 +1,43 @@
+<launch>
+  <!-- The headless demo: the grocery-checkout setup on the simulated Baxter, driven by a simulated person
+       (demo_user_node) who sees what the marker server shows, clicks paths through InteractiveMarkerFeedback exactly
+       as Rviz publishes it, and corrects waypoints by holding and pushing the simulated wrist (zero-G). Its judgement
+       is coactive_sim's simulated expert. It works through the tasks until satisfied, writes results_dir, and the
+       launch ends with it. `make demo` runs this with a fresh store and Rviz stills from an offscreen display. -->
+  <arg name="rviz" default="false" doc="start Rviz (record config) on $DISPLAY, e.g. Xvfb for stills"/>
+  <arg name="task" default="$(dirname)/../tasks/grocery/g03_knife_checkout_a.yaml" doc="the first task file"/>
+  <arg name="more_tasks" default="$(dirname)/../tasks/grocery/g02_eggs_checkout_a.yaml $(dirname)/../tasks/grocery/g13_bowl_checkout_d.yaml"
+       doc="space-separated task files that follow"/>
+  <arg name="store_dir" default="/tmp/coactive_demo_store" doc="learner store; use a fresh directory per run"/>
+  <arg name="results_dir" default="" doc="where progress.csv, summary.md and stills go; empty: nothing written"/>
+  <arg name="screenshot_command" default="" doc="shell command taking a still, {file} = the PNG path"/>
+  <arg name="user_profile" default="careful" doc="coactive_sim user profile whose s* judges"/>
+  <arg name="seed" default="1" doc="sampling and judgement seed"/>
+  <arg name="max_feedbacks" default="6" doc="feedbacks per task before the person gives up"/>
+  <arg name="num_candidates" default="40" doc="trajectories sampled per task"/>
+  <arg name="robot_speed" default="2.0" doc="playback speed factor on the simulated Baxter"/>
+
+  <include file="$(dirname)/grocery_baxter.launch">
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz_config" value="$(dirname)/../rviz/record.rviz"/>
+    <arg name="task" value="$(arg task)"/>
+    <arg name="more_tasks" value="$(arg more_tasks)"/>
+    <arg name="profile" value="demo_$(arg user_profile)@baxter"/>
+    <arg name="store_dir" value="$(arg store_dir)"/>
+    <arg name="num_candidates" value="$(arg num_candidates)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="robot_speed" value="$(arg robot_speed)"/>
+  </include>
+  <node pkg="coactive_markers" type="demo_user_node" name="demo_user" output="screen" required="true">
+    <param name="profile" value="$(arg user_profile)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="max_feedbacks" value="$(arg max_feedbacks)"/>
+    <param name="correction" value="zero_g"/>
+    <param name="robot_namespace" value="baxter_sim"/>
+    <param name="results_dir" value="$(arg results_dir)"/>
+    <param name="screenshot_command" value="$(arg screenshot_command)"/>
+    <param name="base_link" value="base"/>
+    <param name="tip_link" value="right_gripper"/>
+    <param name="title" value="coactive demo: grocery checkout on the simulated Baxter"/>
+  </node>
+</launch>

@@ -1,0 +1,41 @@
+<launch>
+  <!-- Grocery-checkout setting on Baxter: the planner, the learner, the interactive-marker server (re-rank: right-click
+       a green or blue path, "prefer this trajectory") and the simulated Baxter playing the top trajectory (zero-G:
+       hold the wrist on ~grasp or press the Rviz cuff marker, push it with ~wrist_wrench or drag the cuff, let go). -->
+  <arg name="rviz" default="true" doc="start Rviz with the interactive config"/>
+  <arg name="rviz_config" default="$(dirname)/../rviz/interactive.rviz" doc="Rviz config"/>
+  <arg name="task" default="$(dirname)/../tasks/grocery/g03_knife_checkout_a.yaml" doc="the first task file"/>
+  <arg name="more_tasks" default="$(dirname)/../tasks/grocery/g02_eggs_checkout_a.yaml $(dirname)/../tasks/grocery/g04_cup_checkout_a.yaml"
+       doc="space-separated task files that follow on 'next task'"/>
+  <arg name="profile" default="user@baxter" doc="learner profile (a user on a robot)"/>
+  <arg name="store_dir" default="" doc="learner weight store directory; empty: the learner's default"/>
+  <arg name="num_candidates" default="60" doc="trajectories sampled per task"/>
+  <arg name="seed" default="1" doc="sampling seed; task k uses seed + k"/>
+  <arg name="robot_speed" default="1.0" doc="playback speed factor on the simulated Baxter"/>
+  <arg name="urdf" default="$(dirname)/../urdf/baxter.urdf" doc="robot model"/>
+
+  <param name="robot_description" textfile="$(arg urdf)"/>
+  <include file="$(dirname)/planner.launch">
+    <arg name="urdf" value="$(arg urdf)"/>
+    <arg name="base_link" value="base"/>
+    <arg name="tip_link" value="right_gripper"/>
+  </include>
+  <include file="$(dirname)/learner.launch">
+    <arg name="store_dir" value="$(arg store_dir)"/>
+  </include>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  <node pkg="coactive_sim" type="baxter_sim_node" name="baxter_sim" output="screen">
+    <param name="base_link" value="base"/>
+    <param name="tip_link" value="right_gripper"/>
+  </node>
+  <node pkg="coactive_markers" type="marker_server_node" name="coactive_markers" output="screen">
+    <param name="task_files" value="$(arg task) $(arg more_tasks)"/>
+    <param name="profile" value="$(arg profile)"/>
+    <param name="num_candidates" value="$(arg num_candidates)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="animate" value="false"/>
+    <param name="robot_namespace" value="baxter_sim"/>
+    <param name="robot_speed" value="$(arg robot_speed)"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base"/>
+</launch>

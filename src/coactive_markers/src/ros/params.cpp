@@ -1,0 +1,67 @@
+#include "params.h"
+
+#include <cmath>
+
+namespace coactive {
+namespace markers {
+namespace params {
+
+using XmlRpc::XmlRpcValue;
+
+Status badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& why) {
+  return Status::error(StatusCode::kInvalidArgument, "parameter " + nh.resolveName(key) + ": " + why);
+}
+
+bool isNumber(const XmlRpcValue& v) {
+  return v.getType() == XmlRpcValue::TypeDouble || v.getType() == XmlRpcValue::TypeInt;
+}
+
+double toDouble(XmlRpcValue& v) {
+  return v.getType() == XmlRpcValue::TypeInt ? static_cast<double>(static_cast<int>(v)) : static_cast<double>(v);
+}
+
+Status readDouble(const ros::NodeHandle& nh, const std::string& key, double min, double max, double* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (!isNumber(v)) return badParam(nh, key, "must be a number");
+  const double value = toDouble(v);
+  if (!std::isfinite(value) || value < min || value > max) {
+    return badParam(nh, key,
+                    std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  *out = value;
+  return Status::success();
+}
+
+Status readInt(const ros::NodeHandle& nh, const std::string& key, int min, int max, int* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeInt) return badParam(nh, key, "must be an integer");
+  const int value = static_cast<int>(v);
+  if (value < min || value > max) {
+    return badParam(nh, key,
+                    std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  *out = value;
+  return Status::success();
+}
+
+Status readBool(const ros::NodeHandle& nh, const std::string& key, bool* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeBoolean) return badParam(nh, key, "must be true or false");
+  *out = static_cast<bool>(v);
+  return Status::success();
+}
+
+Status readString(const ros::NodeHandle& nh, const std::string& key, std::string* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeString) return badParam(nh, key, "must be a string");
+  *out = static_cast<std::string>(v);
+  return Status::success();
+}
+
+}  // namespace params
+}  // namespace markers
+}  // namespace coactive

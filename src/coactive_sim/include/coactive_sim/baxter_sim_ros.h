@@ -1,0 +1,95 @@
+#pragma once
+// ROS wiring of the simulated Baxter (BaxterSim): joint_states for every movable joint, the ExecuteTrajectory
+// service with ~state / ~trajectory, the grasp, wrench and wrist-target inputs, the Rviz cuff marker, and on release
+// the planner's CorrectWaypoint (JOINT_POSITIONS) followed by ZERO_G feedback to the learner.
+//
+// Threading: everything runs on the thread spinning the global callback queue (ros::spin): the simulation timer,
+// the subscribers, the service and the cuff marker's InteractiveMarkerServer (spin_thread = false). The planner and
+// learner calls on release block that thread; the arm is paused (VALIDATING) meanwhile. Cuff marker changes reach
+// Rviz at applyChanges().
+//
+// Cuff marker (~cuff/update): pressing it (MOUSE_DOWN) takes the wrist, dragging (POSE_UPDATE) sets the wrist target,
+// letting go (MOUSE_UP) releases; its menu has "hold wrist (zero-G)" and "let go" for clients without a held button.
+// The grasp is held while either ~grasp says true or the cuff is pressed.
+
+#include <coactive_msgs/ExecuteTrajectory.h>
+#include <coactive_msgs/ExecutionState.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <interactive_markers/interactive_marker_server.h>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coactive_sim/baxter_sim.h"
+
+namespace coactive {
+namespace sim {
+
+struct BaxterSimRosSettings {
+  std::string base_link;
+  std::string tip_link;
+  double rate = 50.0;            ///< Hz
+  double wrench_timeout = 0.25;  ///< s: a wrench message acts this long (a person pushes continuously)
+  std::vector<double> initial_positions;
+  std::map<std::string, double> held_joint_positions;
+  ZeroGSettings zero_g;
+};
+
+/// Reads the private parameters of baxter_sim_names.h; the Status names the parameter at fault.
+Result<BaxterSimRosSettings> loadBaxterSimSettings(const ros::NodeHandle& private_nh);
+
+class BaxterSimRos {
+ public:
+  /// Builds the robot model from robot_description and the chain parameters, computes the collision filter,
+  /// advertises everything. Fails (naming the parameter or link) without advertising anything.
+  static Result<std::unique_ptr<BaxterSimRos>> create(ros::NodeHandle nh, ros::NodeHandle private_nh,
+                                                      const BaxterSimRosSettings& settings);
+
+ private:
+  BaxterSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const BaxterSimRosSettings& settings, RobotModel model);
+
+  bool onExecute(coactive_msgs::ExecuteTrajectory::Request& request,
+                 coactive_msgs::ExecuteTrajectory::Response& response);
+  void onGrasp(const std_msgs::BoolConstPtr& msg);
+  void onWrench(const geometry_msgs::WrenchStampedConstPtr& msg);
+  void onWristTarget(const geometry_msgs::PoseStampedConstPtr& msg);
+  void onCuffFeedback(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback);
+  void onTimer(const ros::TimerEvent& event);
+  void updateHeld();
+  void handleRelease();
+  void publishState();
+  void publishJointStates();
+  void updateCuffMarker(bool full);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle private_nh_;
+  BaxterSimRosSettings settings_;
+  RobotModel model_;
+  std::unique_ptr<BaxterSim> sim_;
+  interactive_markers::InteractiveMarkerServer cuff_server_;
+
+  ros::ServiceServer execute_srv_;
+  ros::Subscriber grasp_sub_, wrench_sub_, target_sub_;
+  ros::Publisher joint_pub_, state_pub_, trajectory_pub_;
+  ros::Timer timer_;
+
+  Scene scene_;
+  std::string profile_;
+  std::uint32_t execution_id_ = 0;
+  std::uint64_t weight_version_ = 0;
+  coactive_msgs::Status last_status_;
+  bool grasp_topic_held_ = false;
+  bool cuff_held_ = false;
+  bool held_ = false;
+  ros::WallTime wrench_time_;
+  ExecutionPhase published_phase_ = ExecutionPhase::kIdle;
+  int cuff_ticks_ = 0;
+};
+
+}  // namespace sim
+}  // namespace coactive
