@@ -12,6 +12,9 @@ find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs geometry_msgs shape
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(fcl REQUIRED)
+find_package(ompl REQUIRED)
+find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -26,9 +29,12 @@ target_include_directories(coactive_scene PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(coactive_scene PUBLIC yaml-cpp)
 
 # ROS-free core: robot model (urdfdom), collision world (FCL), sampler (OMPL).
-add_library(coactive_planner_core src/robot_model.cpp)
-target_include_directories(coactive_planner_core PUBLIC include ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(coactive_planner_core PUBLIC coactive_scene ${urdfdom_LIBRARIES})
+add_library(coactive_planner_core src/robot_model.cpp
+  src/collision_world.cpp src/path_tools.cpp src/joint_space_planner.cpp src/generators.cpp src/sampler.cpp
+  src/planner.cpp src/ompl_logging.cpp)
+target_include_directories(coactive_planner_core PUBLIC include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+target_link_libraries(coactive_planner_core PUBLIC coactive_scene ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARIES}
+  Threads::Threads)
 
 # Glue: coactive_msgs <-> core types.
 add_library(coactive_planner_ros src/ros/conversions.cpp)
@@ -56,6 +62,14 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_robot_model PRIVATE ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(test_robot_model coactive_planner_core ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES}
     GTest::gtest_main)
+
+  # Collision world, path tools, sampler and planner core (no roscore).
+  foreach(planner_test test_collision_world test_path_tools test_sampler test_planner)
+    catkin_add_gtest(${planner_test} test/${planner_test}.cpp)
+    target_compile_definitions(${planner_test} PRIVATE ${COACTIVE_MODEL_PATHS}
+      COACTIVE_PLANNER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
+    target_link_libraries(${planner_test} coactive_planner_core GTest::gtest_main)
+  endforeach()
 endif()
 
 install(TARGETS coactive_scene coactive_planner_core coactive_planner_ros

@@ -1,0 +1,64 @@
+#pragma once
+// Joint paths to trajectories: resampling, time parameterisation from the URDF velocity limits, forward-kinematics
+// annotation, and dense validation (limits, collisions between waypoints). ROS-free; free functions, thread-safe
+// as long as each thread passes its own CollisionWorld.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "coactive_planner/collision_world.h"
+#include "coactive_planner/robot_model.h"
+#include "coactive_planner/scene.h"
+#include "coactive_planner/status.h"
+#include "coactive_planner/trajectory.h"
+
+namespace coactive {
+
+/// Joint configurations in chain order, joined by straight joint-space segments.
+using JointPath = std::vector<Eigen::VectorXd>;
+
+/// Resamples a polyline to exactly `count` >= 2 waypoints with the same first and last configuration. When the
+/// path has at most `count` distinct vertices every vertex is kept and the extra waypoints are spread over the
+/// segments in proportion to their length, so the geometry is unchanged. Otherwise waypoints are placed at equal
+/// joint-space (Euclidean) arc length, which cuts corners: validate the result again.
+JointPath resamplePath(const JointPath& path, int count);
+
+/// Inserts configurations so that consecutive ones differ by at most `max_step` in every joint.
+JointPath densifyPath(const JointPath& path, double max_step);
+
+/// Mean over waypoints of the Euclidean joint distance; the paths must have the same length.
+double meanJointDistance(const JointPath& a, const JointPath& b);
+
+/// Sets waypoint times: each segment lasts max_i |dq_i| / (velocity_scaling * v_i) with v_i the URDF velocity
+/// limit, and at least `min_segment_time` seconds (so times strictly increase).
+void timeParameterize(const RobotModel& model, double velocity_scaling, Trajectory* trajectory,
+                      double min_segment_time = 0.01);
+
+/// Fills every waypoint's tool pose, held-object pose and shoulder/elbow/wrist positions from its positions.
+void annotate(const RobotModel& model, const HeldObject& held, Trajectory* trajectory);
+
+/// A timed, annotated trajectory for `scene` through `path` (joint names in chain order, scene_id = scene.id).
+Trajectory makeTrajectory(const RobotModel& model, const Scene& scene, const JointPath& path, double velocity_scaling);
+
+JointPath jointPath(const Trajectory& trajectory);
+
+/// Outcome of a dense path check.
+struct PathCheck {
+  StatusCode code = StatusCode::kOk;  ///< kOk, kLimitsViolated or kInCollision
+  int first_invalid = -1;             ///< waypoint index, or start index of the colliding segment
+  Contact contact;                    ///< the colliding pair when code == kInCollision
+  std::string message;
+
+  bool ok() const { return code == StatusCode::kOk; }
+};
+
+/// Every waypoint must be within the joint limits (checked first, for all waypoints: kLimitsViolated at the first
+/// one outside), then the first waypoint and every straight segment to the next waypoint must be collision-free
+/// at `resolution` (max joint step, rad): kInCollision at the first colliding segment's start index.
+PathCheck checkPath(CollisionWorld& world, const JointPath& path, double resolution);
+
+/// checkPath plus velocity limits: no joint may exceed its URDF velocity between consecutive waypoint times.
+PathCheck checkTrajectory(CollisionWorld& world, const Trajectory& trajectory, double resolution);
+
+}  // namespace coactive

@@ -1,0 +1,100 @@
+#pragma once
+// The planner core behind planner_node's three services: request validation against the robot, sampling,
+// completing (validating + annotating) a given joint path, and correcting one waypoint. ROS-free.
+// Thread safety: a Planner is immutable after create(); every method is const and may run concurrently
+// (each call builds its own collision world). Copies share the same immutable state.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coactive_planner/collision_world.h"
+#include "coactive_planner/robot_model.h"
+#include "coactive_planner/sampler.h"
+#include "coactive_planner/scene.h"
+#include "coactive_planner/status.h"
+#include "coactive_planner/trajectory.h"
+
+namespace coactive {
+
+/// Size caps of requests (SPEC section 6: request sizes are capped).
+struct PlannerLimits {
+  int max_count = 200;             ///< trajectories per SampleTrajectories request
+  int max_objects = 100;           ///< scene objects
+  int max_waypoints = 1000;        ///< waypoints requested or given in a path / trajectory
+  double max_time_budget = 120.0;  ///< seconds; larger budgets are clamped to this
+};
+
+struct PlannerSettings {
+  SamplerSettings sampler;
+  CollisionSettings collision;
+  PlannerLimits limits;
+  double default_time_budget = 10.0;  ///< seconds, used when a request gives 0
+};
+
+/// Outcome of complete(): the annotated trajectory is filled even when the path is invalid.
+struct CompleteResult {
+  Status status;  ///< kOk, kInCollision, kLimitsViolated or a validation error
+  Trajectory trajectory;
+  int first_invalid_waypoint = -1;          ///< waypoint (or start of the segment) that fails, -1 when valid
+  std::vector<std::string> colliding_pair;  ///< two body names (see Contact) at the first collision, else empty
+};
+
+/// The new configuration of a corrected waypoint: from IK of a tool pose or given directly.
+struct WaypointTarget {
+  enum class Mode { kToolPose, kJointPositions };
+  Mode mode = Mode::kToolPose;
+  Eigen::Isometry3d tool_pose = Eigen::Isometry3d::Identity();  ///< tip link pose in the scene frame
+  Eigen::VectorXd joint_positions;                              ///< chain order
+};
+
+struct CorrectResult {
+  Status status;
+  Trajectory trajectory;               ///< same waypoint count; empty unless status is OK
+  Eigen::VectorXd waypoint_positions;  ///< the configuration now at the corrected waypoint
+};
+
+class Planner {
+ public:
+  /// Computes the robot's disabled collision pairs (seeded, a few tens of milliseconds) and checks the settings
+  /// (kInvalidArgument naming the setting).
+  static Result<Planner> create(const RobotModel& model, const PlannerSettings& settings = {});
+
+  const RobotModel& model() const;
+  const PlannerSettings& settings() const;
+  const DisabledPairs& disabledPairs() const;
+  std::shared_ptr<const DisabledPairs> sharedDisabledPairs() const;
+
+  /// Checks a scene against this robot and returns it with joint_names in chain order (the start reordered;
+  /// any permutation of the chain's joint names is accepted). In order: Scene::validate (ids, NaN, shapes,
+  /// duplicate ids, joint count), the object cap (kRequestTooLarge), frame_id == base link (kUnknownFrame),
+  /// joint names (kUnknownJoint, kInvalidArgument for a repeated name, kWrongJointCount); with `check_start`,
+  /// the start within limits (kStartOutOfLimits) and collision-free (kStartInCollision naming the pair).
+  Result<Scene> prepareScene(const Scene& scene, bool check_start) const;
+
+  /// SampleTrajectories: count in 1..max_count (kCountOutOfRange), num_waypoints 0 or 2..max_waypoints, a finite
+  /// non-negative time budget (0: default), then prepareScene and the sampler (kGoalUnreachable, kPlanningFailed).
+  SampleResult sample(const Scene& scene, const SampleRequest& request) const;
+
+  /// CompleteTrajectory: reorders `path` (joint_names any permutation of the chain's) into chain order, resamples
+  /// it to `num_waypoints` when that is not 0, times it from the velocity limits, annotates it and validates it
+  /// densely. Path times are ignored.
+  CompleteResult complete(const Scene& scene, const Trajectory& path, int num_waypoints) const;
+
+  /// CorrectWaypoint: waypoint `index` (not the first or last) becomes the target configuration (tool-pose IK
+  /// seeded with the old waypoint, random restarts only if that fails); its neighbours are blended towards it
+  /// with a raised-cosine weight so the path stays smooth (several blend widths are tried), and when every blend
+  /// collides the segments to the neighbouring unchanged waypoints are replanned with RRTConnect and resampled to
+  /// their old waypoint counts. The result keeps the waypoint count and is validated densely.
+  CorrectResult correct(const Scene& scene, const Trajectory& trajectory, int index,
+                        const WaypointTarget& target) const;
+
+ private:
+  struct Impl;
+  explicit Planner(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace coactive

@@ -1,0 +1,72 @@
+#pragma once
+// The sampler's strategies behind one small interface. A generator proposes one joint path for a task from a
+// seeded random generator; the sampler resamples, validates densely, removes near-duplicates and annotates.
+// ROS-free. Thread safety: generators are immutable; generate() may run concurrently on different workspaces.
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "coactive_planner/collision_world.h"
+#include "coactive_planner/joint_space_planner.h"
+#include "coactive_planner/path_tools.h"
+#include "coactive_planner/robot_model.h"
+#include "coactive_planner/scene.h"
+
+namespace coactive {
+
+/// What a generator may read about the task; built once per request and shared read-only by all threads.
+struct PlanningTask {
+  const RobotModel* model = nullptr;
+  const Scene* scene = nullptr;                                    ///< joint_names in chain order
+  Eigen::VectorXd start;                                           ///< chain order, collision-free, within limits
+  Eigen::Isometry3d start_object = Eigen::Isometry3d::Identity();  ///< held object's pose at the start
+  Eigen::Isometry3d goal_tool = Eigen::Isometry3d::Identity();     ///< scene.goal * grasp^-1
+  std::vector<Eigen::VectorXd> goals;  ///< distinct collision-free IK solutions of goal_tool, at least one
+  double resolution = 0.03;            ///< dense collision-check step (max joint step, rad)
+  IkSettings path_ik;                  ///< IK while following a tool path (seeded by the previous step)
+  IkSettings goal_ik;                  ///< IK of single poses (via points, the goal)
+  std::uint64_t max_checks_per_plan = 20000;
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+};
+
+/// Mutable per-thread state: a copy of the task's collision world and an OMPL planner on it.
+struct GeneratorWorkspace {
+  explicit GeneratorWorkspace(const CollisionWorld& base, double resolution)
+      : world(base), planner(&world, resolution) {}
+  GeneratorWorkspace(const GeneratorWorkspace&) = delete;
+  GeneratorWorkspace& operator=(const GeneratorWorkspace&) = delete;
+
+  CollisionWorld world;
+  JointSpacePlanner planner;
+};
+
+class TrajectoryGenerator {
+ public:
+  virtual ~TrajectoryGenerator() = default;
+  /// Short name stored in Trajectory::generator, e.g. "rrt_connect".
+  virtual const std::string& name() const = 0;
+  /// A joint path from task.start to a configuration whose tool pose is task.goal_tool, or nullopt when this
+  /// attempt failed. Deterministic in (task, rng). The sampler resamples and validates the path afterwards.
+  virtual std::optional<JointPath> generate(const PlanningTask& task, GeneratorWorkspace& workspace,
+                                            std::mt19937& rng) const = 0;
+};
+
+/// The built-in generators:
+///  - "rrt_connect": OMPL RRTConnect (BiRRT) to one of the goal IK solutions, lightly shortcut;
+///  - "rrt": OMPL RRT with goal bias, not smoothed (wandering paths);
+///  - "via_upright": a tool path (IK step by step) that lifts the object, passes a via pose sampled between
+///    start and goal, above or beside a scene object, and lowers it onto the goal, the object's orientation
+///    interpolated between start and goal (upright when both are) with a random yaw at the via pose;
+///  - "via_tilted": the same with the object tilted 50-110 degrees about a random horizontal axis at the via;
+///  - "via_rrt": RRTConnect through the IK solution of a sampled via pose (upright or tilted).
+/// Returns nullptr for an unknown name.
+std::unique_ptr<TrajectoryGenerator> makeGenerator(const std::string& name);
+const std::vector<std::string>& builtinGeneratorNames();
+
+}  // namespace coactive

@@ -1,0 +1,487 @@
+#include "coactive_planner/collision_world.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace coactive {
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape& shape) {
+  switch (shape.type) {
+    case Shape::Type::kBox:
+      return std::make_shared<fcl::Boxd>(shape.dimensions.x(), shape.dimensions.y(), shape.dimensions.z());
+    case Shape::Type::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(shape.dimensions.x(), shape.dimensions.y());
+    case Shape::Type::kSphere:
+      return std::make_shared<fcl::Sphered>(shape.dimensions.x());
+  }
+  return nullptr;
+}
+
+Shape shrink(const Shape& shape, double margin) {
+  Shape shrunk = shape;
+  auto reduce = [](double size, double amount) { return std::max(size - amount, 0.5 * size); };
+  switch (shape.type) {
+    case Shape::Type::kBox:
+      for (int i = 0; i < 3; ++i) shrunk.dimensions[i] = reduce(shape.dimensions[i], 2.0 * margin);
+      break;
+    case Shape::Type::kCylinder:
+      shrunk.dimensions.x() = reduce(shape.dimensions.x(), margin);
+      shrunk.dimensions.y() = reduce(shape.dimensions.y(), 2.0 * margin);
+      break;
+    case Shape::Type::kSphere:
+      shrunk.dimensions.x() = reduce(shape.dimensions.x(), margin);
+      break;
+  }
+  return shrunk;
+}
+
+fcl::CollisionRequestd makeRequest() {
+  fcl::CollisionRequestd request;
+  request.num_max_contacts = 1;
+  request.enable_contact = false;
+  request.gjk_solver_type = fcl::GST_LIBCCD;  // several times faster than GST_INDEP on cylinders here
+  return request;
+}
+
+bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, const fcl::CollisionRequestd& request) {
+  if (!a.getAABB().overlap(b.getAABB())) return false;
+  fcl::CollisionResultd result;
+  fcl::collide(&a, &b, request, result);
+  return result.isCollision();
+}
+
+std::unique_ptr<fcl::CollisionObjectd> makeObject(const Shape& shape, const Eigen::Isometry3d& pose) {
+  auto object = std::make_unique<fcl::CollisionObjectd>(makeGeometry(shape), pose);
+  object->computeAABB();
+  return object;
+}
+
+enum class BodyKind { kMoving, kHeld, kStatic, kObject };
+
+/// Cheap conservative bounds that let most non-colliding pairs skip GJK: every shape lies inside a capsule
+/// (segment + radius) and boxes also keep their exact extents.
+struct Bound {
+  Eigen::Vector3d local_a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d local_b = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  bool is_box = false;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+
+  void place(const Eigen::Isometry3d& transform) {
+    pose = transform;
+    a = transform * local_a;
+    b = transform * local_b;
+  }
+};
+
+Bound makeBound(const Shape& shape) {
+  Bound bound;
+  switch (shape.type) {
+    case Shape::Type::kBox: {
+      bound.is_box = true;
+      bound.half = 0.5 * shape.dimensions;
+      int axis = 0;
+      shape.dimensions.maxCoeff(&axis);
+      const int i = (axis + 1) % 3;
+      const int j = (axis + 2) % 3;
+      bound.local_a[axis] = -bound.half[axis];
+      bound.local_b[axis] = bound.half[axis];
+      bound.radius = std::hypot(bound.half[i], bound.half[j]);
+      break;
+    }
+    case Shape::Type::kCylinder:
+      bound.local_a.z() = -0.5 * shape.dimensions.y();
+      bound.local_b.z() = 0.5 * shape.dimensions.y();
+      bound.radius = shape.dimensions.x();
+      break;
+    case Shape::Type::kSphere:
+      bound.radius = shape.dimensions.x();
+      break;
+  }
+  return bound;
+}
+
+/// Distance between segments [p1, q1] and [p2, q2] (closest points by clamped parameters).
+double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                       const Eigen::Vector3d& q2) {
+  constexpr double kEpsilon = 1e-12;
+  const Eigen::Vector3d d1 = q1 - p1;
+  const Eigen::Vector3d d2 = q2 - p2;
+  const Eigen::Vector3d r = p1 - p2;
+  const double a = d1.squaredNorm();
+  const double e = d2.squaredNorm();
+  const double f = d2.dot(r);
+  double s = 0.0;
+  double t = 0.0;
+  if (a <= kEpsilon && e <= kEpsilon) return r.norm();
+  if (a <= kEpsilon) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= kEpsilon) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2);
+      const double denominator = a * e - b * b;
+      s = denominator > kEpsilon ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p1 + d1 * s) - (p2 + d2 * t)).norm();
+}
+
+/// True when the capsule of `capsule` lies entirely outside the box `box` along one of the box's axes.
+bool capsuleOutsideBox(const Bound& capsule, const Bound& box) {
+  const Eigen::Isometry3d inverse = box.pose.inverse();
+  const Eigen::Vector3d a = inverse * capsule.a;
+  const Eigen::Vector3d b = inverse * capsule.b;
+  for (int i = 0; i < 3; ++i) {
+    if (std::min(a[i], b[i]) - capsule.radius > box.half[i] || std::max(a[i], b[i]) + capsule.radius < -box.half[i]) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool separated(const Bound& x, const Bound& y) {
+  if (segmentDistance(x.a, x.b, y.a, y.b) > x.radius + y.radius) return true;
+  if (y.is_box && capsuleOutsideBox(x, y)) return true;
+  if (x.is_box && capsuleOutsideBox(y, x)) return true;
+  return false;
+}
+
+}  // namespace
+
+const char* disabledReasonName(DisabledReason reason) {
+  switch (reason) {
+    case DisabledReason::kAdjacent:
+      return "adjacent";
+    case DisabledReason::kRigid:
+      return "rigid";
+    case DisabledReason::kDefault:
+      return "default";
+    case DisabledReason::kAlways:
+      return "always";
+  }
+  return "unknown";
+}
+
+DisabledPairs DisabledPairs::compute(const RobotModel& model, const CollisionSettings& settings) {
+  const auto& moving = model.movingGeometry();
+  const auto& moving_joint = model.movingGeometryJoint();
+  const auto& fixed = model.staticGeometry();
+  DisabledPairs pairs;
+  pairs.num_moving_ = static_cast<int>(moving.size());
+  pairs.num_static_ = static_cast<int>(fixed.size());
+  pairs.moving_.assign(moving.size() * moving.size(), 0);
+  pairs.static_.assign(moving.size() * fixed.size(), 0);
+
+  struct Candidate {
+    int moving;
+    int other;
+    bool other_is_static;
+    int hits = 0;
+  };
+  std::vector<Candidate> candidates;
+  auto disable = [&](int a, int b, bool is_static, DisabledReason reason) {
+    if (is_static) {
+      pairs.static_[a * pairs.num_static_ + b] = 1;
+    } else {
+      pairs.moving_[a * pairs.num_moving_ + b] = 1;
+      pairs.moving_[b * pairs.num_moving_ + a] = 1;
+    }
+    pairs.entries_.push_back({a, b, is_static, reason});
+  };
+  for (int a = 0; a < pairs.num_moving_; ++a) {
+    for (int b = a + 1; b < pairs.num_moving_; ++b) {
+      if (model.ignoreCollision(moving[a].link, moving[b].link)) {
+        disable(a, b, false, DisabledReason::kAdjacent);
+      } else if (moving_joint[a] == moving_joint[b]) {
+        disable(a, b, false, DisabledReason::kRigid);
+      } else {
+        candidates.push_back({a, b, false});
+      }
+    }
+    for (int s = 0; s < pairs.num_static_; ++s) {
+      if (model.ignoreCollision(moving[a].link, fixed[s].link)) {
+        disable(a, s, true, DisabledReason::kAdjacent);
+      } else {
+        candidates.push_back({a, s, true});
+      }
+    }
+  }
+
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> moving_objects;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> static_objects;
+  for (const auto& geometry : moving) moving_objects.push_back(makeObject(geometry.shape, geometry.origin));
+  for (const auto& geometry : fixed) static_objects.push_back(makeObject(geometry.shape, geometry.origin));
+  const fcl::CollisionRequestd request = makeRequest();
+  std::vector<Eigen::Isometry3d> frames;
+  auto place = [&](const Eigen::VectorXd& q) {
+    model.forwardKinematics(q, &frames);
+    for (std::size_t k = 0; k < moving.size(); ++k) {
+      moving_objects[k]->setTransform(frames[moving_joint[k]] * moving[k].origin);
+      moving_objects[k]->computeAABB();
+    }
+  };
+  auto hit = [&](const Candidate& c) {
+    const fcl::CollisionObjectd& other = c.other_is_static ? *static_objects[c.other] : *moving_objects[c.other];
+    return collide(*moving_objects[c.moving], other, request);
+  };
+
+  place(model.clampToLimits(Eigen::VectorXd::Zero(model.dof())));
+  std::vector<Candidate> remaining;
+  for (const Candidate& c : candidates) {
+    if (hit(c)) {
+      disable(c.moving, c.other, c.other_is_static, DisabledReason::kDefault);
+    } else {
+      remaining.push_back(c);
+    }
+  }
+  std::mt19937 rng(settings.disabled_pair_seed);
+  const int samples = std::max(0, settings.disabled_pair_samples);
+  for (int i = 0; i < samples; ++i) {
+    place(model.randomConfiguration(rng));
+    for (Candidate& c : remaining) c.hits += hit(c) ? 1 : 0;
+  }
+  for (const Candidate& c : remaining) {
+    if (samples > 0 && c.hits >= settings.always_colliding_fraction * samples) {
+      disable(c.moving, c.other, c.other_is_static, DisabledReason::kAlways);
+    }
+  }
+  return pairs;
+}
+
+std::vector<std::string> DisabledPairs::describe(const RobotModel& model) const {
+  std::vector<std::string> lines;
+  for (const Entry& entry : entries_) {
+    const std::string& a = model.movingGeometry()[entry.moving].link;
+    const std::string& b =
+        entry.other_is_static ? model.staticGeometry()[entry.other].link : model.movingGeometry()[entry.other].link;
+    lines.push_back(a + " " + b + ": " + disabledReasonName(entry.reason));
+  }
+  return lines;
+}
+
+struct CollisionWorld::Impl {
+  struct Body {
+    BodyKind kind;
+    int index;  ///< into the model's moving/static geometry or the scene's objects
+    std::string name;
+    int frame = -1;  ///< chain frame index for moving bodies, dof for the held object (tool frame)
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+    std::unique_ptr<fcl::CollisionObjectd> object;
+    Bound bound;
+
+    void place(const Eigen::Isometry3d& pose) {
+      object->setTransform(pose);
+      object->computeAABB();
+      bound.place(pose);
+    }
+  };
+  std::vector<Body> bodies;  ///< moving first, then the held object, then the environment
+  int num_moving = 0;
+  int held = -1;                                      ///< body index of the held object, -1 without
+  std::vector<std::pair<int, int>> self_pairs;        ///< moving-moving pairs to check
+  std::vector<int> held_pairs;                        ///< moving bodies the held object is checked against
+  fcl::DynamicAABBTreeCollisionManagerd environment;  ///< static robot primitives and scene objects
+  fcl::CollisionRequestd request = makeRequest();
+  std::vector<Eigen::Isometry3d> frames;
+};
+
+namespace {
+
+struct QueryData {
+  const DisabledPairs* disabled;
+  const fcl::CollisionRequestd* request;
+  const void* query;
+  bool hit = false;
+  const void* other = nullptr;
+};
+
+}  // namespace
+
+CollisionWorld::CollisionWorld(const RobotModel& model, std::shared_ptr<const DisabledPairs> disabled,
+                               const CollisionSettings& settings)
+    : model_(&model), disabled_(std::move(disabled)), settings_(settings) {
+  build();
+}
+
+CollisionWorld::CollisionWorld(const RobotModel& model, std::shared_ptr<const DisabledPairs> disabled,
+                               const Scene& scene, const CollisionSettings& settings)
+    : model_(&model), disabled_(std::move(disabled)), settings_(settings), scene_(std::make_shared<Scene>(scene)) {
+  build();
+}
+
+CollisionWorld::CollisionWorld(const CollisionWorld& other)
+    : model_(other.model_), disabled_(other.disabled_), settings_(other.settings_), scene_(other.scene_) {
+  build();
+  held_enabled_ = other.held_enabled_;
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+void CollisionWorld::build() {
+  impl_ = std::make_unique<Impl>();
+  Impl& impl = *impl_;
+  const RobotModel& model = *model_;
+  const int dof = model.dof();
+  std::vector<Eigen::Isometry3d> frames;
+  const Eigen::VectorXd zero = model.clampToLimits(Eigen::VectorXd::Zero(dof));
+  model.forwardKinematics(zero, &frames);
+  tip_offset_ = frames.back().inverse() * model.toolPose(zero);
+
+  const auto& moving = model.movingGeometry();
+  for (std::size_t k = 0; k < moving.size(); ++k) {
+    Impl::Body body{BodyKind::kMoving,         static_cast<int>(k),
+                    "link:" + moving[k].link,  model.movingGeometryJoint()[k],
+                    moving[k].origin,          nullptr,
+                    makeBound(moving[k].shape)};
+    body.object = makeObject(moving[k].shape, frames[body.frame] * body.origin);
+    impl.bodies.push_back(std::move(body));
+  }
+  impl.num_moving = static_cast<int>(moving.size());
+  for (int a = 0; a < impl.num_moving; ++a) {
+    for (int b = a + 1; b < impl.num_moving; ++b) {
+      if (!disabled_->movingPair(a, b)) impl.self_pairs.push_back({a, b});
+    }
+  }
+  has_held_ = false;
+  if (scene_) {
+    has_held_ = true;
+    const Shape held_shape = shrink(scene_->held.shape, settings_.held_object_margin);
+    Impl::Body body{
+        BodyKind::kHeld,      0, "held:" + scene_->held.name, dof, tip_offset_ * scene_->held.grasp, nullptr,
+        makeBound(held_shape)};
+    body.object = makeObject(held_shape, frames.back() * body.origin);
+    impl.held = static_cast<int>(impl.bodies.size());
+    impl.bodies.push_back(std::move(body));
+    for (int k = 0; k < impl.num_moving; ++k) {
+      if (impl.bodies[k].frame != dof - 1) impl.held_pairs.push_back(k);
+    }
+  }
+  held_enabled_ = has_held_;
+  const auto& fixed = model.staticGeometry();
+  for (std::size_t s = 0; s < fixed.size(); ++s) {
+    Impl::Body body{BodyKind::kStatic, static_cast<int>(s),      "link:" + fixed[s].link, -1, fixed[s].origin,
+                    nullptr,           makeBound(fixed[s].shape)};
+    body.object = makeObject(fixed[s].shape, fixed[s].origin);
+    impl.bodies.push_back(std::move(body));
+  }
+  if (scene_) {
+    for (std::size_t i = 0; i < scene_->objects.size(); ++i) {
+      const SceneObject& object = scene_->objects[i];
+      Impl::Body body{BodyKind::kObject, static_cast<int>(i),    "object:" + object.id, -1, object.pose,
+                      nullptr,           makeBound(object.shape)};
+      body.object = makeObject(object.shape, object.pose);
+      impl.bodies.push_back(std::move(body));
+    }
+  }
+  std::vector<fcl::CollisionObjectd*> environment;
+  for (Impl::Body& body : impl.bodies) {
+    body.object->setUserData(&body);
+    body.bound.place(body.object->getTransform());
+    if (body.kind == BodyKind::kStatic || body.kind == BodyKind::kObject) environment.push_back(body.object.get());
+  }
+  impl.environment.registerObjects(environment);
+  impl.environment.setup();
+}
+
+bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
+  ++checks_;
+  Impl& impl = *impl_;
+  model_->forwardKinematics(q, &impl.frames);
+  for (int k = 0; k < impl.num_moving; ++k) {
+    Impl::Body& body = impl.bodies[k];
+    body.place(impl.frames[body.frame] * body.origin);
+  }
+  const bool held = held_enabled_ && impl.held >= 0;
+  if (held) {
+    Impl::Body& body = impl.bodies[impl.held];
+    body.place(impl.frames.back() * body.origin);
+  }
+  auto report = [&](const Impl::Body& a, const Impl::Body& b) {
+    if (contact) *contact = {a.name, b.name};
+    return true;
+  };
+
+  auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* raw) {
+    auto* data = static_cast<QueryData*>(raw);
+    const fcl::CollisionObjectd* query = o1->getUserData() == data->query ? o1 : o2;
+    const fcl::CollisionObjectd* other = query == o1 ? o2 : o1;
+    const auto* query_body = static_cast<const Impl::Body*>(query->getUserData());
+    const auto* other_body = static_cast<const Impl::Body*>(other->getUserData());
+    if (query_body->kind == BodyKind::kMoving && other_body->kind == BodyKind::kStatic &&
+        data->disabled->staticPair(query_body->index, other_body->index)) {
+      return false;
+    }
+    if (separated(query_body->bound, other_body->bound)) return false;
+    fcl::CollisionResultd result;
+    fcl::collide(query, other, *data->request, result);
+    if (!result.isCollision()) return false;
+    data->hit = true;
+    data->other = other_body;
+    return true;
+  };
+  const int last = held ? impl.held : impl.num_moving - 1;
+  for (int k = 0; k <= last; ++k) {
+    Impl::Body& body = impl.bodies[k];
+    QueryData data{disabled_.get(), &impl.request, &body};
+    impl.environment.collide(body.object.get(), &data, callback);
+    if (data.hit) return report(body, *static_cast<const Impl::Body*>(data.other));
+  }
+  auto pairCollides = [&](const Impl::Body& a, const Impl::Body& b) {
+    if (!a.object->getAABB().overlap(b.object->getAABB()) || separated(a.bound, b.bound)) return false;
+    fcl::CollisionResultd result;
+    fcl::collide(a.object.get(), b.object.get(), impl.request, result);
+    return result.isCollision();
+  };
+  for (const auto& pair : impl.self_pairs) {
+    if (pairCollides(impl.bodies[pair.first], impl.bodies[pair.second])) {
+      return report(impl.bodies[pair.first], impl.bodies[pair.second]);
+    }
+  }
+  if (held) {
+    const Impl::Body& held_body = impl.bodies[impl.held];
+    for (int k : impl.held_pairs) {
+      if (pairCollides(held_body, impl.bodies[k])) return report(held_body, impl.bodies[k]);
+    }
+  }
+  return false;
+}
+
+bool CollisionWorld::segmentInCollision(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
+                                        Contact* contact, Eigen::VectorXd* where) {
+  const double span = (b - a).cwiseAbs().maxCoeff();
+  const int steps = std::max(1, static_cast<int>(std::ceil(span / std::max(resolution, 1e-6))));
+  Eigen::VectorXd q(a.size());
+  for (int i = 1; i <= steps; ++i) {
+    q = a + (b - a) * (static_cast<double>(i) / steps);
+    if (inCollision(q, contact)) {
+      if (where) *where = q;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace coactive
