@@ -11,6 +11,7 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS coactive_planner)
 find_package(Eigen3 REQUIRED)
 find_package(fcl REQUIRED)
+find_package(dlib REQUIRED)
 
 # The core links the planner's ROS-free scene library only, never coactive_planner_ros. Inside one catkin_make
 # tree it is a target; in an isolated build it is the library file catkin found.
@@ -28,7 +29,7 @@ catkin_package(
 )
 
 # ---------------------------------------------------------------------------------------------------------------
-# ROS-free core: features, rankers, metrics.
+# ROS-free core: features, rankers (TPP and the baselines), metrics.
 add_library(coactive_learner
   src/feature_layout.cpp
   src/distance.cpp
@@ -38,9 +39,11 @@ add_library(coactive_learner
   src/ranker.cpp
   src/tpp.cpp
   src/metrics.cpp
+  src/baselines.cpp
+  src/svm_rankers.cpp
 )
 target_include_directories(coactive_learner PUBLIC include ${coactive_planner_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(coactive_learner PUBLIC ${COACTIVE_SCENE_LIBRARY} PRIVATE fcl)
+target_link_libraries(coactive_learner PUBLIC ${COACTIVE_SCENE_LIBRARY} PRIVATE fcl dlib::dlib)
 
 # Synthetic scenes, trajectories and a hidden preference for the tests and the benchmarks (not installed).
 add_library(coactive_learner_synthetic STATIC test/support/synthetic.cpp)
@@ -50,7 +53,7 @@ target_link_libraries(coactive_learner_synthetic PUBLIC coactive_learner)
 # ---------------------------------------------------------------------------------------------------------------
 # Tests (no roscore).
 if(CATKIN_ENABLE_TESTING)
-  foreach(name test_distance test_features test_ranker test_metrics)
+  foreach(name test_distance test_features test_ranker test_metrics test_baselines)
     catkin_add_gtest(${name} test/${name}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(${name} coactive_learner_synthetic coactive_learner fcl GTest::gtest_main)
   endforeach()

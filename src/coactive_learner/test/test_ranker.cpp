@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "coactive_learner/candidate_set.h"
 #include "coactive_learner/metrics.h"
@@ -20,18 +19,6 @@ CandidateSet groceryCandidates(synthetic::Held held, int variant, int count, std
   Result<CandidateSet> set = CandidateSet::build(scene, synthetic::candidates(scene, count, seed), extractor, seed);
   EXPECT_TRUE(set.ok()) << set.status().toString();
   return set.value();
-}
-
-// Likert 1-5 by quintile of the hidden score within the set.
-std::vector<double> likert(const std::vector<double>& hidden) {
-  std::vector<std::size_t> ascending(hidden.size());
-  std::iota(ascending.begin(), ascending.end(), 0u);
-  std::stable_sort(ascending.begin(), ascending.end(), [&](std::size_t a, std::size_t b) {
-    return hidden[a] < hidden[b];
-  });
-  std::vector<double> labels(hidden.size());
-  for (std::size_t r = 0; r < ascending.size(); ++r) labels[ascending[r]] = 1.0 + (5 * r) / ascending.size();
-  return labels;
 }
 
 TEST(Tpp, StartsAtZeroAndStepsByTheFeatureDifference) {
@@ -158,7 +145,7 @@ TEST(TppLearning, ReRankClicksRaiseNdcgAtOne) {
         const CandidateSet set = groceryCandidates(held, variant, 40, 100 * seed + variant);
         std::vector<double> hidden;
         for (const Trajectory& t : set.trajectories()) hidden.push_back(synthetic::hiddenScore(set.scene(), t));
-        const std::vector<double> labels = likert(hidden);
+        const std::vector<double> labels = synthetic::likertByQuintile(hidden);
         TppRanker tpp;
         for (int round = 0; round <= kFeedbacks; ++round) {
           const Ranking ranking = rank(tpp, set);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <string>
 
@@ -232,6 +233,17 @@ double hiddenScore(const Scene& scene, const Trajectory& trajectory) {
   if (has(held, Attribute::kHeavy)) score -= 4.0 * over_fragile / n + 1.0 * max_height;
   score -= 20.0 * jerk + 1.0 * (straight > 1e-9 ? length / straight - 1.0 : 0.0) + 0.5 * max_height;
   return score;
+}
+
+std::vector<double> likertByQuintile(const std::vector<double>& hidden) {
+  std::vector<std::size_t> ascending(hidden.size());
+  std::iota(ascending.begin(), ascending.end(), 0u);
+  std::stable_sort(ascending.begin(), ascending.end(), [&](std::size_t a, std::size_t b) {
+    return hidden[a] < hidden[b];
+  });
+  std::vector<double> labels(hidden.size());
+  for (std::size_t r = 0; r < ascending.size(); ++r) labels[ascending[r]] = 1.0 + (5 * r) / ascending.size();
+  return labels;
 }
 
 }  // namespace synthetic

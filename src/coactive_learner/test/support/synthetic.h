@@ -35,5 +35,8 @@ Eigen::Vector3d startPosition(const Scene& scene);
 /// bobbing (second differences) and detours. Written from the trajectory poses, not from the learner's features.
 double hiddenScore(const Scene& scene, const Trajectory& trajectory);
 
+/// Likert labels 1-5 by quintile of `hidden` within the set (the best fifth gets 5).
+std::vector<double> likertByQuintile(const std::vector<double>& hidden);
+
 }  // namespace synthetic
 }  // namespace coactive
