@@ -42,6 +42,15 @@ target_include_directories(coactive_planner_ros PUBLIC include ${catkin_INCLUDE_
 target_link_libraries(coactive_planner_ros PUBLIC coactive_scene ${catkin_LIBRARIES})
 add_dependencies(coactive_planner_ros ${catkin_EXPORTED_TARGETS})
 
+# Benchmark (make bench): bench_sampler lands in devel/lib/coactive_planner/, where scripts/run_benchmarks.sh finds it.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_sampler bench/bench_sampler.cpp)
+  target_link_libraries(bench_sampler coactive_planner_core benchmark::benchmark)
+  set_target_properties(bench_sampler PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_scene test/test_scene.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_scene coactive_scene GTest::gtest_main)

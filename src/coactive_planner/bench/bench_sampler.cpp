@@ -1,0 +1,270 @@
+// Sampling 100 trajectories in the grocery checkout (Baxter): our sampler beside a straightforward reference
+// (OMPL SimpleSetup + RRTConnect, one plan per call, per-link FCL checks without a broad phase).
+// Run from the repository root (make bench does). Counters: trajectories/s and collision checks/s.
+#include <benchmark/benchmark.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <atomic>
+#include <iostream>
+#include <memory>
+
+#include "coactive_planner/ompl_logging.h"
+#include "coactive_planner/planner.h"
+#include "coactive_planner/scene_yaml.h"
+
+namespace coactive {
+namespace {
+
+constexpr char kUrdf[] = "urdf/baxter.urdf";
+constexpr char kScene[] = "src/coactive_planner/test/fixtures/baxter_checkout.yaml";
+constexpr int kCount = 100;
+
+struct Fixture {
+  std::unique_ptr<RobotModel> model;
+  Scene scene;
+};
+
+const Fixture& fixture() {
+  static const Fixture loaded = [] {
+    Fixture f;
+    Result<RobotModel> model = RobotModel::fromUrdfFile(kUrdf, "base", "right_gripper");
+    Result<Scene> scene = loadSceneFile(kScene);
+    if (!model.ok() || !scene.ok()) {
+      std::cerr << "bench_sampler must run from the repository root: "
+                << (model.ok() ? scene.status() : model.status()).toString() << "\n";
+      std::exit(2);
+    }
+    f.model = std::make_unique<RobotModel>(model.value());
+    f.scene = scene.value();
+    return f;
+  }();
+  return loaded;
+}
+
+void BM_Sampler(benchmark::State& state) {
+  const Fixture& f = fixture();
+  PlannerSettings settings;
+  settings.sampler.threads = static_cast<int>(state.range(0));
+  Result<Planner> planner = Planner::create(*f.model, settings);
+  if (!planner.ok()) {
+    state.SkipWithError(planner.status().toString().c_str());
+    return;
+  }
+  SampleRequest request;
+  request.count = kCount;
+  request.seed = 1;
+  request.time_budget = 60.0;
+  std::uint64_t checks = 0;
+  std::uint64_t trajectories = 0;
+  for (auto _ : state) {
+    const SampleResult result = planner->sample(f.scene, request);
+    if (!result.status.ok()) state.SkipWithError(result.status.toString().c_str());
+    checks += result.stats.collision_checks;
+    trajectories += result.trajectories.size();
+  }
+  state.counters["trajectories_per_s"] =
+      benchmark::Counter(static_cast<double>(trajectories), benchmark::Counter::kIsRate);
+  state.counters["checks_per_s"] = benchmark::Counter(static_cast<double>(checks), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Sampler)->ArgName("threads")->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+/// The reference collision check: every enabled robot-robot and robot-environment pair through fcl::collide.
+class NaiveChecker {
+ public:
+  NaiveChecker(const RobotModel& model, const DisabledPairs& disabled, const Scene& scene, double margin)
+      : model_(model) {
+    auto geometry = [](const Shape& shape) -> std::shared_ptr<fcl::CollisionGeometryd> {
+      switch (shape.type) {
+        case Shape::Type::kBox:
+          return std::make_shared<fcl::Boxd>(shape.dimensions.x(), shape.dimensions.y(), shape.dimensions.z());
+        case Shape::Type::kCylinder:
+          return std::make_shared<fcl::Cylinderd>(shape.dimensions.x(), shape.dimensions.y());
+        case Shape::Type::kSphere:
+          return std::make_shared<fcl::Sphered>(shape.dimensions.x());
+      }
+      return nullptr;
+    };
+    for (const auto& g : model.movingGeometry()) {
+      moving_.push_back(std::make_unique<fcl::CollisionObjectd>(geometry(g.shape)));
+    }
+    for (const auto& g : model.staticGeometry()) {
+      environment_.push_back(std::make_unique<fcl::CollisionObjectd>(geometry(g.shape), g.origin));
+    }
+    for (const auto& object : scene.objects) {
+      environment_.push_back(std::make_unique<fcl::CollisionObjectd>(geometry(object.shape), object.pose));
+    }
+    // The same contact margin as CollisionWorld: sizes shrink by the margin on every face.
+    Shape held = scene.held.shape;
+    auto reduce = [](double size, double amount) { return std::max(size - amount, 0.5 * size); };
+    if (held.type == Shape::Type::kBox) {
+      for (int i = 0; i < 3; ++i) held.dimensions[i] = reduce(held.dimensions[i], 2.0 * margin);
+    } else {
+      held.dimensions.x() = reduce(held.dimensions.x(), margin);
+      held.dimensions.y() = reduce(held.dimensions.y(), 2.0 * margin);
+    }
+    held_ = std::make_unique<fcl::CollisionObjectd>(geometry(held));
+    std::vector<Eigen::Isometry3d> frames;
+    const Eigen::VectorXd zero = model.clampToLimits(Eigen::VectorXd::Zero(model.dof()));
+    model.forwardKinematics(zero, &frames);
+    held_origin_ = frames.back().inverse() * model.toolPose(zero) * scene.held.grasp;
+    const int num_moving = static_cast<int>(moving_.size());
+    const int num_static = static_cast<int>(model.staticGeometry().size());
+    for (int a = 0; a < num_moving; ++a) {
+      for (int b = a + 1; b < num_moving; ++b) {
+        if (!disabled.movingPair(a, b)) self_pairs_.push_back({a, b});
+      }
+      for (int e = 0; e < static_cast<int>(environment_.size()); ++e) {
+        if (e >= num_static || !disabled.staticPair(a, e)) environment_pairs_.push_back({a, e});
+      }
+      if (model.movingGeometryJoint()[a] != model.dof() - 1) held_pairs_.push_back(a);
+    }
+    request_.gjk_solver_type = fcl::GST_LIBCCD;
+  }
+
+  bool inCollision(const Eigen::VectorXd& q) {
+    ++checks;
+    model_.forwardKinematics(q, &frames_);
+    for (std::size_t k = 0; k < moving_.size(); ++k) {
+      moving_[k]->setTransform(frames_[model_.movingGeometryJoint()[k]] * model_.movingGeometry()[k].origin);
+    }
+    held_->setTransform(frames_.back() * held_origin_);
+    auto collide = [&](const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+      fcl::CollisionResultd result;
+      fcl::collide(&a, &b, request_, result);
+      return result.isCollision();
+    };
+    for (const auto& pair : environment_pairs_) {
+      if (collide(*moving_[pair.first], *environment_[pair.second])) return true;
+    }
+    for (const auto& object : environment_) {
+      if (collide(*held_, *object)) return true;
+    }
+    for (const auto& pair : self_pairs_) {
+      if (collide(*moving_[pair.first], *moving_[pair.second])) return true;
+    }
+    for (int k : held_pairs_) {
+      if (collide(*held_, *moving_[k])) return true;
+    }
+    return false;
+  }
+
+  std::uint64_t checks = 0;
+
+ private:
+  const RobotModel& model_;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> moving_;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> environment_;
+  std::unique_ptr<fcl::CollisionObjectd> held_;
+  Eigen::Isometry3d held_origin_ = Eigen::Isometry3d::Identity();
+  std::vector<std::pair<int, int>> self_pairs_;
+  std::vector<std::pair<int, int>> environment_pairs_;
+  std::vector<int> held_pairs_;
+  fcl::CollisionRequestd request_;
+  std::vector<Eigen::Isometry3d> frames_;
+};
+
+/// One plan per call, as a plain OMPL user would write it: IK for the goal, a fresh SimpleSetup, RRTConnect,
+/// the path interpolated to 30 waypoints.
+bool referencePlan(const RobotModel& model, const Scene& scene, NaiveChecker& checker, double resolution,
+                   std::mt19937& rng) {
+  const Eigen::Isometry3d goal_tool = scene.goal * scene.held.grasp.inverse();
+  std::optional<Eigen::VectorXd> goal;
+  for (int attempt = 0; attempt < 10 && !goal; ++attempt) {
+    Result<Eigen::VectorXd> q = model.inverseKinematics(
+        goal_tool, attempt == 0 ? scene.start : model.randomConfiguration(rng), rng, IkSettings{});
+    if (q.ok() && !checker.inCollision(q.value())) goal = q.value();
+  }
+  if (!goal) return false;
+  const int dof = model.dof();
+  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(dof);
+  ompl::base::RealVectorBounds bounds(dof);
+  for (int i = 0; i < dof; ++i) {
+    bounds.setLow(i, model.limits()[i].lower);
+    bounds.setHigh(i, model.limits()[i].upper);
+  }
+  space->setBounds(bounds);
+  ompl::geometric::SimpleSetup setup(space);
+  Eigen::VectorXd q(dof);
+  setup.setStateValidityChecker([&](const ompl::base::State* state) {
+    const double* values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    for (int i = 0; i < dof; ++i) q[i] = values[i];
+    return !checker.inCollision(q);
+  });
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(resolution / space->getMaximumExtent());
+  ompl::base::ScopedState<ompl::base::RealVectorStateSpace> start(space);
+  ompl::base::ScopedState<ompl::base::RealVectorStateSpace> target(space);
+  for (int i = 0; i < dof; ++i) {
+    start[i] = scene.start[i];
+    target[i] = (*goal)[i];
+  }
+  setup.setStartAndGoalStates(start, target);
+  setup.setPlanner(std::make_shared<ompl::geometric::RRTConnect>(setup.getSpaceInformation()));
+  if (setup.solve(5.0) != ompl::base::PlannerStatus::EXACT_SOLUTION) return false;
+  setup.getSolutionPath().interpolate(30);
+  return true;
+}
+
+void BM_ReferenceSimpleSetup(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Result<Planner> planner = Planner::create(*f.model);  // for the disabled pairs and settings only
+  if (!planner.ok()) {
+    state.SkipWithError(planner.status().toString().c_str());
+    return;
+  }
+  ompl::RNG::setSeed(1);
+  NaiveChecker checker(*f.model, planner->disabledPairs(), f.scene, planner->settings().collision.held_object_margin);
+  std::mt19937 rng(1);
+  std::uint64_t trajectories = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < kCount; ++i) {
+      trajectories += referencePlan(*f.model, f.scene, checker, planner->settings().sampler.resolution, rng) ? 1 : 0;
+    }
+  }
+  state.counters["trajectories_per_s"] =
+      benchmark::Counter(static_cast<double>(trajectories), benchmark::Counter::kIsRate);
+  state.counters["checks_per_s"] = benchmark::Counter(static_cast<double>(checker.checks), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ReferenceSimpleSetup)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+/// Collision checks alone, ours (broad phase + cheap bounds) against the per-pair reference, on seeded
+/// random configurations.
+void BM_CollisionCheck(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Result<Planner> planner = Planner::create(*f.model);
+  CollisionWorld world(*f.model, planner->sharedDisabledPairs(), f.scene, planner->settings().collision);
+  NaiveChecker naive(*f.model, planner->disabledPairs(), f.scene, planner->settings().collision.held_object_margin);
+  std::mt19937 rng(2);
+  std::vector<Eigen::VectorXd> samples;
+  for (int i = 0; i < 2000; ++i) samples.push_back(f.model->randomConfiguration(rng));
+  const bool reference = state.range(0) == 1;
+  std::size_t i = 0;
+  int colliding = 0;
+  for (auto _ : state) {
+    const Eigen::VectorXd& q = samples[i++ % samples.size()];
+    colliding += reference ? naive.inCollision(q) : world.inCollision(q);
+  }
+  benchmark::DoNotOptimize(colliding);
+  state.SetLabel(reference ? "reference: every pair through fcl::collide" : "ours: broad phase + bounds");
+  state.counters["checks_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CollisionCheck)->ArgName("reference")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace coactive
+
+int main(int argc, char** argv) {
+  coactive::routeOmplLogging([](coactive::OmplLogLevel, const std::string&) {}, coactive::OmplLogLevel::kError);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
