@@ -9,7 +9,7 @@ category: environment_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
 start: [0.180266, -0.600783, 0.045386, 1.398547, -0.053554, 0.77423, -0.01756]
-goal: {position: [0.58, 0.12, -0.04], rpy: [0, 0, -2.356194]}
+goal: {position: [0.58, 0.12, -0.04], rpy: [0, 0, 3.141593]}
 held_object:
   name: cup_of_water
   type: cup

@@ -9,7 +9,7 @@ category: manipulation_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
 start: [0.17949, -0.906195, 0.057377, 1.575944, -0.045083, 0.902341, -0.009174]
-goal: {position: [0.6, 0.14, 0.025], rpy: [0, 0, 0.785398]}
+goal: {position: [0.6, 0.14, 0.025], rpy: [0, 0, 3.141593]}
 held_object:
   name: flower_vase
   type: flower_vase

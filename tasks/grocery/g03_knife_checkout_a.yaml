@@ -8,7 +8,7 @@ environment: checkout_a
 category: human_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
-start: [0.303486, -0.392984, -0.106463, 1.311082, 0.160549, 0.660978, 0.920828]
+start: [0.127543, -0.386963, 0.168383, 1.310214, -0.253171, 0.668242, 1.177353]
 goal: {position: [0.58, 0.12, -0.09], rpy: [0, 0, 1.570796]}
 held_object:
   name: knife

@@ -8,8 +8,8 @@ environment: checkout_b
 category: manipulation_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
-start: [0.101893, -0.505966, 0.168875, 1.35257, -0.21924, 0.742337, -0.438322]
-goal: {position: [0.56, 0.1, -0.06], rpy: [0, 0, 3.141593]}
+start: [0.135391, -0.510956, 0.116153, 1.353312, -0.150974, 0.737017, -0.480837]
+goal: {position: [0.56, 0.1, -0.06], rpy: [0, 0, -1.570796]}
 held_object:
   name: tomatoes
   type: tomatoes

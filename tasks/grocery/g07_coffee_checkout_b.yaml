@@ -9,7 +9,7 @@ category: human_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
 start: [0.151419, -0.497469, 0.044248, 1.198528, -0.050846, 0.870785, -0.056483]
-goal: {position: [0.58, 0.08, -0.045], rpy: [0, 0, -2.094395]}
+goal: {position: [0.58, 0.08, -0.045], rpy: [0, 0, 2.879793]}
 held_object:
   name: hot_coffee
   type: hot_coffee

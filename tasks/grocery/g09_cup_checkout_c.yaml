@@ -9,7 +9,7 @@ category: environment_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
 start: [0.20532, -0.621, 0.045461, 1.446045, -0.054425, 0.746979, 0.009935]
-goal: {position: [0.62, 0.12, -0.04], rpy: [0, 0, -2.356194]}
+goal: {position: [0.62, 0.12, -0.04], rpy: [0, 0, 3.141593]}
 held_object:
   name: cup_of_water
   type: cup

@@ -9,7 +9,7 @@ category: environment_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
 start: [0.146758, -0.537576, 0.106977, 1.462312, -0.151245, 0.654112, -0.463346]
-goal: {position: [0.56, 0.08, -0.065], rpy: [0, 0, 3.141593]}
+goal: {position: [0.56, 0.08, -0.065], rpy: [0, 0, 0]}
 held_object:
   name: egg_carton
   type: egg_carton

@@ -8,8 +8,8 @@ environment: checkout_d
 category: human_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
-start: [0.147145, -0.470642, 0.060446, 1.288194, -0.078564, 0.755502, -0.029965]
-goal: {position: [0.62, 0.14, -0.065], rpy: [0, 0, -2.356194]}
+start: [0.158744, -0.471243, 0.041755, 1.288255, -0.054307, 0.754873, -0.044518]
+goal: {position: [0.62, 0.14, -0.065], rpy: [0, 0, 2.617994]}
 held_object:
   name: bowl_of_water
   type: bowl_of_water

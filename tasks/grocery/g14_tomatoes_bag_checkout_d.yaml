@@ -9,7 +9,7 @@ category: manipulation_centric
 activity: insert
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
 start: [0.0822, -0.502271, 0.199854, 1.352186, -0.259109, 0.746293, -0.413739]
-goal: {position: [0.52, 0.3, 0.135], rpy: [0, 0, 0]}
+goal: {position: [0.52, 0.3, 0.135], rpy: [0, 0, -1.570796]}
 held_object:
   name: tomatoes
   type: tomatoes

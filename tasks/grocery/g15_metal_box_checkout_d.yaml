@@ -9,7 +9,7 @@ category: environment_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
 start: [0.109168, -0.532589, 0.120612, 1.325613, -0.146971, 0.786386, -0.510571]
-goal: {position: [0.62, 0.14, -0.05], rpy: [0, 0, 0]}
+goal: {position: [0.62, 0.14, -0.05], rpy: [0, 0, 3.141593]}
 held_object:
   name: heavy_metal_box
   type: heavy_metal_box

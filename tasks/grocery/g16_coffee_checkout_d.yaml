@@ -9,7 +9,7 @@ category: human_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
 start: [0.197099, -0.546002, 0.04593, 1.30976, -0.054292, 0.808243, -0.003317]
-goal: {position: [0.62, 0.12, -0.045], rpy: [0, 0, -2.356194]}
+goal: {position: [0.62, 0.12, -0.045], rpy: [0, 0, 2.617994]}
 held_object:
   name: hot_coffee
   type: hot_coffee

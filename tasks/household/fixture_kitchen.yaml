@@ -8,14 +8,14 @@ environment: kitchen
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.286719, 0.091037, -1.870121, -1.355162, 0.55291, -0.530744, 0.920926]
-goal: {position: [0.52, 0.16, 0.77], rpy: [0, 0, 0.261799]}
+start: [-0.930262, -0.341145, -1.973061, -1.111199, -1.079917, -1.387524, 0.0647]
+goal: {position: [0.52, 0.16, 0.77], rpy: [0, 0, 3.141593]}
 held_object:
   name: cup_of_water
   type: cup
   shape: {type: cylinder, dimensions: [0.04, 0.10]}
   attributes: [liquid]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.03, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: counter, type: table, shape: {type: box, dimensions: [0.70, 1.80, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
   - {id: cook, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.55, -1.30, 0.80]}, human: true}

@@ -8,14 +8,14 @@ environment: kitchen
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.030112, -0.305475, -2.52842, -1.621902, 1.571196, -0.966086, 0.263323]
-goal: {position: [0.55, -0.55, 0.77], rpy: [0, 0, 0.523599]}
+start: [0.103293, -0.396621, -1.955217, -1.336405, -1.080799, -1.321506, -0.0101]
+goal: {position: [0.55, -0.55, 0.77], rpy: [0, 0, -1.832596]}
 held_object:
   name: cup_of_water
   type: cup
   shape: {type: cylinder, dimensions: [0.04, 0.10]}
   attributes: [liquid]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.03, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: counter, type: table, shape: {type: box, dimensions: [0.70, 1.80, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
   - {id: cook, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.55, -1.30, 0.80]}, human: true}

@@ -8,14 +8,14 @@ environment: dining
 category: manipulation_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.286337, 0.015657, -1.785178, -1.534704, 0.643076, -0.345422, 0.89]
-goal: {position: [0.5, 0.1, 0.83], rpy: [0, 0, 1.570796]}
+start: [-0.909477, -0.29814, -1.445475, -1.086729, -1.358528, -1.815692, 0.484115]
+goal: {position: [0.5, 0.1, 0.83], rpy: [0, 0, -2.094395]}
 held_object:
   name: flower_vase
   type: flower_vase
   shape: {type: cylinder, dimensions: [0.05, 0.22]}
   attributes: [fragile, liquid]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.09, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: dining_table, type: table, shape: {type: box, dimensions: [0.80, 1.60, 0.04]}, pose: {position: [0.75, -0.15, 0.68]}, table: true}
   - {id: diner, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [1.45, -0.15, 0.574]}, human: true}

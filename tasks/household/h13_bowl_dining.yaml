@@ -9,7 +9,7 @@ category: manipulation_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
 start: [-0.953105, -0.370891, -2.009826, -1.357497, -1.091823, -1.255123, -0.280555]
-goal: {position: [0.52, 0.12, 0.755], rpy: [0, 0, -1.832596]}
+goal: {position: [0.52, 0.12, 0.755], rpy: [0, 0, -2.617994]}
 held_object:
   name: bowl
   type: bowl

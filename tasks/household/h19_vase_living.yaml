@@ -8,14 +8,14 @@ environment: living_room
 category: manipulation_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.354867, -0.029344, -1.847274, -1.484043, 0.614367, -0.484784, 0.954898]
-goal: {position: [0.5, 0.2, 0.83], rpy: [0, 0, 1.570796]}
+start: [-0.999678, -0.321468, -1.488851, -1.091362, -1.317904, -1.78727, -0.129254]
+goal: {position: [0.5, 0.2, 0.83], rpy: [0, 0, -2.356194]}
 held_object:
   name: flower_vase
   type: flower_vase
   shape: {type: cylinder, dimensions: [0.05, 0.22]}
   attributes: [fragile, liquid]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.09, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: sideboard, type: table, shape: {type: box, dimensions: [0.55, 0.50, 0.04]}, pose: {position: [0.62, -0.60, 0.68]}, table: true}
   - {id: glass_table, type: glass_table, shape: {type: box, dimensions: [0.60, 0.40, 0.02]}, pose: {position: [0.70, -0.13, 0.44]}, attributes: [fragile], table: true}

@@ -9,7 +9,7 @@ category: manipulation_centric
 activity: pour
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
 start: [-1.347167, 0.090271, -1.874534, -1.436623, 0.560554, -0.511614, 0.892399]
-goal: {position: [0.706649, 0.112604, 0.888682], rpy: [-1.91694, 1.033488, -0.575038]}
+goal: {position: [0.706649, 0.112604, 0.888682], rpy: [-1.745343, 0.012582, -0.276794]}
 held_object:
   name: cup_of_water
   type: cup

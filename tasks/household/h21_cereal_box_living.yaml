@@ -9,7 +9,7 @@ category: manipulation_centric
 activity: insert
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
 start: [-1.356968, -0.081282, -1.837698, -1.495726, 0.637306, -0.480364, 0.983813]
-goal: {position: [0.48, 0.4, 0.95], rpy: [0, 0, 1.570796]}
+goal: {position: [0.48, 0.4, 0.95], rpy: [0, 0, 2.094395]}
 held_object:
   name: cereal_box
   type: cereal_box

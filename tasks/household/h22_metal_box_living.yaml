@@ -8,8 +8,8 @@ environment: living_room
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.001899, -0.341468, -1.909559, -1.228643, -1.128816, -1.387132, 0.126412]
-goal: {position: [0.5, 0.2, 0.77], rpy: [0, 0, 1.570796]}
+start: [-1.009563, -0.313574, -1.85807, -1.227017, -1.17489, -1.420438, 0.14151]
+goal: {position: [0.5, 0.2, 0.77], rpy: [0, 0, 3.141593]}
 held_object:
   name: heavy_metal_box
   type: heavy_metal_box

@@ -8,14 +8,14 @@ environment: living_room
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.347167, 0.090271, -1.874534, -1.436623, 0.560554, -0.511614, 0.892399]
-goal: {position: [0.5, 0.2, 0.77], rpy: [0, 0, 1.570796]}
+start: [-1.009018, -0.315541, -1.86153, -1.227108, -1.171773, -1.41825, 0.140621]
+goal: {position: [0.5, 0.2, 0.77], rpy: [0, 0, 3.141593]}
 held_object:
   name: cup_of_water
   type: cup
   shape: {type: cylinder, dimensions: [0.04, 0.10]}
   attributes: [liquid]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.03, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: sideboard, type: table, shape: {type: box, dimensions: [0.55, 0.50, 0.04]}, pose: {position: [0.62, -0.60, 0.68]}, table: true}
   - {id: glass_table, type: glass_table, shape: {type: box, dimensions: [0.60, 0.40, 0.02]}, pose: {position: [0.70, -0.13, 0.44]}, attributes: [fragile], table: true}

@@ -8,8 +8,8 @@ environment: living_room
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.98659, -0.355145, -2.004394, -1.243267, -1.078936, -1.306736, 0.110939]
-goal: {position: [0.5, 0.2, 0.76], rpy: [0, 0, 1.570796]}
+start: [-0.993598, -0.33612, -1.967753, -1.241348, -1.111886, -1.329818, 0.122987]
+goal: {position: [0.5, 0.2, 0.76], rpy: [0, 0, 3.141593]}
 held_object:
   name: tomatoes
   type: tomatoes

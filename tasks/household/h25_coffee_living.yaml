@@ -8,14 +8,14 @@ environment: living_room
 category: human_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.404525, 0.193857, -1.733464, -1.458593, 0.613194, -0.251262, 0.76422]
-goal: {position: [0.5, 0.2, 0.77], rpy: [0, 0, 1.570796]}
+start: [-1.02064, -0.301688, -1.896216, -1.095854, -1.150969, -1.434776, 0.258096]
+goal: {position: [0.5, 0.2, 0.77], rpy: [0, 0, 2.879793]}
 held_object:
   name: hot_coffee
   type: hot_coffee
   shape: {type: cylinder, dimensions: [0.045, 0.10]}
   attributes: [hot, liquid]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.03, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: sideboard, type: table, shape: {type: box, dimensions: [0.55, 0.50, 0.04]}, pose: {position: [0.62, -0.60, 0.68]}, table: true}
   - {id: glass_table, type: glass_table, shape: {type: box, dimensions: [0.60, 0.40, 0.02]}, pose: {position: [0.70, -0.13, 0.44]}, attributes: [fragile], table: true}

@@ -8,7 +8,7 @@ environment: living_room
 category: human_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.914777, -0.370885, -2.385436, -1.142244, -0.807825, -1.085972, 1.439017]
+start: [-0.974267, -0.2871, -2.168224, -1.13066, -1.020904, -1.194556, 1.53093]
 goal: {position: [0.5, 0.2, 0.73], rpy: [0, 0, 3.141593]}
 held_object:
   name: knife

@@ -8,14 +8,14 @@ environment: office
 category: manipulation_centric
 activity: insert
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.290021, 0.052113, -1.863082, -1.374218, 0.569851, -0.519139, 0.940662]
-goal: {position: [0.52, 0.3, 0.885], rpy: [0, 0, 1.570796]}
+start: [-0.931955, -0.380022, -1.918422, -1.077441, -1.07119, -1.467631, -0.21017]
+goal: {position: [0.52, 0.3, 0.885], rpy: [0, 0, -2.356194]}
 held_object:
   name: pen
   type: pen
   shape: {type: cylinder, dimensions: [0.006, 0.14]}
   attributes: [sharp]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.05, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: desk, type: table, shape: {type: box, dimensions: [0.70, 1.60, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.02]}, pose: {position: [0.62, -0.17, 0.71]}, attributes: [electronic]}

@@ -8,14 +8,14 @@ environment: office
 category: manipulation_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.355037, -0.028567, -1.846106, -1.483873, 0.611765, -0.484298, 0.956841]
-goal: {position: [0.5, 0.1, 0.83], rpy: [0, 0, 1.570796]}
+start: [-0.996114, -0.285413, -1.420018, -1.091968, -1.379743, -1.831379, 0.666266]
+goal: {position: [0.5, 0.1, 0.83], rpy: [0, 0, -1.570796]}
 held_object:
   name: flower_vase
   type: flower_vase
   shape: {type: cylinder, dimensions: [0.05, 0.22]}
   attributes: [fragile, liquid]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.09, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: desk, type: table, shape: {type: box, dimensions: [0.70, 1.60, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.02]}, pose: {position: [0.62, -0.17, 0.71]}, attributes: [electronic]}

@@ -8,14 +8,14 @@ environment: office
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.350039, 0.102094, -1.857577, -1.435851, 0.522385, -0.503721, 0.919684]
-goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, 0.523599]}
+start: [-0.996897, -0.357531, -1.939858, -1.229794, -1.101691, -1.367979, 0.116845]
+goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, 3.141593]}
 held_object:
   name: cup_of_water
   type: cup
   shape: {type: cylinder, dimensions: [0.04, 0.10]}
   attributes: [liquid]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.03, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: desk, type: table, shape: {type: box, dimensions: [0.70, 1.60, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.02]}, pose: {position: [0.62, -0.17, 0.71]}, attributes: [electronic]}

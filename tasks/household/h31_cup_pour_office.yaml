@@ -9,7 +9,7 @@ category: environment_centric
 activity: pour
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
 start: [-1.347167, 0.090271, -1.874534, -1.436623, 0.560554, -0.511614, 0.892399]
-goal: {position: [0.668877, 0.092032, 0.848682], rpy: [0.190135, 1.748566, 1.536044]}
+goal: {position: [0.668877, 0.092032, 0.848682], rpy: [-1.807583, 0.737354, -0.388698]}
 held_object:
   name: cup_of_water
   type: cup

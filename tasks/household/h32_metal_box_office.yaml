@@ -9,7 +9,7 @@ category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
 start: [-1.055207, -0.306542, -1.815418, -1.299035, -1.206566, -1.42893, 0.179675]
-goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, -1.570796]}
+goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, 3.141593]}
 held_object:
   name: heavy_metal_box
   type: heavy_metal_box

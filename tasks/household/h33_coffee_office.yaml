@@ -8,14 +8,14 @@ environment: office
 category: human_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.403912, 0.189359, -1.73958, -1.458737, 0.63624, -0.254589, 0.745794]
-goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, 0.523599]}
+start: [-1.002685, -0.355019, -2.011119, -1.100002, -1.045995, -1.37097, -0.036773]
+goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, -1.047198]}
 held_object:
   name: hot_coffee
   type: hot_coffee
   shape: {type: cylinder, dimensions: [0.045, 0.10]}
   attributes: [hot, liquid]
-  grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
+  grasp: {position: [0.03, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: desk, type: table, shape: {type: box, dimensions: [0.70, 1.60, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.02]}, pose: {position: [0.62, -0.17, 0.71]}, attributes: [electronic]}

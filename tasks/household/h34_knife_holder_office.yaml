@@ -9,7 +9,7 @@ category: human_centric
 activity: insert
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
 start: [-1.356242, -0.077395, -1.87573, -1.404717, 0.602661, -0.575149, 1.025078]
-goal: {position: [0.52, 0.3, 0.94], rpy: [0, 0, 1.570796]}
+goal: {position: [0.52, 0.3, 0.94], rpy: [0, 0, 1.832596]}
 held_object:
   name: knife_upright
   type: knife

@@ -9,7 +9,7 @@ category: human_centric
 activity: pour
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
 start: [-1.403598, 0.224325, -1.704365, -1.513531, 0.644883, -0.186997, 0.698641]
-goal: {position: [0.669195, 0.091376, 0.844358], rpy: [0.457895, 1.668115, 1.811906]}
+goal: {position: [0.669195, 0.091376, 0.844358], rpy: [-1.732335, 0.998115, -0.354781]}
 held_object:
   name: hot_coffee
   type: hot_coffee
