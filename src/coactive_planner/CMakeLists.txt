@@ -42,6 +42,10 @@ target_include_directories(coactive_planner_ros PUBLIC include ${catkin_INCLUDE_
 target_link_libraries(coactive_planner_ros PUBLIC coactive_scene ${catkin_LIBRARIES})
 add_dependencies(coactive_planner_ros ${catkin_EXPORTED_TARGETS})
 
+# Task-file generator: tasks/<setting>/*.yaml from tools/suites/<setting>.yaml (tasks/README.md).
+add_executable(coactive_make_tasks tools/make_tasks.cpp)
+target_link_libraries(coactive_make_tasks coactive_planner_core yaml-cpp)
+
 # Benchmark (make bench): bench_sampler lands in devel/lib/coactive_planner/, where scripts/run_benchmarks.sh finds it.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -71,6 +75,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_robot_model PRIVATE ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(test_robot_model coactive_planner_core ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES}
     GTest::gtest_main)
+  catkin_add_gtest(test_task_files test/test_task_files.cpp)
+  target_compile_definitions(test_task_files PRIVATE ${COACTIVE_MODEL_PATHS})
+  target_link_libraries(test_task_files coactive_planner_core GTest::gtest_main)
 
   # Collision world, path tools, sampler and planner core (no roscore).
   foreach(planner_test test_collision_world test_path_tools test_sampler test_planner)
