@@ -57,7 +57,7 @@ Eigen::Isometry3d jointTransform(const urdf::Joint& joint, double q) {
   return transform * jointMotion(type, axis.normalized(), q);
 }
 
-double wrapAngle(double angle) { return std::remainder(angle, 2.0 * M_PI); }
+constexpr double kContinuousRange = 2.0 * M_PI;
 
 }  // namespace
 
@@ -142,9 +142,10 @@ Result<RobotModel> RobotModel::fromUrdf(const std::string& urdf_xml, const std::
 
     JointLimits limits;
     if (joint->type == urdf::Joint::CONTINUOUS) {
+      // Two full turns either way: paths through +-pi stay continuous (no wrap jumps between waypoints).
       limits.continuous = true;
-      limits.lower = -M_PI;
-      limits.upper = M_PI;
+      limits.lower = -kContinuousRange;
+      limits.upper = kContinuousRange;
     } else if (joint->limits) {
       limits.lower = joint->limits->lower;
       limits.upper = joint->limits->upper;
@@ -397,7 +398,6 @@ Eigen::VectorXd RobotModel::clampToLimits(const Eigen::VectorXd& q) const {
   Eigen::VectorXd clamped = q;
   for (int i = 0; i < dof(); ++i) {
     const JointLimits& limits = data_->limits[i];
-    if (limits.continuous) clamped[i] = wrapAngle(clamped[i]);
     clamped[i] = std::clamp(clamped[i], limits.lower, limits.upper);
   }
   return clamped;

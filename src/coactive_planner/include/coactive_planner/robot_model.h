@@ -21,7 +21,9 @@ struct JointLimits {
   double lower = 0.0;     ///< rad (or m for prismatic joints)
   double upper = 0.0;
   double velocity = 1.0;  ///< rad/s from the URDF <limit velocity>; positive
-  bool continuous = false;  ///< continuous joints get lower/upper = -pi/pi for planning
+  /// Continuous joints get lower/upper = -2pi/2pi for planning, so a path may pass through +-pi without a
+  /// wrap-around jump; values are never wrapped.
+  bool continuous = false;
 };
 
 /// One collision primitive of the robot.
