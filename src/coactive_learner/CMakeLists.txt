@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS coactive_planner)
+find_package(catkin REQUIRED COMPONENTS coactive_planner coactive_msgs roscpp)
 find_package(Eigen3 REQUIRED)
 find_package(fcl REQUIRED)
 find_package(dlib REQUIRED)
@@ -24,7 +24,7 @@ endif()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES coactive_learner coactive_weight_store
-  CATKIN_DEPENDS coactive_planner
+  CATKIN_DEPENDS coactive_planner coactive_msgs roscpp
   DEPENDS EIGEN3
 )
 
@@ -85,6 +85,31 @@ endif()
 install(TARGETS coactive_weight_store
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+# ---------------------------------------------------------------------------------------------------------------
+# learner_node: the service core (ROS-free: validation, ranking, TPP feedback into the store), its ROS glue
+# (parameters, msg conversion) and the node main.
+add_library(coactive_learner_service src/learner_service.cpp)
+target_link_libraries(coactive_learner_service PUBLIC coactive_learner coactive_weight_store)
+add_library(coactive_learner_ros src/ros/learner_ros.cpp)
+target_include_directories(coactive_learner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(coactive_learner_ros PUBLIC coactive_learner_service ${catkin_LIBRARIES})
+add_dependencies(coactive_learner_ros ${catkin_EXPORTED_TARGETS})
+add_executable(learner_node src/nodes/learner_node.cpp)
+target_link_libraries(learner_node coactive_learner_ros)
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_learner_service test/test_learner_service.cpp)
+  target_link_libraries(test_learner_service coactive_learner_service coactive_learner_synthetic GTest::gtest_main)
+endif()
+if(TARGET benchmark::benchmark)
+  add_executable(bench_rank_service bench/bench_rank_service.cpp)
+  target_link_libraries(bench_rank_service coactive_learner_ros coactive_learner_synthetic benchmark::benchmark)
+  add_dependencies(bench_rank_service learner_node)
+endif()
+install(TARGETS coactive_learner_service coactive_learner_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS learner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS coactive_learner
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -10,6 +10,8 @@
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>coactive_planner</depend>
+  <depend>coactive_msgs</depend>
+  <depend>roscpp</depend>
   <depend>eigen</depend>
   <depend>fcl</depend>
   <depend>dlib</depend>

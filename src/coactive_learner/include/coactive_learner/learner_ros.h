@@ -1,0 +1,60 @@
+#pragma once
+// ROS glue of learner_node: the node's settings from private parameters, and the six services as thin wrappers
+// that check request sizes, convert coactive_msgs to core types, call LearnerService and fill the status.
+//
+// Threading: the callbacks are re-entrant; the node runs them on an AsyncSpinner with several threads.
+
+#include <coactive_msgs/GetWeights.h>
+#include <coactive_msgs/RankTrajectories.h>
+#include <coactive_msgs/ResetWeights.h>
+#include <coactive_msgs/RollbackWeights.h>
+#include <coactive_msgs/SetWeights.h>
+#include <coactive_msgs/SubmitFeedback.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coactive_learner/learner_service.h"
+
+namespace coactive {
+
+/// Everything learner_node reads at start.
+struct LearnerNodeSettings {
+  std::string store_dir;             ///< empty = defaultStoreDirectory()
+  int threads = 4;                   ///< AsyncSpinner threads
+  std::size_t snapshot_every = 100;  ///< WeightStoreSettings::snapshot_every
+  LearnerServiceSettings service;
+};
+
+/// $ROS_HOME/coactive_learner, else $HOME/.ros/coactive_learner.
+std::string defaultStoreDirectory();
+
+/// Reads the private parameters of names.h; a missing one keeps its default, a wrong type or range is
+/// kInvalidArgument naming the resolved key.
+Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& private_nh);
+
+/// Advertises the services on `private_nh` for as long as it lives.
+class LearnerRos {
+ public:
+  LearnerRos(ros::NodeHandle private_nh, std::shared_ptr<LearnerService> service);
+
+  bool rank(coactive_msgs::RankTrajectories::Request& req, coactive_msgs::RankTrajectories::Response& res);
+  bool feedback(coactive_msgs::SubmitFeedback::Request& req, coactive_msgs::SubmitFeedback::Response& res);
+  bool getWeights(coactive_msgs::GetWeights::Request& req, coactive_msgs::GetWeights::Response& res);
+  bool setWeights(coactive_msgs::SetWeights::Request& req, coactive_msgs::SetWeights::Response& res);
+  bool resetWeights(coactive_msgs::ResetWeights::Request& req, coactive_msgs::ResetWeights::Response& res);
+  bool rollbackWeights(coactive_msgs::RollbackWeights::Request& req, coactive_msgs::RollbackWeights::Response& res);
+
+ private:
+  /// Size caps checked on the message before anything is converted.
+  Status checkSceneSize(const coactive_msgs::Scene& scene) const;
+  Status checkTrajectorySize(const coactive_msgs::Trajectory& trajectory, const std::string& field) const;
+
+  ros::NodeHandle nh_;
+  std::shared_ptr<LearnerService> service_;
+  std::vector<ros::ServiceServer> servers_;
+};
+
+}  // namespace coactive

@@ -1,0 +1,95 @@
+#pragma once
+// What learner_node serves, without ROS: ranking candidate trajectories with a profile's current weights, learning
+// from one correction with the Trajectory Preference Perceptron, and reading / setting / resetting / rolling back
+// weights, every request validated at this boundary (sizes, finite numbers, scene identity) with a status naming
+// the field at fault. Weights live in a WeightStore, so an accepted feedback is durable before it is answered.
+//
+// Threading: every method may be called from several threads at once. Ranking reads the store's in-memory state
+// only; feature extraction uses one FeatureExtractor per concurrent call (a pool); writes are serialised by the
+// store.
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "coactive_learner/features.h"
+#include "coactive_learner/ranker.h"
+#include "coactive_learner/weight_store.h"
+#include "coactive_planner/scene.h"
+#include "coactive_planner/status.h"
+#include "coactive_planner/trajectory.h"
+
+namespace coactive {
+
+/// Request caps and feature settings of the service.
+struct LearnerServiceSettings {
+  std::size_t max_trajectories = 1000;  ///< candidates per rank request
+  std::size_t max_waypoints = 1000;     ///< waypoints per trajectory
+  std::size_t max_objects = 200;        ///< scene objects
+  std::size_t max_joints = 32;          ///< joints of the chain
+  /// rad: a trajectory's first configuration must match the scene's start within this (same task).
+  double start_tolerance = 1e-3;
+  std::uint64_t tie_seed = 0;  ///< seeds the fixed order that breaks ties between equal scores
+  FeatureSettings features;
+
+  /// kInvalidArgument naming the field.
+  Status validate() const;
+};
+
+/// One ranked request.
+struct RankResult {
+  std::vector<std::uint32_t> order;  ///< indices into the request's trajectories, best first
+  Eigen::VectorXd scores;            ///< per trajectory, request order
+  ScoreBreakdown breakdown;          ///< per trajectory, columns in FeatureGroup order
+  std::uint64_t weight_version = 0;  ///< 0 for a profile without weights (all zero)
+  FeatureMatrix features;            ///< filled only when asked for
+};
+
+class LearnerService {
+ public:
+  /// `store` must have been opened with dim_object = kObjectObjectDim and dim_environment = kEnvironmentDim.
+  /// Throws std::invalid_argument if it was not or the settings are invalid (a programming error).
+  LearnerService(std::shared_ptr<WeightStore> store, LearnerServiceSettings settings);
+
+  const LearnerServiceSettings& settings() const { return settings_; }
+  WeightStore& store() { return *store_; }
+
+  /// Scores and orders `trajectories` (1..max_trajectories, all for `scene`, one waypoint count) with the profile's
+  /// latest weights; an unknown profile ranks with zero weights, so the order is the seeded tie order.
+  Result<RankResult> rank(const std::string& profile, const Scene& scene, const std::vector<Trajectory>& trajectories,
+                          bool with_features);
+
+  /// TPP step w += phi(better) - phi(shown), journaled durably with `payload` before it returns. `type` is the
+  /// SubmitFeedback constant (0 RERANK, 1 ZERO_G, 2 INTERACTIVE). Both trajectories must be for `scene` (scene id,
+  /// joint names and start configuration), have the same waypoint count, and differ.
+  Result<WeightStore::VersionPtr> feedback(const std::string& profile, const Scene& scene, const Trajectory& shown,
+                                           const Trajectory& better, std::uint8_t type, const std::string& payload);
+
+  /// A version of a profile's weights (`latest` ignores `version`); kUnknownProfile / kUnknownVersion.
+  Result<WeightStore::VersionPtr> weights(const std::string& profile, std::uint64_t version, bool latest) const;
+  Result<WeightStore::VersionPtr> setWeights(const std::string& profile, const std::vector<double>& object_object,
+                                             const std::vector<double>& environment);
+  Result<WeightStore::VersionPtr> resetWeights(const std::string& profile);
+  Result<WeightStore::VersionPtr> rollbackWeights(const std::string& profile, std::uint64_t version);
+
+  /// The checks rank() and feedback() apply, public for the glue and tests.
+  Status validateScene(const Scene& scene) const;
+  /// `field` names the trajectory in messages, e.g. "trajectories[3]" or "better".
+  Status validateTrajectory(const Scene& scene, const Trajectory& trajectory, const std::string& field) const;
+
+ private:
+  /// Borrows a FeatureExtractor from the pool for one call.
+  class ExtractorLease;
+
+  std::unique_ptr<FeatureExtractor> takeExtractor();
+  void returnExtractor(std::unique_ptr<FeatureExtractor> extractor);
+
+  std::shared_ptr<WeightStore> store_;
+  const LearnerServiceSettings settings_;
+  std::mutex pool_mutex_;
+  std::vector<std::unique_ptr<FeatureExtractor>> pool_;
+};
+
+}  // namespace coactive

@@ -1,0 +1,32 @@
+#pragma once
+// Service and parameter names of the learner node (relative; the services are advertised on the node's private
+// handle, so with the default node name they are /coactive_learner/rank etc.).
+
+namespace coactive {
+namespace learner_names {
+
+constexpr char kNodeName[] = "coactive_learner";
+constexpr char kRankService[] = "rank";                         ///< coactive_msgs/RankTrajectories
+constexpr char kFeedbackService[] = "feedback";                 ///< coactive_msgs/SubmitFeedback
+constexpr char kGetWeightsService[] = "get_weights";            ///< coactive_msgs/GetWeights
+constexpr char kSetWeightsService[] = "set_weights";            ///< coactive_msgs/SetWeights
+constexpr char kResetWeightsService[] = "reset_weights";        ///< coactive_msgs/ResetWeights
+constexpr char kRollbackWeightsService[] = "rollback_weights";  ///< coactive_msgs/RollbackWeights
+
+// Private parameters (all optional; checked at start, a wrong type or range stops the node naming the key).
+constexpr char kStoreDirParam[] = "store_dir";                  ///< string; default $ROS_HOME/coactive_learner
+constexpr char kThreadsParam[] = "threads";                     ///< int 1..64, AsyncSpinner threads (default 4)
+constexpr char kMaxTrajectoriesParam[] = "max_trajectories";    ///< int >= 1, candidates per rank call
+constexpr char kMaxWaypointsParam[] = "max_waypoints";          ///< int >= 2, waypoints per trajectory
+constexpr char kMaxObjectsParam[] = "max_objects";              ///< int >= 0, scene objects
+constexpr char kMaxJointsParam[] = "max_joints";                ///< int >= 1, joints of the chain
+constexpr char kStartToleranceParam[] = "start_tolerance";      ///< double > 0, rad: trajectory start vs scene start
+constexpr char kSnapshotEveryParam[] = "snapshot_every";        ///< int >= 0, store records between snapshots
+constexpr char kTieSeedParam[] = "tie_seed";                    ///< int >= 0, seed of the tie-break order
+constexpr char kFeatureWaypointsParam[] = "feature_waypoints";  ///< int, N of the features (multiple of 3, >= 6)
+constexpr char kTauParam[] = "tau";                             ///< double > 0, m: phi_O proximity threshold
+/// bool; true = the straightforward reference feature code (for benchmarks only; same features, slower).
+constexpr char kReferenceFeaturesParam[] = "reference_features";
+
+}  // namespace learner_names
+}  // namespace coactive

@@ -1,0 +1,36 @@
+// learner_node: ranks trajectories and learns from corrections (services in coactive_learner/names.h).
+#include <ros/ros.h>
+
+#include "coactive_learner/learner_ros.h"
+#include "coactive_learner/names.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, coactive::learner_names::kNodeName);
+  ros::NodeHandle nh("~");
+  coactive::Result<coactive::LearnerNodeSettings> settings = coactive::loadLearnerNodeSettings(nh);
+  if (!settings.ok()) {
+    ROS_FATAL("%s", settings.status().toString().c_str());
+    return 1;
+  }
+  coactive::WeightStoreSettings store_settings;
+  store_settings.dim_object = coactive::kObjectObjectDim;
+  store_settings.dim_environment = coactive::kEnvironmentDim;
+  store_settings.snapshot_every = settings->snapshot_every;
+  auto store = coactive::WeightStore::open(settings->store_dir, store_settings);
+  if (!store.ok()) {
+    ROS_FATAL("weight store %s: %s", settings->store_dir.c_str(), store.status().toString().c_str());
+    return 1;
+  }
+  const coactive::RecoveryReport& report = store.value()->recoveryReport();
+  if (report.clean()) {
+    ROS_INFO("weight store %s: %s", settings->store_dir.c_str(), report.summary().c_str());
+  } else {
+    ROS_WARN("weight store %s: %s", settings->store_dir.c_str(), report.summary().c_str());
+  }
+  auto service = std::make_shared<coactive::LearnerService>(std::move(store).value(), settings->service);
+  coactive::LearnerRos ros_glue(nh, service);
+  ros::AsyncSpinner spinner(settings->threads);
+  spinner.start();
+  ros::waitForShutdown();
+  return 0;
+}

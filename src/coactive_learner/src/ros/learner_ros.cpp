@@ -1,0 +1,311 @@
+#include "coactive_learner/learner_ros.h"
+
+#include <ros/serialization.h>
+#include <xmlrpcpp/XmlRpcValue.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+
+#include "coactive_learner/names.h"
+#include "coactive_planner/conversions.h"
+
+namespace coactive {
+namespace {
+
+constexpr char kLogger[] = "learner";
+using XmlRpc::XmlRpcValue;
+
+static_assert(coactive_msgs::SubmitFeedback::Request::RERANK == static_cast<int>(WeightChange::kRerank), "");
+static_assert(coactive_msgs::SubmitFeedback::Request::ZERO_G == static_cast<int>(WeightChange::kZeroG), "");
+static_assert(coactive_msgs::SubmitFeedback::Request::INTERACTIVE == static_cast<int>(WeightChange::kInteractive), "");
+
+Status badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& why) {
+  return Status::error(StatusCode::kInvalidArgument, "parameter " + nh.resolveName(key) + ": " + why);
+}
+
+Status readInt(const ros::NodeHandle& nh, const std::string& key, long long min, long long max, long long* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeInt) return badParam(nh, key, "must be an integer");
+  const long long value = static_cast<int>(v);
+  if (value < min || value > max) {
+    return badParam(nh, key,
+                    std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  *out = value;
+  return Status::success();
+}
+
+Status readDouble(const ros::NodeHandle& nh, const std::string& key, double* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeDouble && v.getType() != XmlRpcValue::TypeInt) {
+    return badParam(nh, key, "must be a number");
+  }
+  const double value = v.getType() == XmlRpcValue::TypeInt ? static_cast<int>(v) : static_cast<double>(v);
+  if (!std::isfinite(value) || value <= 0.0) return badParam(nh, key, "must be finite and positive");
+  *out = value;
+  return Status::success();
+}
+
+Status readBool(const ros::NodeHandle& nh, const std::string& key, bool* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeBoolean) return badParam(nh, key, "must be true or false");
+  *out = static_cast<bool>(v);
+  return Status::success();
+}
+
+Status readString(const ros::NodeHandle& nh, const std::string& key, std::string* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeString) return badParam(nh, key, "must be a string");
+  *out = static_cast<std::string>(v);
+  return Status::success();
+}
+
+template <typename Response>
+bool reply(Response& res, const Status& status) {
+  res.status = conversions::toMsg(status);
+  return true;
+}
+
+Status sizeError(const std::string& field, std::size_t size, std::size_t cap) {
+  return Status::error(StatusCode::kRequestTooLarge,
+                       field + " has " + std::to_string(size) + " entries, the cap is " + std::to_string(cap));
+}
+
+coactive_msgs::Weights weightsMsg(const std::string& profile, const WeightVersion& v) {
+  coactive_msgs::Weights msg;
+  msg.profile = profile;
+  msg.version = v.version;
+  msg.object_object = v.object;
+  msg.environment = v.environment;
+  return msg;
+}
+
+}  // namespace
+
+std::string defaultStoreDirectory() {
+  const char* ros_home = std::getenv("ROS_HOME");
+  if (ros_home && *ros_home) return std::string(ros_home) + "/coactive_learner";
+  const char* home = std::getenv("HOME");
+  return std::string(home && *home ? home : ".") + "/.ros/coactive_learner";
+}
+
+Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
+  namespace n = learner_names;
+  LearnerNodeSettings s;
+  LearnerServiceSettings& service = s.service;
+  long long threads = s.threads;
+  long long snapshot_every = static_cast<long long>(s.snapshot_every);
+  long long max_trajectories = static_cast<long long>(service.max_trajectories);
+  long long max_waypoints = static_cast<long long>(service.max_waypoints);
+  long long max_objects = static_cast<long long>(service.max_objects);
+  long long max_joints = static_cast<long long>(service.max_joints);
+  long long tie_seed = static_cast<long long>(service.tie_seed);
+  long long feature_waypoints = service.features.num_waypoints;
+  Status status = readString(nh, n::kStoreDirParam, &s.store_dir);
+  if (status.ok()) status = readInt(nh, n::kThreadsParam, 1, 64, &threads);
+  if (status.ok()) status = readInt(nh, n::kSnapshotEveryParam, 0, 1000000, &snapshot_every);
+  if (status.ok()) status = readInt(nh, n::kMaxTrajectoriesParam, 1, 100000, &max_trajectories);
+  if (status.ok()) status = readInt(nh, n::kMaxWaypointsParam, 2, 100000, &max_waypoints);
+  if (status.ok()) status = readInt(nh, n::kMaxObjectsParam, 0, 100000, &max_objects);
+  if (status.ok()) status = readInt(nh, n::kMaxJointsParam, 1, 1000, &max_joints);
+  if (status.ok()) status = readInt(nh, n::kTieSeedParam, 0, 2147483647, &tie_seed);
+  if (status.ok()) status = readInt(nh, n::kFeatureWaypointsParam, 6, 3000, &feature_waypoints);
+  if (status.ok()) status = readDouble(nh, n::kStartToleranceParam, &service.start_tolerance);
+  if (status.ok()) status = readDouble(nh, n::kTauParam, &service.features.tau);
+  if (status.ok()) status = readBool(nh, n::kReferenceFeaturesParam, &service.features.reference);
+  if (!status.ok()) return status;
+  s.threads = static_cast<int>(threads);
+  s.snapshot_every = static_cast<std::size_t>(snapshot_every);
+  service.max_trajectories = static_cast<std::size_t>(max_trajectories);
+  service.max_waypoints = static_cast<std::size_t>(max_waypoints);
+  service.max_objects = static_cast<std::size_t>(max_objects);
+  service.max_joints = static_cast<std::size_t>(max_joints);
+  service.tie_seed = static_cast<std::uint64_t>(tie_seed);
+  service.features.num_waypoints = static_cast<int>(feature_waypoints);
+  if (feature_waypoints % 3 != 0) return badParam(nh, n::kFeatureWaypointsParam, "must be a multiple of 3");
+  if (s.store_dir.empty()) s.store_dir = defaultStoreDirectory();
+  status = service.validate();
+  if (!status.ok()) return status;
+  return s;
+}
+
+LearnerRos::LearnerRos(ros::NodeHandle private_nh, std::shared_ptr<LearnerService> service)
+    : nh_(std::move(private_nh)), service_(std::move(service)) {
+  namespace n = learner_names;
+  servers_.push_back(nh_.advertiseService(n::kRankService, &LearnerRos::rank, this));
+  servers_.push_back(nh_.advertiseService(n::kFeedbackService, &LearnerRos::feedback, this));
+  servers_.push_back(nh_.advertiseService(n::kGetWeightsService, &LearnerRos::getWeights, this));
+  servers_.push_back(nh_.advertiseService(n::kSetWeightsService, &LearnerRos::setWeights, this));
+  servers_.push_back(nh_.advertiseService(n::kResetWeightsService, &LearnerRos::resetWeights, this));
+  servers_.push_back(nh_.advertiseService(n::kRollbackWeightsService, &LearnerRos::rollbackWeights, this));
+}
+
+Status LearnerRos::checkSceneSize(const coactive_msgs::Scene& scene) const {
+  const LearnerServiceSettings& s = service_->settings();
+  if (scene.objects.size() > s.max_objects) return sizeError("scene.objects", scene.objects.size(), s.max_objects);
+  if (scene.joint_names.size() > s.max_joints) {
+    return sizeError("scene.joint_names", scene.joint_names.size(), s.max_joints);
+  }
+  if (scene.start_positions.size() > s.max_joints) {
+    return sizeError("scene.start_positions", scene.start_positions.size(), s.max_joints);
+  }
+  return Status::success();
+}
+
+Status LearnerRos::checkTrajectorySize(const coactive_msgs::Trajectory& t, const std::string& field) const {
+  const LearnerServiceSettings& s = service_->settings();
+  const std::size_t points = t.joint_trajectory.points.size();
+  if (points > s.max_waypoints) return sizeError(field + ".joint_trajectory.points", points, s.max_waypoints);
+  if (t.joint_trajectory.joint_names.size() > s.max_joints) {
+    return sizeError(field + ".joint_trajectory.joint_names", t.joint_trajectory.joint_names.size(), s.max_joints);
+  }
+  for (std::size_t i = 0; i < points; ++i) {
+    if (t.joint_trajectory.points[i].positions.size() > s.max_joints) {
+      return sizeError(field + ".joint_trajectory.points[" + std::to_string(i) + "].positions",
+                       t.joint_trajectory.points[i].positions.size(), s.max_joints);
+    }
+  }
+  return Status::success();
+}
+
+bool LearnerRos::rank(coactive_msgs::RankTrajectories::Request& req, coactive_msgs::RankTrajectories::Response& res) {
+  try {
+    const LearnerServiceSettings& s = service_->settings();
+    if (req.trajectories.size() > s.max_trajectories) {
+      return reply(res, sizeError("trajectories", req.trajectories.size(), s.max_trajectories));
+    }
+    Status status = checkSceneSize(req.scene);
+    for (std::size_t i = 0; status.ok() && i < req.trajectories.size(); ++i) {
+      status = checkTrajectorySize(req.trajectories[i], "trajectories[" + std::to_string(i) + "]");
+    }
+    if (!status.ok()) return reply(res, status);
+    Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+    if (!scene.ok()) return reply(res, scene.status());
+    std::vector<Trajectory> trajectories;
+    trajectories.reserve(req.trajectories.size());
+    for (std::size_t i = 0; i < req.trajectories.size(); ++i) {
+      Result<Trajectory> t = conversions::trajectoryFromMsg(req.trajectories[i]);
+      if (!t.ok()) {
+        Status bad = t.status();
+        bad.message = "trajectories[" + std::to_string(i) + "]: " + bad.message;
+        return reply(res, bad);
+      }
+      trajectories.push_back(std::move(t).value());
+    }
+    Result<RankResult> ranked = service_->rank(req.profile, scene.value(), trajectories, req.return_features);
+    if (!ranked.ok()) return reply(res, ranked.status());
+    const RankResult& r = ranked.value();
+    res.order = r.order;
+    res.scores.assign(r.scores.data(), r.scores.data() + r.scores.size());
+    res.breakdown.resize(static_cast<std::size_t>(r.breakdown.rows()));
+    for (Eigen::Index i = 0; i < r.breakdown.rows(); ++i) {
+      coactive_msgs::FeatureBreakdown& b = res.breakdown[static_cast<std::size_t>(i)];
+      b.object_object = r.breakdown(i, static_cast<int>(FeatureGroup::kObjectObject));
+      b.robot = r.breakdown(i, static_cast<int>(FeatureGroup::kRobot));
+      b.object = r.breakdown(i, static_cast<int>(FeatureGroup::kObject));
+      b.object_env = r.breakdown(i, static_cast<int>(FeatureGroup::kObjectEnv));
+    }
+    res.weight_version = r.weight_version;
+    if (req.return_features) {
+      res.feature_dim = kFeatureDim;
+      res.features.assign(r.features.data(), r.features.data() + r.features.size());
+    }
+    return reply(res, Status::success());
+  } catch (const std::exception& e) {
+    ROS_ERROR_NAMED(kLogger, "rank: unexpected exception: %s", e.what());
+    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
+  }
+}
+
+bool LearnerRos::feedback(coactive_msgs::SubmitFeedback::Request& req, coactive_msgs::SubmitFeedback::Response& res) {
+  try {
+    Status status = checkSceneSize(req.scene);
+    if (status.ok()) status = checkTrajectorySize(req.shown, "shown");
+    if (status.ok()) status = checkTrajectorySize(req.better, "better");
+    if (!status.ok()) return reply(res, status);
+    Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+    if (!scene.ok()) return reply(res, scene.status());
+    Result<Trajectory> shown = conversions::trajectoryFromMsg(req.shown);
+    if (!shown.ok()) return reply(res, Status::error(shown.status().code, "shown: " + shown.status().message));
+    Result<Trajectory> better = conversions::trajectoryFromMsg(req.better);
+    if (!better.ok()) return reply(res, Status::error(better.status().code, "better: " + better.status().message));
+
+    // The journal keeps the whole request (profile, scene, shown, better, type) as its serialized message.
+    std::string payload(ros::serialization::serializationLength(req), '\0');
+    ros::serialization::OStream stream(reinterpret_cast<std::uint8_t*>(&payload[0]),
+                                       static_cast<std::uint32_t>(payload.size()));
+    ros::serialization::serialize(stream, req);
+
+    Result<WeightStore::VersionPtr> version =
+        service_->feedback(req.profile, scene.value(), shown.value(), better.value(), req.type, payload);
+    if (!version.ok()) {
+      if (version.status().code == StatusCode::kStoreError) {
+        ROS_ERROR_NAMED(kLogger, "feedback for %s not stored: %s", req.profile.c_str(),
+                        version.status().message.c_str());
+      }
+      return reply(res, version.status());
+    }
+    res.version = version.value()->version;
+    ROS_DEBUG_NAMED(kLogger, "feedback %s for %s: version %lu", weightChangeName(static_cast<WeightChange>(req.type)),
+                    req.profile.c_str(), static_cast<unsigned long>(res.version));
+    return reply(res, Status::success());
+  } catch (const std::exception& e) {
+    ROS_ERROR_NAMED(kLogger, "feedback: unexpected exception: %s", e.what());
+    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
+  }
+}
+
+bool LearnerRos::getWeights(coactive_msgs::GetWeights::Request& req, coactive_msgs::GetWeights::Response& res) {
+  try {
+    Result<WeightStore::VersionPtr> latest = service_->weights(req.profile, 0, true);
+    if (!latest.ok()) return reply(res, latest.status());
+    res.latest_version = latest.value()->version;
+    Result<WeightStore::VersionPtr> v = service_->weights(req.profile, req.version, req.latest || req.version == 0);
+    if (!v.ok()) return reply(res, v.status());
+    res.weights = weightsMsg(req.profile, *v.value());
+    return reply(res, Status::success());
+  } catch (const std::exception& e) {
+    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
+  }
+}
+
+bool LearnerRos::setWeights(coactive_msgs::SetWeights::Request& req, coactive_msgs::SetWeights::Response& res) {
+  try {
+    Result<WeightStore::VersionPtr> v = service_->setWeights(req.profile, req.object_object, req.environment);
+    if (!v.ok()) return reply(res, v.status());
+    res.version = v.value()->version;
+    return reply(res, Status::success());
+  } catch (const std::exception& e) {
+    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
+  }
+}
+
+bool LearnerRos::resetWeights(coactive_msgs::ResetWeights::Request& req, coactive_msgs::ResetWeights::Response& res) {
+  try {
+    Result<WeightStore::VersionPtr> v = service_->resetWeights(req.profile);
+    if (!v.ok()) return reply(res, v.status());
+    res.version = v.value()->version;
+    return reply(res, Status::success());
+  } catch (const std::exception& e) {
+    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
+  }
+}
+
+bool LearnerRos::rollbackWeights(coactive_msgs::RollbackWeights::Request& req,
+                                 coactive_msgs::RollbackWeights::Response& res) {
+  try {
+    Result<WeightStore::VersionPtr> v = service_->rollbackWeights(req.profile, req.version);
+    if (!v.ok()) return reply(res, v.status());
+    res.version = v.value()->version;
+    return reply(res, Status::success());
+  } catch (const std::exception& e) {
+    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
+  }
+}
+
+}  // namespace coactive

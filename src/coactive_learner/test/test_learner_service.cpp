@@ -1,0 +1,222 @@
+// LearnerService (learner_node's core without ROS): ranking, TPP feedback into the store, and every bad request
+// getting its own status while the weights stay exactly as they were.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "coactive_learner/learner_service.h"
+#include "coactive_learner/store_io.h"
+#include "synthetic.h"
+
+namespace coactive {
+namespace {
+
+namespace fs = std::filesystem;
+
+class LearnerServiceTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "coactive_service_test_XXXXXX").string();
+    dir_ = ::mkdtemp(pattern.data());
+    WeightStoreSettings store_settings;
+    store_settings.dim_object = kObjectObjectDim;
+    store_settings.dim_environment = kEnvironmentDim;
+    auto store = WeightStore::open(dir_, store_settings);
+    ASSERT_TRUE(store.ok()) << store.status().toString();
+    service_ = std::make_unique<LearnerService>(std::move(store).value(), LearnerServiceSettings());
+    scene_ = synthetic::groceryScene(synthetic::Held::kCupOfWater);
+    scene_.id = "test/cup";
+    candidates_ = synthetic::candidates(scene_, 12, 5);
+    for (Trajectory& t : candidates_) {
+      t.scene_id = scene_.id;
+      t.waypoints[0].positions = scene_.start;
+    }
+  }
+  void TearDown() override {
+    service_.reset();
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  /// The current weights of `profile` as one vector (zeros for an unknown profile) and the version.
+  std::pair<Eigen::VectorXd, std::uint64_t> current(const std::string& profile) {
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(kFeatureDim);
+    auto v = service_->weights(profile, 0, true);
+    if (!v.ok()) return {w, 0};
+    for (int i = 0; i < kObjectObjectDim; ++i) w[i] = v.value()->object[i];
+    for (int i = 0; i < kEnvironmentDim; ++i) w[kObjectObjectDim + i] = v.value()->environment[i];
+    return {w, v.value()->version};
+  }
+
+  std::string dir_;
+  std::unique_ptr<LearnerService> service_;
+  Scene scene_;
+  std::vector<Trajectory> candidates_;
+};
+
+TEST_F(LearnerServiceTest, UnknownProfileRanksWithZeroWeightsInTheSeededTieOrder) {
+  auto ranked = service_->rank("nobody", scene_, candidates_, true);
+  ASSERT_TRUE(ranked.ok()) << ranked.status().toString();
+  EXPECT_EQ(ranked->weight_version, 0u);
+  EXPECT_EQ(ranked->scores.cwiseAbs().maxCoeff(), 0.0);
+  std::vector<std::uint32_t> tie = seededTieRank(candidates_.size(), service_->settings().tie_seed);
+  for (std::size_t k = 0; k < ranked->order.size(); ++k) EXPECT_EQ(tie[ranked->order[k]], k);
+  EXPECT_EQ(ranked->features.rows(), static_cast<Eigen::Index>(candidates_.size()));
+  EXPECT_EQ(ranked->features.cols(), kFeatureDim);
+  EXPECT_FALSE(service_->store().latest("nobody").ok()) << "ranking does not create a profile";
+}
+
+TEST_F(LearnerServiceTest, FeedbackAddsTheFeatureDifferenceAndRanksBetterAboveShown) {
+  auto before = service_->rank("alice@baxter", scene_, candidates_, true);
+  ASSERT_TRUE(before.ok());
+  const std::uint32_t shown = before->order[0];
+  const std::uint32_t better = before->order[2];
+  auto v = service_->feedback("alice@baxter", scene_, candidates_[shown], candidates_[better], 0, "payload-bytes");
+  ASSERT_TRUE(v.ok()) << v.status().toString();
+  EXPECT_EQ(v.value()->version, 1u);
+  EXPECT_EQ(v.value()->change, WeightChange::kRerank);
+
+  const Eigen::VectorXd expected = before->features.row(better) - before->features.row(shown);
+  EXPECT_EQ(current("alice@baxter").first, expected) << "w = 0 + phi(better) - phi(shown), exactly";
+
+  auto after = service_->rank("alice@baxter", scene_, candidates_, false);
+  ASSERT_TRUE(after.ok());
+  EXPECT_EQ(after->weight_version, 1u);
+  EXPECT_GT(after->scores[better], after->scores[shown]);
+  const double sum = after->breakdown.row(better).sum();
+  EXPECT_NEAR(sum, after->scores[better], 1e-9 * (1 + std::abs(sum))) << "breakdown adds up to the score";
+  EXPECT_EQ(after->features.size(), 0) << "features only on request";
+
+  ASSERT_TRUE(service_->feedback("alice@baxter", scene_, candidates_[shown], candidates_[better], 1, "").ok());
+  EXPECT_EQ(current("alice@baxter").first, expected + expected);
+}
+
+TEST_F(LearnerServiceTest, FeedbackPayloadIsJournaled) {
+  ASSERT_TRUE(service_->feedback("alice", scene_, candidates_[0], candidates_[1], 2, std::string("\0scene\1", 7)).ok());
+  std::string journal;
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    std::uint64_t first = 0;
+    if (store::parseJournalFileName(entry.path().filename().string(), &first)) journal = entry.path().string();
+  }
+  std::string bytes;
+  ASSERT_TRUE(store::io::readFile(journal, &bytes).ok());
+  auto scan = store::scanJournal(bytes);
+  ASSERT_TRUE(scan.ok());
+  ASSERT_EQ(scan->records.size(), 1u);
+  EXPECT_EQ(scan->records[0].payload, std::string("\0scene\1", 7));
+  EXPECT_EQ(scan->records[0].weights.change, WeightChange::kInteractive);
+}
+
+TEST_F(LearnerServiceTest, BadFeedbackGetsItsOwnStatusAndChangesNothing) {
+  ASSERT_TRUE(service_->feedback("alice", scene_, candidates_[0], candidates_[1], 0, "").ok());
+  const auto before = current("alice");
+
+  Trajectory other_scene = candidates_[1];
+  other_scene.scene_id = "test/other";
+  Trajectory other_start = candidates_[1];
+  other_start.waypoints[0].positions[3] += 0.5;
+  Trajectory shorter = candidates_[1];
+  shorter.waypoints.pop_back();
+  Trajectory nan = candidates_[1];
+  nan.waypoints[4].object.translation().x() = std::nan("");
+  Trajectory renamed = candidates_[1];
+  renamed.joint_names[2] = "elbow";
+  Scene broken = scene_;
+  broken.objects[1].id = broken.objects[2].id;
+  Scene crowded = scene_;
+  crowded.objects.resize(service_->settings().max_objects + 1, scene_.objects[1]);
+
+  struct Case {
+    const char* what;
+    Result<WeightStore::VersionPtr> result;
+    StatusCode code;
+    const char* message_part;
+  };
+  const std::vector<Case> cases = {
+      {"type 3", service_->feedback("alice", scene_, candidates_[0], candidates_[1], 3, ""),
+       StatusCode::kInvalidFeedbackType, "type 3"},
+      {"other scene", service_->feedback("alice", scene_, candidates_[0], other_scene, 0, ""),
+       StatusCode::kSceneMismatch, "better 'candidate_1'.scene_id 'test/other'"},
+      {"other start", service_->feedback("alice", scene_, candidates_[0], other_start, 0, ""),
+       StatusCode::kSceneMismatch, "joint 'j3' differs by 0.5"},
+      {"waypoint count", service_->feedback("alice", scene_, candidates_[0], shorter, 0, ""),
+       StatusCode::kWaypointCountMismatch, "better has 29 waypoints, shown has 30"},
+      {"same", service_->feedback("alice", scene_, candidates_[0], candidates_[0], 0, ""), StatusCode::kSameTrajectory,
+       "identical"},
+      {"NaN", service_->feedback("alice", scene_, candidates_[0], nan, 0, ""), StatusCode::kNonFinite, "waypoint 4"},
+      {"joint names", service_->feedback("alice", scene_, candidates_[0], renamed, 0, ""), StatusCode::kUnknownJoint,
+       "joint_names[2] 'elbow'"},
+      {"profile", service_->feedback("al/ice", scene_, candidates_[0], candidates_[1], 0, ""),
+       StatusCode::kInvalidArgument, "'/'"},
+      {"scene", service_->feedback("alice", broken, candidates_[0], candidates_[1], 0, ""), StatusCode::kDuplicateId,
+       "used twice"},
+      {"oversize", service_->feedback("alice", crowded, candidates_[0], candidates_[1], 0, ""),
+       StatusCode::kRequestTooLarge, "scene.objects"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(c.result.status().code, c.code) << c.what << ": " << c.result.status().toString();
+    EXPECT_NE(c.result.status().message.find(c.message_part), std::string::npos)
+        << c.what << ": " << c.result.status().message;
+  }
+  EXPECT_EQ(current("alice"), before);
+  EXPECT_EQ(service_->store().lastSeq(), 1u);
+}
+
+TEST_F(LearnerServiceTest, BadRankRequestsGetTheirOwnStatus) {
+  std::vector<Trajectory> mixed = candidates_;
+  mixed[3].waypoints.pop_back();
+  std::vector<Trajectory> duplicate = candidates_;
+  duplicate[4].id = duplicate[2].id;
+  std::vector<Trajectory> foreign = candidates_;
+  foreign[5].scene_id = "test/other";
+  std::vector<Trajectory> too_many(service_->settings().max_trajectories + 1, candidates_[0]);
+  EXPECT_EQ(service_->rank("alice", scene_, {}, false).status().code, StatusCode::kCountOutOfRange);
+  EXPECT_EQ(service_->rank("alice", scene_, too_many, false).status().code, StatusCode::kRequestTooLarge);
+  auto r = service_->rank("alice", scene_, mixed, false);
+  EXPECT_EQ(r.status().code, StatusCode::kWaypointCountMismatch);
+  EXPECT_NE(r.status().message.find("trajectories[3]"), std::string::npos) << r.status().message;
+  EXPECT_EQ(service_->rank("alice", scene_, duplicate, false).status().code, StatusCode::kDuplicateId);
+  EXPECT_EQ(service_->rank("alice", scene_, foreign, false).status().code, StatusCode::kSceneMismatch);
+  EXPECT_EQ(service_->rank("", scene_, candidates_, false).status().code, StatusCode::kInvalidArgument);
+}
+
+TEST_F(LearnerServiceTest, WeightServicesCheckTheirArguments) {
+  EXPECT_EQ(service_->weights("alice", 0, true).status().code, StatusCode::kUnknownProfile);
+  EXPECT_EQ(service_->rollbackWeights("alice", 0).status().code, StatusCode::kUnknownProfile);
+  std::vector<double> object(kObjectObjectDim, 0.5);
+  std::vector<double> environment(kEnvironmentDim, -0.5);
+  EXPECT_EQ(service_->setWeights("alice", object, std::vector<double>(74)).status().code,
+            StatusCode::kDimensionMismatch);
+  ASSERT_TRUE(service_->setWeights("alice", object, environment).ok());
+  EXPECT_EQ(service_->rollbackWeights("alice", 2).status().code, StatusCode::kUnknownVersion);
+  ASSERT_TRUE(service_->resetWeights("alice").ok());
+  auto back = service_->rollbackWeights("alice", 1);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back.value()->version, 3u);
+  EXPECT_EQ(service_->weights("alice", 3, false).value()->object, object);
+  EXPECT_EQ(service_->weights("alice", 2, false).value()->object, std::vector<double>(kObjectObjectDim, 0.0));
+}
+
+TEST_F(LearnerServiceTest, ConcurrentRanksDuringFeedbackNeverFail) {
+  std::atomic<int> failures{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 3; ++t) {
+    threads.emplace_back([&] {
+      for (int i = 0; i < 20; ++i) {
+        if (!service_->rank("alice", scene_, candidates_, false).ok()) ++failures;
+      }
+    });
+  }
+  for (int i = 0; i < 10; ++i) {
+    if (!service_->feedback("alice", scene_, candidates_[i % 12], candidates_[(i + 5) % 12], 0, "").ok()) ++failures;
+  }
+  for (auto& thread : threads) thread.join();
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(current("alice").second, 10u);
+}
+
+}  // namespace
+}  // namespace coactive

@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>coactive_tests</name>
+  <version>0.1.0</version>
+  <description>
+    rostest integration tests that span the coactive packages: the learner node killed and restarted while a client
+    streams feedback, concurrent clients, bad input, and the sample - rank - feedback loop with the planner.
+  </description>
+  <maintainer email="dev@coactive.invalid">coactive developers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>roscpp</build_depend>
+  <build_depend>coactive_msgs</build_depend>
+  <build_depend>coactive_planner</build_depend>
+  <build_depend>coactive_learner</build_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>coactive_learner</test_depend>
+</package>
