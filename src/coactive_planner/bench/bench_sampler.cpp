@@ -23,7 +23,7 @@ namespace coactive {
 namespace {
 
 constexpr char kUrdf[] = "urdf/baxter.urdf";
-constexpr char kScene[] = "src/coactive_planner/test/fixtures/baxter_checkout.yaml";
+constexpr char kScene[] = "tasks/grocery/fixture_checkout.yaml";
 constexpr int kCount = 100;
 
 struct Fixture {

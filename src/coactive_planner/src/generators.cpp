@@ -10,6 +10,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kToolStep = 0.02;     ///< m between IK steps along a tool path
 constexpr double kAngleStep = 0.08;    ///< rad between IK steps along a tool path
 constexpr double kMaxJointJump = 0.3;  ///< rad; a larger step between IK solutions means a discontinuity
+constexpr double kPostureGain = 0.05;  ///< fraction of the distance to the preferred posture per IK iteration
 
 double uniform(std::mt19937& rng, double low, double high) {
   return std::uniform_real_distribution<double>(low, high)(rng);
@@ -63,6 +64,7 @@ double surfaceBelow(const Scene& scene, const Eigen::Vector3d& point) {
 /// Poses of the held object between start and goal: lift, via, approach.
 struct ObjectKeyframes {
   std::vector<Eigen::Isometry3d> poses;
+  Eigen::VectorXd posture;  ///< joint configuration the arm's redundancy drifts towards along the path
 };
 
 Eigen::Quaterniond slerp(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b, double t) {
@@ -142,16 +144,20 @@ ObjectKeyframes sampleKeyframes(const PlanningTask& task, ViaOrientation orienta
   const double yaw = uniform(rng, -0.6, 0.6);
   via.linear() =
       (Eigen::AngleAxisd(tilt, axis) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())).toRotationMatrix() * base;
-  return {{lift, via, approach}};
+  // Different postures make the same tool path a different arm motion (elbow high or low, wrist turned).
+  Eigen::VectorXd posture = task.start;
+  for (int i = 0; i < posture.size(); ++i) posture[i] += uniform(rng, -0.8, 0.8);
+  return {{lift, via, approach}, task.model->clampToLimits(posture)};
 }
 
 /// Damped least-squares IK of the held object's pose from `seed`. With `free_yaw` only the object's vertical axis
 /// direction is constrained (its rotation about that axis is free), which leaves the arm two redundant degrees
 /// of freedom along a carry. The null-space motion pulls joints near a limit towards the middle of their range
-/// (RobotModel::inverseKinematics has no such term, and a long tool path would otherwise run into a limit).
+/// (RobotModel::inverseKinematics has no such term, and a long tool path would otherwise run into a limit) and,
+/// when given, the whole arm towards `posture`.
 std::optional<Eigen::VectorXd> trackObject(const RobotModel& model, const Eigen::Isometry3d& grasp,
                                            const Eigen::Isometry3d& target, bool free_yaw, const Eigen::VectorXd& seed,
-                                           const IkSettings& settings) {
+                                           const IkSettings& settings, const Eigen::VectorXd* posture = nullptr) {
   const int dof = model.dof();
   Eigen::VectorXd middle(dof);
   Eigen::VectorXd half_range(dof);
@@ -192,7 +198,8 @@ std::optional<Eigen::VectorXd> trackObject(const RobotModel& model, const Eigen:
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(jjt);
     Eigen::VectorXd step = jacobian.transpose() * solver.solve(error);
     const Eigen::VectorXd offset = (q - middle).cwiseQuotient(half_range);  // -1 .. 1 between the limits
-    const Eigen::VectorXd centering = -0.2 * offset.cwiseAbs2().cwiseProduct(q - middle);
+    Eigen::VectorXd centering = -0.2 * offset.cwiseAbs2().cwiseProduct(q - middle);
+    if (posture) centering -= kPostureGain * (q - *posture);
     step += centering - jacobian.transpose() * solver.solve(jacobian * centering);
     const double largest = step.cwiseAbs().maxCoeff();
     if (largest > 0.2) step *= 0.2 / largest;
@@ -205,7 +212,8 @@ std::optional<Eigen::VectorXd> trackObject(const RobotModel& model, const Eigen:
 /// by the previous step, so the object does what the keyframes say in between. Up to the last keyframe only the
 /// object's axis direction is followed (yaw free); the final segment to the goal follows the full pose, starting
 /// from the orientation actually reached.
-std::optional<JointPath> followObjectPoses(const PlanningTask& task, const std::vector<Eigen::Isometry3d>& poses) {
+std::optional<JointPath> followObjectPoses(const PlanningTask& task, const std::vector<Eigen::Isometry3d>& poses,
+                                           const Eigen::VectorXd& posture) {
   const RobotModel& model = *task.model;
   const Eigen::Isometry3d& grasp = task.scene->held.grasp;
   JointPath path{task.start};
@@ -233,7 +241,7 @@ std::optional<JointPath> followObjectPoses(const PlanningTask& task, const std::
       object.linear() = from.slerp(t, to).toRotationMatrix();
       const bool final_step = last_segment && i == steps;
       const std::optional<Eigen::VectorXd> solution =
-          trackObject(model, grasp, object, !last_segment, q, final_step ? final_ik : task.path_ik);
+          trackObject(model, grasp, object, !last_segment, q, final_step ? final_ik : task.path_ik, &posture);
       if (!solution) return std::nullopt;
       if ((*solution - q).cwiseAbs().maxCoeff() > kMaxJointJump) return std::nullopt;
       q = *solution;
@@ -286,7 +294,7 @@ class ViaPoseGenerator : public TrajectoryGenerator {
   std::optional<JointPath> generate(const PlanningTask& task, GeneratorWorkspace& /*workspace*/,
                                     std::mt19937& rng) const override {
     const ObjectKeyframes keyframes = sampleKeyframes(task, orientation_, rng);
-    return followObjectPoses(task, keyframes.poses);
+    return followObjectPoses(task, keyframes.poses, keyframes.posture);
   }
 
  private:
@@ -303,7 +311,7 @@ class ViaRrtGenerator : public TrajectoryGenerator {
     IkSettings ik = task.goal_ik;
     ik.max_iterations = std::max(ik.max_iterations, 300);
     const std::optional<Eigen::VectorXd> via =
-        trackObject(*task.model, task.scene->held.grasp, keyframes.poses[1], true, task.start, ik);
+        trackObject(*task.model, task.scene->held.grasp, keyframes.poses[1], true, task.start, ik, &keyframes.posture);
     if (!via || workspace.world.inCollision(*via)) return std::nullopt;
     const JointPlanSettings settings = planSettings(task, OmplPlannerType::kRRTConnect);
     std::optional<JointPath> first =

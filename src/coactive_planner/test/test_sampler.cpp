@@ -104,7 +104,8 @@ TEST_F(SamplerTest, SameSeedGivesTheSameSetOnAnyThreadCount) {
 }
 
 TEST_F(SamplerTest, GroceryCheckoutHoldsUprightAndTiltedCandidates) {
-  const SampleResult result = sample(100, 1);
+  const Scene grocery = test::loadScene(test::repoPath("tasks/grocery/fixture_checkout.yaml"));
+  const SampleResult result = sample(100, 1, nullptr, &grocery);
   ASSERT_TRUE(result.status.ok()) << result.status.toString();
   ASSERT_EQ(result.trajectories.size(), 100u);
   int upright = 0;
@@ -119,6 +120,29 @@ TEST_F(SamplerTest, GroceryCheckoutHoldsUprightAndTiltedCandidates) {
   std::set<std::string> generators;
   for (const Trajectory& trajectory : result.trajectories) generators.insert(trajectory.generator);
   EXPECT_GE(generators.size(), 4u);
+}
+
+TEST(SamplerPr2Test, KitchenFixtureGivesValidTrajectories) {
+  const Result<RobotModel> model =
+      RobotModel::fromUrdfFile(test::repoPath("urdf/pr2.urdf"), "base_link", "r_gripper_tool_frame");
+  ASSERT_TRUE(model.ok()) << model.status().toString();
+  const Planner planner = test::makePlanner(model.value());
+  const Scene kitchen = test::loadScene(test::repoPath("tasks/household/fixture_kitchen.yaml"));
+  SampleRequest request;
+  request.count = 30;
+  request.seed = 2;
+  request.time_budget = 120.0;
+  const SampleResult result = planner.sample(kitchen, request);
+  ASSERT_TRUE(result.status.ok()) << result.status.toString();
+  ASSERT_EQ(result.trajectories.size(), 30u);
+  CollisionWorld world(model.value(), planner.sharedDisabledPairs(), kitchen);
+  int upright = 0;
+  for (const Trajectory& trajectory : result.trajectories) {
+    const PathCheck check = checkTrajectory(world, trajectory, planner.settings().sampler.resolution);
+    EXPECT_TRUE(check.ok()) << trajectory.id << ": " << check.message;
+    upright += test::maxTilt(trajectory) < test::degrees(15.0) ? 1 : 0;
+  }
+  EXPECT_GE(upright, 3);
 }
 
 TEST_F(SamplerTest, HonoursTheWaypointCount) {
