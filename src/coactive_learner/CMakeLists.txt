@@ -12,6 +12,7 @@ find_package(catkin REQUIRED COMPONENTS coactive_planner coactive_msgs roscpp)
 find_package(Eigen3 REQUIRED)
 find_package(fcl REQUIRED)
 find_package(dlib REQUIRED)
+find_package(Threads REQUIRED)
 
 # The core links the planner's ROS-free scene library only, never coactive_planner_ros. Inside one catkin_make
 # tree it is a target; in an isolated build it is the library file catkin found.
@@ -43,7 +44,7 @@ add_library(coactive_learner
   src/svm_rankers.cpp
 )
 target_include_directories(coactive_learner PUBLIC include ${coactive_planner_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(coactive_learner PUBLIC ${COACTIVE_SCENE_LIBRARY} PRIVATE fcl dlib::dlib)
+target_link_libraries(coactive_learner PUBLIC ${COACTIVE_SCENE_LIBRARY} PRIVATE fcl dlib::dlib Threads::Threads)
 
 # Synthetic scenes, trajectories and a hidden preference for the tests and the benchmarks (not installed).
 add_library(coactive_learner_synthetic STATIC test/support/synthetic.cpp)

@@ -1,5 +1,6 @@
 // Learner benchmarks, each beside a straightforward reference in the same run (SPEC section 7):
-//  - features for 100 trajectories (target <= 10 ms, far 3 ms) vs FCL for every pair without culling + naive DFT;
+//  - features for 100 trajectories (target <= 10 ms, far 3 ms), on one thread and split over two, vs FCL for every
+//    pair without culling + naive DFT;
 //  - ranking 1000 featurised trajectories (target <= 0.2 ms) vs per-trajectory dot products into a vector of pairs
 //    and std::sort with a comparator that looks the tie rank up in a std::map.
 // Scene: tasks/grocery/fixture_checkout.yaml when run from the repository root and the file exists, else the
@@ -40,7 +41,7 @@ const std::vector<Trajectory>& trajectories(int count) {
   return it->second;
 }
 
-void features(benchmark::State& state, bool reference) {
+void features(benchmark::State& state, bool reference, int threads) {
   FeatureSettings settings;
   settings.reference = reference;
   FeatureExtractor extractor(settings);
@@ -48,7 +49,7 @@ void features(benchmark::State& state, bool reference) {
   FeatureMatrix out;
   for (auto _ : state) {
     Result<std::shared_ptr<const PreparedScene>> prepared = PreparedScene::make(benchScene());
-    const Status status = extractor.computeAll(*prepared.value(), candidates, &out);
+    const Status status = extractor.computeAll(*prepared.value(), candidates, &out, threads);
     if (!status.ok()) state.SkipWithError(status.message.c_str());
     benchmark::DoNotOptimize(out.data());
   }
@@ -56,9 +57,11 @@ void features(benchmark::State& state, bool reference) {
   state.SetLabel(benchScene().id + ", " + std::to_string(benchScene().objects.size()) + " objects");
 }
 
-void BM_Features100(benchmark::State& state) { features(state, false); }
-void BM_Features100_Reference(benchmark::State& state) { features(state, true); }
+void BM_Features100(benchmark::State& state) { features(state, false, 1); }
+void BM_Features100_TwoThreads(benchmark::State& state) { features(state, false, 2); }
+void BM_Features100_Reference(benchmark::State& state) { features(state, true, 1); }
 BENCHMARK(BM_Features100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Features100_TwoThreads)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Features100_Reference)->Unit(benchmark::kMillisecond);
 
 struct RankFixture {

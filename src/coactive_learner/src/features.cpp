@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 namespace coactive {
 namespace {
@@ -99,15 +100,38 @@ Result<Eigen::VectorXd> FeatureExtractor::compute(const Scene& scene, const Traj
   return features;
 }
 
-Status FeatureExtractor::computeAll(const PreparedScene& scene, const std::vector<Trajectory>& trajectories,
-                                    FeatureMatrix* out) {
-  out->resize(static_cast<Eigen::Index>(trajectories.size()), kFeatureDim);
-  for (std::size_t i = 0; i < trajectories.size(); ++i) {
+Status FeatureExtractor::computeRange(const PreparedScene& scene, const std::vector<Trajectory>& trajectories,
+                                      std::size_t begin, std::size_t end, FeatureMatrix* out) {
+  for (std::size_t i = begin; i < end; ++i) {
     Status status = compute(scene, trajectories[i], out->row(static_cast<Eigen::Index>(i)).transpose());
     if (!status.ok()) {
       status.message = "trajectories[" + std::to_string(i) + "]: " + status.message;
       return status;
     }
+  }
+  return Status::success();
+}
+
+Status FeatureExtractor::computeAll(const PreparedScene& scene, const std::vector<Trajectory>& trajectories,
+                                    FeatureMatrix* out, int threads) {
+  const std::size_t n = trajectories.size();
+  out->resize(static_cast<Eigen::Index>(n), kFeatureDim);
+  const std::size_t wanted = threads < 1 ? 1 : static_cast<std::size_t>(threads);
+  const std::size_t chunks = std::min(wanted, std::max<std::size_t>(n, 1));
+  if (chunks == 1) return computeRange(scene, trajectories, 0, n, out);
+  std::vector<Status> results(chunks);
+  std::vector<std::thread> workers;
+  auto bounds = [&](std::size_t c) { return std::make_pair(c * n / chunks, (c + 1) * n / chunks); };
+  for (std::size_t c = 1; c < chunks; ++c) {
+    workers.emplace_back([&, c] {
+      FeatureExtractor worker(settings_);
+      results[c] = worker.computeRange(scene, trajectories, bounds(c).first, bounds(c).second, out);
+    });
+  }
+  results[0] = computeRange(scene, trajectories, bounds(0).first, bounds(0).second, out);
+  for (std::thread& worker : workers) worker.join();
+  for (const Status& status : results) {
+    if (!status.ok()) return status;
   }
   return Status::success();
 }

@@ -326,6 +326,22 @@ TEST(DegenerateInput, UnusableTrajectoriesAreRejectedWithTheirWaypoint) {
   EXPECT_EQ(phi.status().code, StatusCode::kInvalidShape);
 }
 
+TEST(ComputeAll, TwoThreadsGiveTheSameRowsAndNameTheFailingTrajectory) {
+  const Scene scene = synthetic::groceryScene(synthetic::Held::kCupOfWater, 2);
+  std::vector<Trajectory> trajectories = synthetic::candidates(scene, 25, 4);
+  Result<std::shared_ptr<const PreparedScene>> prepared = PreparedScene::make(scene);
+  ASSERT_TRUE(prepared.ok());
+  FeatureExtractor extractor;
+  FeatureMatrix one, two;
+  ASSERT_TRUE(extractor.computeAll(*prepared.value(), trajectories, &one).ok());
+  ASSERT_TRUE(extractor.computeAll(*prepared.value(), trajectories, &two, 2).ok());
+  EXPECT_EQ(one, two);
+  trajectories[20].waypoints[3].object.translation().x() = std::nan("");
+  const Status status = extractor.computeAll(*prepared.value(), trajectories, &two, 2);
+  EXPECT_EQ(status.code, StatusCode::kNonFinite);
+  EXPECT_NE(status.message.find("trajectories[20]"), std::string::npos) << status.message;
+}
+
 TEST(Reference, FastFeaturesMatchTheFclAndNaiveDftReference) {
   FeatureSettings reference_settings;
   reference_settings.reference = true;

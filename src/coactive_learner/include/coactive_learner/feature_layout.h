@@ -6,8 +6,13 @@
 //   p  attribute of the scene object o_k        (heavy 0, fragile 1, sharp 2, hot 3, liquid 4, electronic 5, human 6)
 //   q  attribute of the held object             (same order)
 //   e  edge feature: 0 proximity x, 1 proximity y, 2 proximity z, 3 below
-//   Block (p, q) = (1/N) sum over edges (j, k) of l_k^p * l_obj^q * phi_oo(j, k), with l in {0, 1} the attribute
-//   indicators. Example: a liquid held over an electronic object sets index (5 * 7 + 4) * 4 + 3 = 159.
+//   Block (p, q) = (1/N) sum over edges (j, k) of l_k^p * l_obj^q * phi_oo(j, k): p and q run over the M = 7
+//   attributes, l_k^p in {0, 1} says whether o_k has attribute p and l_obj^q whether the held object has q, and
+//   phi_oo(j, k) = [proximity x, proximity y, proximity z, below] is the edge's 4-vector, stored contiguously in
+//   the block. So 7 x 7 blocks of 4 = 196 (NIPS 2013's w_pq in R^4 per attribute pair); the {0, 1} is the range of
+//   the indicators, not of p and q. An object with two attributes adds its edges to two blocks, a held object
+//   with two attributes likewise; objects or held objects without attributes add nothing.
+//   Example: a liquid held over an electronic object sets index (5 * 7 + 4) * 4 + 3 = 159.
 //
 // phi_robot, indices [196, 223): 196 + 9 * t + i for third t in {0, 1, 2} and
 //   i: 0 wrist max r, 1 wrist max theta, 2 wrist max z, 3 elbow min r, 4 elbow min theta, 5 elbow min z,

@@ -10,8 +10,12 @@
 //  - The held object's "vertical axis" is its local z axis (a cylinder's axis); its deviation at waypoint j is the
 //    angle between that axis and the same axis at the scene's goal pose.
 //  - Distances are between the held object's shape at the waypoint's object pose and each scene object's shape
-//    (distance.h: exact closed forms, FCL for the rest), 0 when they touch or overlap; d is the vector from the
-//    held object's closest point to the scene object's.
+//    (distance.h: exact closed forms, FCL's GJK for the rest), 0 when they touch or overlap; d is the vector from
+//    the held object's closest point to the scene object's. Pairs that a lower bound (bounding spheres, then the
+//    enclosing vertical prisms) proves too far to change any feature are skipped.
+//  - phi_O edge features per (waypoint j, object k) on an edge: max(0, tau - |d_a|) / tau for a = x, y, z and 1
+//    for "below". On an edge that exists only because o_k is below (distance >= tau), the x and y proximities are
+//    still computed from d and are 1 when o_k is straight below (d is then vertical).
 //  - "o_k lies below the held object": the vertical line through the held object's centre meets o_k, and the
 //    highest such point is at or below the held object's lowest point (+1e-6 m).
 //  - Vertical distance (to the nearest surface below): the held object's lowest z minus the highest of those
@@ -24,9 +28,12 @@
 //  - phi_robot: wrist and elbow minus shoulder in cylindrical coordinates about the scene frame's vertical through
 //    the shoulder: r = |(dx, dy)|, theta = atan2(dy, dx) in (-pi, pi], z = dz. Ties take the first waypoint.
 //  - Spectra and the spectrogram (3 windows = the thirds, 2 bands): spectrum.h.
-//  - An object's attributes are its attribute set, plus `human` when is_human is set.
+//  - An object's attributes are its attribute set, plus `human` when is_human is set. Tables take part in phi_O
+//    like any object (a glass table is fragile) and in "below", but not in the horizontal distance.
 //
-// Scaling to order 1 (fixed constants below; every feature ends up within about [-1, 1] or [0, a few]):
+// Scaling to order 1 (fixed constants below). Typical values lie within [-1, 1] or [0, a few]; band powers are
+// quadratic in amplitude and so heavy-tailed (the vertical-distance spectrogram, taken of the capped distance in m,
+// reaches tens where the surface below jumps, e.g. over a table's edge):
 //  | feature                                   | raw                | stored                               |
 //  |-------------------------------------------|--------------------|--------------------------------------|
 //  | phi_O proximity x/y/z                     | |d_a| in m          | max(0, tau - |d_a|) / tau, summed/N  |
@@ -125,9 +132,14 @@ class FeatureExtractor {
   /// Convenience for one trajectory (prepares the scene each call).
   Result<Eigen::VectorXd> compute(const Scene& scene, const Trajectory& trajectory);
   /// One row per trajectory; the first failure is returned with the trajectory's index in the message.
-  Status computeAll(const PreparedScene& scene, const std::vector<Trajectory>& trajectories, FeatureMatrix* out);
+  /// threads > 1 splits the trajectories into that many contiguous chunks, the first computed by this extractor
+  /// and each other by a worker thread with its own extractor; the rows are the same as with one thread.
+  Status computeAll(const PreparedScene& scene, const std::vector<Trajectory>& trajectories, FeatureMatrix* out,
+                    int threads = 1);
 
  private:
+  Status computeRange(const PreparedScene& scene, const std::vector<Trajectory>& trajectories, std::size_t begin,
+                      std::size_t end, FeatureMatrix* out);
   void resample(const Trajectory& trajectory);
   void objectFeatures(const PreparedScene& scene, Eigen::Ref<Eigen::VectorXd> out);
   void robotFeatures(Eigen::Ref<Eigen::VectorXd> out) const;
