@@ -9,7 +9,8 @@ void linearBreakdown(const CandidateSet& candidates, const Eigen::VectorXd& w, S
   out->resize(static_cast<Eigen::Index>(candidates.size()), kNumFeatureGroups);
   for (int g = 0; g < kNumFeatureGroups; ++g) {
     const FeatureRange range = featureRange(static_cast<FeatureGroup>(g));
-    out->col(g).noalias() = candidates.features().middleCols(range.offset, range.size) * w.segment(range.offset, range.size);
+    out->col(g).noalias() =
+        candidates.features().middleCols(range.offset, range.size) * w.segment(range.offset, range.size);
   }
 }
 

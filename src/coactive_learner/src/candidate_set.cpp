@@ -31,9 +31,8 @@ Result<CandidateSet> CandidateSet::build(const Scene& scene, std::vector<Traject
 Result<CandidateSet> CandidateSet::fromFeatures(const Scene& scene, std::vector<Trajectory> trajectories,
                                                 FeatureMatrix features, std::uint64_t tie_seed) {
   if (features.cols() != kFeatureDim) {
-    return Status::error(StatusCode::kDimensionMismatch, "candidate features have " +
-                                                             std::to_string(features.cols()) + " columns, expected " +
-                                                             std::to_string(kFeatureDim));
+    return Status::error(StatusCode::kDimensionMismatch, "candidate features have " + std::to_string(features.cols()) +
+                                                             " columns, expected " + std::to_string(kFeatureDim));
   }
   if (!trajectories.empty() && static_cast<Eigen::Index>(trajectories.size()) != features.rows()) {
     return Status::error(StatusCode::kDimensionMismatch, std::to_string(trajectories.size()) + " trajectories for " +

@@ -144,7 +144,9 @@ void PlacedShape::setPose(const Eigen::Isometry3d& new_pose) {
     case Shape::Type::kCylinder:
       horizontal_radius = 0.5 * shape.dimensions.y() * r.col(2).head<2>().norm() + shape.dimensions.x();
       break;
-    case Shape::Type::kSphere: horizontal_radius = shape.dimensions.x(); break;
+    case Shape::Type::kSphere:
+      horizontal_radius = shape.dimensions.x();
+      break;
   }
   if (shape.type == Shape::Type::kCylinder) {
     if (std::abs(r(2, 2)) >= 1.0 - kVerticalTolerance) {
@@ -179,7 +181,9 @@ void PlacedShape::addGeometry() {
     case Shape::Type::kCylinder:
       geometry = std::make_shared<fcl::Cylinderd>(shape.dimensions.x(), shape.dimensions.y());
       break;
-    case Shape::Type::kSphere: geometry = std::make_shared<fcl::Sphered>(shape.dimensions.x()); break;
+    case Shape::Type::kSphere:
+      geometry = std::make_shared<fcl::Sphered>(shape.dimensions.x());
+      break;
   }
 }
 
@@ -206,7 +210,8 @@ Eigen::Vector3d PlacedShape::verticalSupport(int direction) const {
       if (radial_norm >= kTiny) point += (shape.dimensions.x() / radial_norm) * radial;
       return point;
     }
-    case Shape::Type::kSphere: return c + shape.dimensions.x() * n;
+    case Shape::Type::kSphere:
+      return c + shape.dimensions.x() * n;
   }
   return c;
 }

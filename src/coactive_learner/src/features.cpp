@@ -32,12 +32,14 @@ Cylindrical cylindrical(const Eigen::Vector3d& point, const Eigen::Vector3d& ori
 
 Status FeatureSettings::validate() const {
   if (!std::isfinite(tau) || tau <= 0.0) {
-    return Status::error(StatusCode::kInvalidArgument, "features.tau must be finite and positive, got " +
-                                                           std::to_string(tau));
+    return Status::error(StatusCode::kInvalidArgument,
+                         "features.tau must be finite and positive, got " + std::to_string(tau));
   }
   if (num_waypoints < 6 || num_waypoints % 3 != 0) {
-    return Status::error(StatusCode::kInvalidArgument, "features.num_waypoints must be a multiple of 3 and at least "
-                                                       "6, got " + std::to_string(num_waypoints));
+    return Status::error(StatusCode::kInvalidArgument,
+                         "features.num_waypoints must be a multiple of 3 and at least "
+                         "6, got " +
+                             std::to_string(num_waypoints));
   }
   return Status::success();
 }

@@ -13,8 +13,8 @@ namespace {
 void checkLabels(const std::vector<double>& labels, const char* where) {
   for (std::size_t i = 0; i < labels.size(); ++i) {
     if (!std::isfinite(labels[i]) || labels[i] < 0.0) {
-      throw std::invalid_argument(std::string(where) + ": labels[" + std::to_string(i) + "] = " +
-                                  std::to_string(labels[i]) + " must be finite and non-negative");
+      throw std::invalid_argument(std::string(where) + ": labels[" + std::to_string(i) +
+                                  "] = " + std::to_string(labels[i]) + " must be finite and non-negative");
     }
   }
 }

@@ -61,9 +61,8 @@ void orderByScore(const Eigen::VectorXd& scores, const std::vector<std::uint32_t
     keys[i] = {std::isnan(s) ? -std::numeric_limits<double>::infinity() : s, tie_rank[i],
                static_cast<std::uint32_t>(i)};
   }
-  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return a.score > b.score || (a.score == b.score && a.tie < b.tie);
-  });
+  std::sort(keys.begin(), keys.end(),
+            [](const Key& a, const Key& b) { return a.score > b.score || (a.score == b.score && a.tie < b.tie); });
   order->resize(n);
   for (std::size_t i = 0; i < n; ++i) (*order)[i] = keys[i].index;
 }

@@ -36,9 +36,7 @@ class MmpProblem : public dlib::structural_svm_problem<DlibVector> {
   long get_num_dimensions() const override { return kFeatureDim; }
   long get_num_samples() const override { return static_cast<long>(examples_.size()); }
 
-  void get_truth_joint_feature_vector(long idx, DlibVector& psi) const override {
-    psi = toDlib(examples_[idx].target);
-  }
+  void get_truth_joint_feature_vector(long idx, DlibVector& psi) const override { psi = toDlib(examples_[idx].target); }
 
   // Loss-augmented inference over the candidates and the truth itself (loss 0).
   void separation_oracle(const long idx, const DlibVector& current, double& loss, DlibVector& psi) const override {

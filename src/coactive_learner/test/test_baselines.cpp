@@ -42,8 +42,7 @@ TEST(Geometric, GenerationOrderAndShortestPath) {
   for (std::size_t r = 1; r < order.size(); ++r) {
     EXPECT_LE(objectPathLength(set.trajectories()[order[r - 1]]), objectPathLength(set.trajectories()[order[r]]));
   }
-  const CandidateSet features_only =
-      CandidateSet::fromFeatures(set.scene(), {}, set.features(), set.tieSeed()).value();
+  const CandidateSet features_only = CandidateSet::fromFeatures(set.scene(), {}, set.features(), set.tieSeed()).value();
   EXPECT_EQ(rank(shortest, features_only).order, expected) << "no trajectories: generation order";
 }
 
@@ -53,7 +52,8 @@ TEST(Manual, KeepsACupOfWaterUprightAndAwayFromTheLaptop) {
   ASSERT_NE(laptop, nullptr);
   const Eigen::Vector3d over = laptop->pose.translation() + Eigen::Vector3d(0, 0, 0.25);
   const Eigen::Vector3d beside = over + Eigen::Vector3d(0, 0.6, 0);
-  Trajectory upright_over = synthetic::straightCarry(over - Eigen::Vector3d(0.1, 0, 0), over + Eigen::Vector3d(0.1, 0, 0));
+  Trajectory upright_over =
+      synthetic::straightCarry(over - Eigen::Vector3d(0.1, 0, 0), over + Eigen::Vector3d(0.1, 0, 0));
   Trajectory upright_beside =
       synthetic::straightCarry(beside - Eigen::Vector3d(0.1, 0, 0), beside + Eigen::Vector3d(0.1, 0, 0));
   Trajectory tilted_beside = upright_beside;

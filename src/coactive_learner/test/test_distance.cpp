@@ -66,7 +66,8 @@ TEST(Distance, SphereAgainstTiltedBox) {
   pose.rotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized()));
   const PlacedShape box = PlacedShape::place(Shape::box(0.2, 0.2, 0.2), pose);
   const Eigen::Vector3d face_normal = pose.linear().col(0);
-  const PlacedShape ball = PlacedShape::place(Shape::sphere(0.05), at(0, 0, 0) * Eigen::Translation3d(0.4 * face_normal));
+  const PlacedShape ball =
+      PlacedShape::place(Shape::sphere(0.05), at(0, 0, 0) * Eigen::Translation3d(0.4 * face_normal));
   const auto d = closedFormDistance(ball, box);
   ASSERT_TRUE(d.has_value());
   EXPECT_NEAR(d->distance, 0.4 - 0.1 - 0.05, 1e-12);

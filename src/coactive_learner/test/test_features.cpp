@@ -139,8 +139,8 @@ TEST(ObjectObjectFeatures, PartlyOverTheLaptopCountsOnlyThoseWaypoints) {
 }
 
 TEST(ObjectFeatures, UprightCarryHasCosineOneEverywhere) {
-  const Eigen::VectorXd phi = features(cupScene(), line({0, 0, 0.3}, {0.1, 0, 0.3}, 30, nullptr,
-                                                        [](double u) { return 0.2 * std::sin(M_PI * u); }));
+  const Eigen::VectorXd phi = features(
+      cupScene(), line({0, 0, 0.3}, {0.1, 0, 0.3}, 30, nullptr, [](double u) { return 0.2 * std::sin(M_PI * u); }));
   for (int t = 0; t < 3; ++t) {
     EXPECT_DOUBLE_EQ(phi[objectCosineIndex(t)], 1.0);
     EXPECT_EQ(phi[objectPowerIndex(t, ObjectSignal::kAngle, 0)], 0.0);
@@ -174,8 +174,7 @@ TEST(ObjectFeatures, BobbingPathHasMoreHighBandPowerInZ) {
     EXPECT_GT(high_bobs, 10.0 * high_smooth + 0.01) << "third " << t;
     // About the sinusoid's 0.02^2 / 2 in one of the three high bins.
     EXPECT_NEAR(high_bobs * kPositionPowerScaleHigh, 0.02 * 0.02 / 2 / 3, 0.5 * 0.02 * 0.02 / 2 / 3) << "third " << t;
-    EXPECT_NEAR(bobs[objectPowerIndex(t, ObjectSignal::kX, 1)], smooth[objectPowerIndex(t, ObjectSignal::kX, 1)],
-                1e-12)
+    EXPECT_NEAR(bobs[objectPowerIndex(t, ObjectSignal::kX, 1)], smooth[objectPowerIndex(t, ObjectSignal::kX, 1)], 1e-12)
         << "x is the same straight line";
     EXPECT_LT(smooth[objectPowerIndex(t, ObjectSignal::kX, 0)], 1e-20) << "a straight line in x has no power";
   }
@@ -357,8 +356,7 @@ TEST(Reference, FastFeaturesMatchTheFclAndNaiveDftReference) {
       ASSERT_TRUE(reference.compute(*prepared.value(), t, b).ok());
       Eigen::Index worst = 0;
       const double diff = (a - b).cwiseAbs().maxCoeff(&worst);
-      EXPECT_LT(diff, 2e-3) << scene.id << " " << t.id << " index " << worst << ": " << a[worst] << " vs "
-                            << b[worst];
+      EXPECT_LT(diff, 2e-3) << scene.id << " " << t.id << " index " << worst << ": " << a[worst] << " vs " << b[worst];
     }
   }
 }

@@ -111,8 +111,8 @@ TEST(Ranking, BreakdownSumsToTheScore) {
   ASSERT_EQ(breakdown.rows(), 10);
   EXPECT_TRUE(breakdown.rowwise().sum().isApprox(scores, 1e-12));
   const FeatureRange o = featureRange(FeatureGroup::kObjectObject);
-  EXPECT_NEAR(breakdown(4, 0), set.featureVector(4).segment(o.offset, o.size).dot(tpp.weights().segment(o.offset, o.size)),
-              1e-12);
+  EXPECT_NEAR(breakdown(4, 0),
+              set.featureVector(4).segment(o.offset, o.size).dot(tpp.weights().segment(o.offset, o.size)), 1e-12);
 }
 
 TEST(CandidateSetTest, RejectsWrongFeatureShapes) {
@@ -122,13 +122,15 @@ TEST(CandidateSetTest, RejectsWrongFeatureShapes) {
   FeatureMatrix nan = FeatureMatrix::Zero(2, kFeatureDim);
   nan(1, 5) = std::nan("");
   EXPECT_EQ(CandidateSet::fromFeatures(scene, {}, nan, 1).status().code, StatusCode::kNonFinite);
-  EXPECT_EQ(CandidateSet::fromFeatures(scene, synthetic::candidates(scene, 3, 1), FeatureMatrix::Zero(2, kFeatureDim), 1)
-                .status()
-                .code,
-            StatusCode::kDimensionMismatch);
+  EXPECT_EQ(
+      CandidateSet::fromFeatures(scene, synthetic::candidates(scene, 3, 1), FeatureMatrix::Zero(2, kFeatureDim), 1)
+          .status()
+          .code,
+      StatusCode::kDimensionMismatch);
   Trajectory empty;
   FeatureExtractor extractor;
-  const Result<CandidateSet> bad = CandidateSet::build(scene, {synthetic::candidates(scene, 1, 1)[0], empty}, extractor, 1);
+  const Result<CandidateSet> bad =
+      CandidateSet::build(scene, {synthetic::candidates(scene, 1, 1)[0], empty}, extractor, 1);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message.find("trajectories[1]"), std::string::npos) << bad.status().message;
 }

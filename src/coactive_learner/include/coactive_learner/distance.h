@@ -11,7 +11,6 @@
 // cosine (about 4.5e-5 rad; the footprint error this allows is below 1e-5 m for shapes under 0.2 m).
 
 #include <Eigen/Geometry>
-
 #include <memory>
 #include <optional>
 

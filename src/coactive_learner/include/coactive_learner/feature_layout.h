@@ -101,10 +101,14 @@ struct FeatureRange {
 };
 constexpr FeatureRange featureRange(FeatureGroup group) {
   switch (group) {
-    case FeatureGroup::kObjectObject: return {kObjectObjectOffset, kObjectObjectDim};
-    case FeatureGroup::kRobot: return {kRobotOffset, kRobotDim};
-    case FeatureGroup::kObject: return {kObjectOffset, kObjectDim};
-    case FeatureGroup::kObjectEnv: return {kObjectEnvOffset, kObjectEnvDim};
+    case FeatureGroup::kObjectObject:
+      return {kObjectObjectOffset, kObjectObjectDim};
+    case FeatureGroup::kRobot:
+      return {kRobotOffset, kRobotDim};
+    case FeatureGroup::kObject:
+      return {kObjectOffset, kObjectDim};
+    case FeatureGroup::kObjectEnv:
+      return {kObjectEnvOffset, kObjectEnvDim};
   }
   return {0, 0};
 }

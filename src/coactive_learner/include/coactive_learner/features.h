@@ -47,7 +47,6 @@
 //  | vertical / horizontal / table / goal dist | m                  | min(d, cap) / cap with the caps below |
 
 #include <Eigen/Core>
-
 #include <memory>
 #include <vector>
 
@@ -72,11 +71,11 @@ constexpr double kAnglePowerScaleHigh = 1e-3;     ///< rad^2, phi_obj deviation 
 /// where the surface below changes (an object's top edge, the table's edge), which the position signals never do.
 constexpr double kVerticalPowerScaleLow = 1e-2;
 constexpr double kVerticalPowerScaleHigh = 1e-3;
-constexpr double kVerticalDistanceCap = 1.0;      ///< m
-constexpr double kHorizontalDistanceCap = 0.5;    ///< m
-constexpr double kTableDistanceCap = 1.0;         ///< m
-constexpr double kGoalDistanceCap = 1.5;          ///< m
-constexpr double kBelowTolerance = 1e-6;          ///< m
+constexpr double kVerticalDistanceCap = 1.0;    ///< m
+constexpr double kHorizontalDistanceCap = 0.5;  ///< m
+constexpr double kTableDistanceCap = 1.0;       ///< m
+constexpr double kGoalDistanceCap = 1.5;        ///< m
+constexpr double kBelowTolerance = 1e-6;        ///< m
 
 /// Row-major so that each candidate's feature vector is contiguous.
 using FeatureMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -155,7 +154,7 @@ class FeatureExtractor {
   std::vector<double> vertical_, horizontal_, table_;
   std::vector<Eigen::Vector4d> edge_sums_;
   std::vector<Eigen::Vector3d> guesses_;  // GJK warm starts per object, carried from waypoint to waypoint
-  std::vector<double> cosine_, angle_;  // of the deviation from the goal axis
+  std::vector<double> cosine_, angle_;    // of the deviation from the goal axis
 };
 
 }  // namespace coactive

@@ -2,7 +2,6 @@
 // The extension point for TPP and the baselines: a Ranker scores a candidate set and may learn from preferences.
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <string>
 #include <vector>

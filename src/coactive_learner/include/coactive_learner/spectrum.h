@@ -9,9 +9,8 @@
 // remaining bins floor(K/2)+1..K (n = 10: low {1, 2}, high {3, 4, 5}); each feature is the mean P_k over its
 // band, 0 for an empty band.
 
-#include <unsupported/Eigen/FFT>
-
 #include <complex>
+#include <unsupported/Eigen/FFT>
 #include <vector>
 
 namespace coactive {

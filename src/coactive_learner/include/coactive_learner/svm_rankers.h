@@ -3,7 +3,6 @@
 // treated as optimal) and Oracle-SVM (SVM-rank on expert labels of other tasks).
 
 #include <Eigen/Core>
-
 #include <memory>
 #include <vector>
 
@@ -13,8 +12,8 @@
 namespace coactive {
 
 struct SvmSettings {
-  double c = 1.0;          ///< regularisation: minimise 0.5 |w|^2 + C * risk (the paper picks C in hindsight)
-  double epsilon = 1e-3;   ///< dlib's stopping tolerance on the risk
+  double c = 1.0;         ///< regularisation: minimise 0.5 |w|^2 + C * risk (the paper picks C in hindsight)
+  double epsilon = 1e-3;  ///< dlib's stopping tolerance on the risk
   /// kInvalidArgument naming the field unless both are finite and positive.
   Status validate() const;
 };

@@ -43,9 +43,8 @@ Eigen::Vector3d elbowFor(const Eigen::Vector3d& shoulder, const Eigen::Vector3d&
   Eigen::Vector3d axis = wrist - shoulder;
   const double reach = std::clamp(axis.norm(), 1e-6, kUpperArm + kForearm - 1e-6);
   axis.normalize();
-  const double cos_a = std::clamp((kUpperArm * kUpperArm + reach * reach - kForearm * kForearm) /
-                                      (2.0 * kUpperArm * reach),
-                                  -1.0, 1.0);
+  const double cos_a =
+      std::clamp((kUpperArm * kUpperArm + reach * reach - kForearm * kForearm) / (2.0 * kUpperArm * reach), -1.0, 1.0);
   const double sin_a = std::sqrt(1.0 - cos_a * cos_a);
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ() - axis.z() * axis;
   if (up.norm() < 1e-9) up = Eigen::Vector3d::UnitX();
@@ -134,9 +133,7 @@ Scene groceryScene(Held held, int variant) {
   return scene;
 }
 
-Eigen::Vector3d startPosition(const Scene& scene) {
-  return Eigen::Vector3d(0.4, -0.7, scene.goal.translation().z());
-}
+Eigen::Vector3d startPosition(const Scene& scene) { return Eigen::Vector3d(0.4, -0.7, scene.goal.translation().z()); }
 
 Trajectory straightCarry(const Eigen::Vector3d& from, const Eigen::Vector3d& to, int waypoints) {
   Trajectory trajectory;
@@ -182,9 +179,9 @@ std::vector<Trajectory> candidates(const Scene& scene, int count, std::uint64_t 
       p.z() += bob * std::sin(2.0 * M_PI * bob_cycles * u) * arc;
       const Eigen::Vector3d tilt_direction(std::cos(tilt_axis), std::sin(tilt_axis), 0.0);
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.linear() = (Eigen::AngleAxisd(tilt * arc, tilt_direction) *
-                       Eigen::AngleAxisd(yaw_turn * u, Eigen::Vector3d::UnitZ()))
-                          .toRotationMatrix();
+      pose.linear() =
+          (Eigen::AngleAxisd(tilt * arc, tilt_direction) * Eigen::AngleAxisd(yaw_turn * u, Eigen::Vector3d::UnitZ()))
+              .toRotationMatrix();
       pose.translation() = p;
       const double time = duration * (eased ? u - std::sin(2.0 * M_PI * u) / (2.0 * M_PI) * 0.8 : u);
       trajectory.waypoints.push_back(annotate(time, pose, swivel, static_cast<int>(scene.joint_names.size())));
@@ -238,9 +235,8 @@ double hiddenScore(const Scene& scene, const Trajectory& trajectory) {
 std::vector<double> likertByQuintile(const std::vector<double>& hidden) {
   std::vector<std::size_t> ascending(hidden.size());
   std::iota(ascending.begin(), ascending.end(), 0u);
-  std::stable_sort(ascending.begin(), ascending.end(), [&](std::size_t a, std::size_t b) {
-    return hidden[a] < hidden[b];
-  });
+  std::stable_sort(ascending.begin(), ascending.end(),
+                   [&](std::size_t a, std::size_t b) { return hidden[a] < hidden[b]; });
   std::vector<double> labels(hidden.size());
   for (std::size_t r = 0; r < ascending.size(); ++r) labels[ascending[r]] = 1.0 + (5 * r) / ascending.size();
   return labels;
