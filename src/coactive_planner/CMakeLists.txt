@@ -46,6 +46,12 @@ add_dependencies(coactive_planner_ros ${catkin_EXPORTED_TARGETS})
 add_executable(coactive_make_tasks tools/make_tasks.cpp)
 target_link_libraries(coactive_make_tasks coactive_planner_core yaml-cpp)
 
+# Glue and node: planner_node serves sample_trajectories, complete_trajectory and correct_waypoint.
+add_library(coactive_planner_server src/ros/planner_server.cpp)
+target_link_libraries(coactive_planner_server PUBLIC coactive_planner_ros coactive_planner_core)
+add_executable(planner_node src/nodes/planner_node.cpp)
+target_link_libraries(planner_node coactive_planner_server)
+
 # Benchmark (make bench): bench_sampler lands in devel/lib/coactive_planner/, where scripts/run_benchmarks.sh finds it.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -86,9 +92,29 @@ if(CATKIN_ENABLE_TESTING)
       COACTIVE_PLANNER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
     target_link_libraries(${planner_test} coactive_planner_core GTest::gtest_main)
   endforeach()
+
+  # planner_node through its services (rostest). The .test files find the robots and fixtures relative to their
+  # own location; the same test node runs on the reference Baxter, our Baxter and our PR2.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_planner_services test/planner_reference_baxter.test test/ros/planner_services_test.cpp)
+  add_rostest(test/planner_baxter.test DEPENDENCIES test_planner_services)
+  add_rostest(test/planner_pr2.test DEPENDENCIES test_planner_services)
+  add_rostest_gtest(test_planner_bad_input test/planner_bad_input.test test/ros/planner_bad_input_test.cpp)
+  add_rostest_gtest(test_planner_startup test/planner_startup.test test/ros/planner_startup_test.cpp)
+  target_compile_definitions(test_planner_startup PRIVATE PLANNER_NODE_BINARY="$<TARGET_FILE:planner_node>")
+  foreach(rostest_node test_planner_services test_planner_bad_input test_planner_startup)
+    target_link_libraries(${rostest_node} coactive_planner_ros coactive_planner_core GTest::gtest)
+    add_dependencies(${rostest_node} planner_node)
+  endforeach()
+  # launch/planner.launch is exercised by planner_baxter.test and planner_pr2.test, which include it
+  # (roslaunch_add_file_check cannot check a launch file outside a package: rospkg resolves its real path).
 endif()
 
 install(TARGETS coactive_scene coactive_planner_core coactive_planner_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS coactive_planner_server planner_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <map>
 
 #include "coactive_planner/joint_space_planner.h"
@@ -327,20 +328,41 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
     q_new = target.joint_positions;
   } else {
     if (!isFinite(target.tool_pose)) return fail(Status::error(StatusCode::kNonFinite, "tool_pose contains NaN"));
+    // IK seeded with the old waypoint; when that fails or collides, seeds scattered ever wider around it, keeping
+    // the collision-free solution closest to the old waypoint (a dragged marker should not flip the elbow).
     IkSettings ik = impl.settings.sampler.goal_ik;
-    const int attempts = ik.max_attempts;
     ik.max_attempts = 1;
-    Result<Eigen::VectorXd> solution = model.inverseKinematics(target.tool_pose, path[index], rng, ik);
-    if (!solution.ok()) {
-      ik.max_attempts = attempts;
-      solution = model.inverseKinematics(target.tool_pose, path[index], rng, ik);
+    constexpr int kSeeds = 24;
+    bool reached = false;
+    Contact contact;
+    double best = std::numeric_limits<double>::infinity();
+    for (int attempt = 0; attempt <= kSeeds; ++attempt) {
+      Eigen::VectorXd seed = path[index];
+      if (attempt > 0) {
+        std::normal_distribution<double> spread(0.0, 1.5 * attempt / kSeeds);
+        for (int i = 0; i < seed.size(); ++i) seed[i] += spread(rng);
+        seed = model.clampToLimits(seed);
+      }
+      const Result<Eigen::VectorXd> solution = model.inverseKinematics(target.tool_pose, seed, rng, ik);
+      if (!solution.ok()) continue;
+      reached = true;
+      const double distance = (solution.value() - path[index]).norm();
+      if (distance < best && !world.inCollision(solution.value(), &contact)) {
+        best = distance;
+        q_new = solution.value();
+      }
+      if (attempt == 0 && q_new.size() > 0) break;
     }
-    if (!solution.ok()) {
+    if (!reached) {
       return fail(Status::error(
           StatusCode::kTargetUnreachable,
           "no IK solution within the joint limits for tool_pose " + vectorText(target.tool_pose.translation())));
     }
-    q_new = solution.value();
+    if (q_new.size() == 0) {
+      return fail(Status::error(StatusCode::kInCollision,
+                                "every IK solution for tool_pose " + vectorText(target.tool_pose.translation()) +
+                                    " collides (e.g. " + contact.body_a + " with " + contact.body_b + ")"));
+    }
   }
   Contact contact;
   if (world.inCollision(q_new, &contact)) {

@@ -10,8 +10,19 @@ constexpr char kCompleteTrajectoryService[] = "complete_trajectory";
 constexpr char kCorrectWaypointService[] = "correct_waypoint";
 
 constexpr char kRobotDescriptionParam[] = "robot_description";  ///< global, as robot_state_publisher reads it
-constexpr char kBaseLinkParam[] = "base_link";                  ///< private
-constexpr char kTipLinkParam[] = "tip_link";                    ///< private
+constexpr char kBaseLinkParam[] = "base_link";                  ///< private, string, required: chain base
+constexpr char kTipLinkParam[] = "tip_link";                    ///< private, string, required: chain tip (tool)
+
+// Optional private parameters, checked at start (a wrong type or range stops the node naming the key).
+constexpr char kMaxCountParam[] = "max_count";                     ///< int >= 1: trajectories per request (200)
+constexpr char kMaxObjectsParam[] = "max_objects";                 ///< int >= 0: scene objects per request (100)
+constexpr char kMaxWaypointsParam[] = "max_waypoints";             ///< int >= 2: waypoints per path (1000)
+constexpr char kDefaultTimeBudgetParam[] = "default_time_budget";  ///< double > 0, s: budget when a request gives 0
+constexpr char kMaxTimeBudgetParam[] = "max_time_budget";          ///< double > 0, s: larger budgets are clamped (120)
+constexpr char kThreadsParam[] = "threads";                        ///< int 1..64: sampler worker threads (2)
+constexpr char kNumWaypointsParam[] = "num_waypoints";             ///< int >= 2: default waypoints per trajectory (30)
+/// dict {joint name: position}: joints outside the chain (e.g. Baxter's left arm), which fix the static obstacles.
+constexpr char kOtherJointPositionsParam[] = "other_joint_positions";
 
 }  // namespace planner_names
 }  // namespace coactive

@@ -84,7 +84,8 @@ class Planner {
   CompleteResult complete(const Scene& scene, const Trajectory& path, int num_waypoints) const;
 
   /// CorrectWaypoint: waypoint `index` (not the first or last) becomes the target configuration (tool-pose IK
-  /// seeded with the old waypoint, random restarts only if that fails); its neighbours are blended towards it
+  /// seeded with the old waypoint; if that fails or collides, the collision-free solution nearest the old waypoint
+  /// from seeds scattered around it; kInCollision when all collide); its neighbours are blended towards it
   /// with a raised-cosine weight so the path stays smooth (several blend widths are tried), and when every blend
   /// collides the segments to the neighbouring unchanged waypoints are replanned with RRTConnect and resampled to
   /// their old waypoint counts. The result keeps the waypoint count and is validated densely.

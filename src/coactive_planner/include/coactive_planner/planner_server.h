@@ -1,0 +1,61 @@
+#pragma once
+// ROS glue of planner_node: its settings from parameters, OMPL's console routed into rosconsole, and the three
+// services as thin wrappers that convert coactive_msgs to core types, call the Planner and fill the status.
+//
+// Threading: callbacks run on the node's spinner thread; the Planner they call is immutable and re-entrant, and
+// each sample call runs its own worker threads (~threads).
+
+#include <coactive_msgs/CompleteTrajectory.h>
+#include <coactive_msgs/CorrectWaypoint.h>
+#include <coactive_msgs/SampleTrajectories.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coactive_planner/planner.h"
+#include "coactive_planner/robot_model.h"
+#include "coactive_planner/status.h"
+
+namespace coactive {
+
+/// Everything planner_node reads at start.
+struct PlannerNodeConfig {
+  std::string robot_description;  ///< URDF text
+  std::string base_link;
+  std::string tip_link;
+  RobotModelOptions model_options;
+  PlannerSettings planner;
+};
+
+/// Reads `robot_description` (resolved in `nh`) and the private parameters of names.h from `private_nh`.
+/// Missing required keys, wrong types and out-of-range values are kInvalidArgument naming the resolved key.
+Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
+
+/// Sends OMPL's messages to rosconsole (logger ros.coactive_planner.ompl); OMPL debug and info become DEBUG.
+void routeOmplLoggingToRosconsole();
+
+/// Builds the robot model and the planner and advertises the services on `private_nh` for as long as it lives.
+class PlannerServer {
+ public:
+  /// kInvalidArgument for a robot description that is not URDF, kUnknownLink for a base or tip link it lacks.
+  static Result<std::unique_ptr<PlannerServer>> create(ros::NodeHandle private_nh, const PlannerNodeConfig& config);
+
+  bool sampleTrajectories(coactive_msgs::SampleTrajectories::Request& req,
+                          coactive_msgs::SampleTrajectories::Response& res);
+  bool completeTrajectory(coactive_msgs::CompleteTrajectory::Request& req,
+                          coactive_msgs::CompleteTrajectory::Response& res);
+  bool correctWaypoint(coactive_msgs::CorrectWaypoint::Request& req, coactive_msgs::CorrectWaypoint::Response& res);
+
+  const Planner& planner() const { return planner_; }
+
+ private:
+  PlannerServer(ros::NodeHandle private_nh, Planner planner);
+
+  ros::NodeHandle nh_;
+  Planner planner_;
+  std::vector<ros::ServiceServer> servers_;
+};
+
+}  // namespace coactive

@@ -1,0 +1,295 @@
+#include "coactive_planner/planner_server.h"
+
+#include <xmlrpcpp/XmlRpcValue.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <exception>
+
+#include "coactive_planner/conversions.h"
+#include "coactive_planner/names.h"
+#include "coactive_planner/ompl_logging.h"
+
+namespace coactive {
+namespace {
+
+using XmlRpc::XmlRpcValue;
+namespace names = planner_names;
+
+constexpr char kLogger[] = "coactive_planner";
+
+Status badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& what) {
+  return Status::error(StatusCode::kInvalidArgument, "parameter " + nh.resolveName(key) + " " + what);
+}
+
+Status readString(const ros::NodeHandle& nh, const std::string& key, bool required, std::string* value) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return required ? badParam(nh, key, "is required but not set") : Status::success();
+  if (v.getType() != XmlRpcValue::TypeString) return badParam(nh, key, "must be a string");
+  *value = static_cast<std::string>(v);
+  if (required && value->empty()) return badParam(nh, key, "must not be empty");
+  return Status::success();
+}
+
+Status readInt(const ros::NodeHandle& nh, const std::string& key, int low, int high, int* value) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeInt) return badParam(nh, key, "must be an integer");
+  const int read = static_cast<int>(v);
+  if (read < low || read > high) {
+    return badParam(nh, key,
+                    "is " + std::to_string(read) + ", outside " + std::to_string(low) + ".." + std::to_string(high));
+  }
+  *value = read;
+  return Status::success();
+}
+
+Status readPositiveDouble(const ros::NodeHandle& nh, const std::string& key, double* value) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeDouble && v.getType() != XmlRpcValue::TypeInt) {
+    return badParam(nh, key, "must be a number");
+  }
+  const double read = v.getType() == XmlRpcValue::TypeInt ? static_cast<int>(v) : static_cast<double>(v);
+  if (!std::isfinite(read) || read <= 0.0) return badParam(nh, key, "must be a positive number");
+  *value = read;
+  return Status::success();
+}
+
+Status readJointPositions(const ros::NodeHandle& nh, const std::string& key, std::map<std::string, double>* value) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeStruct) return badParam(nh, key, "must be a dictionary {joint: position}");
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    const XmlRpcValue& entry = it->second;
+    if (entry.getType() != XmlRpcValue::TypeDouble && entry.getType() != XmlRpcValue::TypeInt) {
+      return badParam(nh, key + "/" + it->first, "must be a number");
+    }
+    XmlRpcValue copy = entry;
+    const double position = copy.getType() == XmlRpcValue::TypeInt ? static_cast<int>(copy) : static_cast<double>(copy);
+    if (!std::isfinite(position)) return badParam(nh, key + "/" + it->first, "must be finite");
+    (*value)[it->first] = position;
+  }
+  return Status::success();
+}
+
+template <typename Response>
+bool fail(Response& res, const Status& status) {
+  res.status = conversions::toMsg(status);
+  ROS_DEBUG_STREAM_NAMED(kLogger, "request refused: " << status.toString());
+  return true;
+}
+
+/// The annotated trajectory of a CorrectWaypoint request, or just its joint path when no annotation is given.
+Result<Trajectory> correctionInput(const coactive_msgs::Trajectory& msg) {
+  const bool annotated = !msg.object_poses.empty() || !msg.tool_poses.empty() || !msg.shoulder_positions.empty() ||
+                         !msg.elbow_positions.empty() || !msg.wrist_positions.empty();
+  if (annotated) return conversions::trajectoryFromMsg(msg);
+  Result<Trajectory> path = conversions::jointPathFromMsg(msg.joint_trajectory);
+  if (!path.ok()) return path.status();
+  Trajectory trajectory = std::move(path).value();
+  trajectory.id = msg.id;
+  trajectory.scene_id = msg.scene_id;
+  trajectory.generator = msg.generator;
+  return trajectory;
+}
+
+Result<Eigen::Isometry3d> toolPoseFromMsg(const geometry_msgs::Pose& pose) {
+  const auto& p = pose.position;
+  const auto& q = pose.orientation;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(q.x) || !std::isfinite(q.y) ||
+      !std::isfinite(q.z) || !std::isfinite(q.w)) {
+    return Status::error(StatusCode::kNonFinite, "tool_pose contains NaN or infinity");
+  }
+  const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  if (std::abs(norm - 1.0) > 1e-3) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "tool_pose orientation has norm " + std::to_string(norm) + " (must be a unit quaternion)");
+  }
+  return conversions::fromMsg(pose);
+}
+
+}  // namespace
+
+Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh) {
+  PlannerNodeConfig config;
+  PlannerLimits& limits = config.planner.limits;
+  SamplerSettings& sampler = config.planner.sampler;
+  const Status checks[] = {
+      readString(nh, names::kRobotDescriptionParam, true, &config.robot_description),
+      readString(private_nh, names::kBaseLinkParam, true, &config.base_link),
+      readString(private_nh, names::kTipLinkParam, true, &config.tip_link),
+      readInt(private_nh, names::kMaxCountParam, 1, 100000, &limits.max_count),
+      readInt(private_nh, names::kMaxObjectsParam, 0, 100000, &limits.max_objects),
+      readInt(private_nh, names::kMaxWaypointsParam, 2, 1000000, &limits.max_waypoints),
+      readPositiveDouble(private_nh, names::kDefaultTimeBudgetParam, &config.planner.default_time_budget),
+      readPositiveDouble(private_nh, names::kMaxTimeBudgetParam, &limits.max_time_budget),
+      readInt(private_nh, names::kThreadsParam, 1, 64, &sampler.threads),
+      readInt(private_nh, names::kNumWaypointsParam, 2, 1000000, &sampler.num_waypoints),
+      readJointPositions(private_nh, names::kOtherJointPositionsParam, &config.model_options.other_joint_positions),
+  };
+  for (const Status& status : checks) {
+    if (!status.ok()) return status;
+  }
+  if (sampler.num_waypoints > limits.max_waypoints) {
+    return badParam(private_nh, names::kNumWaypointsParam,
+                    "(" + std::to_string(sampler.num_waypoints) + ") exceeds ~" + names::kMaxWaypointsParam + " (" +
+                        std::to_string(limits.max_waypoints) + ")");
+  }
+  return config;
+}
+
+void routeOmplLoggingToRosconsole() {
+  routeOmplLogging(
+      [](OmplLogLevel level, const std::string& message) {
+        switch (level) {
+          case OmplLogLevel::kDebug:
+          case OmplLogLevel::kInfo:
+            ROS_DEBUG_STREAM_NAMED("coactive_planner.ompl", message);
+            break;
+          case OmplLogLevel::kWarn:
+            ROS_WARN_STREAM_NAMED("coactive_planner.ompl", message);
+            break;
+          case OmplLogLevel::kError:
+            ROS_ERROR_STREAM_NAMED("coactive_planner.ompl", message);
+            break;
+        }
+      },
+      OmplLogLevel::kInfo);
+}
+
+Result<std::unique_ptr<PlannerServer>> PlannerServer::create(ros::NodeHandle private_nh,
+                                                             const PlannerNodeConfig& config) {
+  Result<RobotModel> model =
+      RobotModel::fromUrdf(config.robot_description, config.base_link, config.tip_link, config.model_options);
+  if (!model.ok()) return model.status();
+  for (const std::string& warning : model->warnings()) ROS_WARN_STREAM_NAMED(kLogger, warning);
+  Result<Planner> planner = Planner::create(model.value(), config.planner);
+  if (!planner.ok()) return planner.status();
+  for (const std::string& line : planner->disabledPairs().describe(planner->model())) {
+    ROS_DEBUG_STREAM_NAMED(kLogger, "collision pair never checked: " << line);
+  }
+  ROS_INFO_STREAM_NAMED(kLogger, "planning for " << model->name() << " " << config.base_link << " -> "
+                                                 << config.tip_link << " (" << model->dof() << " joints, "
+                                                 << model->movingGeometry().size() << " moving and "
+                                                 << model->staticGeometry().size() << " static collision primitives)");
+  return std::unique_ptr<PlannerServer>(new PlannerServer(std::move(private_nh), planner.value()));
+}
+
+PlannerServer::PlannerServer(ros::NodeHandle private_nh, Planner planner)
+    : nh_(std::move(private_nh)), planner_(std::move(planner)) {
+  servers_.push_back(nh_.advertiseService(names::kSampleTrajectoriesService, &PlannerServer::sampleTrajectories, this));
+  servers_.push_back(nh_.advertiseService(names::kCompleteTrajectoryService, &PlannerServer::completeTrajectory, this));
+  servers_.push_back(nh_.advertiseService(names::kCorrectWaypointService, &PlannerServer::correctWaypoint, this));
+}
+
+bool PlannerServer::sampleTrajectories(coactive_msgs::SampleTrajectories::Request& req,
+                                       coactive_msgs::SampleTrajectories::Response& res) {
+  try {
+    const PlannerLimits& limits = planner_.settings().limits;
+    if (req.scene.objects.size() > static_cast<std::size_t>(limits.max_objects)) {
+      return fail(res, Status::error(StatusCode::kRequestTooLarge,
+                                     "scene.objects has " + std::to_string(req.scene.objects.size()) +
+                                         " entries, the cap is " + std::to_string(limits.max_objects)));
+    }
+    Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+    if (!scene.ok()) return fail(res, scene.status());
+    SampleRequest request;
+    request.count = static_cast<int>(std::min<std::uint32_t>(req.count, INT_MAX));
+    request.seed = req.seed;
+    request.time_budget = req.time_budget;
+    request.num_waypoints = static_cast<int>(std::min<std::uint32_t>(req.num_waypoints, INT_MAX));
+    const SampleResult result = planner_.sample(scene.value(), request);
+    res.trajectories.reserve(result.trajectories.size());
+    for (const Trajectory& trajectory : result.trajectories) res.trajectories.push_back(conversions::toMsg(trajectory));
+    res.status = conversions::toMsg(result.status);
+    ROS_INFO_STREAM_NAMED(kLogger, "sample_trajectories '" << req.scene.id << "': " << result.trajectories.size()
+                                                           << " of " << req.count << " ("
+                                                           << result.stats.collision_checks << " collision checks) "
+                                                           << result.status.toString());
+  } catch (const std::exception& error) {
+    res.trajectories.clear();
+    return fail(res, Status::error(StatusCode::kInternalError, std::string("sample_trajectories: ") + error.what()));
+  }
+  return true;
+}
+
+bool PlannerServer::completeTrajectory(coactive_msgs::CompleteTrajectory::Request& req,
+                                       coactive_msgs::CompleteTrajectory::Response& res) {
+  res.first_invalid_waypoint = -1;
+  try {
+    const PlannerLimits& limits = planner_.settings().limits;
+    if (req.scene.objects.size() > static_cast<std::size_t>(limits.max_objects)) {
+      return fail(res, Status::error(StatusCode::kRequestTooLarge,
+                                     "scene.objects has " + std::to_string(req.scene.objects.size()) +
+                                         " entries, the cap is " + std::to_string(limits.max_objects)));
+    }
+    if (req.path.points.size() > static_cast<std::size_t>(limits.max_waypoints)) {
+      return fail(res, Status::error(StatusCode::kRequestTooLarge,
+                                     "path has " + std::to_string(req.path.points.size()) + " points, the cap is " +
+                                         std::to_string(limits.max_waypoints)));
+    }
+    Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+    if (!scene.ok()) return fail(res, scene.status());
+    Result<Trajectory> path = conversions::jointPathFromMsg(req.path);
+    if (!path.ok()) return fail(res, path.status());
+    const CompleteResult result = planner_.complete(
+        scene.value(), path.value(), static_cast<int>(std::min<std::uint32_t>(req.num_waypoints, INT_MAX)));
+    res.status = conversions::toMsg(result.status);
+    if (!result.trajectory.waypoints.empty()) res.trajectory = conversions::toMsg(result.trajectory);
+    res.first_invalid_waypoint = result.first_invalid_waypoint;
+    res.colliding_pair = result.colliding_pair;
+  } catch (const std::exception& error) {
+    return fail(res, Status::error(StatusCode::kInternalError, std::string("complete_trajectory: ") + error.what()));
+  }
+  return true;
+}
+
+bool PlannerServer::correctWaypoint(coactive_msgs::CorrectWaypoint::Request& req,
+                                    coactive_msgs::CorrectWaypoint::Response& res) {
+  try {
+    const PlannerLimits& limits = planner_.settings().limits;
+    if (req.scene.objects.size() > static_cast<std::size_t>(limits.max_objects)) {
+      return fail(res, Status::error(StatusCode::kRequestTooLarge,
+                                     "scene.objects has " + std::to_string(req.scene.objects.size()) +
+                                         " entries, the cap is " + std::to_string(limits.max_objects)));
+    }
+    if (req.trajectory.joint_trajectory.points.size() > static_cast<std::size_t>(limits.max_waypoints)) {
+      return fail(res, Status::error(StatusCode::kRequestTooLarge,
+                                     "trajectory has " + std::to_string(req.trajectory.joint_trajectory.points.size()) +
+                                         " waypoints, the cap is " + std::to_string(limits.max_waypoints)));
+    }
+    Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+    if (!scene.ok()) return fail(res, scene.status());
+    Result<Trajectory> trajectory = correctionInput(req.trajectory);
+    if (!trajectory.ok()) return fail(res, trajectory.status());
+    WaypointTarget target;
+    if (req.mode == coactive_msgs::CorrectWaypoint::Request::TOOL_POSE) {
+      target.mode = WaypointTarget::Mode::kToolPose;
+      Result<Eigen::Isometry3d> pose = toolPoseFromMsg(req.tool_pose);
+      if (!pose.ok()) return fail(res, pose.status());
+      target.tool_pose = pose.value();
+    } else if (req.mode == coactive_msgs::CorrectWaypoint::Request::JOINT_POSITIONS) {
+      target.mode = WaypointTarget::Mode::kJointPositions;
+      target.joint_positions = Eigen::Map<const Eigen::VectorXd>(req.joint_positions.data(),
+                                                                 static_cast<Eigen::Index>(req.joint_positions.size()));
+    } else {
+      return fail(res, Status::error(StatusCode::kInvalidArgument,
+                                     "mode " + std::to_string(req.mode) + " is neither TOOL_POSE nor JOINT_POSITIONS"));
+    }
+    const int index = static_cast<int>(std::min<std::uint32_t>(req.waypoint_index, INT_MAX));
+    const CorrectResult result = planner_.correct(scene.value(), trajectory.value(), index, target);
+    res.status = conversions::toMsg(result.status);
+    if (result.status.ok()) {
+      res.trajectory = conversions::toMsg(result.trajectory);
+      res.waypoint_positions.assign(result.waypoint_positions.data(),
+                                    result.waypoint_positions.data() + result.waypoint_positions.size());
+    }
+  } catch (const std::exception& error) {
+    return fail(res, Status::error(StatusCode::kInternalError, std::string("correct_waypoint: ") + error.what()));
+  }
+  return true;
+}
+
+}  // namespace coactive
