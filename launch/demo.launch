@@ -16,10 +16,12 @@
   <arg name="max_feedbacks" default="6" doc="feedbacks per task before the person gives up"/>
   <arg name="num_candidates" default="40" doc="trajectories sampled per task"/>
   <arg name="robot_speed" default="2.0" doc="playback speed factor on the simulated Baxter"/>
+  <arg name="required" default="true" doc="end the launch when the demo user is done"/>
 
   <include file="$(dirname)/grocery_baxter.launch">
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="rviz_config" value="$(dirname)/../rviz/record.rviz"/>
+    <arg name="rviz_args" value="--fullscreen"/>
     <arg name="task" value="$(arg task)"/>
     <arg name="more_tasks" value="$(arg more_tasks)"/>
     <arg name="profile" value="demo_$(arg user_profile)@baxter"/>
@@ -28,7 +30,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="robot_speed" value="$(arg robot_speed)"/>
   </include>
-  <node pkg="coactive_markers" type="demo_user_node" name="demo_user" output="screen" required="true">
+  <node pkg="coactive_markers" type="demo_user_node" name="demo_user" output="screen" required="$(arg required)">
     <param name="profile" value="$(arg user_profile)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="max_feedbacks" value="$(arg max_feedbacks)"/>

@@ -4,6 +4,7 @@
        hold the wrist on ~grasp or press the Rviz cuff marker, push it with ~wrist_wrench or drag the cuff, let go). -->
   <arg name="rviz" default="true" doc="start Rviz with the interactive config"/>
   <arg name="rviz_config" default="$(dirname)/../rviz/interactive.rviz" doc="Rviz config"/>
+  <arg name="rviz_args" default="" doc="extra Rviz arguments, e.g. --fullscreen for offscreen recording"/>
   <arg name="task" default="$(dirname)/../tasks/grocery/g03_knife_checkout_a.yaml" doc="the first task file"/>
   <arg name="more_tasks" default="$(dirname)/../tasks/grocery/g02_eggs_checkout_a.yaml $(dirname)/../tasks/grocery/g04_cup_checkout_a.yaml"
        doc="space-separated task files that follow on 'next task'"/>
@@ -37,5 +38,5 @@
     <param name="robot_namespace" value="baxter_sim"/>
     <param name="robot_speed" value="$(arg robot_speed)"/>
   </node>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base $(arg rviz_args)"/>
 </launch>

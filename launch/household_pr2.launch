@@ -4,6 +4,7 @@
        a green or blue path, "prefer this trajectory") and interactive (drag a waypoint marker, "submit correction"). -->
   <arg name="rviz" default="true" doc="start Rviz with the interactive config"/>
   <arg name="rviz_config" default="$(dirname)/../rviz/interactive_pr2.rviz" doc="Rviz config"/>
+  <arg name="rviz_args" default="" doc="extra Rviz arguments, e.g. --fullscreen for offscreen recording"/>
   <arg name="task" default="$(dirname)/../tasks/household/h10_bowl_kitchen.yaml" doc="the first task file"/>
   <arg name="more_tasks" default="$(dirname)/../tasks/household/h05_eggs_kitchen.yaml $(dirname)/../tasks/household/h08_knife_kitchen.yaml"
        doc="space-separated task files that follow on 'next task'"/>
@@ -29,5 +30,5 @@
     <param name="num_candidates" value="$(arg num_candidates)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base_link"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base_link $(arg rviz_args)"/>
 </launch>

@@ -1,5 +1,5 @@
-# Trajectory execution on the simulated robot (coactive_sim baxter_sim_node, ~state): published at the joint_states
-# rate while something happens and on every change of `state`.
+# Trajectory execution on the simulated robot (coactive_sim baxter_sim_node, ~state, latched): published at the joint_states
+# rate while it plays or is held, on every change of `state`, and twice a second otherwise.
 uint8 IDLE = 0                  # nothing to execute yet
 uint8 EXECUTING = 1             # playing the trajectory back
 uint8 HELD = 2                  # paused, zero-G: the wrist is held and the arm follows the applied wrench or target

@@ -175,7 +175,7 @@ BaxterSimRos::BaxterSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   sim_ = std::make_unique<BaxterSim>(model_, disabled, settings_.zero_g, CollisionSettings{}, initial);
 
   joint_pub_ = nh_.advertise<sensor_msgs::JointState>(n::kJointStatesTopic, 10);
-  state_pub_ = private_nh_.advertise<coactive_msgs::ExecutionState>(n::kStateTopic, 10);
+  state_pub_ = private_nh_.advertise<coactive_msgs::ExecutionState>(n::kStateTopic, 10, true);
   trajectory_pub_ = private_nh_.advertise<coactive_msgs::Trajectory>(n::kTrajectoryTopic, 1, true);
   execute_srv_ = private_nh_.advertiseService(n::kExecuteService, &BaxterSimRos::onExecute, this);
   grasp_sub_ = private_nh_.subscribe(n::kGraspTopic, 10, &BaxterSimRos::onGrasp, this);
@@ -378,7 +378,10 @@ void BaxterSimRos::onTimer(const ros::TimerEvent& event) {
   sim_->step(dt);
   publishJointStates();
   const bool active = sim_->phase() == ExecutionPhase::kExecuting || sim_->phase() == ExecutionPhase::kHeld;
-  if (active || sim_->phase() != published_phase_) publishState();
+  ++idle_ticks_;
+  if (active || sim_->phase() != published_phase_ || idle_ticks_ >= static_cast<int>(settings_.rate / 2.0)) {
+    publishState();
+  }
   if (++cuff_ticks_ >= static_cast<int>(settings_.rate / 10.0) && !cuff_held_) {
     cuff_ticks_ = 0;
     updateCuffMarker(false);
@@ -418,6 +421,7 @@ void BaxterSimRos::publishState() {
   state.last_status = last_status_;
   state_pub_.publish(state);
   published_phase_ = sim_->phase();
+  idle_ticks_ = 0;
 }
 
 void BaxterSimRos::updateCuffMarker(bool full) {

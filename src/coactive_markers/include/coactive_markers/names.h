@@ -10,6 +10,7 @@ constexpr char kServerTopicNamespace[] = "coactive_markers";
 constexpr char kFeedbackTopicSuffix[] = "/feedback";
 constexpr char kSceneMarkersTopic[] = "scene_markers";  ///< private, latched visualization_msgs/MarkerArray
 constexpr char kDisplayStateTopic[] = "display_state";  ///< private, latched coactive_msgs/DisplayState
+constexpr char kHeldObjectTopic[] = "held_object";      ///< private, visualization_msgs/Marker moving with the robot
 constexpr char kJointStatesTopic[] = "joint_states";    ///< global, sensor_msgs/JointState for robot_state_publisher
 
 constexpr char kTaskFilesParam[] = "task_files";             ///< private: list of task file paths ("next task" cycles)

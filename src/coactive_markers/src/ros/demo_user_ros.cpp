@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -236,6 +237,15 @@ Status DemoUserRos::correctZeroG(const Decision& decision) {
   const auto before = display();
   const std::size_t j = decision.waypoint;
   const Eigen::Isometry3d target = decision.corrected.waypoints[j].tool;
+  Status ranked_status;
+  const std::vector<Trajectory> shown = rankedFrom(*before, &ranked_status);
+  if (!ranked_status.ok()) return ranked_status;
+  const Eigen::Isometry3d old_wrist = shown.front().waypoints.at(j).tool;
+  if ((old_wrist.translation() - target.translation()).norm() < 0.01 &&
+      Eigen::AngleAxisd(target.rotation() * old_wrist.rotation().transpose()).angle() < 0.05) {
+    return Status::error(StatusCode::kInvalidArgument, "the better trajectory keeps the wrist pose at waypoint " +
+                                                           std::to_string(j) + "; pushing the wrist cannot show it");
+  }
   // Play the top on the robot and take the wrist as it passes waypoint j.
   bool grasped = false;
   for (int attempt = 0; attempt < 2 && !grasped; ++attempt) {
@@ -301,6 +311,8 @@ Status DemoUserRos::correctZeroG(const Decision& decision) {
 
 void DemoUserRos::screenshot(const std::string& name) {
   if (settings_.screenshot_command.empty() || settings_.results_dir.empty()) return;
+  std::error_code error;
+  std::filesystem::create_directories(settings_.results_dir, error);
   ros::WallDuration(1.5).sleep();  // let Rviz draw the new state
   const std::string file = settings_.results_dir + "/" + name;
   std::string command = settings_.screenshot_command;
@@ -420,6 +432,8 @@ Status DemoUserRos::run() {
 
 Status DemoUserRos::writeOutputs(const std::vector<TaskSummary>& tasks, double seconds) {
   if (settings_.results_dir.empty()) return Status::success();
+  std::error_code error;
+  std::filesystem::create_directories(settings_.results_dir, error);
   std::ofstream csv(settings_.results_dir + "/progress.csv");
   csv << "task,task_id,step,seconds,feedbacks,action,top_label,top_score,best_score,ndcg_at_1,ndcg_at_3,"
          "weight_version\n";

@@ -28,10 +28,10 @@ MarkerServer::MarkerServer(ros::NodeHandle nh, ros::NodeHandle private_nh, Marke
   feedback_sub_ = nh_.subscribe(std::string(marker_names::kServerTopicNamespace) + marker_names::kFeedbackTopicSuffix,
                                 100, &MarkerServer::onFeedback, this);
   scene_pub_ = private_nh_.advertise<visualization_msgs::MarkerArray>(marker_names::kSceneMarkersTopic, 1, true);
+  held_object_pub_ = private_nh_.advertise<visualization_msgs::Marker>(marker_names::kHeldObjectTopic, 10);
   state_pub_ = private_nh_.advertise<coactive_msgs::DisplayState>(marker_names::kDisplayStateTopic, 1, true);
   if (settings_.animate) {
     joint_pub_ = nh_.advertise<sensor_msgs::JointState>(marker_names::kJointStatesTopic, 10);
-    held_object_pub_ = private_nh_.advertise<visualization_msgs::Marker>("held_object", 10);
     animation_timer_ =
         nh_.createTimer(ros::Duration(1.0 / settings_.animation_rate), &MarkerServer::onAnimationTimer, this);
   }
@@ -183,6 +183,11 @@ Status MarkerServer::executeTop(bool force) {
 }
 
 void MarkerServer::onRobotState(const coactive_msgs::ExecutionStateConstPtr& state) {
+  if (session_.hasTask() && state->header.frame_id == session_.scene().frame_id) {
+    // The held object rides on the robot's tool; draw it where the robot has it now.
+    const Eigen::Isometry3d object = conversions::fromMsg(state->tool_pose) * session_.scene().held.grasp;
+    held_object_pub_.publish(heldObjectMarker(session_.scene(), object));
+  }
   if (state->execution_id != robot_execution_id_ || robot_execution_id_ == 0) return;
   const std::uint8_t previous = robot_phase_;
   robot_phase_ = state->state;

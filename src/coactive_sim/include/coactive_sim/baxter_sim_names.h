@@ -6,13 +6,14 @@ namespace baxter_sim_names {
 
 constexpr char kNodeName[] = "baxter_sim";
 constexpr char kExecuteService[] = "execute_trajectory";  ///< private, coactive_msgs/ExecuteTrajectory
-constexpr char kStateTopic[] = "state";                   ///< private, coactive_msgs/ExecutionState
-constexpr char kTrajectoryTopic[] = "trajectory";         ///< private, latched coactive_msgs/Trajectory being played
-constexpr char kGraspTopic[] = "grasp";                   ///< private, std_msgs/Bool: true while the wrist is held
-constexpr char kWrenchTopic[] = "wrist_wrench";           ///< private, geometry_msgs/WrenchStamped at the wrist
-constexpr char kWristTargetTopic[] = "wrist_target";      ///< private, geometry_msgs/PoseStamped wrist target
-constexpr char kCuffServerNamespace[] = "cuff";           ///< private InteractiveMarkerServer namespace (~cuff/update)
-constexpr char kJointStatesTopic[] = "joint_states";      ///< global, sensor_msgs/JointState (every movable joint)
+constexpr char kStateTopic[] = "state";  ///< private, latched coactive_msgs/ExecutionState (every tick while playing or
+                                         ///< held, on every change, else twice a second)
+constexpr char kTrajectoryTopic[] = "trajectory";     ///< private, latched coactive_msgs/Trajectory being played
+constexpr char kGraspTopic[] = "grasp";               ///< private, std_msgs/Bool: true while the wrist is held
+constexpr char kWrenchTopic[] = "wrist_wrench";       ///< private, geometry_msgs/WrenchStamped at the wrist
+constexpr char kWristTargetTopic[] = "wrist_target";  ///< private, geometry_msgs/PoseStamped wrist target
+constexpr char kCuffServerNamespace[] = "cuff";       ///< private InteractiveMarkerServer namespace (~cuff/update)
+constexpr char kJointStatesTopic[] = "joint_states";  ///< global, sensor_msgs/JointState (every movable joint)
 
 constexpr char kRobotDescriptionParam[] = "robot_description";  ///< global URDF
 constexpr char kBaseLinkParam[] = "base_link";                  ///< private, required

@@ -89,6 +89,7 @@ class BaxterSimRos {
   ros::WallTime wrench_time_;
   ExecutionPhase published_phase_ = ExecutionPhase::kIdle;
   int cuff_ticks_ = 0;
+  int idle_ticks_ = 0;
 };
 
 }  // namespace sim

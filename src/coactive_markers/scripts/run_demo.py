@@ -1,0 +1,63 @@
+#!/usr/bin/python3
+"""make demo: runs launch/demo.launch with a fresh learner store and Rviz (record config) on an offscreen display for
+the stills, shows the demo user's per-task progress, plots the learning curve and checks results/demo/.
+Usage: run_demo.py REPO_ROOT"""
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import coactive_record  # noqa: E402
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(('127.0.0.1', 0))
+        return s.getsockname()[1]
+
+
+def main(root):
+    out = os.path.join(root, 'results', 'demo')
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(out)
+    store = tempfile.mkdtemp(prefix='coactive_demo_store_')
+    xvfb = coactive_record.Xvfb(1280, 720)
+    shot = 'xwd -root -silent -display %s | /usr/bin/convert xwd:- png:{file}' % xvfb.display
+    port = free_port()
+    env = xvfb.env()
+    env['ROS_MASTER_URI'] = 'http://127.0.0.1:%d' % port
+    env['ROS_IP'] = '127.0.0.1'
+    command = ['roslaunch', '-p', str(port), os.path.join(root, 'launch', 'demo.launch'), 'rviz:=true',
+               'store_dir:=' + store, 'results_dir:=' + out, 'screenshot_command:=' + shot]
+    print('demo: ' + ' '.join(command[:4]) + ' ... (log: results/demo/roslaunch.log)', flush=True)
+    start = time.time()
+    with open(os.path.join(out, 'roslaunch.log'), 'w') as log:
+        launch = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=log, text=True)
+        try:
+            for line in launch.stdout:
+                log.write(line)
+                # The demo user's progress lines (task headers and indented feedback lines) go to the terminal.
+                if line.startswith('task ') or line.startswith('  '):
+                    print(line, end='', flush=True)
+            launch.wait()
+        finally:
+            coactive_record.stop(launch, grace=20.0)
+            xvfb.stop()
+            shutil.rmtree(store, ignore_errors=True)
+    summary = os.path.join(out, 'summary.md')
+    if not os.path.exists(summary):
+        print('demo FAILED: no %s (see %s/roslaunch.log)' % (summary, out))
+        return 1
+    subprocess.run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), 'plot_demo.py'), out],
+                   check=True)
+    print('demo: done in %.0f s; results in %s (summary.md, progress.csv, learning_curve.png, stills)' %
+          (time.time() - start, out))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main(os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else '.')))
