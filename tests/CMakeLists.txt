@@ -26,5 +26,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${name} coactive_tests_support GTest::gtest)
   endforeach()
 
+  # planner_node and learner_node together: sample -> rank -> feedback -> rank.
+  add_rostest_gtest(test_planner_learner_loop test/planner_learner_loop.test test/planner_learner_loop.cpp)
+  target_link_libraries(test_planner_learner_loop coactive_tests_support GTest::gtest)
+
   roslaunch_add_file_check(${CMAKE_CURRENT_SOURCE_DIR}/../launch/learner.launch)
 endif()
