@@ -2,7 +2,8 @@
 // /coactive_learner/rank on a learner_node process over loopback TCP (serialize, send, validate, featurise, score,
 // order, answer), beside the same round trip to a second learner_node running the straightforward reference feature
 // code (~reference_features: FCL for every waypoint-object pair without culling, naive DFT), and beside the
-// in-process LearnerService::rank alone (no ROS) to show what the transport costs.
+// in-process LearnerService::rank alone (no ROS) to show what the transport costs. node_cpu_ms is the CPU time the
+// learner_node process spent per call (user + system), which the machine's load does not inflate.
 //
 // Starts what it needs: a private rosmaster on a free loopback port and the two learner_node processes (from the
 // directory of this binary), each with a fresh store under /tmp; all are stopped and removed at exit.
@@ -21,6 +22,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -104,16 +107,31 @@ void stopChildren() {
   for (const std::string& dir : storeDirs()) fs::remove_all(dir, ec);
 }
 
-std::string startLearner(const std::string& node_dir, const std::string& name, bool reference) {
+std::string startLearner(const std::string& node_dir, const std::string& name, bool reference, pid_t* pid) {
   std::string pattern = "/tmp/coactive_bench_rank_XXXXXX";
   if (!::mkdtemp(pattern.data())) return "";
   storeDirs().push_back(pattern);
-  spawn({node_dir + "/learner_node", "__name:=" + name, "_store_dir:=" + pattern,
-         std::string("_reference_features:=") + (reference ? "true" : "false")});
+  *pid = spawn({node_dir + "/learner_node", "__name:=" + name, "_store_dir:=" + pattern,
+                std::string("_reference_features:=") + (reference ? "true" : "false")});
   return "/" + name + "/" + learner_names::kRankService;
 }
 
-void roundTrip(benchmark::State& state, const std::string& service) {
+/// CPU time (user + system) a process has used so far, in ms.
+double processCpuMs(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  std::getline(in, line);
+  std::istringstream fields(line.substr(line.rfind(')') + 2));
+  std::string field;
+  double ticks = 0.0;
+  for (int i = 3; i <= 15 && fields >> field; ++i) {
+    if (i == 14 || i == 15) ticks += std::stod(field);
+  }
+  return 1000.0 * ticks / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
+
+void roundTrip(benchmark::State& state, const std::string& service, pid_t node) {
+  const double node_cpu_before = processCpuMs(node);
   ros::NodeHandle nh;
   ros::ServiceClient client = nh.serviceClient<coactive_msgs::RankTrajectories>(service, true);
   coactive_msgs::RankTrajectories srv = fixture().request;
@@ -126,13 +144,20 @@ void roundTrip(benchmark::State& state, const std::string& service) {
     benchmark::DoNotOptimize(srv.response.order.data());
   }
   state.counters["trajectories"] = kTrajectories;
+  // The node's CPU per call does not depend on what else the machine runs (unlike the wall time).
+  state.counters["node_cpu_ms"] =
+      benchmark::Counter((processCpuMs(node) - node_cpu_before) / static_cast<double>(state.iterations()));
 }
 
 std::string g_service;
 std::string g_reference_service;
+pid_t g_node = 0;
+pid_t g_reference_node = 0;
 
-void BM_RankServiceRoundTrip(benchmark::State& state) { roundTrip(state, g_service); }
-void BM_ReferenceRankServiceRoundTrip(benchmark::State& state) { roundTrip(state, g_reference_service); }
+void BM_RankServiceRoundTrip(benchmark::State& state) { roundTrip(state, g_service, g_node); }
+void BM_ReferenceRankServiceRoundTrip(benchmark::State& state) {
+  roundTrip(state, g_reference_service, g_reference_node);
+}
 
 void BM_InProcessRankNoRos(benchmark::State& state) {
   std::string pattern = "/tmp/coactive_bench_rank_XXXXXX";
@@ -178,8 +203,8 @@ int main(int argc, char** argv) {
   int ros_argc = 1;
   ros::init(ros_argc, argv, "bench_rank_service", ros::init_options::NoSigintHandler);
   for (int i = 0; i < 100 && !ros::master::check(); ++i) ros::WallDuration(0.1).sleep();
-  g_service = startLearner(node_dir, "coactive_learner", false);
-  g_reference_service = startLearner(node_dir, "coactive_learner_reference", true);
+  g_service = startLearner(node_dir, "coactive_learner", false, &g_node);
+  g_reference_service = startLearner(node_dir, "coactive_learner_reference", true, &g_reference_node);
   bool up = ros::master::check() && ros::service::waitForService(g_service, ros::Duration(30)) &&
             ros::service::waitForService(g_reference_service, ros::Duration(30));
   if (up) {
