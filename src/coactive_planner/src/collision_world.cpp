@@ -1,6 +1,5 @@
 #include "coactive_planner/collision_world.h"
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -162,6 +161,12 @@ bool capsuleOutsideBox(const Bound& capsule, const Bound& box) {
   return false;
 }
 
+/// fcl::AABB::overlap without the call into the shared library (it dominates the broad phase otherwise).
+inline bool overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
+  return a.min_.x() <= b.max_.x() && b.min_.x() <= a.max_.x() && a.min_.y() <= b.max_.y() && b.min_.y() <= a.max_.y() &&
+         a.min_.z() <= b.max_.z() && b.min_.z() <= a.max_.z();
+}
+
 bool separated(const Bound& x, const Bound& y) {
   if (segmentDistance(x.a, x.b, y.a, y.b) > x.radius + y.radius) return true;
   if (y.is_box && capsuleOutsideBox(x, y)) return true;
@@ -300,25 +305,17 @@ struct CollisionWorld::Impl {
   };
   std::vector<Body> bodies;  ///< moving first, then the held object, then the environment
   int num_moving = 0;
-  int held = -1;                                      ///< body index of the held object, -1 without
-  std::vector<std::pair<int, int>> self_pairs;        ///< moving-moving pairs to check
-  std::vector<int> held_pairs;                        ///< moving bodies the held object is checked against
-  fcl::DynamicAABBTreeCollisionManagerd environment;  ///< static robot primitives and scene objects
+  int held = -1;                                ///< body index of the held object, -1 without
+  std::vector<std::pair<int, int>> self_pairs;  ///< moving-moving pairs to check
+  std::vector<int> held_pairs;                  ///< moving bodies the held object is checked against
+  /// Broad phase over the environment (static robot primitives and scene objects): their fixed world boxes,
+  /// culled first against the box around the whole arm, then against each arm body's box.
+  std::vector<int> environment;
+  std::vector<fcl::AABBd> environment_boxes;
+  std::vector<int> candidates;  ///< scratch: environment entries overlapping the arm's box
   fcl::CollisionRequestd request = makeRequest();
   std::vector<Eigen::Isometry3d> frames;
 };
-
-namespace {
-
-struct QueryData {
-  const DisabledPairs* disabled;
-  const fcl::CollisionRequestd* request;
-  const void* query;
-  bool hit = false;
-  const void* other = nullptr;
-};
-
-}  // namespace
 
 CollisionWorld::CollisionWorld(const RobotModel& model, std::shared_ptr<const DisabledPairs> disabled,
                                const CollisionSettings& settings)
@@ -396,14 +393,14 @@ void CollisionWorld::build() {
       impl.bodies.push_back(std::move(body));
     }
   }
-  std::vector<fcl::CollisionObjectd*> environment;
-  for (Impl::Body& body : impl.bodies) {
-    body.object->setUserData(&body);
+  for (std::size_t i = 0; i < impl.bodies.size(); ++i) {
+    Impl::Body& body = impl.bodies[i];
     body.bound.place(body.object->getTransform());
-    if (body.kind == BodyKind::kStatic || body.kind == BodyKind::kObject) environment.push_back(body.object.get());
+    if (body.kind == BodyKind::kStatic || body.kind == BodyKind::kObject) {
+      impl.environment.push_back(static_cast<int>(i));
+      impl.environment_boxes.push_back(body.object->getAABB());
+    }
   }
-  impl.environment.registerObjects(environment);
-  impl.environment.setup();
 }
 
 bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
@@ -424,33 +421,33 @@ bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
     return true;
   };
 
-  auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* raw) {
-    auto* data = static_cast<QueryData*>(raw);
-    const fcl::CollisionObjectd* query = o1->getUserData() == data->query ? o1 : o2;
-    const fcl::CollisionObjectd* other = query == o1 ? o2 : o1;
-    const auto* query_body = static_cast<const Impl::Body*>(query->getUserData());
-    const auto* other_body = static_cast<const Impl::Body*>(other->getUserData());
-    if (query_body->kind == BodyKind::kMoving && other_body->kind == BodyKind::kStatic &&
-        data->disabled->staticPair(query_body->index, other_body->index)) {
-      return false;
+  const int robot_bodies = held ? impl.held + 1 : impl.num_moving;
+  if (robot_bodies > 0) {
+    fcl::AABBd arm = impl.bodies[0].object->getAABB();
+    for (int k = 1; k < robot_bodies; ++k) arm += impl.bodies[k].object->getAABB();
+    impl.candidates.clear();
+    for (std::size_t i = 0; i < impl.environment.size(); ++i) {
+      if (overlap(arm, impl.environment_boxes[i])) impl.candidates.push_back(static_cast<int>(i));
     }
-    if (separated(query_body->bound, other_body->bound)) return false;
-    fcl::CollisionResultd result;
-    fcl::collide(query, other, *data->request, result);
-    if (!result.isCollision()) return false;
-    data->hit = true;
-    data->other = other_body;
-    return true;
-  };
-  const int last = held ? impl.held : impl.num_moving - 1;
-  for (int k = 0; k <= last; ++k) {
-    Impl::Body& body = impl.bodies[k];
-    QueryData data{disabled_.get(), &impl.request, &body};
-    impl.environment.collide(body.object.get(), &data, callback);
-    if (data.hit) return report(body, *static_cast<const Impl::Body*>(data.other));
+    for (int k = 0; k < robot_bodies && !impl.candidates.empty(); ++k) {
+      const Impl::Body& body = impl.bodies[k];
+      const fcl::AABBd& box = body.object->getAABB();
+      for (int i : impl.candidates) {
+        if (!overlap(box, impl.environment_boxes[i])) continue;
+        const Impl::Body& other = impl.bodies[impl.environment[i]];
+        if (body.kind == BodyKind::kMoving && other.kind == BodyKind::kStatic &&
+            disabled_->staticPair(body.index, other.index)) {
+          continue;
+        }
+        if (separated(body.bound, other.bound)) continue;
+        fcl::CollisionResultd result;
+        fcl::collide(body.object.get(), other.object.get(), impl.request, result);
+        if (result.isCollision()) return report(body, other);
+      }
+    }
   }
   auto pairCollides = [&](const Impl::Body& a, const Impl::Body& b) {
-    if (!a.object->getAABB().overlap(b.object->getAABB()) || separated(a.bound, b.bound)) return false;
+    if (!overlap(a.object->getAABB(), b.object->getAABB()) || separated(a.bound, b.bound)) return false;
     fcl::CollisionResultd result;
     fcl::collide(a.object.get(), b.object.get(), impl.request, result);
     return result.isCollision();

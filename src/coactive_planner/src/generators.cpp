@@ -10,6 +10,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kToolStep = 0.02;     ///< m between IK steps along a tool path
 constexpr double kAngleStep = 0.08;    ///< rad between IK steps along a tool path
 constexpr double kMaxJointJump = 0.3;  ///< rad; a larger step between IK solutions means a discontinuity
+constexpr double kLiftHeight = 0.1;    ///< m: the RRT tree grows between configurations this far above start and goal
 constexpr double kPostureGain = 0.05;  ///< fraction of the distance to the preferred posture per IK iteration
 
 double uniform(std::mt19937& rng, double low, double high) {
@@ -269,6 +270,21 @@ class RrtConnectGenerator : public TrajectoryGenerator {
   std::string name_ = "rrt_connect";
 };
 
+/// The configuration with the tool kLiftHeight above `tool` (IK seeded with `q`), when it and the straight
+/// joint-space move from `q` to it are collision-free.
+std::optional<Eigen::VectorXd> liftedConfiguration(const PlanningTask& task, GeneratorWorkspace& workspace,
+                                                   const Eigen::VectorXd& q, const Eigen::Isometry3d& tool) {
+  Eigen::Isometry3d above = tool;
+  above.translation().z() += kLiftHeight;
+  std::optional<Eigen::VectorXd> lifted =
+      trackObject(*task.model, Eigen::Isometry3d::Identity(), above, false, q, task.goal_ik);
+  if (!lifted || workspace.world.inCollision(*lifted) ||
+      workspace.world.segmentInCollision(q, *lifted, task.resolution)) {
+    return std::nullopt;
+  }
+  return lifted;
+}
+
 class RrtGenerator : public TrajectoryGenerator {
  public:
   const std::string& name() const override { return name_; }
@@ -280,7 +296,17 @@ class RrtGenerator : public TrajectoryGenerator {
     settings.goal_bias = 0.2;
     // Unidirectional RRT either finds its way quickly or wanders for a long time; give up early and retry.
     settings.max_checks = std::min<std::uint64_t>(settings.max_checks, 2500);
-    return workspace.planner.plan(task.start, {goal}, settings, static_cast<std::uint32_t>(rng()));
+    // A start or goal resting on a surface is a trap for a single tree (extensions towards most samples run
+    // into the surface), so the tree grows between configurations lifted above them, joined by straight moves.
+    const std::optional<Eigen::VectorXd> lifted =
+        liftedConfiguration(task, workspace, task.start, task.model->toolPose(task.start));
+    const std::optional<Eigen::VectorXd> pregoal = liftedConfiguration(task, workspace, goal, task.goal_tool);
+    std::optional<JointPath> path = workspace.planner.plan(lifted ? *lifted : task.start, {pregoal ? *pregoal : goal},
+                                                           settings, static_cast<std::uint32_t>(rng()));
+    if (!path) return std::nullopt;
+    if (lifted) path->insert(path->begin(), task.start);
+    if (pregoal) path->push_back(goal);
+    return path;
   }
 
  private:

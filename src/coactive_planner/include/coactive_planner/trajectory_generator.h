@@ -59,7 +59,8 @@ class TrajectoryGenerator {
 
 /// The built-in generators:
 ///  - "rrt_connect": OMPL RRTConnect (BiRRT) to one of the goal IK solutions, lightly shortcut;
-///  - "rrt": OMPL RRT with goal bias, not smoothed (wandering paths);
+///  - "rrt": OMPL RRT with goal bias between the start and goal lifted 10 cm (straight moves to and from them),
+///    not smoothed (wandering paths);
 ///  - "via_upright": a tool path (IK step by step) that lifts the object, passes a via pose sampled between
 ///    start and goal, above or beside a scene object, and lowers it onto the goal, the object's orientation
 ///    interpolated between start and goal (upright when both are) with a random yaw at the via pose;
