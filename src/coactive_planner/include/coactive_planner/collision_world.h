@@ -1,7 +1,9 @@
 #pragma once
 // FCL collision world of one task: the arm's moving primitives, the rest of the robot as static obstacles, the
-// held object attached to the tool frame and the scene objects, with a broad phase for robot-vs-environment.
-// ROS-free. Thread safety: a CollisionWorld is NOT thread-safe (a check moves its FCL objects); copy it, one
+// held object attached to the tool frame and the scene objects. Robot-vs-environment goes through a broad phase
+// (the world boxes of the environment culled against the box of the whole arm, then against each arm body's box;
+// for the ~30 bodies of a scene this flat two-level culling costs a fraction of FCL's dynamic AABB tree queries),
+// then conservative capsule/box bounds, then FCL's narrow phase (libccd GJK). ROS-free. Thread safety: a CollisionWorld is NOT thread-safe (a check moves its FCL objects); copy it, one
 // copy per thread (copies share nothing mutable). DisabledPairs is immutable and may be shared freely.
 
 #include <Eigen/Geometry>
