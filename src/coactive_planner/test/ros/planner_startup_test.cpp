@@ -56,6 +56,13 @@ TEST(PlannerStartup, MissingOrMistypedParametersStopTheNode) {
   expectFatal(runNode("__name:=bad_threads _base_link:=base _tip_link:=right_gripper _threads:=many"),
               "threads must be an integer");
   expectFatal(runNode("__name:=zero_count _base_link:=base _tip_link:=right_gripper _max_count:=0"), "max_count");
+  XmlRpc::XmlRpcValue others;
+  others["left_s0"] = 0.2;
+  others["no_such_joint"] = 0.5;
+  ros::param::set("/bad_others/other_joint_positions", others);
+  expectFatal(runNode("__name:=bad_others _base_link:=base _tip_link:=right_gripper"), "no_such_joint");
+  expectFatal(runNode("__name:=list_others _base_link:=base _tip_link:=right_gripper _other_joint_positions:=left_s0"),
+              "other_joint_positions must be a dictionary");
 }
 
 }  // namespace
