@@ -88,7 +88,8 @@ class Planner {
   /// from seeds scattered around it; kInCollision when all collide); its neighbours are blended towards it
   /// with a raised-cosine weight so the path stays smooth (several blend widths are tried), and when every blend
   /// collides the segments to the neighbouring unchanged waypoints are replanned with RRTConnect and resampled to
-  /// their old waypoint counts. The result keeps the waypoint count and is validated densely.
+  /// their old waypoint counts. The result keeps the waypoint count and is validated densely; its id is the
+  /// original id + "_c<index>", its generator the original's.
   CorrectResult correct(const Scene& scene, const Trajectory& trajectory, int index,
                         const WaypointTarget& target) const;
 

@@ -8,6 +8,9 @@
 // timing. Only a time budget that runs out makes the result depend on machine speed.
 // Near-duplicates: a candidate whose mean Euclidean joint distance per waypoint to an accepted trajectory is
 // below SamplerSettings::min_distance is rejected and its slot tries again.
+// A slot whose generator failed attempts_per_slot times falls back to fallback_generator; a candidate is a failure
+// when its generator gives up, misses the goal pose, or its resampled path fails the dense check (limits, then
+// collisions at `resolution`), so every returned trajectory passed checkPath exactly as returned.
 // Thread safety: sample() is const and may run concurrently; it starts its own worker threads.
 
 #include <Eigen/Geometry>

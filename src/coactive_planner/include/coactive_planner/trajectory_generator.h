@@ -65,7 +65,10 @@ class TrajectoryGenerator {
 ///    start and goal, above or beside a scene object, and lowers it onto the goal, the object's orientation
 ///    interpolated between start and goal (upright when both are) with a random yaw at the via pose;
 ///  - "via_tilted": the same with the object tilted 50-110 degrees about a random horizontal axis at the via;
-///  - "via_rrt": RRTConnect through the IK solution of a sampled via pose (upright or tilted).
+///  - "via_rrt": RRTConnect through a configuration that puts the object at a sampled via point (axis upright or
+///    tilted, yaw free), each half lightly shortcut.
+/// The via-pose generators follow the tool path with damped least-squares IK whose null space drifts towards a
+/// random posture, so one tool path can become different arm motions.
 /// Returns nullptr for an unknown name.
 std::unique_ptr<TrajectoryGenerator> makeGenerator(const std::string& name);
 const std::vector<std::string>& builtinGeneratorNames();
