@@ -123,7 +123,8 @@ struct Planner::Impl {
     return path;
   }
 
-  std::optional<JointPath> blend(const JointPath& path, int index, const Eigen::VectorXd& target, int radius) const {
+  /// Moves waypoint `index` to `target` and its neighbours up to `radius` away part of the way (raised cosine).
+  JointPath blend(const JointPath& path, int index, const Eigen::VectorXd& target, int radius) const {
     const int n = static_cast<int>(path.size());
     const Eigen::VectorXd delta = target - path[index];
     const int left = std::min(radius, index);
@@ -376,8 +377,8 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
   PathCheck last_check;
   std::optional<JointPath> corrected;
   for (int radius : radii) {
-    std::optional<JointPath> candidate = impl.blend(path, index, q_new, radius);
-    last_check = checkPath(world, *candidate, resolution);
+    JointPath candidate = impl.blend(path, index, q_new, radius);
+    last_check = checkPath(world, candidate, resolution);
     if (last_check.ok()) {
       corrected = std::move(candidate);
       break;
