@@ -32,3 +32,27 @@ if(CATKIN_ENABLE_TESTING)
 
   roslaunch_add_file_check(${CMAKE_CURRENT_SOURCE_DIR}/../launch/learner.launch)
 endif()
+
+# ---------------------------------------------------------------------------------------------------------------
+# The people-in-the-loop interfaces (python rostests): the marker server on raw Rviz feedback, the simulated Baxter's
+# zero-G, real Rviz rendering offscreen, the headless demo; and a roslaunch check of every launch file of those setups.
+# Launch files include each other through $(dirname), which roslaunch normalises lexically, so they are reached
+# through the repository's real path (catkin_ws/src/coactive_tests is a symlink).
+if(CATKIN_ENABLE_TESTING)
+  get_filename_component(COACTIVE_TESTS_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  get_filename_component(COACTIVE_REPO_REAL_DIR "${COACTIVE_TESTS_REAL_DIR}" DIRECTORY)
+  foreach(name markers_feedback baxter_zero_g rviz_render)
+    add_rostest(test/${name}.test)
+  endforeach()
+  add_rostest(test/demo_headless.test ARGS repo:=${COACTIVE_REPO_REAL_DIR})
+  # roslaunch_add_file_check needs the file inside a package; check_launch_files.py runs the same check
+  # (roslaunch.rlutil.check_roslaunch) on the real paths.
+  set(COACTIVE_CHECKED_LAUNCH_FILES "")
+  foreach(launch grocery_baxter household_pr2 demo record)
+    list(APPEND COACTIVE_CHECKED_LAUNCH_FILES ${COACTIVE_REPO_REAL_DIR}/launch/${launch}.launch)
+  endforeach()
+  string(REPLACE ";" " " COACTIVE_CHECKED_LAUNCH_FILES "${COACTIVE_CHECKED_LAUNCH_FILES}")
+  set(COACTIVE_LAUNCH_CHECK_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/launch-check_people_in_the_loop.xml)
+  catkin_run_tests_target("launch-check" "people_in_the_loop" "launch-check_people_in_the_loop.xml"
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/check_launch_files.py -o ${COACTIVE_LAUNCH_CHECK_XML} ${COACTIVE_CHECKED_LAUNCH_FILES}")
+endif()

@@ -17,4 +17,9 @@
   <test_depend>roslaunch</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>coactive_learner</test_depend>
+  <test_depend>coactive_markers</test_depend>
+  <test_depend>coactive_sim</test_depend>
+  <test_depend>robot_state_publisher</test_depend>
+  <test_depend>rviz</test_depend>
+  <test_depend>python3-pil</test_depend>
 </package>

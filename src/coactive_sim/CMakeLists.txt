@@ -54,3 +54,35 @@ install(TARGETS coactive_sim_users
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+# ---------------------------------------------------------------------------------------------------------------
+# Simulated Baxter: trajectory playback and zero-G wrist (baxter_sim*.h/.cpp, nodes/baxter_sim_node.cpp).
+# The core (coactive_baxter_sim) is ROS-free: the planner core's robot model and collision world only. The glue and
+# the node add roscpp, the messages and interactive_markers; the learner is used for its name header only.
+find_package(catkin REQUIRED COMPONENTS coactive_planner roscpp coactive_msgs geometry_msgs sensor_msgs std_msgs
+  visualization_msgs interactive_markers)
+find_package(coactive_learner REQUIRED)
+
+add_library(coactive_baxter_sim src/baxter_sim.cpp)
+target_include_directories(coactive_baxter_sim PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(coactive_baxter_sim PUBLIC coactive_planner_core coactive_scene)
+
+add_library(coactive_baxter_sim_ros src/baxter_sim_ros.cpp)
+target_include_directories(coactive_baxter_sim_ros PUBLIC ${catkin_INCLUDE_DIRS} ${coactive_learner_INCLUDE_DIRS})
+target_link_libraries(coactive_baxter_sim_ros PUBLIC coactive_baxter_sim coactive_planner_ros ${catkin_LIBRARIES})
+add_dependencies(coactive_baxter_sim_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(baxter_sim_node src/nodes/baxter_sim_node.cpp)
+target_link_libraries(baxter_sim_node coactive_baxter_sim_ros)
+
+if(CATKIN_ENABLE_TESTING)
+  get_filename_component(BAXTER_SIM_PACKAGE_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  catkin_add_gtest(test_baxter_sim test/test_baxter_sim.cpp)
+  target_compile_definitions(test_baxter_sim PRIVATE COACTIVE_REPO_DIR="${BAXTER_SIM_PACKAGE_REAL_DIR}/../..")
+  target_link_libraries(test_baxter_sim coactive_baxter_sim GTest::gtest_main)
+endif()
+
+install(TARGETS coactive_baxter_sim coactive_baxter_sim_ros baxter_sim_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -12,5 +12,13 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>coactive_planner</depend>
   <depend>eigen</depend>
+  <depend>coactive_learner</depend>
+  <depend>roscpp</depend>
+  <depend>coactive_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>interactive_markers</depend>
   <test_depend>rosunit</test_depend>
 </package>

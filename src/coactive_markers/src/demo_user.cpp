@@ -27,6 +27,11 @@ sim::CorrectionSettings correctionSettings(const DemoUserSettings& s) {
 
 }  // namespace
 
+bool visiblyMoved(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
+  return (from.translation() - to.translation()).norm() >= kVisibleTranslation ||
+         Eigen::AngleAxisd(to.rotation() * from.rotation().transpose()).angle() >= kVisibleRotation;
+}
+
 const char* decisionName(Decision::Kind kind) {
   switch (kind) {
     case Decision::Kind::kSatisfied:
@@ -106,16 +111,25 @@ Decision DemoUser::decide(const Scene& scene, const std::vector<Trajectory>& ran
     decision.reason = "rank " + std::to_string(decision.rank) + " looks better than the top";
     return decision;
   }
-  const sim::CorrectionResponse correction = correction_.respond(scene, ranked.front(), corrector, rng_);
-  if (correction.outcome == sim::FeedbackResponse::Outcome::kBetter && correction.waypoint > 0) {
+  int targets = 0, failures = 0;
+  for (int attempt = 0; attempt < kCorrectionAttempts; ++attempt) {
+    const sim::CorrectionResponse correction = correction_.respond(scene, ranked.front(), corrector, rng_);
+    targets += correction.targets;
+    failures += correction.corrector_failures;
+    if (correction.outcome != sim::FeedbackResponse::Outcome::kBetter || correction.waypoint <= 0) break;
+    const std::size_t j = static_cast<std::size_t>(correction.waypoint);
+    if (j >= correction.corrected.size() || j >= ranked.front().size()) break;
+    // A person can only show a correction that moves the wrist visibly; a "better" look at an unchanged pose is
+    // judgement noise, so they look again.
+    if (!visiblyMoved(ranked.front().waypoints[j].tool, correction.corrected.waypoints[j].tool)) continue;
     decision.kind = Decision::Kind::kCorrect;
-    decision.waypoint = static_cast<std::size_t>(correction.waypoint);
+    decision.waypoint = j;
     decision.corrected = correction.corrected;
-    decision.reason = "waypoint " + std::to_string(correction.waypoint) + " of the top should move";
+    decision.reason = "waypoint " + std::to_string(j) + " of the top should move";
     return decision;
   }
-  decision.reason = "no shown path and no waypoint correction looks better (" + std::to_string(correction.targets) +
-                    " targets tried, " + std::to_string(correction.corrector_failures) + " unreachable)";
+  decision.reason = "no shown path and no waypoint correction looks better (" + std::to_string(targets) +
+                    " targets tried, " + std::to_string(failures) + " unreachable)";
   return decision;
 }
 

@@ -86,6 +86,29 @@ TEST(DemoUser, CorrectsTheTopWhenNoShownPathIsBetter) {
   EXPECT_EQ(d.corrected.id, "tilted_fixed");
 }
 
+TEST(DemoUser, AnInvisibleCorrectionIsNoCorrection) {
+  DemoUser user = makeUser();
+  int calls = 0;
+  // The planner "corrects" by returning the top itself with a new id: nothing a person could show.
+  const sim::WaypointCorrector same = [&](const Trajectory& t, int, const Eigen::Isometry3d&) {
+    ++calls;
+    Trajectory copy = t;
+    copy.id = t.id + "_same";
+    return Result<Trajectory>(copy);
+  };
+  const Decision d =
+      user.decide(testing::makeScene(), {carry("tilted", 1.2), carry("worse", 1.5), carry("worst", 1.5)}, 0, same);
+  EXPECT_NE(d.kind, Decision::Kind::kCorrect) << d.reason;
+  Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = a;
+  b.translation().x() = 0.005;
+  EXPECT_FALSE(visiblyMoved(a, b));
+  b.translation().x() = 0.02;
+  EXPECT_TRUE(visiblyMoved(a, b));
+  b = a;
+  b.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_TRUE(visiblyMoved(a, b));
+}
+
 TEST(DemoUser, GivesUpAfterTheFeedbackBudget) {
   DemoUser user = makeUser();
   const Decision d = user.decide(testing::makeScene(), {carry("tilted", 1.2), carry("upright", 0.0)},

@@ -59,7 +59,8 @@ class DemoUser {
 
   /// What the person does next on this task after `feedbacks` feedbacks: satisfied (perceived top at or above the
   /// profile's satisfied score), prefer the first shown lower rank that looks better, or else a waypoint correction
-  /// through `corrector` (the planner); give up when nothing better is found or after max_feedbacks_per_task.
+  /// through `corrector` (the planner) that moves the wrist visibly (up to kCorrectionAttempts rounds); give up
+  /// when nothing better is found or after max_feedbacks_per_task.
   Decision decide(const Scene& scene, const std::vector<Trajectory>& ranked, int feedbacks,
                   const sim::WaypointCorrector& corrector);
 
@@ -75,6 +76,14 @@ class DemoUser {
   sim::CorrectionSimulator correction_;
   std::mt19937 rng_;
 };
+
+/// A correction a person can show moves the wrist (tool) at least this far at the corrected waypoint.
+constexpr double kVisibleTranslation = 0.01;  ///< m
+constexpr double kVisibleRotation = 0.05;     ///< rad
+/// Rounds of the correction simulator before the person concludes no visible correction is better.
+constexpr int kCorrectionAttempts = 3;
+/// True when `to` differs from `from` by kVisibleTranslation or kVisibleRotation.
+bool visiblyMoved(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to);
 
 /// Index of the waypoint in `candidates` (e.g. the shown 6-DoF markers) nearest to `waypoint`; `waypoint` itself
 /// when `candidates` is empty.

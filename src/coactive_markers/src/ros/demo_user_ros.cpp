@@ -237,15 +237,6 @@ Status DemoUserRos::correctZeroG(const Decision& decision) {
   const auto before = display();
   const std::size_t j = decision.waypoint;
   const Eigen::Isometry3d target = decision.corrected.waypoints[j].tool;
-  Status ranked_status;
-  const std::vector<Trajectory> shown = rankedFrom(*before, &ranked_status);
-  if (!ranked_status.ok()) return ranked_status;
-  const Eigen::Isometry3d old_wrist = shown.front().waypoints.at(j).tool;
-  if ((old_wrist.translation() - target.translation()).norm() < 0.01 &&
-      Eigen::AngleAxisd(target.rotation() * old_wrist.rotation().transpose()).angle() < 0.05) {
-    return Status::error(StatusCode::kInvalidArgument, "the better trajectory keeps the wrist pose at waypoint " +
-                                                           std::to_string(j) + "; pushing the wrist cannot show it");
-  }
   // Play the top on the robot and take the wrist as it passes waypoint j.
   bool grasped = false;
   for (int attempt = 0; attempt < 2 && !grasped; ++attempt) {

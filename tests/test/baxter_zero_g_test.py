@@ -1,0 +1,88 @@
+#!/usr/bin/python3
+# Simulated Baxter zero-G through its ROS interface: while it plays the top trajectory, the wrist is grasped, a
+# wrench is applied for one second (the wrist moves along it, within the joint limits, collision-free), then
+# released: the planner validates the correction, the learner accepts it as ZERO_G feedback, and playback resumes
+# and finishes; the marker server takes the correction up.
+import math
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+from coactive_msgs.msg import DisplayState, ExecutionState
+from geometry_msgs.msg import WrenchStamped
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Bool
+
+import markers_util as mu
+
+S = ExecutionState
+
+
+class ZeroGTest(unittest.TestCase):
+    def test_grasp_push_release(self):
+        rospy.init_node('baxter_zero_g_test')
+        profile = rospy.get_param('~profile')
+        limits = mu.joint_limits(rospy.get_param('/robot_description'))
+        robot = mu.Latest('/baxter_sim/state', ExecutionState, keep_history=True)
+        display = mu.Latest('/coactive_markers/display_state', DisplayState)
+        joints = mu.Latest('/joint_states', JointState)
+        grasp = rospy.Publisher('/baxter_sim/grasp', Bool, queue_size=10, latch=True)
+        wrench_pub = rospy.Publisher('/baxter_sim/wrist_wrench', WrenchStamped, queue_size=10)
+
+        shown = display.wait(lambda d: d.robot_execution_id > 0, 300.0, 'the top trajectory sent to the robot')
+        execution = shown.robot_execution_id
+        version = mu.latest_weight_version(profile)
+        playing = robot.wait(lambda s: s.execution_id == execution and s.state == S.EXECUTING and s.progress > 0.3,
+                             120.0, 'playback past 30 %')
+        state = joints.wait(lambda j: len(j.name) > 7, 10.0, 'joint_states with every joint')
+        self.assertIn('left_s0', state.name)  # joints outside the chain are published too
+        self.assertIn('head_pan', state.name)
+
+        grasp.publish(Bool(data=True))
+        held = robot.wait(lambda s: s.state == S.HELD, 30.0, 'HELD after the grasp')
+        paused_at = held.time_from_start
+        start = held.tool_pose.position
+        force = (0.0, 0.0, 8.0)  # lift the wrist: 8 N up
+        wrench = WrenchStamped()
+        wrench.header.frame_id = 'base'
+        wrench.wrench.force.x, wrench.wrench.force.y, wrench.wrench.force.z = force
+        rate = rospy.Rate(50)
+        t_end = time.time() + 1.0
+        while time.time() < t_end:
+            wrench.header.stamp = rospy.Time.now()
+            wrench_pub.publish(wrench)
+            s = robot.get()
+            self.assertEqual(s.state, S.HELD)
+            self.assertFalse(s.in_collision)
+            for name, q in zip(s.joint_names, s.positions):
+                lower, upper = limits[name]
+                self.assertTrue(lower - 1e-9 <= q <= upper + 1e-9, '%s = %f outside [%f, %f]' % (name, q, lower, upper))
+            rate.sleep()
+        rospy.sleep(0.3)  # the wrench times out; the arm stays where it was pushed
+        pushed = robot.get()
+        self.assertAlmostEqual(pushed.time_from_start, paused_at, places=9, msg='playback must pause while held')
+        moved = [pushed.tool_pose.position.x - start.x, pushed.tool_pose.position.y - start.y,
+                 pushed.tool_pose.position.z - start.z]
+        length = math.sqrt(sum(m * m for m in moved))
+        self.assertGreater(moved[2], 0.03, 'the wrist should rise along the wrench, moved %s' % moved)
+        self.assertGreater(moved[2] / length, 0.8, 'the wrist should move along the wrench, moved %s' % moved)
+
+        grasp.publish(Bool(data=False))
+        resumed = robot.wait_any(
+            lambda s: s.execution_id == execution and s.state in (S.EXECUTING, S.FINISHED) and s.corrections == 1,
+            120.0, 'the correction validated and playback resumed')
+        self.assertEqual(resumed.last_status.code, 0, resumed.last_status.message)
+        self.assertEqual(resumed.weight_version, version + 1)
+        self.assertEqual(mu.latest_weight_version(profile), version + 1)
+        self.assertNotEqual(resumed.trajectory_id, playing.trajectory_id)
+        finished = robot.wait_any(lambda s: s.state == S.FINISHED and s.execution_id == execution, 120.0,
+                                  'playback finished')
+        self.assertAlmostEqual(finished.progress, 1.0, places=6)
+        taken = display.wait(lambda d: d.feedback_count == 1, 60.0, 'the marker server took the correction up')
+        self.assertIn(resumed.trajectory_id, [t.id for t in taken.ranked])
+
+
+if __name__ == '__main__':
+    rostest.rosrun('coactive_tests', 'baxter_zero_g', ZeroGTest, sys.argv)

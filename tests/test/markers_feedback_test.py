@@ -1,0 +1,159 @@
+#!/usr/bin/python3
+# The marker server on raw InteractiveMarkerFeedback, as Rviz publishes it: MENU_SELECT "prefer" on the rank-3 path,
+# a waypoint drag (MOUSE_DOWN, POSE_UPDATE, MOUSE_UP), "submit correction", and malformed feedback that must be
+# ignored with a logged reason and change nothing.
+import copy
+import math
+import sys
+import unittest
+
+import rospy
+import rostest
+from coactive_msgs.msg import DisplayState
+from coactive_msgs.srv import CompleteTrajectory, CompleteTrajectoryRequest
+from rosgraph_msgs.msg import Log
+from visualization_msgs.msg import InteractiveMarkerFeedback as F
+from visualization_msgs.msg import InteractiveMarkerInit
+
+import markers_util as mu
+
+STEP_TIMEOUT = 120.0
+
+
+class MarkerFeedbackTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('markers_feedback_test')
+        cls.profile = rospy.get_param('~profile')
+        cls.display = mu.Latest('/coactive_markers/display_state', DisplayState)
+        cls.markers = mu.Latest('/coactive_markers/update_full', InteractiveMarkerInit)
+        cls.rosout = mu.RosoutWatcher('/coactive_markers')
+        cls.pub = rospy.Publisher('/coactive_markers/feedback', F, queue_size=100)
+        cls.display.wait(lambda d: len(d.top) == 3, 300.0, 'the first task with three shown paths')
+        deadline = rospy.Time.now() + rospy.Duration(10.0)
+        while cls.pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
+            rospy.sleep(0.05)
+
+    def send(self, *feedbacks):
+        for f in feedbacks:
+            self.pub.publish(f)
+
+    def wait_handled(self, before, count=1):
+        return self.display.wait(lambda d: d.feedback_messages >= before.feedback_messages + count, STEP_TIMEOUT,
+                                 '%d more feedback message(s) handled' % count)
+
+    def shown_markers(self):
+        init = self.markers.get()
+        return set(m.name for m in init.markers) if init else set()
+
+    def test_1_prefer_rank_three_learns_and_moves_it_up(self):
+        # One TPP step guarantees s'(better) > s'(shown): the clicked path moves up past the old top, which loses
+        # the top place. Its absolute rank may still fall if other candidates align better with the update.
+        before = self.display.get()
+        frame = before.scene.frame_id
+        clicked = before.top[2].id
+        old_top = before.top[0].id
+        version = mu.latest_weight_version(self.profile)
+        self.send(mu.feedback('path_rank_3', F.MENU_SELECT, frame, menu_entry=mu.PREFER))
+        after = self.wait_handled(before)
+        self.assertEqual(after.last_status.code, 0, after.last_status.message)
+        self.assertEqual(mu.latest_weight_version(self.profile), version + 1)
+        self.assertEqual(after.weight_version, version + 1)
+        self.assertEqual(after.feedback_count, before.feedback_count + 1)
+        ranks = [t.id for t in after.ranked]
+        self.assertIn(clicked, ranks)
+        self.assertLess(ranks.index(clicked), ranks.index(old_top), 'the preferred path must pass the old top')
+        self.assertGreater(after.ranked_scores[ranks.index(clicked)], after.ranked_scores[ranks.index(old_top)])
+        self.assertNotEqual(after.top[0].id, old_top)
+        rospy.loginfo('preferred %s: rank 3 -> %d; old top %s: rank 1 -> %d', clicked, ranks.index(clicked) + 1,
+                      old_top, ranks.index(old_top) + 1)
+
+    def test_2_drag_shows_a_corrected_valid_trajectory_and_submit_learns(self):
+        before = self.display.get()
+        frame = before.scene.frame_id
+        self.assertTrue(before.waypoint_markers, 'no waypoint markers shown')
+        name = before.waypoint_markers[len(before.waypoint_markers) // 2]
+        index = before.waypoint_indices[len(before.waypoint_markers) // 2]
+        start = before.top[0].object_poses[index]
+        target = copy.deepcopy(start)
+        target.position.z += 0.05
+        steps = []
+        for k in range(1, 4):
+            p = copy.deepcopy(start)
+            p.position.z += 0.05 * k / 3.0
+            steps.append(mu.feedback(name, F.POSE_UPDATE, frame, pose=p, control='move_z'))
+        self.send(mu.feedback(name, F.MOUSE_DOWN, frame, pose=start, control='move_z'), *steps)
+        self.send(mu.feedback(name, F.MOUSE_UP, frame, pose=target, control='move_z'))
+        shown = self.wait_handled(before, 5)
+        self.assertEqual(shown.last_status.code, 0, shown.last_status.message)
+        self.assertTrue(shown.correction_pending)
+        self.assertEqual(list(shown.corrected_waypoints), [index])
+        corrected = shown.corrected
+        self.assertEqual(len(corrected.object_poses), len(before.top[0].object_poses))
+        self.assertLess(mu.distance(corrected.object_poses[index].position, target.position), 0.01)
+        rospy.wait_for_service('/coactive_planner/complete_trajectory', 30.0)
+        complete = rospy.ServiceProxy('/coactive_planner/complete_trajectory', CompleteTrajectory)
+        check = complete(CompleteTrajectoryRequest(scene=shown.scene, path=corrected.joint_trajectory, num_waypoints=0))
+        self.assertEqual(check.status.code, 0, 'the shown correction is not valid: ' + check.status.message)
+        self.markers.wait(lambda m: 'corrected_path' in set(x.name for x in m.markers), STEP_TIMEOUT,
+                          'the corrected_path marker on update_full')
+
+        version = mu.latest_weight_version(self.profile)
+        self.send(mu.feedback('corrected_path', F.MENU_SELECT, frame, menu_entry=mu.SUBMIT))
+        after = self.wait_handled(shown)
+        self.assertEqual(after.last_status.code, 0, after.last_status.message)
+        self.assertEqual(mu.latest_weight_version(self.profile), version + 1)
+        self.assertEqual(after.feedback_count, shown.feedback_count + 1)
+        self.assertFalse(after.correction_pending)
+        self.assertEqual(after.num_candidates, shown.num_candidates + 1)
+        self.assertIn(corrected.id, [t.id for t in after.ranked])
+
+    def test_3_malformed_feedback_is_ignored_with_a_reason_and_changes_nothing(self):
+        before = self.display.get()
+        frame = before.scene.frame_id
+        version = mu.latest_weight_version(self.profile)
+        nan_pose = copy.deepcopy(before.top[0].object_poses[before.waypoint_indices[0]])
+        nan_pose.position.x = float('nan')
+        zero_quaternion = copy.deepcopy(nan_pose)
+        zero_quaternion.position.x = 0.5
+        zero_quaternion.orientation.x = zero_quaternion.orientation.y = 0.0
+        zero_quaternion.orientation.z = zero_quaternion.orientation.w = 0.0
+        bad = [
+            (mu.feedback('no_such_marker', F.MENU_SELECT, frame, menu_entry=mu.PREFER), 'unknown marker name'),
+            (mu.feedback('path_rank_2', F.MENU_SELECT, frame, menu_entry=99), 'menu_entry_id 99'),
+            (mu.feedback('path_rank_1', F.MENU_SELECT, frame, menu_entry=mu.PREFER), 'menu_entry_id 1'),
+            (mu.feedback(before.waypoint_markers[0], F.MOUSE_UP, frame, pose=nan_pose), 'non-finite'),
+            (mu.feedback(before.waypoint_markers[0], F.POSE_UPDATE, frame, pose=zero_quaternion), 'zero quaternion'),
+            (mu.feedback(before.waypoint_markers[0], F.MOUSE_UP, 'odom_combined'), "'odom_combined'"),
+            (mu.feedback('path_rank_2', F.BUTTON_CLICK, frame), 'BUTTON'),
+            (mu.feedback('path_rank_2', F.POSE_UPDATE, frame), 'no move or rotate control'),
+            (mu.feedback('path_rank_2', 42, frame), 'event_type 42'),
+        ]
+        self.send(*[f for f, _ in bad])
+        after = self.display.wait(lambda d: d.rejected_messages >= before.rejected_messages + len(bad), STEP_TIMEOUT,
+                                  'every malformed message rejected')
+        self.assertEqual(after.rejected_messages, before.rejected_messages + len(bad))
+        for _, reason in bad:
+            self.assertTrue(self.rosout.wait_for(reason, Log.WARN, 10.0), 'no warning naming "%s"' % reason)
+        self.assertEqual(after.revision, before.revision)
+        self.assertEqual([t.id for t in after.ranked], [t.id for t in before.ranked])
+        self.assertEqual(after.weight_version, before.weight_version)
+        self.assertEqual(after.feedback_count, before.feedback_count)
+        self.assertEqual(after.correction_pending, before.correction_pending)
+        self.assertEqual(mu.latest_weight_version(self.profile), version)
+        # The NaN pose the server recorded for the waypoint marker must not have reached Rviz.
+        init = self.markers.get()
+        for marker in init.markers:
+            self.assertFalse(math.isnan(marker.pose.position.x), marker.name)
+
+    def test_4_next_task_loads_the_second_task(self):
+        before = self.display.get()
+        self.send(mu.feedback('task_menu', F.MENU_SELECT, before.scene.frame_id, menu_entry=mu.NEXT_TASK))
+        after = self.display.wait(lambda d: d.task_index == 1, 300.0, 'the second task')
+        self.assertNotEqual(after.scene.id, before.scene.id)
+        self.assertEqual(after.feedback_count, 0)
+        self.assertEqual(len(after.top), 3)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('coactive_tests', 'markers_feedback', MarkerFeedbackTest, sys.argv)
