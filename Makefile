@@ -8,7 +8,7 @@ JOBS ?= 2
 CATKIN := cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release -j$(JOBS)
 ROSENV := source $(WS)/devel/setup.bash
 
-.PHONY: all deps build test bench clean
+.PHONY: all deps build test bench demo record clean
 
 all: build
 
@@ -25,6 +25,15 @@ test: build
 # Benchmarks (not part of the tests): every bench_* binary, results under results/bench/.
 bench: build
 	$(ROSENV) && bash $(ROOT)/scripts/run_benchmarks.sh
+
+# The main job: a simulated person trains the robot through the real interfaces (launch/demo.launch, headless, with
+# Rviz stills from an offscreen display); per-task progress on the terminal, results under results/demo/.
+demo: build
+	$(ROSENV) && /usr/bin/python3 $(ROOT)/src/coactive_markers/scripts/run_demo.py $(ROOT)
+
+# Films a trajectory before and after learning in offscreen Rviz (like the paper's Figs. 10/11): results/record/.
+record: build
+	$(ROSENV) && /usr/bin/python3 $(ROOT)/src/coactive_markers/scripts/run_record.py $(ROOT)
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel
