@@ -8,7 +8,7 @@ JOBS ?= 2
 CATKIN := cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release -j$(JOBS)
 ROSENV := source $(WS)/devel/setup.bash
 
-.PHONY: all deps build test bench demo record clean
+.PHONY: all deps build test bench candidates eval demo record clean
 
 all: build
 
@@ -25,6 +25,17 @@ test: build
 # Benchmarks (not part of the tests): every bench_* binary, results under results/bench/.
 bench: build
 	$(ROSENV) && bash $(ROOT)/scripts/run_benchmarks.sh
+
+# The evaluation's candidate sets: sampled once per task by the planner library, cached under results/cache/.
+candidates: build
+	$(ROSENV) && $(WS)/devel/lib/coactive_sim/coactive_candidates --repo $(ROOT)
+
+# The paper's evaluation on simulated users (offline, cached candidates; samples only missing or stale ones):
+# CSV, report.md and PNG plots under results/eval/.
+eval: build
+	$(ROSENV) && $(WS)/devel/lib/coactive_sim/coactive_candidates --repo $(ROOT) --missing-only
+	$(ROSENV) && $(WS)/devel/lib/coactive_sim/coactive_eval --repo $(ROOT)
+	/usr/bin/python3 $(ROOT)/src/coactive_sim/scripts/plot_eval.py $(ROOT)/results/eval
 
 # The main job: a simulated person trains the robot through the real interfaces (launch/demo.launch, headless, with
 # Rviz stills from an offscreen display); per-task progress on the terminal, results under results/demo/.

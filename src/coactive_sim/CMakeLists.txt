@@ -8,13 +8,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS coactive_planner)
+find_package(catkin REQUIRED COMPONENTS coactive_planner coactive_learner roscpp roslib coactive_msgs)
 find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES coactive_sim_users
-  CATKIN_DEPENDS coactive_planner
+  LIBRARIES coactive_sim_users coactive_sim_eval coactive_sim_online
+  CATKIN_DEPENDS coactive_planner coactive_learner roscpp roslib coactive_msgs
   DEPENDS EIGEN3
 )
 
@@ -25,6 +27,27 @@ add_library(coactive_sim_users src/expert_geometry.cpp src/expert.cpp src/profil
 target_include_directories(coactive_sim_users PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(coactive_sim_users PUBLIC coactive_planner_core coactive_scene)
 
+# ROS-free evaluation harness: task suites, candidate cache, the paper's protocol over coactive_learner's rankers,
+# the report. It links the learner; the users library above must not.
+add_library(coactive_sim_eval src/task_suite.cpp src/candidate_cache.cpp src/rankers.cpp src/evaluation.cpp
+  src/report.cpp src/planner_backend.cpp)
+target_include_directories(coactive_sim_eval PUBLIC include)
+target_link_libraries(coactive_sim_eval PUBLIC coactive_sim_users coactive_learner coactive_planner_core yaml-cpp
+  Threads::Threads)
+
+add_executable(coactive_candidates src/tools/candidates_main.cpp)
+target_link_libraries(coactive_candidates coactive_sim_eval)
+add_executable(coactive_eval src/tools/eval_main.cpp)
+target_link_libraries(coactive_eval coactive_sim_eval)
+
+# Glue: the evaluation's online mode through planner_node and learner_node, and its node.
+add_library(coactive_sim_online src/online/online.cpp src/online/online_node.cpp)
+target_include_directories(coactive_sim_online PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(coactive_sim_online PUBLIC coactive_sim_eval coactive_planner_ros ${catkin_LIBRARIES})
+add_dependencies(coactive_sim_online ${catkin_EXPORTED_TARGETS})
+add_executable(eval_online_node src/nodes/eval_online_node.cpp)
+target_link_libraries(eval_online_node coactive_sim_online)
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_expert test/test_expert.cpp)
   target_link_libraries(test_expert coactive_sim_users GTest::gtest_main)
@@ -34,6 +57,9 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_correction test/test_correction.cpp)
   target_link_libraries(test_correction coactive_sim_users GTest::gtest_main)
+
+  catkin_add_gtest(test_harness test/test_harness.cpp)
+  target_link_libraries(test_harness coactive_sim_eval GTest::gtest_main)
 
   # What the independence test inspects: the users library's sources, link items, include path and built file.
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/users_library_manifest.txt CONTENT
@@ -48,9 +74,15 @@ library=$<TARGET_FILE:coactive_sim_users>
   target_compile_definitions(test_independence PRIVATE
     COACTIVE_SIM_MANIFEST="${CMAKE_CURRENT_BINARY_DIR}/users_library_manifest.txt")
   add_dependencies(test_independence coactive_sim_users)
+
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_online_offline test/online_matches_offline.test test/test_online_offline.cpp)
+  target_link_libraries(test_online_offline coactive_sim_online GTest::gtest)
 endif()
 
-install(TARGETS coactive_sim_users
+install(TARGETS coactive_sim_users coactive_sim_eval coactive_sim_online coactive_candidates coactive_eval
+  eval_online_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

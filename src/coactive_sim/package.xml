@@ -11,8 +11,9 @@
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>coactive_planner</depend>
-  <depend>eigen</depend>
   <depend>coactive_learner</depend>
+  <depend>yaml-cpp</depend>
+  <depend>eigen</depend>
   <depend>roscpp</depend>
   <depend>coactive_msgs</depend>
   <depend>geometry_msgs</depend>
@@ -20,5 +21,7 @@
   <depend>std_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>interactive_markers</depend>
+  <depend>roslib</depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
 </package>

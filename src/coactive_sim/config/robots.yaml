@@ -1,0 +1,4 @@
+# The URDF chain each task suite's robot plans with (Scene::robot -> model). Paths are relative to the repository.
+robots:
+  baxter: {urdf: urdf/baxter.urdf, base_link: base, tip_link: right_gripper}
+  pr2: {urdf: urdf/pr2.urdf, base_link: base_link, tip_link: r_gripper_tool_frame}

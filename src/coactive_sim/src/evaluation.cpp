@@ -1,0 +1,528 @@
+#include "coactive_sim/evaluation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <numeric>
+#include <thread>
+
+#include "coactive_learner/metrics.h"
+
+namespace coactive {
+namespace sim {
+namespace {
+
+constexpr const char* kTable1Rankers[] = {"geometric",         "manual",    "mmp_online", "tpp",
+                                          "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"};
+constexpr RerankStrategy kStrategies[] = {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
+                                          RerankStrategy::kApproximateArgmax};
+constexpr const char* kZeroG = "zero_g";
+
+std::mt19937 seeded(const std::string& key) {
+  const std::uint64_t h = fnv1a(key);
+  std::seed_seq seq{static_cast<std::uint32_t>(h), static_cast<std::uint32_t>(h >> 32)};
+  return std::mt19937(seq);
+}
+
+int profileIndex(const std::string& name) {
+  const auto& profiles = userProfiles();
+  for (std::size_t i = 0; i < profiles.size(); ++i) {
+    if (profiles[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+const char* categoryLabel(TaskCategory c) { return categoryName(c); }
+
+void appendCurve(std::vector<CurveRow>* out, const CurveRow& base, const SessionResult& session) {
+  for (const RoundRecord& r : session.rounds) {
+    CurveRow row = base;
+    row.round = r.round;
+    row.ndcg1 = r.ndcg1;
+    row.ndcg3 = r.ndcg3;
+    row.regret = r.regret;
+    out->push_back(row);
+  }
+}
+
+}  // namespace
+
+bool TaskSummary::discriminative() const {
+  int values = 0;
+  for (int count : histogram) values += count > 0 ? 1 : 0;
+  return values >= 2;
+}
+
+Status EvalSettings::validate() const {
+  auto error = [](const std::string& field, const std::string& why) {
+    return Status::error(StatusCode::kInvalidArgument, "evaluation settings: " + field + " " + why);
+  };
+  if (!(label_noise >= 0.0 && label_noise <= 1.0)) return error("label_noise", "must be in [0, 1]");
+  if (rounds < 1 || feedback_type_rounds < 1 || study_max_rounds < 1) return error("rounds", "must be >= 1");
+  if (pretrain_rounds < 0) return error("pretrain_rounds", "must be >= 0");
+  if (seeds.empty()) return error("seeds", "must not be empty");
+  if (threads < 1) return error("threads", "must be >= 1");
+  if (study_seeds < 1 || correction_seeds < 0) return error("study_seeds / correction_seeds", "out of range");
+  if (Status s = feedback.validate(); !s.ok()) return s;
+  return correction.validate();
+}
+
+Result<EvalTask> makeEvalTask(TaskInfo info, std::vector<Trajectory> trajectories, const JointLimitTable& limits,
+                              const EvalSettings& settings, FeatureExtractor& extractor) {
+  if (trajectories.empty()) {
+    return Status::error(StatusCode::kInvalidArgument, info.setting + "/" + info.name + ": no candidate trajectories");
+  }
+  Result<CandidateSet> built = CandidateSet::build(info.scene, std::move(trajectories), extractor, settings.tie_seed);
+  if (!built.ok()) {
+    return Status::error(built.status().code, info.setting + "/" + info.name + ": " + built.status().message);
+  }
+  EvalTask task{std::move(info), built.value(), {}, {}, {}, limits};
+  const auto& profiles = userProfiles();
+  task.expert = profileIndex(kExpertProfile);
+  const std::vector<Trajectory>& candidates = task.candidates.trajectories();
+  for (const UserProfile& p : profiles) {
+    const SimulatedExpert expert(p, limits);
+    std::vector<double> s(candidates.size());
+    std::vector<int> labels(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      s[i] = expert.score(task.info.scene, candidates[i]);
+      labels[i] = likertLabel(s[i]);
+    }
+    task.scores.push_back(std::move(s));
+    task.profile_labels.push_back(std::move(labels));
+  }
+  std::mt19937 noise =
+      seeded("labels/" + std::to_string(settings.label_seed) + "/" + task.info.setting + "/" + task.info.name);
+  int low = 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const int truth = task.profile_labels[task.expert][i];
+    task.labels.push_back(noisyLabel(truth, settings.label_noise, noise));
+    if (truth < 4) ++low;
+  }
+  task.best = *std::max_element(task.scores[task.expert].begin(), task.scores[task.expert].end());
+  task.difficulty = static_cast<double>(low) / static_cast<double>(candidates.size());
+  return task;
+}
+
+SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec& spec, const EvalSettings& settings,
+                         std::mt19937& rng, const WaypointCorrector* corrector, FeatureExtractor* extractor) {
+  SessionResult out;
+  const CandidateSet& cs = task.candidates;
+  const std::vector<double>& judge = task.scores.at(spec.profile);
+  const std::vector<double>& expert_scores = task.scores.at(task.expert);
+  const double judge_best = *std::max_element(judge.begin(), judge.end());
+  const UserProfile& profile = userProfiles().at(spec.profile);
+
+  // Step 2 of the paper's interaction model: a user who is satisfied with the top lets the robot execute it and
+  // gives no feedback (in the user study that ends the task).
+  FeedbackSettings fs = settings.feedback;
+  fs.stop_when_satisfied = true;
+  fs.satisfied_score = profile.satisfied_score;
+  const RerankSimulator rerank(spec.strategy, fs);
+  const bool can_correct = corrector != nullptr && extractor != nullptr;
+  CorrectionSettings cs_settings = settings.correction;
+  cs_settings.stop_when_satisfied = spec.correction;  // in the study the re-rank step has checked already
+  cs_settings.satisfied_score = profile.satisfied_score;
+  const SimulatedExpert judge_expert(profile, task.limits);
+  const CorrectionSimulator correction(judge_expert, cs_settings);
+
+  for (int r = 0; r <= spec.rounds; ++r) {
+    const Ranking ranking = rank(ranker, cs);
+    const int top = static_cast<int>(ranking.order.front());
+    RoundRecord record;
+    record.round = r;
+    record.ndcg1 = ndcgAtK(ranking.order, task.labels, 1);
+    record.ndcg3 = ndcgAtK(ranking.order, task.labels, 3);
+    record.regret = task.best - expert_scores[top];
+    record.top = top;
+    out.rounds.push_back(record);
+    out.final_top = top;
+    if (r == spec.rounds) break;
+
+    bool improved = false;
+    bool gave_feedback_round = false;
+    if (!spec.correction) {
+      const std::vector<int> order(ranking.order.begin(), ranking.order.end());
+      const FeedbackResponse response = rerank.respond(judge, order, rng);
+      if (response.outcome == FeedbackResponse::Outcome::kSatisfied) {
+        out.satisfied = true;
+        if (spec.study) break;
+        out.meter.add(judge[top], judge[top], judge_best);
+        continue;
+      }
+      out.satisfied = false;
+      if (response.outcome == FeedbackResponse::Outcome::kBetter) {
+        const Status s = ranker.update(cs, Preference::between(cs, top, response.better));
+        if (s.ok()) {
+          ++out.rerank_feedbacks;
+          out.meter.add(judge[top], judge[response.better], judge_best);
+          improved = true;
+          gave_feedback_round = true;
+        }
+      }
+    }
+    if (!improved && (spec.correction || spec.study) && can_correct) {
+      const CorrectionResponse response = correction.respond(task.info.scene, cs.trajectories()[top], *corrector, rng);
+      if (response.outcome == FeedbackResponse::Outcome::kSatisfied) {
+        out.satisfied = true;
+        out.meter.add(judge[top], judge[top], judge_best);
+        continue;
+      }
+      if (response.outcome == FeedbackResponse::Outcome::kBetter) {
+        Result<Eigen::VectorXd> phi = extractor->compute(task.info.scene, response.corrected);
+        if (phi.ok()) {
+          Preference preference;
+          preference.shown = cs.featureVector(top);
+          preference.better = phi.value();
+          preference.shown_index = top;
+          if (ranker.update(cs, preference).ok()) {
+            ++out.correction_feedbacks;
+            out.meter.add(judge[top], judge_expert.score(task.info.scene, response.corrected), judge_best);
+            improved = true;
+            gave_feedback_round = true;
+          }
+        }
+      }
+    }
+    if (!gave_feedback_round && !spec.study) out.meter.add(judge[top], judge[top], judge_best);
+    if (spec.study && !improved) break;
+  }
+  return out;
+}
+
+SessionResult protocolSession(Ranker& ranker, const EvalTask& task, const EvalSettings& settings, std::uint32_t seed,
+                              const std::string& ranker_name) {
+  std::mt19937 rng =
+      seeded("table1/" + task.info.setting + "/" + task.info.name + "/" + std::to_string(seed) + "/" + ranker_name);
+  SessionSpec spec;
+  spec.rounds = settings.rounds;
+  spec.strategy = settings.strategy;
+  spec.profile = task.expert;
+  return runSession(ranker, task, spec, settings, rng);
+}
+
+void pretrain(Ranker& ranker, const std::vector<const EvalTask*>& training, const EvalSettings& settings,
+              std::mt19937& rng) {
+  std::vector<const EvalTask*> order = training;
+  for (std::size_t i = order.size(); i > 1; --i) {
+    std::uniform_int_distribution<std::size_t> pick(0, i - 1);
+    std::swap(order[i - 1], order[pick(rng)]);
+  }
+  for (const EvalTask* task : order) {
+    SessionSpec spec;
+    spec.rounds = settings.pretrain_rounds;
+    spec.strategy = settings.strategy;
+    spec.profile = task->expert;
+    runSession(ranker, *task, spec, settings, rng);
+  }
+}
+
+EvalResults runEvaluation(const std::map<std::string, std::vector<EvalTask>>& suites, const RankerRegistry& rankers,
+                          const EvalSettings& settings, const CorrectionBackend* backend, const ProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  EvalResults results;
+  for (const std::string& note : rankers.missing()) results.notes.push_back("missing ranker " + note);
+  const bool corrections = backend != nullptr && backend->corrector_for && backend->make_extractor;
+  if (!corrections) results.notes.push_back("no planner backend: zero-G / interactive corrections not run");
+
+  // Each job fills its own slot; slots are concatenated in job order, so the output does not depend on timing.
+  struct Slot {
+    std::vector<CurveRow> curves;
+    std::vector<std::pair<std::string, InformativenessMeter>> meters;  // key "setting|feedback"
+    std::vector<StudyRow> study;
+  };
+  std::vector<std::function<void(Slot&)>> jobs;
+  std::vector<int> cost;  // rough relative run time, so that the long jobs start first
+  auto add = [&](int c, std::function<void(Slot&)> job) {
+    cost.push_back(c);
+    jobs.push_back(std::move(job));
+  };
+
+  for (const auto& entry : suites) {
+    const std::string setting = entry.first;
+    const std::vector<EvalTask>* suite = &entry.second;
+    const std::vector<EvalTask>& tasks = *suite;
+    results.tasks_per_setting[setting] = static_cast<int>(tasks.size());
+    for (const EvalTask& t : tasks) {
+      TaskSummary summary;
+      summary.setting = setting;
+      summary.task = t.info.name;
+      summary.category = categoryLabel(t.info.scene.category);
+      for (int label : t.profile_labels[t.expert]) ++summary.histogram[std::clamp(label, 1, 5) - 1];
+      summary.best = t.best;
+      summary.difficulty = t.difficulty;
+      results.tasks.push_back(summary);
+    }
+    const int n = static_cast<int>(tasks.size());
+    std::vector<TaskInfo> infos;
+    for (const EvalTask& t : tasks) infos.push_back(t.info);
+
+    if (settings.table1) {
+      for (int ti = 0; ti < n; ++ti) {
+        for (std::uint32_t seed : settings.seeds) {
+          add(3, [=, &settings, &rankers](Slot& slot) {
+            const std::vector<EvalTask>& tasks = *suite;
+            const EvalTask& task = tasks[ti];
+            for (const char* name : kTable1Rankers) {
+              std::unique_ptr<Ranker> ranker = rankers.make(name);
+              if (!ranker) continue;
+              const SessionResult session = protocolSession(*ranker, task, settings, seed, name);
+              CurveRow base{"table1",
+                            setting,
+                            "",
+                            name,
+                            strategyName(settings.strategy),
+                            task.info.name,
+                            categoryLabel(task.info.scene.category),
+                            seed};
+              appendCurve(&slot.curves, base, session);
+            }
+          });
+        }
+      }
+    }
+
+    if (settings.generalisation) {
+      for (int s = 0; s < kNumSplits; ++s) {
+        const Split split = static_cast<Split>(s);
+        int with_training = 0;
+        for (int ti = 0; ti < n; ++ti) {
+          const std::vector<int> train = trainingTasks(infos, ti, split);
+          if (train.empty()) continue;
+          ++with_training;
+          std::vector<const EvalTask*> training;
+          for (int i : train) training.push_back(&tasks[i]);
+          for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
+            const std::uint32_t seed = settings.seeds[si];
+            add(10, [=, &settings, &rankers](Slot& slot) {
+              const std::vector<EvalTask>& tasks = *suite;
+              const EvalTask& task = tasks[ti];
+              const std::string key = "generalisation/" + setting + "/" + splitName(split) + "/" + task.info.name +
+                                      "/" + std::to_string(seed);
+              SessionSpec spec;
+              spec.rounds = settings.rounds;
+              spec.strategy = settings.strategy;
+              spec.profile = task.expert;
+              for (const char* name : {"tpp", "mmp_online"}) {
+                std::unique_ptr<Ranker> ranker = rankers.make(name);
+                if (!ranker) continue;
+                std::mt19937 rng = seeded(key + "/" + name);
+                pretrain(*ranker, training, settings, rng);
+                const SessionResult session = runSession(*ranker, task, spec, settings, rng);
+                CurveRow base{"generalisation",
+                              setting,
+                              splitName(split),
+                              std::string(name) + "_pretrained",
+                              strategyName(settings.strategy),
+                              task.info.name,
+                              categoryLabel(task.info.scene.category),
+                              seed};
+                appendCurve(&slot.curves, base, session);
+              }
+              if (si == 0 && rankers.hasOracle()) {
+                std::vector<const CandidateSet*> sets;
+                std::vector<const std::vector<double>*> labels;
+                for (const EvalTask* t : training) {
+                  sets.push_back(&t->candidates);
+                  labels.push_back(&t->labels);
+                }
+                std::unique_ptr<Ranker> oracle = rankers.trainOracle(sets, labels);
+                if (oracle) {
+                  std::mt19937 rng = seeded(key + "/oracle_svm");
+                  SessionSpec fixed = spec;
+                  const SessionResult session = runSession(*oracle, task, fixed, settings, rng);
+                  CurveRow base{"generalisation",
+                                setting,
+                                splitName(split),
+                                "oracle_svm",
+                                "none",
+                                task.info.name,
+                                categoryLabel(task.info.scene.category),
+                                seed};
+                  appendCurve(&slot.curves, base, session);
+                }
+              }
+            });
+          }
+        }
+        results.training_tasks[setting][splitName(split)] = with_training;
+      }
+    }
+
+    if (settings.feedback_types) {
+      for (int ti = 0; ti < n; ++ti) {
+        for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
+          const std::uint32_t seed = settings.seeds[si];
+          add(corrections && static_cast<int>(si) < settings.correction_seeds ? 50 : 5, [=, &settings,
+                                                                                         &rankers](Slot& slot) {
+            const std::vector<EvalTask>& tasks = *suite;
+            const EvalTask& task = tasks[ti];
+            SessionSpec spec;
+            spec.rounds = settings.feedback_type_rounds;
+            spec.profile = task.expert;
+            for (RerankStrategy strategy : kStrategies) {
+              std::unique_ptr<Ranker> ranker = rankers.make("tpp");
+              if (!ranker) return;
+              spec.strategy = strategy;
+              std::mt19937 rng = seeded("feedback_types/" + setting + "/" + task.info.name + "/" +
+                                        std::to_string(seed) + "/" + strategyName(strategy));
+              const SessionResult session = runSession(*ranker, task, spec, settings, rng);
+              CurveRow base{"feedback_types",
+                            setting,
+                            "",
+                            "tpp",
+                            strategyName(strategy),
+                            task.info.name,
+                            categoryLabel(task.info.scene.category),
+                            seed};
+              appendCurve(&slot.curves, base, session);
+              slot.meters.emplace_back(setting + "|" + strategyName(strategy), session.meter);
+            }
+            if (corrections && static_cast<int>(si) < settings.correction_seeds) {
+              const WaypointCorrector corrector = backend->corrector_for(task);
+              std::unique_ptr<FeatureExtractor> extractor = backend->make_extractor();
+              std::unique_ptr<Ranker> ranker = rankers.make("tpp");
+              if (!corrector || !extractor || !ranker) return;
+              spec.correction = true;
+              std::mt19937 rng = seeded("feedback_types/" + setting + "/" + task.info.name + "/" +
+                                        std::to_string(seed) + "/" + kZeroG);
+              const SessionResult session = runSession(*ranker, task, spec, settings, rng, &corrector, extractor.get());
+              CurveRow base{"feedback_types",
+                            setting,
+                            "",
+                            "tpp",
+                            kZeroG,
+                            task.info.name,
+                            categoryLabel(task.info.scene.category),
+                            seed};
+              appendCurve(&slot.curves, base, session);
+              slot.meters.emplace_back(setting + "|" + kZeroG, session.meter);
+            }
+          });
+        }
+      }
+    }
+
+    if (settings.user_study) {
+      std::vector<int> levels(n, 1);
+      std::vector<int> by_difficulty(n);
+      std::iota(by_difficulty.begin(), by_difficulty.end(), 0);
+      std::stable_sort(by_difficulty.begin(), by_difficulty.end(),
+                       [&](int a, int b) { return tasks[a].difficulty < tasks[b].difficulty; });
+      for (int rank = 0; rank < n; ++rank) levels[by_difficulty[rank]] = 1 + (5 * rank) / std::max(1, n);
+      const int study_seeds = std::min<int>(settings.study_seeds, static_cast<int>(settings.seeds.size()));
+      for (int si = 0; si < study_seeds; ++si) {
+        const std::uint32_t seed = settings.seeds[si];
+        for (int p = 0; p < static_cast<int>(userProfiles().size()); ++p) {
+          add(corrections ? 100 : 20, [=, &settings, &rankers](Slot& slot) {
+            const std::vector<EvalTask>& tasks = *suite;
+            const UserProfile& profile = userProfiles()[p];
+            std::mt19937 rng = seeded("study/" + setting + "/" + std::to_string(seed) + "/" + profile.name);
+            std::vector<int> order(n);
+            std::iota(order.begin(), order.end(), 0);
+            for (int i = n; i > 1; --i) {
+              std::uniform_int_distribution<int> pick(0, i - 1);
+              std::swap(order[i - 1], order[pick(rng)]);
+            }
+            std::unique_ptr<Ranker> ranker = rankers.make("tpp");
+            if (!ranker) return;
+            std::unique_ptr<FeatureExtractor> extractor = corrections ? backend->make_extractor() : nullptr;
+            for (int k = 0; k < n; ++k) {
+              const EvalTask& task = tasks[order[k]];
+              SessionSpec spec;
+              spec.rounds = settings.study_max_rounds;
+              spec.strategy = RerankStrategy::kClickOneFromFive;
+              spec.profile = p;
+              spec.study = true;
+              WaypointCorrector corrector;
+              if (corrections) corrector = backend->corrector_for(task);
+              const bool correct = corrections && corrector && extractor;
+              const SessionResult session =
+                  runSession(*ranker, task, spec, settings, rng, correct ? &corrector : nullptr,
+                             correct ? extractor.get() : nullptr);
+              StudyRow row;
+              row.setting = setting;
+              row.profile = profile.name;
+              row.task = task.info.name;
+              row.seed = seed;
+              row.order = k;
+              row.difficulty = task.difficulty;
+              row.difficulty_level = levels[order[k]];
+              row.rerank = session.rerank_feedbacks;
+              row.correction = session.correction_feedbacks;
+              row.satisfied = session.satisfied;
+              row.final_top = session.final_top;
+              slot.study.push_back(row);
+            }
+          });
+        }
+      }
+    }
+  }
+
+  std::vector<Slot> slots(jobs.size());
+  std::vector<int> schedule(jobs.size());
+  std::iota(schedule.begin(), schedule.end(), 0);
+  std::stable_sort(schedule.begin(), schedule.end(), [&](int a, int b) { return cost[a] > cost[b]; });
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  auto worker = [&]() {
+    for (int k = next++; k < static_cast<int>(jobs.size()); k = next++) {
+      const int j = schedule[k];
+      jobs[j](slots[j]);
+      const int finished = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(finished, static_cast<int>(jobs.size()));
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < settings.threads; ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+
+  std::map<std::string, InformativenessMeter> meters;
+  for (Slot& slot : slots) {
+    results.curves.insert(results.curves.end(), slot.curves.begin(), slot.curves.end());
+    for (auto& [key, meter] : slot.meters) meters[key].merge(meter);
+    results.study.insert(results.study.end(), slot.study.begin(), slot.study.end());
+  }
+  for (const auto& [key, meter] : meters) {
+    const auto bar = key.find('|');
+    results.informativeness.push_back({key.substr(0, bar), key.substr(bar + 1), meter.summary()});
+  }
+
+  // Self and cross scores: each user's Likert label of their own final top and of the other users' final tops.
+  std::map<std::string, const EvalTask*> task_by_key;
+  for (const auto& [setting, tasks] : suites) {
+    for (const EvalTask& t : tasks) task_by_key[setting + "/" + t.info.name] = &t;
+  }
+  std::map<std::string, std::vector<StudyRow*>> same_task;  // setting/task/seed -> rows of every profile
+  for (StudyRow& row : results.study) {
+    same_task[row.setting + "/" + row.task + "/" + std::to_string(row.seed)].push_back(&row);
+  }
+  for (auto& [key, rows] : same_task) {
+    for (StudyRow* row : rows) {
+      const EvalTask& task = *task_by_key.at(row->setting + "/" + row->task);
+      const int p = profileIndex(row->profile);
+      row->self_score = task.profile_labels[p][row->final_top];
+      double cross = 0.0;
+      int others = 0;
+      for (const StudyRow* other : rows) {
+        if (other == row) continue;
+        cross += task.profile_labels[p][other->final_top];
+        ++others;
+      }
+      row->cross_score = others > 0 ? cross / others : 0.0;
+    }
+  }
+  results.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return results;
+}
+
+}  // namespace sim
+}  // namespace coactive

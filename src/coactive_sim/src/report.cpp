@@ -1,0 +1,701 @@
+#include "coactive_sim/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace coactive {
+namespace sim {
+namespace {
+
+const std::vector<std::string> kCategories = {"manipulation_centric", "environment_centric", "human_centric"};
+const std::vector<std::string> kTable1Order = {"geometric",         "manual",    "mmp_online", "tpp",
+                                               "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"};
+
+struct MeanSd {
+  double mean = 0.0, sd = 0.0;
+  int n = 0;
+};
+
+MeanSd meanSd(const std::vector<double>& v) {
+  MeanSd m;
+  m.n = static_cast<int>(v.size());
+  if (v.empty()) return m;
+  for (double x : v) m.mean += x;
+  m.mean /= v.size();
+  if (v.size() > 1) {
+    double ss = 0.0;
+    for (double x : v) ss += (x - m.mean) * (x - m.mean);
+    m.sd = std::sqrt(ss / (v.size() - 1));
+  }
+  return m;
+}
+
+std::string fmt(double v, int digits = 2) {
+  char b[64];
+  std::snprintf(b, sizeof(b), "%.*f", digits, v);
+  return b;
+}
+
+std::string csvEscape(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+// The paper's Table 1 (untrained, nDCG@1 and @3 averaged over 20 feedbacks).
+struct PaperCell {
+  double at1, at3;
+};
+const std::map<std::string, std::map<std::string, std::map<std::string, PaperCell>>>& paperTable1() {
+  static const std::map<std::string, std::map<std::string, std::map<std::string, PaperCell>>> table = {
+      {"grocery",
+       {{"geometric",
+         {{"manipulation_centric", {.46, .48}},
+          {"environment_centric", {.45, .39}},
+          {"human_centric", {.31, .30}},
+          {"mean", {.40, .39}}}},
+        {"manual",
+         {{"manipulation_centric", {.61, .62}},
+          {"environment_centric", {.77, .77}},
+          {"human_centric", {.33, .31}},
+          {"mean", {.57, .57}}}},
+        {"mmp_online",
+         {{"manipulation_centric", {.47, .50}},
+          {"environment_centric", {.54, .56}},
+          {"human_centric", {.33, .30}},
+          {"mean", {.45, .46}}}},
+        {"tpp",
+         {{"manipulation_centric", {.88, .84}},
+          {"environment_centric", {.90, .85}},
+          {"human_centric", {.90, .80}},
+          {"mean", {.89, .83}}}}}},
+      {"household",
+       {{"geometric",
+         {{"manipulation_centric", {.36, .54}},
+          {"environment_centric", {.43, .38}},
+          {"human_centric", {.36, .27}},
+          {"mean", {.38, .40}}}},
+        {"manual",
+         {{"manipulation_centric", {.53, .55}},
+          {"environment_centric", {.39, .53}},
+          {"human_centric", {.40, .37}},
+          {"mean", {.44, .48}}}},
+        {"mmp_online",
+         {{"manipulation_centric", {.83, .82}},
+          {"environment_centric", {.42, .51}},
+          {"human_centric", {.36, .33}},
+          {"mean", {.54, .55}}}},
+        {"tpp",
+         {{"manipulation_centric", {.93, .92}},
+          {"environment_centric", {.85, .75}},
+          {"human_centric", {.78, .66}},
+          {"mean", {.85, .78}}}}}}};
+  return table;
+}
+
+const Table1Row* findRow(const std::vector<Table1Row>& rows, const std::string& setting, const std::string& ranker,
+                         const std::string& category) {
+  for (const Table1Row& r : rows) {
+    if (r.setting == setting && r.ranker == ranker && r.category == category) return &r;
+  }
+  return nullptr;
+}
+
+const CurvePoint* findPoint(const std::vector<CurvePoint>& points, const std::string& setting, const std::string& group,
+                            const std::string& series, int round) {
+  for (const CurvePoint& p : points) {
+    if (p.setting == setting && p.group == group && p.series == series && p.round == round) return &p;
+  }
+  return nullptr;
+}
+
+int lastRound(const std::vector<CurvePoint>& points, const std::string& setting, const std::string& group,
+              const std::string& series) {
+  int last = -1;
+  for (const CurvePoint& p : points) {
+    if (p.setting == setting && p.group == group && p.series == series) last = std::max(last, p.round);
+  }
+  return last;
+}
+
+std::vector<CurvePoint> meanCurves(const std::vector<const CurveRow*>& rows,
+                                   const std::function<std::string(const CurveRow&)>& group,
+                                   const std::function<std::string(const CurveRow&)>& series) {
+  struct Acc {
+    double n1 = 0, n3 = 0, reg = 0;
+    int n = 0;
+  };
+  std::map<std::tuple<std::string, std::string, std::string, int>, Acc> acc;
+  for (const CurveRow* r : rows) {
+    Acc& a = acc[{r->setting, group(*r), series(*r), r->round}];
+    a.n1 += r->ndcg1;
+    a.n3 += r->ndcg3;
+    a.reg += r->regret;
+    ++a.n;
+  }
+  std::vector<CurvePoint> out;
+  for (const auto& [key, a] : acc) {
+    CurvePoint p;
+    std::tie(p.setting, p.group, p.series, p.round) = key;
+    p.ndcg1 = a.n1 / a.n;
+    p.ndcg3 = a.n3 / a.n;
+    p.regret = a.reg / a.n;
+    p.sessions = a.n;
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Table1Row> computeTable1(const EvalResults& results, int rounds, const std::set<std::string>* only) {
+  // session (setting, ranker, category, seed, task) -> mean over rounds
+  std::map<std::tuple<std::string, std::string, std::string, std::uint32_t, std::string>, std::pair<MeanSd, MeanSd>>
+      sessions;
+  std::map<std::tuple<std::string, std::string, std::string, std::uint32_t, std::string>,
+           std::pair<std::vector<double>, std::vector<double>>>
+      values;
+  for (const CurveRow& r : results.curves) {
+    if (r.experiment != "table1" || r.round >= rounds) continue;
+    if (only && !only->count(r.setting + "/" + r.task)) continue;
+    auto& v = values[{r.setting, r.ranker, r.category, r.seed, r.task}];
+    v.first.push_back(r.ndcg1);
+    v.second.push_back(r.ndcg3);
+  }
+  // (setting, ranker, category, seed) -> per-task session means
+  std::map<std::tuple<std::string, std::string, std::string, std::uint32_t>,
+           std::pair<std::vector<double>, std::vector<double>>>
+      per_seed;
+  for (const auto& [key, v] : values) {
+    auto& s = per_seed[{std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key)}];
+    s.first.push_back(meanSd(v.first).mean);
+    s.second.push_back(meanSd(v.second).mean);
+  }
+  // (setting, ranker, category) -> per-seed category means; category "mean" from the per-seed category means.
+  std::map<std::tuple<std::string, std::string, std::string>, std::pair<std::vector<double>, std::vector<double>>>
+      per_cell;
+  std::map<std::tuple<std::string, std::string>, int> session_count;
+  std::map<std::tuple<std::string, std::string, std::uint32_t>, std::pair<std::vector<double>, std::vector<double>>>
+      category_means;
+  std::map<std::tuple<std::string, std::string, std::string>, int> cell_sessions;
+  for (const auto& [key, v] : per_seed) {
+    const auto& [setting, ranker, category, seed] = key;
+    const double m1 = meanSd(v.first).mean, m3 = meanSd(v.second).mean;
+    auto& cell = per_cell[{setting, ranker, category}];
+    cell.first.push_back(m1);
+    cell.second.push_back(m3);
+    cell_sessions[{setting, ranker, category}] += static_cast<int>(v.first.size());
+    auto& cm = category_means[{setting, ranker, seed}];
+    cm.first.push_back(m1);
+    cm.second.push_back(m3);
+    session_count[{setting, ranker}] += static_cast<int>(v.first.size());
+  }
+  for (const auto& [key, v] : category_means) {
+    auto& cell = per_cell[{std::get<0>(key), std::get<1>(key), "mean"}];
+    cell.first.push_back(meanSd(v.first).mean);
+    cell.second.push_back(meanSd(v.second).mean);
+  }
+  std::set<std::string> settings;
+  for (const auto& [key, v] : per_cell) settings.insert(std::get<0>(key));
+  std::vector<Table1Row> rows;
+  for (const std::string& setting : settings) {
+    for (const std::string& ranker : kTable1Order) {
+      std::vector<std::string> categories = kCategories;
+      categories.push_back("mean");
+      for (const std::string& category : categories) {
+        const auto it = per_cell.find({setting, ranker, category});
+        if (it == per_cell.end()) continue;
+        Table1Row row;
+        row.setting = setting;
+        row.ranker = ranker;
+        row.category = category;
+        const MeanSd a = meanSd(it->second.first), b = meanSd(it->second.second);
+        row.ndcg1 = a.mean;
+        row.sd1 = a.sd;
+        row.ndcg3 = b.mean;
+        row.sd3 = b.sd;
+        row.sessions =
+            category == "mean" ? session_count[{setting, ranker}] : cell_sessions[{setting, ranker, category}];
+        rows.push_back(row);
+      }
+    }
+  }
+  return rows;
+}
+
+std::vector<CurvePoint> computeGeneralisation(const EvalResults& results) {
+  std::map<std::pair<std::string, std::string>, std::set<std::string>> split_tasks;  // (setting, split) -> tasks
+  for (const CurveRow& r : results.curves) {
+    if (r.experiment == "generalisation") split_tasks[{r.setting, r.split}].insert(r.task);
+  }
+  std::vector<const CurveRow*> rows;
+  std::vector<CurveRow> copies;
+  copies.reserve(results.curves.size());
+  for (const CurveRow& r : results.curves) {
+    if (r.experiment == "generalisation") {
+      rows.push_back(&r);
+    } else if (r.experiment == "table1" && (r.ranker == "tpp" || r.ranker == "mmp_online" || r.ranker == "manual")) {
+      for (const auto& [key, tasks] : split_tasks) {
+        if (key.first != r.setting || !tasks.count(r.task)) continue;
+        CurveRow c = r;
+        c.split = key.second;
+        copies.push_back(c);
+      }
+    }
+  }
+  for (const CurveRow& c : copies) rows.push_back(&c);
+  return meanCurves(
+      rows, [](const CurveRow& r) { return r.split; }, [](const CurveRow& r) { return r.ranker; });
+}
+
+std::vector<CurvePoint> computeFeedbackTypes(const EvalResults& results) {
+  std::vector<const CurveRow*> rows;
+  for (const CurveRow& r : results.curves) {
+    if (r.experiment == "feedback_types") rows.push_back(&r);
+  }
+  return meanCurves(
+      rows, [](const CurveRow&) { return std::string(); }, [](const CurveRow& r) { return r.feedback; });
+}
+
+std::vector<RegretCurve> computeRegret(const EvalResults& results, int rounds) {
+  std::map<std::string, std::map<std::string, std::vector<double>>> sessions;  // setting -> session -> regret
+  for (const CurveRow& r : results.curves) {
+    if (r.experiment != "table1" || r.ranker != "tpp" || r.round >= rounds) continue;
+    auto& v = sessions[r.setting][r.task + "/" + std::to_string(r.seed)];
+    if (static_cast<int>(v.size()) <= r.round) v.resize(r.round + 1, 0.0);
+    v[r.round] = r.regret;
+  }
+  std::vector<RegretCurve> out;
+  for (const auto& [setting, by_session] : sessions) {
+    RegretCurve curve;
+    curve.setting = setting;
+    curve.average.assign(rounds, 0.0);
+    for (const auto& [key, v] : by_session) {
+      double sum = 0.0;
+      for (int t = 0; t < rounds && t < static_cast<int>(v.size()); ++t) {
+        sum += v[t];
+        curve.average[t] += sum / (t + 1);
+      }
+    }
+    for (double& a : curve.average) a /= std::max<std::size_t>(1, by_session.size());
+    double num = 0.0, den = 0.0;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int m = 0;
+    for (int t = 1; t <= rounds; ++t) {
+      num += curve.average[t - 1] / std::sqrt(t);
+      den += 1.0 / t;
+      if (curve.average[t - 1] > 1e-12) {
+        const double x = std::log(t), y = std::log(curve.average[t - 1]);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+        ++m;
+      }
+    }
+    curve.c = den > 0 ? num / den : 0.0;
+    curve.slope = m > 1 ? (m * sxy - sx * sy) / (m * sxx - sx * sx) : 0.0;
+    out.push_back(curve);
+  }
+  return out;
+}
+
+std::string renderReport(const EvalResults& results, const EvalSettings& settings, const ReportContext& context) {
+  const std::vector<Table1Row> table = computeTable1(results, settings.rounds);
+  const std::vector<CurvePoint> general = computeGeneralisation(results);
+  const std::vector<CurvePoint> types = computeFeedbackTypes(results);
+  const std::vector<RegretCurve> regret = computeRegret(results, settings.rounds);
+  std::ostringstream md;
+  md << "# Reproducing the paper's evaluation on simulated users\n\n"
+     << "Generated by `make eval` (" << context.command << "); do not edit by hand. The analysis of the claims "
+     << "that do not hold is in [analysis.md](analysis.md).\n\n";
+  md << "- Tasks: ";
+  for (const auto& [setting, n] : results.tasks_per_setting) md << setting << " " << n << "; ";
+  md << "candidates: " << context.candidates << ".\n"
+     << "- Seeds: " << settings.seeds.size() << " (judgement noise and random draws; candidates and labels are "
+     << "fixed). Feedback for Table 1, Fig. 7 and regret: " << strategyName(settings.strategy) << ", "
+     << settings.rounds << " rounds; judgement noise sd " << fmt(settings.feedback.judgement_noise, 3)
+     << "; expert label noise rate " << fmt(settings.label_noise, 3) << ".\n"
+     << "- Wall time: " << fmt(context.wall_seconds, 1) << " s for the whole command (" << fmt(results.seconds, 1)
+     << " s in the experiments) on " << context.threads << " threads.\n"
+     << "- The expert is the simulated user profile `" << kExpertProfile
+     << "` (s* defined in src/coactive_sim/include/coactive_sim/expert.h, fixed before any result existed); "
+     << "labels are Likert 1-5 from fixed thresholds on s*.\n\n";
+  if (!results.notes.empty()) {
+    md << "## Not run\n\n";
+    for (const std::string& n : results.notes) md << "- " << n << "\n";
+    md << "\n";
+  }
+
+  auto table1 = [&](const std::vector<Table1Row>& rows, const std::string& setting) {
+    md << "| ranker | manipulation | environment | human | mean | paper mean |\n"
+       << "| --- | --- | --- | --- | --- | --- |\n";
+    const auto& paper = paperTable1();
+    for (const std::string& ranker : kTable1Order) {
+      if (!findRow(rows, setting, ranker, "mean")) continue;
+      const bool has_paper = paper.count(setting) && paper.at(setting).count(ranker);
+      md << "| " << ranker;
+      std::vector<std::string> cols = kCategories;
+      cols.push_back("mean");
+      for (const std::string& c : cols) {
+        const Table1Row* r = findRow(rows, setting, ranker, c);
+        md << " | " << (r ? fmt(r->ndcg1) + " (" + fmt(r->ndcg3) + ")" : "-");
+        if (has_paper && r) {
+          const PaperCell p = paper.at(setting).at(ranker).at(c);
+          md << " [" << fmt(p.at1) << " (" << fmt(p.at3) << ")]";
+        }
+      }
+      if (has_paper) {
+        const PaperCell p = paper.at(setting).at(ranker).at("mean");
+        md << " | " << fmt(p.at1) << " (" << fmt(p.at3) << ")";
+      } else {
+        md << " | -";
+      }
+      md << " |\n";
+    }
+    md << "\nOurs first, the paper's in brackets. Across-seed sd of the mean column (nDCG@1/@3): ";
+    for (const std::string& ranker : kTable1Order) {
+      if (const Table1Row* r = findRow(rows, setting, ranker, "mean")) {
+        md << ranker << " " << fmt(r->sd1, 3) << "/" << fmt(r->sd3, 3) << "; ";
+      }
+    }
+    md << "\n\n";
+  };
+  md << "## Table 1: untrained, nDCG@1 (nDCG@3) averaged over " << settings.rounds << " feedbacks\n\n";
+  for (const auto& [setting, n] : results.tasks_per_setting) {
+    md << "### " << setting << " (all " << n << " tasks)\n\n";
+    table1(table, setting);
+  }
+
+  // Benchmark diagnostics: how the expert labels each candidate set.
+  std::set<std::string> discriminative;
+  for (const TaskSummary& t : results.tasks) {
+    if (t.discriminative()) discriminative.insert(t.setting + "/" + t.task);
+  }
+  const std::vector<Table1Row> table_d = computeTable1(results, settings.rounds, &discriminative);
+  md << "## Benchmark diagnostics: the expert's labels of each candidate set\n\n"
+     << "Noise-free Likert labels of the expert (`" << kExpertProfile << "`) over each task's candidates. On a task "
+     << "whose candidates all get the same label every ranking has the same nDCG, apart from the label noise, so "
+     << "such a task cannot tell rankers apart; the tables below repeat Table 1 on the discriminative tasks "
+     << "(at least two distinct labels).\n\n";
+  for (const auto& [setting, n] : results.tasks_per_setting) {
+    int count = 0;
+    md << "| " << setting << " task | category | labels 1 / 2 / 3 / 4 / 5 | best s* | difficulty |\n"
+       << "| --- | --- | --- | --- | --- |\n";
+    for (const TaskSummary& t : results.tasks) {
+      if (t.setting != setting) continue;
+      count += t.discriminative() ? 1 : 0;
+      md << "| " << t.task << (t.discriminative() ? "" : " (not discriminative)") << " | " << t.category << " | "
+         << t.histogram[0] << " / " << t.histogram[1] << " / " << t.histogram[2] << " / " << t.histogram[3] << " / "
+         << t.histogram[4] << " | " << fmt(t.best) << " | " << fmt(t.difficulty) << " |\n";
+    }
+    md << "\n" << count << " of " << n << " " << setting << " tasks are discriminative. Table 1 on them:\n\n";
+    table1(table_d, setting);
+  }
+
+  md << "## Fig. 7: generalisation (nDCG@3)\n\n";
+  for (const auto& [setting, n] : results.tasks_per_setting) {
+    md << "![fig7 " << setting << "](fig7_" << setting << ".png)\n\n"
+       << "| " << setting << " split | tasks | series | round 0 | round 5 | round " << settings.rounds << " |\n"
+       << "| --- | --- | --- | --- | --- | --- |\n";
+    for (int s = 0; s < kNumSplits; ++s) {
+      const std::string split = splitName(static_cast<Split>(s));
+      for (const char* series :
+           {"tpp_pretrained", "tpp", "mmp_online_pretrained", "mmp_online", "manual", "oracle_svm"}) {
+        const CurvePoint* p0 = findPoint(general, setting, split, series, 0);
+        if (!p0) continue;
+        const CurvePoint* p5 = findPoint(general, setting, split, series, 5);
+        const CurvePoint* pe = findPoint(general, setting, split, series, settings.rounds);
+        int tasks = 0;
+        if (results.training_tasks.count(setting) && results.training_tasks.at(setting).count(split)) {
+          tasks = results.training_tasks.at(setting).at(split);
+        }
+        md << "| " << split << " | " << tasks << " | " << series << " | " << fmt(p0->ndcg3) << " | "
+           << (p5 ? fmt(p5->ndcg3) : "-") << " | " << (pe ? fmt(pe->ndcg3) : "-") << " |\n";
+      }
+    }
+    md << "\n";
+  }
+
+  md << "## Fig. 8: feedback types (TPP untrained, nDCG@1, " << settings.feedback_type_rounds << " rounds)\n\n"
+     << "![fig8](fig8.png)\n\n| setting | feedback | round 0 | round 5 | round 10 | round "
+     << settings.feedback_type_rounds << " | alpha | mean slack | max slack | min ratio | worse share | rounds |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const InformativenessRow& info : results.informativeness) {
+    const int last = lastRound(types, info.setting, "", info.feedback);
+    auto at = [&](int r) {
+      const CurvePoint* p = findPoint(types, info.setting, "", info.feedback, r);
+      return p ? fmt(p->ndcg1) : std::string("-");
+    };
+    md << "| " << info.setting << " | " << info.feedback << " | " << at(0) << " | " << at(5) << " | " << at(10) << " | "
+       << at(last) << " | " << fmt(info.summary.alpha, 3) << " | " << fmt(info.summary.mean_slack, 3) << " | "
+       << fmt(info.summary.max_slack, 3) << " | " << fmt(info.summary.min_ratio, 3) << " | "
+       << fmt(info.summary.worse_share, 3) << " | " << info.summary.rounds << " |\n";
+  }
+  md << "\nalpha = sum_t gain_t / sum_t gap_t over rounds with gap_t > 0, where gain_t = s*(feedback) - s*(top) "
+     << "and gap_t = max s* over the candidates - s*(top) under the judging user's own s*; slack_t = max(0, alpha "
+     << "gap_t - gain_t); a round without feedback has gain 0. A zero-G correction is a new trajectory and may beat "
+     << "every candidate, so its gain can exceed the gap.\n\n";
+
+  md << "## Regret (TPP untrained, expert s*)\n\n![regret](regret.png)\n\n| setting | REG_1 | REG_5 | REG_"
+     << settings.rounds << " | c in c/sqrt(T) | log-log slope |\n| --- | --- | --- | --- | --- | --- |\n";
+  for (const RegretCurve& c : regret) {
+    md << "| " << c.setting << " | " << fmt(c.average.front(), 3) << " | "
+       << fmt(c.average[std::min<std::size_t>(4, c.average.size() - 1)], 3) << " | " << fmt(c.average.back(), 3)
+       << " | " << fmt(c.c, 3) << " | " << fmt(c.slope, 2) << " |\n";
+  }
+  md << "\n";
+
+  md << "## Simulated user study (TPP, re-rank click-one-from-5, then a zero-G / interactive correction when no "
+        "shown trajectory is better; stop when satisfied, give up when neither helps or after "
+     << settings.study_max_rounds << " rounds)\n\n![user study](user_study.png)\n\n";
+  std::map<std::string, std::map<std::string, std::vector<const StudyRow*>>> by_profile;
+  for (const StudyRow& row : results.study) by_profile[row.setting][row.profile].push_back(&row);
+  for (const auto& [setting, profiles] : by_profile) {
+    md << "| " << setting << " user | re-rank | zero-G / interactive | satisfied | self | cross |\n"
+       << "| --- | --- | --- | --- | --- | --- |\n";
+    for (const UserProfile& p : userProfiles()) {
+      if (!profiles.count(p.name)) continue;
+      std::vector<double> rr, zg, sat, self, cross;
+      for (const StudyRow* r : profiles.at(p.name)) {
+        rr.push_back(r->rerank);
+        zg.push_back(r->correction);
+        sat.push_back(r->satisfied ? 1.0 : 0.0);
+        self.push_back(r->self_score);
+        cross.push_back(r->cross_score);
+      }
+      auto ms = [](const std::vector<double>& v) {
+        const MeanSd m = meanSd(v);
+        return fmt(m.mean, 1) + " (" + fmt(m.sd, 1) + ")";
+      };
+      md << "| " << p.name << " | " << ms(rr) << " | " << ms(zg) << " | " << fmt(meanSd(sat).mean, 2) << " | "
+         << ms(self) << " | " << ms(cross) << " |\n";
+    }
+    md << "\n";
+  }
+  md << "Paper (Table 2, means over users): grocery 3.4 re-rank and 2.1 zero-G per task, self 3.8, cross 3.6 "
+     << "(mean |self - cross| 0.6); household 2.7 re-rank and 2.1 interactive, self 3.8, cross 3.9.\n\n";
+
+  // Claims.
+  md << "## The paper's claims on our benchmark\n\n| claim | setting | ours | verdict |\n| --- | --- | --- | --- |\n";
+  auto verdict = [](bool ok) { return ok ? "holds" : "does not hold"; };
+  for (const auto& [setting, n] : results.tasks_per_setting) {
+    const Table1Row* tpp = findRow(table, setting, "tpp", "mean");
+    const Table1Row* manual = findRow(table, setting, "manual", "mean");
+    const Table1Row* geometric = findRow(table, setting, "geometric", "mean");
+    const Table1Row* mmp = findRow(table, setting, "mmp_online", "mean");
+    if (tpp && manual && geometric) {
+      const bool ok = tpp->ndcg1 > manual->ndcg1 && manual->ndcg1 > geometric->ndcg1 && tpp->ndcg3 > manual->ndcg3 &&
+                      manual->ndcg3 > geometric->ndcg3;
+      md << "| TPP > Manual > Geometric (Table 1 mean) | " << setting << " | " << fmt(tpp->ndcg1) << " ("
+         << fmt(tpp->ndcg3) << ") / " << fmt(manual->ndcg1) << " (" << fmt(manual->ndcg3) << ") / "
+         << fmt(geometric->ndcg1) << " (" << fmt(geometric->ndcg3) << ") | " << verdict(ok) << " |\n";
+    } else {
+      md << "| TPP > Manual > Geometric | " << setting << " | Manual or Geometric missing | not measured |\n";
+    }
+    if (tpp && mmp) {
+      const bool ok = tpp->ndcg1 > mmp->ndcg1 && tpp->ndcg3 > mmp->ndcg3;
+      md << "| TPP > MMP-online (Table 1 mean) | " << setting << " | " << fmt(tpp->ndcg1) << " (" << fmt(tpp->ndcg3)
+         << ") vs " << fmt(mmp->ndcg1) << " (" << fmt(mmp->ndcg3) << ") | " << verdict(ok) << " |\n";
+    } else {
+      md << "| TPP > MMP-online | " << setting << " | MMP-online missing | not measured |\n";
+    }
+    if (tpp) {
+      std::string worst;
+      bool ok = true;
+      for (const char* ablation : {"tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"}) {
+        const Table1Row* a = findRow(table, setting, ablation, "mean");
+        if (!a) continue;
+        worst += std::string(ablation) + " " + fmt(a->ndcg1) + " (" + fmt(a->ndcg3) + "); ";
+        ok = ok && tpp->ndcg1 > a->ndcg1 && tpp->ndcg3 > a->ndcg3;
+      }
+      md << "| all features beat each group alone | " << setting << " | tpp " << fmt(tpp->ndcg1) << " ("
+         << fmt(tpp->ndcg3) << "); " << worst << " | " << verdict(ok) << " |\n";
+    }
+    for (int s = 0; s < kNumSplits; ++s) {
+      const std::string split = splitName(static_cast<Split>(s));
+      const CurvePoint* pre0 = findPoint(general, setting, split, "tpp_pretrained", 0);
+      const CurvePoint* un0 = findPoint(general, setting, split, "tpp", 0);
+      const CurvePoint* pre_end = findPoint(general, setting, split, "tpp_pretrained", settings.rounds);
+      const CurvePoint* un_end = findPoint(general, setting, split, "tpp", settings.rounds);
+      if (pre0 && un0) {
+        md << "| pre-trained TPP starts higher (round 0 nDCG@3) | " << setting << " " << split << " | "
+           << fmt(pre0->ndcg3) << " vs " << fmt(un0->ndcg3) << " | " << verdict(pre0->ndcg3 > un0->ndcg3) << " |\n";
+      }
+      if (pre_end && un_end) {
+        md << "| pre-trained and untrained TPP meet (|diff| <= 0.05 at round " << settings.rounds << ") | " << setting
+           << " " << split << " | " << fmt(pre_end->ndcg3) << " vs " << fmt(un_end->ndcg3) << " | "
+           << verdict(std::abs(pre_end->ndcg3 - un_end->ndcg3) <= 0.05) << " |\n";
+      }
+      const CurvePoint* oracle = findPoint(general, setting, split, "oracle_svm", 0);
+      if (oracle) {
+        int passed_pre = -1, passed_un = -1;
+        for (int r = 0; r <= settings.rounds; ++r) {
+          const CurvePoint* p = findPoint(general, setting, split, "tpp_pretrained", r);
+          const CurvePoint* u = findPoint(general, setting, split, "tpp", r);
+          if (passed_pre < 0 && p && p->ndcg3 > oracle->ndcg3) passed_pre = r;
+          if (passed_un < 0 && u && u->ndcg3 > oracle->ndcg3) passed_un = r;
+        }
+        md << "| TPP passes Oracle-SVM within 5 feedbacks | " << setting << " " << split << " | oracle "
+           << fmt(oracle->ndcg3) << "; pre-trained passes at round " << passed_pre << ", untrained at " << passed_un
+           << " | " << verdict(passed_pre >= 0 && passed_pre <= 5) << " |\n";
+      } else if (s == 0) {
+        md << "| TPP passes Oracle-SVM within 5 feedbacks | " << setting << " | Oracle-SVM missing | not measured |\n";
+      }
+    }
+    {
+      const CurvePoint* a = findPoint(general, setting, "new_env_new_object", "tpp_pretrained", 0);
+      const CurvePoint* b = findPoint(general, setting, "same_env_new_object", "tpp_pretrained", 0);
+      const CurvePoint* c = findPoint(general, setting, "new_env_same_object", "tpp_pretrained", 0);
+      if (a && b && c) {
+        md << "| new env + new object is harder than one change (pre-trained round 0) | " << setting << " | "
+           << fmt(a->ndcg3) << " vs " << fmt(b->ndcg3) << " / " << fmt(c->ndcg3) << " | "
+           << verdict(a->ndcg3 < b->ndcg3 && a->ndcg3 < c->ndcg3) << " |\n";
+      }
+    }
+    {
+      // More informative feedback learns faster: area under the nDCG@1 curve over the first 10 rounds.
+      auto area = [&](const std::string& feedback) {
+        double sum = 0.0;
+        int k = 0;
+        for (int r = 0; r <= 10; ++r) {
+          if (const CurvePoint* p = findPoint(types, setting, "", feedback, r)) {
+            sum += p->ndcg1;
+            ++k;
+          }
+        }
+        return k > 0 ? sum / k : -1.0;
+      };
+      const double top = area("click_one_to_replace_top"), five = area("click_one_from_5"),
+                   approx = area("approximate_argmax");
+      if (top >= 0 && five >= 0 && approx >= 0) {
+        md << "| more informative feedback learns faster (mean nDCG@1, rounds 0-10) | " << setting << " | replace-top "
+           << fmt(top) << ", from-5 " << fmt(five) << ", approx-argmax " << fmt(approx) << " | "
+           << verdict(top > approx && five > approx) << " |\n";
+      }
+    }
+  }
+  for (const RegretCurve& c : regret) {
+    md << "| regret falls like O(1/sqrt(T)) (log-log slope <= -0.4) | " << c.setting << " | slope " << fmt(c.slope, 2)
+       << ", REG_1 " << fmt(c.average.front(), 3) << " -> REG_" << c.average.size() << " " << fmt(c.average.back(), 3)
+       << " | " << verdict(c.slope <= -0.4) << " |\n";
+  }
+  for (const auto& [setting, profiles] : by_profile) {
+    double diff = 0.0;
+    int users = 0;
+    double rr = 0, zg = 0;
+    int rows = 0;
+    for (const auto& [name, list] : profiles) {
+      std::vector<double> self, cross;
+      for (const StudyRow* r : list) {
+        self.push_back(r->self_score);
+        cross.push_back(r->cross_score);
+        rr += r->rerank;
+        zg += r->correction;
+        ++rows;
+      }
+      diff += std::abs(meanSd(self).mean - meanSd(cross).mean);
+      ++users;
+    }
+    md << "| users' preferences differ, but only marginally (mean |self - cross|, paper 0.6) | " << setting << " | "
+       << fmt(users ? diff / users : 0.0) << " | " << verdict(users && diff / users > 0.1 && diff / users < 1.5)
+       << " |\n";
+    md << "| a few re-rank and zero-G feedbacks per task (paper ~3 and ~2) | " << setting << " | "
+       << fmt(rows ? rr / rows : 0.0, 1) << " and " << fmt(rows ? zg / rows : 0.0, 1) << " | "
+       << verdict(rows && rr / rows <= 6.0 && zg / rows <= 4.0) << " |\n";
+  }
+  md << "\n";
+  return md.str();
+}
+
+Status writeEvaluation(const EvalResults& results, const EvalSettings& settings, const ReportContext& context,
+                       const std::string& out_dir, const std::string& raw_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  std::filesystem::create_directories(raw_dir, ec);
+  auto open = [](const std::string& path, std::ofstream* out) {
+    out->open(path, std::ios::trunc);
+    return out->good() ? Status::success() : Status::error(StatusCode::kStoreError, "cannot write " + path);
+  };
+  const std::string out = out_dir + "/";
+  std::ofstream f;
+  if (Status s = open(raw_dir + "/rounds.csv", &f); !s.ok()) return s;
+  f << "experiment,setting,split,ranker,feedback,task,category,seed,round,ndcg1,ndcg3,regret\n";
+  for (const CurveRow& r : results.curves) {
+    f << r.experiment << "," << r.setting << "," << r.split << "," << r.ranker << "," << r.feedback << ","
+      << csvEscape(r.task) << "," << r.category << "," << r.seed << "," << r.round << "," << r.ndcg1 << "," << r.ndcg3
+      << "," << r.regret << "\n";
+  }
+  f.close();
+
+  if (Status s = open(out + "table1.csv", &f); !s.ok()) return s;
+  f << "setting,ranker,category,ndcg1,ndcg3,sd1,sd3,sessions,paper_ndcg1,paper_ndcg3\n";
+  for (const Table1Row& r : computeTable1(results, settings.rounds)) {
+    f << r.setting << "," << r.ranker << "," << r.category << "," << fmt(r.ndcg1, 4) << "," << fmt(r.ndcg3, 4) << ","
+      << fmt(r.sd1, 4) << "," << fmt(r.sd3, 4) << "," << r.sessions << ",";
+    const auto& paper = paperTable1();
+    if (paper.count(r.setting) && paper.at(r.setting).count(r.ranker)) {
+      const PaperCell p = paper.at(r.setting).at(r.ranker).at(r.category);
+      f << p.at1 << "," << p.at3 << "\n";
+    } else {
+      f << ",\n";
+    }
+  }
+  f.close();
+
+  auto writeCurves = [&](const std::string& name, const std::vector<CurvePoint>& points) {
+    std::ofstream c;
+    if (Status s = open(out + name, &c); !s.ok()) return s;
+    c << "setting,group,series,round,ndcg1,ndcg3,regret,sessions\n";
+    for (const CurvePoint& p : points) {
+      c << p.setting << "," << p.group << "," << p.series << "," << p.round << "," << fmt(p.ndcg1, 4) << ","
+        << fmt(p.ndcg3, 4) << "," << fmt(p.regret, 4) << "," << p.sessions << "\n";
+    }
+    return Status::success();
+  };
+  if (Status s = writeCurves("fig7.csv", computeGeneralisation(results)); !s.ok()) return s;
+  if (Status s = writeCurves("fig8.csv", computeFeedbackTypes(results)); !s.ok()) return s;
+
+  if (Status s = open(out + "regret.csv", &f); !s.ok()) return s;
+  f << "setting,T,average_regret,fit_c_over_sqrt_t\n";
+  for (const RegretCurve& c : computeRegret(results, settings.rounds)) {
+    for (std::size_t t = 1; t <= c.average.size(); ++t) {
+      f << c.setting << "," << t << "," << fmt(c.average[t - 1], 5) << "," << fmt(c.c / std::sqrt(t), 5) << "\n";
+    }
+  }
+  f.close();
+
+  if (Status s = open(out + "informativeness.csv", &f); !s.ok()) return s;
+  f << "setting,feedback,rounds,informative_rounds,alpha,mean_slack,max_slack,min_ratio,worse_share,mean_gap,"
+       "mean_gain\n";
+  for (const InformativenessRow& r : results.informativeness) {
+    const Informativeness& s = r.summary;
+    f << r.setting << "," << r.feedback << "," << s.rounds << "," << s.informative_rounds << "," << fmt(s.alpha, 4)
+      << "," << fmt(s.mean_slack, 4) << "," << fmt(s.max_slack, 4) << "," << fmt(s.min_ratio, 4) << ","
+      << fmt(s.worse_share, 4) << "," << fmt(s.mean_gap, 4) << "," << fmt(s.mean_gain, 4) << "\n";
+  }
+  f.close();
+
+  if (Status s = open(out + "user_study.csv", &f); !s.ok()) return s;
+  f << "setting,profile,seed,order,task,difficulty,difficulty_level,rerank,correction,satisfied,final_top,self,cross\n";
+  for (const StudyRow& r : results.study) {
+    f << r.setting << "," << r.profile << "," << r.seed << "," << r.order << "," << csvEscape(r.task) << ","
+      << fmt(r.difficulty, 3) << "," << r.difficulty_level << "," << r.rerank << "," << r.correction << ","
+      << (r.satisfied ? 1 : 0) << "," << r.final_top << "," << r.self_score << "," << fmt(r.cross_score, 3) << "\n";
+  }
+  f.close();
+
+  if (Status s = open(out + "report.md", &f); !s.ok()) return s;
+  f << renderReport(results, settings, context);
+  return f.good() ? Status::success() : Status::error(StatusCode::kStoreError, "cannot write " + out + "report.md");
+}
+
+}  // namespace sim
+}  // namespace coactive

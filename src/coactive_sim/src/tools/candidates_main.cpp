@@ -1,0 +1,85 @@
+// coactive_candidates: samples the evaluation's candidate sets once per task with the planner library and caches
+// them (results/cache/<setting>/<task>.cand). `make candidates` runs it; `--missing-only` keeps up-to-date files.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "cli_args.h"
+#include "coactive_sim/candidate_cache.h"
+#include "coactive_sim/planner_backend.h"
+#include "coactive_sim/task_suite.h"
+
+using namespace coactive;
+using namespace coactive::sim;
+
+int main(int argc, char** argv) {
+  try {
+    const CliArgs args(argc, argv, {"--missing-only", "--help"},
+                       {"--repo", "--cache", "--settings", "--count", "--seed", "--budget", "--task"});
+    if (args.has("--help")) {
+      std::cout << "usage: coactive_candidates [--repo DIR] [--cache DIR] [--settings grocery,household] [--count N]\n"
+                   "                           [--seed S] [--budget SECONDS] [--task NAME] [--missing-only]\n";
+      return 0;
+    }
+    const std::string repo = args.get("--repo", std::filesystem::current_path().string());
+    const std::string cache = args.get("--cache", repo + "/results/cache");
+    Result<std::map<std::string, RobotSpec>> specs =
+        loadRobotSpecs(repo + "/src/coactive_sim/config/robots.yaml", repo);
+    if (!specs.ok()) throw std::runtime_error(specs.status().toString());
+
+    int failures = 0;
+    for (const std::string& setting : CliArgs::list(args.get("--settings", "grocery,household"))) {
+      Result<std::vector<TaskInfo>> tasks = loadTaskSuite(repo + "/tasks/" + setting);
+      if (!tasks.ok()) throw std::runtime_error(tasks.status().toString());
+      std::map<std::string, RobotSpec> used;
+      for (const TaskInfo& t : tasks.value()) {
+        if (!specs->count(t.scene.robot)) throw std::runtime_error(t.path + ": robot '" + t.scene.robot + "' unknown");
+        used[t.scene.robot] = specs->at(t.scene.robot);
+      }
+      Result<std::shared_ptr<const PlannerPool>> pool = PlannerPool::load(used);
+      if (!pool.ok()) throw std::runtime_error(pool.status().toString());
+      CandidateSpec spec = defaultCandidateSpec(setting);
+      spec.count = args.getInt("--count", spec.count);
+      spec.seed = static_cast<std::uint32_t>(args.getInt("--seed", static_cast<int>(spec.seed)));
+      spec.time_budget = args.getInt("--budget", static_cast<int>(spec.time_budget));
+      for (const TaskInfo& task : tasks.value()) {
+        if (args.has("--task") && args.get("--task", "") != task.name) continue;
+        const std::string path = cachePath(cache, task);
+        const std::uint64_t urdf_hash = pool.value()->urdfHash(task.scene.robot);
+        const std::string key = cacheKey(task, spec, urdf_hash);
+        if (args.has("--missing-only")) {
+          Result<CachedCandidates> cached = readCandidates(path);
+          if (cached.ok() && cached->key == key) continue;
+        }
+        const auto start = std::chrono::steady_clock::now();
+        SampleRequest request;
+        request.count = spec.count;
+        request.seed = spec.seed;
+        request.time_budget = spec.time_budget;
+        request.num_waypoints = spec.num_waypoints;
+        const SampleResult result = pool.value()->planner(task.scene.robot)->sample(task.scene, request);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (result.trajectories.empty()) {
+          std::fprintf(stderr, "%s/%s: no trajectories: %s\n", setting.c_str(), task.name.c_str(),
+                       result.status.toString().c_str());
+          ++failures;
+          continue;
+        }
+        if (!result.status.ok()) {
+          std::fprintf(stderr, "%s/%s: only %zu of %d trajectories: %s\n", setting.c_str(), task.name.c_str(),
+                       result.trajectories.size(), spec.count, result.status.toString().c_str());
+        }
+        const Status written = writeCandidates(path, key, result.trajectories);
+        if (!written.ok()) throw std::runtime_error(written.toString());
+        std::printf("%s/%s: %zu trajectories in %.2f s\n", setting.c_str(), task.name.c_str(),
+                    result.trajectories.size(), seconds);
+        std::fflush(stdout);
+      }
+    }
+    return failures == 0 ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "coactive_candidates: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,114 @@
+// coactive_eval: the offline evaluation (`make eval`): cached candidate sets, simulated users, every ranker, the
+// paper's experiments; writes CSV and the markdown report under results/eval/ with a progress bar on stderr.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "cli_args.h"
+#include "coactive_sim/planner_backend.h"
+#include "coactive_sim/report.h"
+
+using namespace coactive;
+using namespace coactive::sim;
+
+namespace {
+
+void progressBar(int done, int total, std::chrono::steady_clock::time_point start) {
+  constexpr int kWidth = 40;
+  const int filled = total > 0 ? kWidth * done / total : kWidth;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "\r[%s%s] %d/%d jobs %.1f s", std::string(filled, '#').c_str(),
+               std::string(kWidth - filled, '.').c_str(), done, total, seconds);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const CliArgs args(
+        argc, argv, {"--no-corrections", "--help"},
+        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only", "--rounds"});
+    if (args.has("--help")) {
+      std::cout << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
+                   "                     [--seeds N] [--threads N] [--rounds N] [--no-corrections]\n"
+                   "                     [--only table1,generalisation,feedback_types,user_study]\n";
+      return 0;
+    }
+    const std::string repo = args.get("--repo", std::filesystem::current_path().string());
+    const std::string cache = args.get("--cache", repo + "/results/cache");
+    const std::string out = args.get("--out", repo + "/results/eval");
+    const std::string raw = args.get("--raw", cache + "/eval");
+
+    EvalSettings settings;
+    settings.threads = args.getInt("--threads", 2);
+    settings.rounds = args.getInt("--rounds", settings.rounds);
+    const int seeds = args.getInt("--seeds", static_cast<int>(settings.seeds.size()));
+    settings.seeds.clear();
+    for (int s = 1; s <= seeds; ++s) settings.seeds.push_back(static_cast<std::uint32_t>(s));
+    if (args.has("--only")) {
+      const std::vector<std::string> only = CliArgs::list(args.get("--only", ""));
+      auto on = [&](const char* name) { return std::find(only.begin(), only.end(), name) != only.end(); };
+      settings.table1 = on("table1");
+      settings.generalisation = on("generalisation");
+      settings.feedback_types = on("feedback_types");
+      settings.user_study = on("user_study");
+    }
+    if (Status s = settings.validate(); !s.ok()) throw std::runtime_error(s.toString());
+
+    Result<std::map<std::string, RobotSpec>> specs =
+        loadRobotSpecs(repo + "/src/coactive_sim/config/robots.yaml", repo);
+    if (!specs.ok()) throw std::runtime_error(specs.status().toString());
+    const std::vector<std::string> setting_names = CliArgs::list(args.get("--settings", "grocery,household"));
+    std::map<std::string, RobotSpec> used;
+    for (const std::string& setting : setting_names) {
+      Result<std::vector<TaskInfo>> infos = loadTaskSuite(repo + "/tasks/" + setting);
+      if (!infos.ok()) throw std::runtime_error(infos.status().toString());
+      for (const TaskInfo& t : infos.value()) {
+        if (!specs->count(t.scene.robot)) throw std::runtime_error(t.path + ": robot '" + t.scene.robot + "' unknown");
+        used[t.scene.robot] = specs->at(t.scene.robot);
+      }
+    }
+    Result<std::shared_ptr<const PlannerPool>> pool = PlannerPool::load(used);
+    if (!pool.ok()) throw std::runtime_error(pool.status().toString());
+
+    std::map<std::string, std::vector<EvalTask>> suites;
+    std::ostringstream candidates;
+    for (const std::string& setting : setting_names) {
+      Result<std::vector<EvalTask>> tasks = loadEvalSuite(repo + "/tasks/" + setting, cache, *pool.value(), settings);
+      if (!tasks.ok()) throw std::runtime_error(tasks.status().toString());
+      std::size_t total = 0;
+      for (const EvalTask& t : tasks.value()) total += t.candidates.size();
+      candidates << setting << " " << total << " in " << tasks->size() << " tasks; ";
+      suites[setting] = std::move(tasks).value();
+    }
+    std::fprintf(stderr, "loaded %s(%.1f s)\n", candidates.str().c_str(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+
+    const CorrectionBackend backend = plannerBackend(*pool.value());
+    const RankerRegistry rankers = RankerRegistry::standard();
+    const auto run_start = std::chrono::steady_clock::now();
+    EvalResults results = runEvaluation(suites, rankers, settings, args.has("--no-corrections") ? nullptr : &backend,
+                                        [&](int done, int total) { progressBar(done, total, run_start); });
+
+    ReportContext context;
+    std::ostringstream command;
+    for (int i = 0; i < argc; ++i) command << (i ? " " : "") << std::filesystem::path(argv[i]).filename().string();
+    context.command = command.str();
+    context.candidates = candidates.str();
+    context.threads = settings.threads;
+    context.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Status written = writeEvaluation(results, settings, context, out, raw);
+    if (!written.ok()) throw std::runtime_error(written.toString());
+    std::printf("evaluation: %.1f s (experiments %.1f s); report %s/report.md\n", context.wall_seconds, results.seconds,
+                out.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "coactive_eval: %s\n", e.what());
+    return 2;
+  }
+}
