@@ -5,15 +5,17 @@
        is coactive_sim's simulated expert. It works through the tasks until satisfied, writes results_dir, and the
        launch ends with it. `make demo` runs this with a fresh store and Rviz stills from an offscreen display. -->
   <arg name="rviz" default="false" doc="start Rviz (record config) on $DISPLAY, e.g. Xvfb for stills"/>
-  <arg name="task" default="$(dirname)/../tasks/grocery/g03_knife_checkout_a.yaml" doc="the first task file"/>
-  <arg name="more_tasks" default="$(dirname)/../tasks/grocery/g02_eggs_checkout_a.yaml $(dirname)/../tasks/grocery/g13_bowl_checkout_d.yaml"
+  <!-- Default tasks: ones whose sampled candidate sets hold a trajectory the person can accept (many sets of the
+       grocery suite do not; see src/coactive_markers/README.md). -->
+  <arg name="task" default="$(dirname)/../tasks/grocery/g02_eggs_checkout_a.yaml" doc="the first task file"/>
+  <arg name="more_tasks" default="$(dirname)/../tasks/grocery/g15_metal_box_checkout_d.yaml $(dirname)/../tasks/grocery/g07_coffee_checkout_b.yaml"
        doc="space-separated task files that follow"/>
   <arg name="store_dir" default="/tmp/coactive_demo_store" doc="learner store; use a fresh directory per run"/>
   <arg name="results_dir" default="" doc="where progress.csv, summary.md and stills go; empty: nothing written"/>
   <arg name="screenshot_command" default="" doc="shell command taking a still, {file} = the PNG path"/>
   <arg name="user_profile" default="careful" doc="coactive_sim user profile whose s* judges"/>
   <arg name="seed" default="1" doc="sampling and judgement seed"/>
-  <arg name="max_feedbacks" default="6" doc="feedbacks per task before the person gives up"/>
+  <arg name="max_feedbacks" default="10" doc="feedbacks per task before the person gives up"/>
   <arg name="num_candidates" default="40" doc="trajectories sampled per task"/>
   <arg name="robot_speed" default="2.0" doc="playback speed factor on the simulated Baxter"/>
   <arg name="required" default="true" doc="end the launch when the demo user is done"/>

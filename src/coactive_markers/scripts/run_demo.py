@@ -33,9 +33,10 @@ def main(root):
     env['ROS_IP'] = '127.0.0.1'
     command = ['roslaunch', '-p', str(port), os.path.join(root, 'launch', 'demo.launch'), 'rviz:=true',
                'store_dir:=' + store, 'results_dir:=' + out, 'screenshot_command:=' + shot]
-    print('demo: ' + ' '.join(command[:4]) + ' ... (log: results/demo/roslaunch.log)', flush=True)
+    log_path = os.path.join(tempfile.gettempdir(), 'coactive_demo_roslaunch_%d.log' % os.getpid())
+    print('demo: ' + ' '.join(command[:4]) + ' ... (log: %s)' % log_path, flush=True)
     start = time.time()
-    with open(os.path.join(out, 'roslaunch.log'), 'w') as log:
+    with open(log_path, 'w') as log:
         launch = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=log, text=True)
         try:
             for line in launch.stdout:
@@ -50,10 +51,21 @@ def main(root):
             shutil.rmtree(store, ignore_errors=True)
     summary = os.path.join(out, 'summary.md')
     if not os.path.exists(summary):
-        print('demo FAILED: no %s (see %s/roslaunch.log)' % (summary, out))
+        print('demo FAILED: no %s (see %s)' % (summary, log_path))
         return 1
     subprocess.run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), 'plot_demo.py'), out],
                    check=True)
+    with open(summary, 'a') as f:
+        f.write('\n## Notes\n\n'
+                '- One learner profile for all tasks: what is learned on one task carries over to the next '
+                '(compare a task\'s first nDCG with the untrained one in a single-task run).\n'
+                '- The default tasks are ones whose candidate sets (40 sampled trajectories) hold a trajectory this '
+                'person accepts; for many grocery tasks the best sampled candidate is labelled 1-2 by s*, so no '
+                'feedback can satisfy the person there.\n'
+                '- The person sees three paths (ranks 1-3), so re-rank clicks are click-one-to-replace-top over ranks '
+                '2 and 3 only; when neither looks better they push the wrist (zero-G) towards a better waypoint.\n'
+                '- Command: `make demo` (launch/demo.launch, fresh learner store, Rviz stills from an offscreen '
+                'display).\n')
     print('demo: done in %.0f s; results in %s (summary.md, progress.csv, learning_curve.png, stills)' %
           (time.time() - start, out))
     return 0

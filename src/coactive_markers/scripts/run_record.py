@@ -87,7 +87,9 @@ def main(root):
     env['ROS_MASTER_URI'] = 'http://127.0.0.1:%d' % port
     env['ROS_IP'] = '127.0.0.1'
     os.environ.update({'ROS_MASTER_URI': env['ROS_MASTER_URI'], 'ROS_IP': '127.0.0.1'})
-    log = open(os.path.join(out, 'roslaunch.log'), 'w')
+    log_path = os.path.join(tempfile.gettempdir(), 'coactive_record_roslaunch_%d.log' % os.getpid())
+    print('record: roslaunch log in ' + log_path, flush=True)
+    log = open(log_path, 'w')
     launch = subprocess.Popen(['roslaunch', '-p', str(port), os.path.join(root, 'launch', 'record.launch'),
                                'store_dir:=' + store], env=env, stdout=log, stderr=subprocess.STDOUT)
     user = None
@@ -102,7 +104,7 @@ def main(root):
                                  '_results_dir:=' + os.path.join(out, 'training'),
                                  '_title:=make record: training on the filmed task'], env=env)
         if user.wait(timeout=900) != 0:
-            raise RuntimeError('the simulated person failed (see results/record/roslaunch.log)')
+            raise RuntimeError('the simulated person failed (see %s)' % log_path)
         feedbacks = recorder.display.feedback_count
         after = recorder.film('after')
         print('record: filmed the learned top trajectory %s after %d feedbacks' % (after, feedbacks), flush=True)
