@@ -22,7 +22,7 @@ def main(results):
     top.plot(steps, [float(r['ndcg_at_3']) for r in rows], 's--', label='nDCG@3')
     top.set_ylim(0, 1.05)
     top.set_ylabel('nDCG (true s* labels)')
-    top.legend(loc='lower right')
+    top.legend(loc='upper left', bbox_to_anchor=(1.0, 1.0), fontsize=8)
     bottom.plot(steps, [int(r['top_label']) for r in rows], 'o-', color='tab:red')
     bottom.set_ylim(0.5, 5.5)
     bottom.set_ylabel('top trajectory label')
@@ -32,7 +32,7 @@ def main(results):
         if r['task'] != previous:
             for axis in (top, bottom):
                 axis.axvline(i - 0.5, color='grey', linewidth=0.8)
-            top.text(i - 0.4, 1.0, r['task_id'].split('/')[-1], fontsize=7, va='top')
+            top.text(i - 0.35, 0.03, r['task_id'].split('/')[-1], fontsize=7, rotation=90, va='bottom')
             previous = r['task']
     top.set_title('coactive demo: the simulated person trains the robot, task by task')
     fig.tight_layout()

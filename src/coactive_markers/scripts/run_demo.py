@@ -57,8 +57,8 @@ def main(root):
                    check=True)
     with open(summary, 'a') as f:
         f.write('\n## Notes\n\n'
-                '- One learner profile for all tasks: what is learned on one task carries over to the next '
-                '(compare a task\'s first nDCG with the untrained one in a single-task run).\n'
+                '- One learner profile for all tasks, so the weights learned on a task carry over to the next '
+                'tasks (their first rows start from them).\n'
                 '- The default tasks are ones whose candidate sets (40 sampled trajectories) hold a trajectory this '
                 'person accepts; for many grocery tasks the best sampled candidate is labelled 1-2 by s*, so no '
                 'feedback can satisfy the person there.\n'
