@@ -14,8 +14,9 @@ namespace coactive {
 namespace sim {
 namespace {
 
-constexpr const char* kTable1Rankers[] = {"geometric",         "manual",    "mmp_online", "tpp",
-                                          "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"};
+constexpr const char* kTable1Rankers[] = {"geometric",  "geometric_generation", "manual",
+                                          "tpp",        "tpp_object_object",    "tpp_robot",
+                                          "tpp_object", "tpp_object_env"};
 constexpr RerankStrategy kStrategies[] = {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
                                           RerankStrategy::kApproximateArgmax};
 constexpr const char* kZeroG = "zero_g";
@@ -65,6 +66,11 @@ Status EvalSettings::validate() const {
   if (seeds.empty()) return error("seeds", "must not be empty");
   if (threads < 1) return error("threads", "must be >= 1");
   if (study_seeds < 1 || correction_seeds < 0) return error("study_seeds / correction_seeds", "out of range");
+  if (mmp_grid_seeds < 1 || mmp_pretrained_seeds < 0)
+    return error("mmp_grid_seeds / mmp_pretrained_seeds", "out of range");
+  for (double c : mmp_c) {
+    if (!std::isfinite(c) || c <= 0.0) return error("mmp_c", "values must be finite and > 0");
+  }
   if (Status s = feedback.validate(); !s.ok()) return s;
   return correction.validate();
 }
@@ -234,11 +240,15 @@ EvalResults runEvaluation(const std::map<std::string, std::vector<EvalTask>>& su
     std::vector<StudyRow> study;
   };
   std::vector<std::function<void(Slot&)>> jobs;
-  std::vector<int> cost;  // rough relative run time, so that the long jobs start first
-  auto add = [&](int c, std::function<void(Slot&)> job) {
+  std::vector<int> cost;   // rough relative run time, so that the long jobs start first
+  std::vector<int> phase;  // 1: runs before MMP-online's C is chosen in hindsight; 2: after, with that C
+  auto add = [&](int c, std::function<void(Slot&)> job, int p = 2) {
     cost.push_back(c);
+    phase.push_back(p);
     jobs.push_back(std::move(job));
   };
+  std::map<std::string, std::string> mmp;  // setting -> the MMP-online ranker name with the C chosen in hindsight
+  const int grid_seeds = std::min<int>(settings.mmp_grid_seeds, static_cast<int>(settings.seeds.size()));
 
   for (const auto& entry : suites) {
     const std::string setting = entry.first;
@@ -262,24 +272,58 @@ EvalResults runEvaluation(const std::map<std::string, std::vector<EvalTask>>& su
     if (settings.table1) {
       for (int ti = 0; ti < n; ++ti) {
         for (std::uint32_t seed : settings.seeds) {
-          add(3, [=, &settings, &rankers](Slot& slot) {
-            const std::vector<EvalTask>& tasks = *suite;
-            const EvalTask& task = tasks[ti];
-            for (const char* name : kTable1Rankers) {
-              std::unique_ptr<Ranker> ranker = rankers.make(name);
-              if (!ranker) continue;
-              const SessionResult session = protocolSession(*ranker, task, settings, seed, name);
-              CurveRow base{"table1",
-                            setting,
-                            "",
-                            name,
-                            strategyName(settings.strategy),
-                            task.info.name,
-                            categoryLabel(task.info.scene.category),
-                            seed};
-              appendCurve(&slot.curves, base, session);
-            }
-          });
+          add(
+              3,
+              [=, &settings, &rankers](Slot& slot) {
+                const std::vector<EvalTask>& tasks = *suite;
+                const EvalTask& task = tasks[ti];
+                for (const char* name : kTable1Rankers) {
+                  std::unique_ptr<Ranker> ranker = rankers.make(name);
+                  if (!ranker) continue;
+                  const SessionResult session = protocolSession(*ranker, task, settings, seed, name);
+                  CurveRow base{"table1",
+                                setting,
+                                "",
+                                name,
+                                strategyName(settings.strategy),
+                                task.info.name,
+                                categoryLabel(task.info.scene.category),
+                                seed};
+                  appendCurve(&slot.curves, base, session);
+                }
+              },
+              1);
+        }
+        for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
+          const std::uint32_t seed = settings.seeds[si];
+          const bool grid = static_cast<int>(si) < grid_seeds;
+          // On the first grid_seeds seeds every C of the grid runs (phase 1); the other seeds run the chosen one.
+          add(
+              grid ? 6 : 3,
+              [=, &settings, &rankers, &mmp](Slot& slot) {
+                const EvalTask& task = (*suite)[ti];
+                std::vector<std::string> names;
+                if (grid) {
+                  for (double c : settings.mmp_c) names.push_back(RankerRegistry::mmpName(c));
+                } else {
+                  names.push_back(mmp.at(setting));
+                }
+                for (const std::string& name : names) {
+                  std::unique_ptr<Ranker> ranker = rankers.make(name);
+                  if (!ranker) continue;
+                  const SessionResult session = protocolSession(*ranker, task, settings, seed, name);
+                  CurveRow base{"table1",
+                                setting,
+                                "",
+                                grid ? name : "mmp_online",
+                                strategyName(settings.strategy),
+                                task.info.name,
+                                categoryLabel(task.info.scene.category),
+                                seed};
+                  appendCurve(&slot.curves, base, session);
+                }
+              },
+              grid ? 1 : 2);
         }
       }
     }
@@ -296,55 +340,60 @@ EvalResults runEvaluation(const std::map<std::string, std::vector<EvalTask>>& su
           for (int i : train) training.push_back(&tasks[i]);
           for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
             const std::uint32_t seed = settings.seeds[si];
-            add(10, [=, &settings, &rankers](Slot& slot) {
-              const std::vector<EvalTask>& tasks = *suite;
-              const EvalTask& task = tasks[ti];
-              const std::string key = "generalisation/" + setting + "/" + splitName(split) + "/" + task.info.name +
-                                      "/" + std::to_string(seed);
-              SessionSpec spec;
-              spec.rounds = settings.rounds;
-              spec.strategy = settings.strategy;
-              spec.profile = task.expert;
-              for (const char* name : {"tpp", "mmp_online"}) {
-                std::unique_ptr<Ranker> ranker = rankers.make(name);
-                if (!ranker) continue;
-                std::mt19937 rng = seeded(key + "/" + name);
-                pretrain(*ranker, training, settings, rng);
-                const SessionResult session = runSession(*ranker, task, spec, settings, rng);
-                CurveRow base{"generalisation",
-                              setting,
-                              splitName(split),
-                              std::string(name) + "_pretrained",
-                              strategyName(settings.strategy),
-                              task.info.name,
-                              categoryLabel(task.info.scene.category),
-                              seed};
-                appendCurve(&slot.curves, base, session);
-              }
-              if (si == 0 && rankers.hasOracle()) {
-                std::vector<const CandidateSet*> sets;
-                std::vector<const std::vector<double>*> labels;
-                for (const EvalTask* t : training) {
-                  sets.push_back(&t->candidates);
-                  labels.push_back(&t->labels);
-                }
-                std::unique_ptr<Ranker> oracle = rankers.trainOracle(sets, labels);
-                if (oracle) {
-                  std::mt19937 rng = seeded(key + "/oracle_svm");
-                  SessionSpec fixed = spec;
-                  const SessionResult session = runSession(*oracle, task, fixed, settings, rng);
-                  CurveRow base{"generalisation",
-                                setting,
-                                splitName(split),
-                                "oracle_svm",
-                                "none",
-                                task.info.name,
-                                categoryLabel(task.info.scene.category),
-                                seed};
-                  appendCurve(&slot.curves, base, session);
-                }
-              }
-            });
+            add(static_cast<int>(si) < settings.mmp_pretrained_seeds ? 30 : 10,
+                [=, &settings, &rankers, &mmp](Slot& slot) {
+                  const std::vector<EvalTask>& tasks = *suite;
+                  const EvalTask& task = tasks[ti];
+                  const std::string key = "generalisation/" + setting + "/" + splitName(split) + "/" + task.info.name +
+                                          "/" + std::to_string(seed);
+                  SessionSpec spec;
+                  spec.rounds = settings.rounds;
+                  spec.strategy = settings.strategy;
+                  spec.profile = task.expert;
+                  for (const std::string& ranker_name : {std::string("tpp"), std::string("mmp_online")}) {
+                    const bool is_mmp = ranker_name == "mmp_online";
+                    if (is_mmp && (static_cast<int>(si) >= settings.mmp_pretrained_seeds || !mmp.count(setting)))
+                      continue;
+                    const std::string name = is_mmp ? mmp.at(setting) : ranker_name;
+                    std::unique_ptr<Ranker> ranker = rankers.make(name);
+                    if (!ranker) continue;
+                    std::mt19937 rng = seeded(key + "/" + ranker_name);
+                    pretrain(*ranker, training, settings, rng);
+                    const SessionResult session = runSession(*ranker, task, spec, settings, rng);
+                    CurveRow base{"generalisation",
+                                  setting,
+                                  splitName(split),
+                                  ranker_name + "_pretrained",
+                                  strategyName(settings.strategy),
+                                  task.info.name,
+                                  categoryLabel(task.info.scene.category),
+                                  seed};
+                    appendCurve(&slot.curves, base, session);
+                  }
+                  if (si == 0 && rankers.hasOracle()) {
+                    std::vector<const CandidateSet*> sets;
+                    std::vector<const std::vector<double>*> labels;
+                    for (const EvalTask* t : training) {
+                      sets.push_back(&t->candidates);
+                      labels.push_back(&t->labels);
+                    }
+                    std::unique_ptr<Ranker> oracle = rankers.trainOracle(sets, labels);
+                    if (oracle) {
+                      std::mt19937 rng = seeded(key + "/oracle_svm");
+                      SessionSpec fixed = spec;
+                      const SessionResult session = runSession(*oracle, task, fixed, settings, rng);
+                      CurveRow base{"generalisation",
+                                    setting,
+                                    splitName(split),
+                                    "oracle_svm",
+                                    "none",
+                                    task.info.name,
+                                    categoryLabel(task.info.scene.category),
+                                    seed};
+                      appendCurve(&slot.curves, base, session);
+                    }
+                  }
+                });
           }
         }
         results.training_tasks[setting][splitName(split)] = with_training;
@@ -463,27 +512,72 @@ EvalResults runEvaluation(const std::map<std::string, std::vector<EvalTask>>& su
   }
 
   std::vector<Slot> slots(jobs.size());
-  std::vector<int> schedule(jobs.size());
-  std::iota(schedule.begin(), schedule.end(), 0);
-  std::stable_sort(schedule.begin(), schedule.end(), [&](int a, int b) { return cost[a] > cost[b]; });
-  std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex;
-  auto worker = [&]() {
-    for (int k = next++; k < static_cast<int>(jobs.size()); k = next++) {
-      const int j = schedule[k];
-      jobs[j](slots[j]);
-      const int finished = ++done;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(finished, static_cast<int>(jobs.size()));
+  auto runPhase = [&](int which) {
+    std::vector<int> schedule;
+    for (int j = 0; j < static_cast<int>(jobs.size()); ++j) {
+      if (phase[j] == which) schedule.push_back(j);
+    }
+    std::stable_sort(schedule.begin(), schedule.end(), [&](int a, int b) { return cost[a] > cost[b]; });
+    std::atomic<int> next{0};
+    auto worker = [&]() {
+      for (int k = next++; k < static_cast<int>(schedule.size()); k = next++) {
+        const int j = schedule[k];
+        jobs[j](slots[j]);
+        const int finished = ++done;
+        if (progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          progress(finished, static_cast<int>(jobs.size()));
+        }
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < settings.threads; ++t) threads.emplace_back(worker);
+    worker();
+    for (std::thread& t : threads) t.join();
+  };
+  runPhase(1);
+
+  // MMP-online's C in hindsight: per setting, the grid value with the best mean of nDCG@1 and nDCG@3 over the
+  // Table 1 rankings of the grid seeds; its rows are also reported as "mmp_online".
+  for (const auto& entry : suites) {
+    std::map<std::string, std::pair<double, int>> quality;
+    for (const Slot& slot : slots) {
+      for (const CurveRow& r : slot.curves) {
+        if (r.experiment != "table1" || r.setting != entry.first || r.round >= settings.rounds) continue;
+        if (r.ranker.rfind("mmp_online@", 0) != 0) continue;
+        quality[r.ranker].first += 0.5 * (r.ndcg1 + r.ndcg3);
+        ++quality[r.ranker].second;
       }
     }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < settings.threads; ++t) threads.emplace_back(worker);
-  worker();
-  for (std::thread& t : threads) t.join();
+    double best = -1.0;
+    for (double c : settings.mmp_c) {
+      const std::string name = RankerRegistry::mmpName(c);
+      if (!quality.count(name)) continue;
+      const double q = quality[name].first / quality[name].second;
+      if (q > best) {
+        best = q;
+        mmp[entry.first] = name;
+      }
+    }
+    if (!mmp.count(entry.first)) {
+      if (!settings.mmp_c.empty()) mmp[entry.first] = RankerRegistry::mmpName(settings.mmp_c.front());
+      continue;
+    }
+    results.mmp_c[entry.first] = mmp[entry.first].substr(std::string("mmp_online@").size());
+    for (Slot& slot : slots) {
+      std::vector<CurveRow> chosen;
+      for (const CurveRow& r : slot.curves) {
+        if (r.experiment == "table1" && r.setting == entry.first && r.ranker == mmp[entry.first]) {
+          chosen.push_back(r);
+          chosen.back().ranker = "mmp_online";
+        }
+      }
+      slot.curves.insert(slot.curves.end(), chosen.begin(), chosen.end());
+    }
+  }
+  runPhase(2);
 
   std::map<std::string, InformativenessMeter> meters;
   for (Slot& slot : slots) {

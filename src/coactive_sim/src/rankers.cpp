@@ -1,7 +1,10 @@
 #include "coactive_sim/rankers.h"
 
-#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 
+#include "coactive_learner/baselines.h"
+#include "coactive_learner/svm_rankers.h"
 #include "coactive_learner/tpp.h"
 
 namespace coactive {
@@ -16,40 +19,46 @@ constexpr Ablation kAblations[] = {{"tpp_object_object", FeatureGroup::kObjectOb
                                    {"tpp_robot", FeatureGroup::kRobot},
                                    {"tpp_object", FeatureGroup::kObject},
                                    {"tpp_object_env", FeatureGroup::kObjectEnv}};
+constexpr char kMmpPrefix[] = "mmp_online@";
 
 }  // namespace
 
-RankerRegistry RankerRegistry::standard() {
-  RankerRegistry r;
-  r.names_ = {"tpp"};
-  for (const Ablation& a : kAblations) r.names_.push_back(a.name);
-  return r;
+RankerRegistry RankerRegistry::standard() { return RankerRegistry(); }
+
+std::string RankerRegistry::mmpName(double c) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%s%g", kMmpPrefix, c);
+  return buffer;
 }
 
-bool RankerRegistry::has(const std::string& name) const {
-  return std::find(names_.begin(), names_.end(), name) != names_.end();
-}
+bool RankerRegistry::has(const std::string& name) const { return make(name) != nullptr; }
 
 std::unique_ptr<Ranker> RankerRegistry::make(const std::string& name) const {
-  if (!has(name)) return nullptr;
   if (name == "tpp") return std::make_unique<TppRanker>();
   for (const Ablation& a : kAblations) {
     if (name == a.name) return std::make_unique<TppRanker>(FeatureGroupMask::only(a.group));
   }
+  // The sampler's generation order starts with via-pose plans that keep the object upright (a hand-coded
+  // preference, not geometric planning), so the task-independent Geometric baseline is the shortest path.
+  if (name == "geometric") return std::make_unique<GeometricRanker>(GeometricRanker::Order::kShortestObjectPath);
+  if (name == "geometric_generation") return std::make_unique<GeometricRanker>(GeometricRanker::Order::kGeneration);
+  if (name == "manual") return std::make_unique<ManualRanker>();
+  if (name.rfind(kMmpPrefix, 0) == 0) {
+    const std::string value = name.substr(sizeof(kMmpPrefix) - 1);
+    char* end = nullptr;
+    SvmSettings settings;
+    settings.c = std::strtod(value.c_str(), &end);
+    if (value.empty() || end == nullptr || *end != '\0' || !settings.validate().ok()) return nullptr;
+    return std::make_unique<MmpOnlineRanker>(settings);
+  }
   return nullptr;
 }
 
-std::unique_ptr<Ranker> RankerRegistry::trainOracle(const std::vector<const CandidateSet*>& /*training*/,
-                                                    const std::vector<const std::vector<double>*>& /*labels*/) const {
-  return nullptr;
-}
-
-bool RankerRegistry::hasOracle() const { return false; }
-
-std::vector<std::string> RankerRegistry::missing() const {
-  return {"geometric: no Geometric ranker in coactive_learner yet", "manual: no Manual ranker in coactive_learner yet",
-          "mmp_online: no MMP-online ranker in coactive_learner yet",
-          "oracle_svm: no Oracle-SVM ranker in coactive_learner yet"};
+std::unique_ptr<Ranker> RankerRegistry::trainOracle(const std::vector<const CandidateSet*>& training,
+                                                    const std::vector<const std::vector<double>*>& labels) const {
+  Result<std::unique_ptr<OracleSvmRanker>> oracle = OracleSvmRanker::train(training, labels);
+  if (!oracle.ok()) return nullptr;
+  return std::move(oracle).value();
 }
 
 }  // namespace sim

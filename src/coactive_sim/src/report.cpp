@@ -14,8 +14,9 @@ namespace sim {
 namespace {
 
 const std::vector<std::string> kCategories = {"manipulation_centric", "environment_centric", "human_centric"};
-const std::vector<std::string> kTable1Order = {"geometric",         "manual",    "mmp_online", "tpp",
-                                               "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"};
+const std::vector<std::string> kTable1Order = {"geometric",     "geometric_generation", "manual",    "mmp_online",
+                                               "tpp",           "tpp_object_object",    "tpp_robot", "tpp_object",
+                                               "tpp_object_env"};
 
 struct MeanSd {
   double mean = 0.0, sd = 0.0;
@@ -368,10 +369,37 @@ std::string renderReport(const EvalResults& results, const EvalSettings& setting
     }
     md << "\n\n";
   };
-  md << "## Table 1: untrained, nDCG@1 (nDCG@3) averaged over " << settings.rounds << " feedbacks\n\n";
+  md << "## Table 1: untrained, nDCG@1 (nDCG@3) averaged over " << settings.rounds << " feedbacks\n\n"
+     << "Rankers: `geometric` ranks the shortest held-object path first (task-independent geometric planning); "
+     << "`geometric_generation` keeps the sampler's generation order, whose first slots are via-pose plans that "
+     << "keep the object upright (so it is not purely geometric); `manual` is coactive_learner's hand-coded "
+     << "preferences; `mmp_online` is MMP-online with C chosen in hindsight (below); `tpp_<group>` is TPP with one "
+     << "feature group only.\n\n";
   for (const auto& [setting, n] : results.tasks_per_setting) {
     md << "### " << setting << " (all " << n << " tasks)\n\n";
     table1(table, setting);
+  }
+
+  if (!results.mmp_c.empty()) {
+    md << "MMP-online's C in hindsight (mean of nDCG@1 and @3 over the Table 1 rankings of the first "
+       << settings.mmp_grid_seeds << " seeds):\n\n| setting | C | mean nDCG | chosen |\n| --- | --- | --- | --- |\n";
+    for (const auto& [setting, chosen] : results.mmp_c) {
+      for (double c : settings.mmp_c) {
+        const std::string name = RankerRegistry::mmpName(c);
+        double sum = 0.0;
+        int count = 0;
+        for (const CurveRow& r : results.curves) {
+          if (r.experiment == "table1" && r.setting == setting && r.ranker == name && r.round < settings.rounds) {
+            sum += 0.5 * (r.ndcg1 + r.ndcg3);
+            ++count;
+          }
+        }
+        if (count == 0) continue;
+        md << "| " << setting << " | " << name.substr(name.find('@') + 1) << " | " << fmt(sum / count, 3) << " | "
+           << (name.substr(name.find('@') + 1) == chosen ? "yes" : "") << " |\n";
+      }
+    }
+    md << "\n";
   }
 
   // Benchmark diagnostics: how the expert labels each candidate set.

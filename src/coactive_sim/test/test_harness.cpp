@@ -248,7 +248,7 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
     EXPECT_LE(done, total);
     last_done = done;
   });
-  EXPECT_EQ(last_done, 6);  // one job per task and seed
+  EXPECT_EQ(last_done, 12);  // per task and seed: one for the rankers, one for MMP-online
   double start = 0.0, end = 0.0;
   int sessions = 0;
   for (const CurveRow& r : a.curves) {
@@ -264,6 +264,18 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
   end /= sessions;
   ASSERT_LT(start, 0.4) << "the untrained start should be poor, or a rise says nothing";
   EXPECT_GT(end, start + 0.3) << "TPP nDCG@1 " << start << " -> " << end;
+
+  // Every Table 1 ranker ran every session; MMP-online's C was chosen from the grid and reported under its name.
+  ASSERT_EQ(a.mmp_c.count("synthetic"), 1u);
+  std::map<std::string, int> sessions_of;
+  for (const CurveRow& r : a.curves) {
+    if (r.round == 0) ++sessions_of[r.ranker];
+  }
+  for (const char* name : {"geometric", "geometric_generation", "manual", "mmp_online", "tpp", "tpp_object_object",
+                           "tpp_robot", "tpp_object", "tpp_object_env"}) {
+    EXPECT_EQ(sessions_of[name], 6) << name;
+  }
+  EXPECT_EQ(sessions_of[RankerRegistry::mmpName(settings.mmp_c.front())], 2 * settings.mmp_grid_seeds);
 
   // Same seeds, one thread: the same numbers in the same order.
   EvalSettings serial = settings;

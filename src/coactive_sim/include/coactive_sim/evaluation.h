@@ -55,6 +55,11 @@ struct EvalSettings {
   int study_max_rounds = 20;  ///< user study: feedback rounds before a user gives up on a task
   int study_seeds = 2;        ///< user study: how many of `seeds` it uses
   int correction_seeds = 1;   ///< Fig. 8 zero-G curve: how many of `seeds` it uses (planner calls are slow)
+  /// MMP-online's regularisation grid; C is chosen in hindsight (the paper's unfair advantage for MMP-online): the
+  /// value with the best Table 1 mean nDCG on the first mmp_grid_seeds seeds, per setting.
+  std::vector<double> mmp_c = {0.01, 0.1, 1.0, 10.0, 100.0};
+  int mmp_grid_seeds = 1;
+  int mmp_pretrained_seeds = 1;  ///< Fig. 7: seeds of pre-trained MMP-online (it retrains after every feedback)
   int threads = 2;
   bool table1 = true, generalisation = true, feedback_types = true, user_study = true;
 
@@ -181,6 +186,7 @@ struct EvalResults {
   std::vector<StudyRow> study;
   std::vector<std::string> notes;  ///< what could not be run and why (missing baselines, no planner, ...)
   std::map<std::string, int> tasks_per_setting;
+  std::map<std::string, std::string> mmp_c;                          ///< setting -> MMP-online's C chosen in hindsight
   std::map<std::string, std::map<std::string, int>> training_tasks;  ///< setting -> split -> tasks with training
   double seconds = 0.0;
 };

@@ -1,6 +1,6 @@
 #pragma once
 // The rankers the evaluation compares, by name, built from coactive_learner: TPP, its four single-feature-group
-// ablations, and the paper's baselines where this build of the learner provides them.
+// ablations, and the paper's baselines (Geometric, Manual, MMP-online, Oracle-SVM).
 // Thread safety: a registry is immutable; make() and trainOracle() may run concurrently.
 
 #include <memory>
@@ -14,24 +14,28 @@ namespace coactive {
 namespace sim {
 
 /// Ranker names used in the results: "tpp", "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env",
-/// "geometric", "manual", "mmp_online"; "oracle_svm" is trained, not made.
+/// "geometric" (shortest held-object path first: task-independent geometric planning), "geometric_generation" (the
+/// sampler's generation order, whose first slots are via-pose plans that keep the object upright), "manual", and
+/// "mmp_online@<C>" (MMP-online
+/// with regularisation C, e.g. "mmp_online@0.1"; the evaluation picks C in hindsight and reports the winner as
+/// "mmp_online"). "oracle_svm" is trained, not made.
 class RankerRegistry {
  public:
   /// Everything the linked coactive_learner offers.
   static RankerRegistry standard();
 
-  /// nullptr for a name this build does not have.
+  /// nullptr for a name this build does not have (or an unparsable C).
   std::unique_ptr<Ranker> make(const std::string& name) const;
   bool has(const std::string& name) const;
-  /// SVM-rank on expert labels of `training` (labels[i] per candidate of training[i]); nullptr if unavailable.
+  /// "mmp_online@<C>" for a C value.
+  static std::string mmpName(double c);
+  /// SVM-rank (C = 1) on expert labels of `training` (labels[i] per candidate of training[i]); nullptr when no
+  /// training set has two different labels.
   std::unique_ptr<Ranker> trainOracle(const std::vector<const CandidateSet*>& training,
                                       const std::vector<const std::vector<double>*>& labels) const;
-  bool hasOracle() const;
-  /// The paper's rankers this build lacks, each with what is missing.
-  std::vector<std::string> missing() const;
-
- private:
-  std::vector<std::string> names_;
+  bool hasOracle() const { return true; }
+  /// The paper's rankers this build lacks, each with what is missing (none with the current learner).
+  std::vector<std::string> missing() const { return {}; }
 };
 
 }  // namespace sim
