@@ -2,7 +2,9 @@
 # Simulated Baxter zero-G through its ROS interface: while it plays the top trajectory, the wrist is grasped, a
 # wrench is applied for one second (the wrist moves along it, within the joint limits, collision-free), then
 # released: the planner validates the correction, the learner accepts it as ZERO_G feedback, and playback resumes
-# and finishes; the marker server takes the correction up.
+# and finishes; the marker server takes the correction up. Then the same through the Rviz cuff marker (press, drag,
+# let go).
+import copy
 import math
 import sys
 import time
@@ -14,6 +16,7 @@ from coactive_msgs.msg import DisplayState, ExecutionState
 from geometry_msgs.msg import WrenchStamped
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool
+from visualization_msgs.msg import InteractiveMarkerFeedback
 
 import markers_util as mu
 
@@ -82,6 +85,33 @@ class ZeroGTest(unittest.TestCase):
         self.assertAlmostEqual(finished.progress, 1.0, places=6)
         taken = display.wait(lambda d: d.feedback_count == 1, 60.0, 'the marker server took the correction up')
         self.assertIn(resumed.trajectory_id, [t.id for t in taken.ranked])
+
+        # The Rviz cuff marker: pressing it takes the wrist, dragging it sets a wrist target the arm follows, letting
+        # go releases (and the correction goes the same way).
+        cuff = rospy.Publisher('/baxter_sim/cuff/feedback', InteractiveMarkerFeedback, queue_size=10)
+        server = rospy.Publisher('/coactive_markers/feedback', InteractiveMarkerFeedback, queue_size=10)
+        rospy.sleep(1.0)
+        before = display.get()
+        server.publish(mu.feedback('path_rank_1', InteractiveMarkerFeedback.MENU_SELECT, 'base', menu_entry=mu.EXECUTE))
+        replay = display.wait(lambda d: d.robot_execution_id != before.robot_execution_id, 60.0, 'a new execution')
+        robot.wait(lambda s: s.execution_id == replay.robot_execution_id and s.state == S.EXECUTING and
+                   s.progress > 0.3, 120.0, 'the replay past 30 %')
+        now = robot.get()
+        cuff.publish(mu.feedback('cuff', InteractiveMarkerFeedback.MOUSE_DOWN, 'base', pose=now.tool_pose, control='hold'))
+        held = robot.wait(lambda s: s.state == S.HELD, 30.0, 'HELD after pressing the cuff')
+        target = copy.deepcopy(held.tool_pose)
+        target.position.z += 0.05
+        cuff.publish(mu.feedback('cuff', InteractiveMarkerFeedback.POSE_UPDATE, 'base', pose=target, control='hold'))
+        rospy.sleep(3.0)  # the wrist servo settles within about a second
+        followed = robot.get()
+        self.assertEqual(followed.state, S.HELD)
+        self.assertFalse(followed.in_collision)
+        self.assertGreater(followed.tool_pose.position.z - held.tool_pose.position.z, 0.025,
+                           'the wrist should follow the dragged cuff up (%.3f m from the target)' %
+                           mu.distance(followed.tool_pose.position, target.position))
+        cuff.publish(mu.feedback('cuff', InteractiveMarkerFeedback.MOUSE_UP, 'base', pose=target, control='hold'))
+        robot.wait_any(lambda s: s.execution_id == replay.robot_execution_id and s.corrections == 1 and
+                       s.state in (S.EXECUTING, S.FINISHED), 120.0, 'the cuff correction validated')
 
 
 if __name__ == '__main__':
