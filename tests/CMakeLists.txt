@@ -30,12 +30,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_planner_learner_loop test/planner_learner_loop.test test/planner_learner_loop.cpp)
   target_link_libraries(test_planner_learner_loop coactive_tests_support GTest::gtest)
 
-  roslaunch_add_file_check(${CMAKE_CURRENT_SOURCE_DIR}/../launch/learner.launch)
 endif()
 
 # ---------------------------------------------------------------------------------------------------------------
 # The people-in-the-loop interfaces (python rostests): the marker server on raw Rviz feedback, the simulated Baxter's
-# zero-G, real Rviz rendering offscreen, the headless demo; and a roslaunch check of every launch file of those setups.
+# zero-G, real Rviz rendering offscreen, the headless demo; and a roslaunch check of every launch file in launch/.
 # Launch files include each other through $(dirname), which roslaunch normalises lexically, so they are reached
 # through the repository's real path (catkin_ws/src/coactive_tests is a symlink).
 if(CATKIN_ENABLE_TESTING)
@@ -47,12 +46,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/demo_headless.test ARGS repo:=${COACTIVE_REPO_REAL_DIR})
   # roslaunch_add_file_check needs the file inside a package; check_launch_files.py runs the same check
   # (roslaunch.rlutil.check_roslaunch) on the real paths.
-  set(COACTIVE_CHECKED_LAUNCH_FILES "")
-  foreach(launch grocery_baxter household_pr2 demo record)
-    list(APPEND COACTIVE_CHECKED_LAUNCH_FILES ${COACTIVE_REPO_REAL_DIR}/launch/${launch}.launch)
-  endforeach()
+  # Every launch file of the repository, so a new one cannot go unchecked.
+  file(GLOB COACTIVE_CHECKED_LAUNCH_FILES CONFIGURE_DEPENDS ${COACTIVE_REPO_REAL_DIR}/launch/*.launch)
   string(REPLACE ";" " " COACTIVE_CHECKED_LAUNCH_FILES "${COACTIVE_CHECKED_LAUNCH_FILES}")
-  set(COACTIVE_LAUNCH_CHECK_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/launch-check_people_in_the_loop.xml)
-  catkin_run_tests_target("launch-check" "people_in_the_loop" "launch-check_people_in_the_loop.xml"
+  set(COACTIVE_LAUNCH_CHECK_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/launch-check_all_launch_files.xml)
+  catkin_run_tests_target("launch-check" "all_launch_files" "launch-check_all_launch_files.xml"
     COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/check_launch_files.py -o ${COACTIVE_LAUNCH_CHECK_XML} ${COACTIVE_CHECKED_LAUNCH_FILES}")
 endif()
