@@ -319,7 +319,7 @@ std::string renderReport(const EvalResults& results, const EvalSettings& setting
      << "that do not hold is in [analysis.md](analysis.md).\n\n";
   md << "- Tasks: ";
   for (const auto& [setting, n] : results.tasks_per_setting) md << setting << " " << n << "; ";
-  md << "candidates: " << context.candidates << ".\n"
+  md << "candidates: " << context.candidates << " (sampled once by the planner library, cached; `make candidates`).\n"
      << "- Seeds: " << settings.seeds.size() << " (judgement noise and random draws; candidates and labels are "
      << "fixed). Feedback for Table 1, Fig. 7 and regret: " << strategyName(settings.strategy) << ", "
      << settings.rounds << " rounds; judgement noise sd " << fmt(settings.feedback.judgement_noise, 3)

@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
       if (!tasks.ok()) throw std::runtime_error(tasks.status().toString());
       std::size_t total = 0;
       for (const EvalTask& t : tasks.value()) total += t.candidates.size();
-      candidates << setting << " " << total << " in " << tasks->size() << " tasks; ";
+      candidates << (candidates.tellp() > 0 ? "; " : "") << setting << " " << total << " in " << tasks->size()
+                 << " tasks";
       suites[setting] = std::move(tasks).value();
     }
     std::fprintf(stderr, "loaded %s(%.1f s)\n", candidates.str().c_str(),
