@@ -1,5 +1,6 @@
 #include "coactive_sim/candidate_cache.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -88,7 +89,7 @@ CandidateSpec defaultCandidateSpec(const std::string& setting) {
 
 std::string cacheKey(const TaskInfo& task, const CandidateSpec& spec, std::uint64_t urdf_hash) {
   char buffer[512];
-  std::snprintf(buffer, sizeof(buffer), "task=%s;hash=%016llx;robot=%016llx;count=%d;seed=%u;waypoints=%d",
+  std::snprintf(buffer, sizeof(buffer), "task=%s;hash=%016llx;robot=%016llx;times=ns;count=%d;seed=%u;waypoints=%d",
                 task.name.c_str(), static_cast<unsigned long long>(task.content_hash),
                 static_cast<unsigned long long>(urdf_hash), spec.count, spec.seed, spec.num_waypoints);
   return buffer;
@@ -101,6 +102,22 @@ std::string staleReason(const std::string& key, const TaskInfo& task, std::uint6
     return "made for '" + key + "', the task file or robot model is now '" + prefix + "'";
   }
   return "";
+}
+
+double toNanosecondTime(double seconds) {
+  if (!std::isfinite(seconds)) return seconds;
+  // ros::Duration(double) then toSec(): whole seconds by floor, the rest rounded to nanoseconds.
+  std::int64_t sec = static_cast<std::int64_t>(std::floor(seconds));
+  std::int64_t nsec = std::llround((seconds - static_cast<double>(sec)) * 1e9);
+  sec += nsec / 1000000000;
+  nsec %= 1000000000;
+  return static_cast<double>(sec) + 1e-9 * static_cast<double>(nsec);
+}
+
+void roundTimesToNanoseconds(std::vector<Trajectory>* trajectories) {
+  for (Trajectory& t : *trajectories) {
+    for (Waypoint& w : t.waypoints) w.time = toNanosecondTime(w.time);
+  }
 }
 
 std::string cachePath(const std::string& cache_dir, const TaskInfo& task) {

@@ -168,6 +168,13 @@ TEST(CandidateCache, RoundTripAndDamageDetection) {
   edited.content_hash = 43;
   EXPECT_NE(staleReason(key, edited, 7), "");
   EXPECT_NE(staleReason(key, task, 8), "");
+  EXPECT_NE(staleReason("task=x;hash=000000000000002a;robot=0000000000000007;count=80;seed=1;waypoints=30", task, 7),
+            "");  // made before waypoint times were rounded to nanoseconds
+  // Nanosecond times as ros::Duration carries them.
+  EXPECT_EQ(toNanosecondTime(1.25), 1.25);
+  EXPECT_NEAR(toNanosecondTime(0.1234567891234), 0.123456789, 1e-15);
+  EXPECT_EQ(toNanosecondTime(2.9999999999), 3.0);
+  EXPECT_NEAR(toNanosecondTime(-0.5000000004), -0.5, 1e-15);
 
   // A flipped byte and a truncated file are reported, not read.
   std::string bytes;

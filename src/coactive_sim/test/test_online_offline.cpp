@@ -46,8 +46,10 @@ TEST(Online, MatchesOfflineOnOneTask) {
   request.num_waypoints = spec.num_waypoints;
   const SampleResult sampled = planner->sample(scene.value(), request);
   ASSERT_TRUE(sampled.status.ok()) << sampled.status.toString();
+  std::vector<Trajectory> candidates = sampled.trajectories;
+  roundTimesToNanoseconds(&candidates);  // as coactive_candidates caches them
   FeatureExtractor extractor;
-  Result<EvalTask> offline = makeEvalTask(info, sampled.trajectories, limits, settings, extractor);
+  Result<EvalTask> offline = makeEvalTask(info, candidates, limits, settings, extractor);
   ASSERT_TRUE(offline.ok()) << offline.status().toString();
 
   // Online: the same request through the nodes.
@@ -57,7 +59,10 @@ TEST(Online, MatchesOfflineOnOneTask) {
   for (std::size_t i = 0; i < through->size(); ++i) {
     ASSERT_EQ(through->at(i).size(), sampled.trajectories[i].size());
     for (std::size_t j = 0; j < through->at(i).size(); ++j) {
-      ASSERT_LT((through->at(i).waypoints[j].positions - sampled.trajectories[i].waypoints[j].positions).norm(), 1e-12);
+      // The node plans in the scene as the message carried it (poses through quaternions), so joint values may
+      // differ in the last bits; times are rounded to nanoseconds on both sides.
+      ASSERT_LT((through->at(i).waypoints[j].positions - candidates[i].waypoints[j].positions).norm(), 1e-12);
+      ASSERT_NEAR(through->at(i).waypoints[j].time, candidates[i].waypoints[j].time, 1e-12);
     }
   }
   Result<EvalTask> online = makeEvalTask(info, through.value(), limits, settings, extractor);
@@ -75,8 +80,7 @@ TEST(Online, MatchesOfflineOnOneTask) {
       EXPECT_EQ(a.rounds[r].top, b.rounds[r].top) << "seed " << seed << " round " << r;
       EXPECT_NEAR(a.rounds[r].ndcg1, b.rounds[r].ndcg1, 1e-9) << "seed " << seed << " round " << r;
       EXPECT_NEAR(a.rounds[r].ndcg3, b.rounds[r].ndcg3, 1e-9) << "seed " << seed << " round " << r;
-      // Waypoint times travel as ros::Duration (1 ns steps), which moves the time-based parts of s* by ~1e-9.
-      EXPECT_NEAR(a.rounds[r].regret, b.rounds[r].regret, 1e-6) << "seed " << seed << " round " << r;
+      EXPECT_NEAR(a.rounds[r].regret, b.rounds[r].regret, 1e-9) << "seed " << seed << " round " << r;
     }
     EXPECT_EQ(a.rerank_feedbacks, b.rerank_feedbacks);
     EXPECT_EQ(remote.lastNodeOrder().front(), static_cast<std::uint32_t>(b.final_top));

@@ -34,11 +34,17 @@ struct CandidateSpec {
 /// over 16 grocery tasks, 2100 over 35 household tasks): 80 per grocery task, 60 per household task.
 CandidateSpec defaultCandidateSpec(const std::string& setting);
 
-/// "task=<name>;hash=<hex>;robot=<hex>;count=..;seed=..;waypoints=..": what the cached set was made from.
+/// "task=<name>;hash=<hex>;robot=<hex>;times=ns;count=..;seed=..;waypoints=..": what the cached set was made from.
 std::string cacheKey(const TaskInfo& task, const CandidateSpec& spec, std::uint64_t urdf_hash);
 
 /// Empty when `key` was made from this task file and robot model (any count or seed), else the reason it is stale.
 std::string staleReason(const std::string& key, const TaskInfo& task, std::uint64_t urdf_hash);
+
+/// `seconds` as a ROS message carries it (ros::Duration: whole seconds and rounded nanoseconds, back to a double).
+double toNanosecondTime(double seconds);
+/// Rounds every waypoint time to the nanosecond, so that a cached set equals what planner_node sends over ROS and
+/// the online mode sees exactly the offline candidates. coactive_candidates applies it before writing.
+void roundTimesToNanoseconds(std::vector<Trajectory>* trajectories);
 
 /// <cache_dir>/<setting>/<task name>.cand.
 std::string cachePath(const std::string& cache_dir, const TaskInfo& task);

@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "%s/%s: only %zu of %d trajectories: %s\n", setting.c_str(), task.name.c_str(),
                        result.trajectories.size(), spec.count, result.status.toString().c_str());
         }
-        const Status written = writeCandidates(path, key, result.trajectories);
+        std::vector<Trajectory> trajectories = result.trajectories;
+        roundTimesToNanoseconds(&trajectories);
+        const Status written = writeCandidates(path, key, trajectories);
         if (!written.ok()) throw std::runtime_error(written.toString());
         std::printf("%s/%s: %zu trajectories in %.2f s\n", setting.c_str(), task.name.c_str(),
                     result.trajectories.size(), seconds);
