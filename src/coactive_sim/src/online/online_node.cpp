@@ -15,11 +15,13 @@ namespace coactive {
 namespace sim {
 namespace {
 
+constexpr char kLogger[] = "eval_online";
+
 bool readInt(ros::NodeHandle& pnh, const std::string& key, int lo, int hi, int* value) {
   if (!pnh.hasParam(key)) return true;
   int v = 0;
   if (!pnh.getParam(key, v) || v < lo || v > hi) {
-    ROS_ERROR_STREAM("~" << key << " must be an integer in " << lo << ".." << hi);
+    ROS_ERROR_STREAM_NAMED(kLogger, "~" << key << " must be an integer in " << lo << ".." << hi);
     return false;
   }
   *value = v;
@@ -29,7 +31,7 @@ bool readInt(ros::NodeHandle& pnh, const std::string& key, int lo, int hi, int* 
 bool readString(ros::NodeHandle& pnh, const std::string& key, std::string* value) {
   if (!pnh.hasParam(key)) return true;
   if (!pnh.getParam(key, *value)) {
-    ROS_ERROR_STREAM("~" << key << " must be a string");
+    ROS_ERROR_STREAM_NAMED(kLogger, "~" << key << " must be a string");
     return false;
   }
   return true;
@@ -50,7 +52,7 @@ int runOnlineNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   }
   Result<std::map<std::string, RobotSpec>> specs = loadRobotSpecs(repo + "/src/coactive_sim/config/robots.yaml", repo);
   if (!specs.ok()) {
-    ROS_ERROR_STREAM(specs.status().toString());
+    ROS_ERROR_STREAM_NAMED(kLogger, specs.status().toString());
     return 2;
   }
   EvalSettings settings;
@@ -64,17 +66,17 @@ int runOnlineNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     const std::string path = repo + "/tasks/" + item + ".yaml";
     Result<Scene> scene = loadSceneFile(path);
     if (!scene.ok()) {
-      ROS_ERROR_STREAM(scene.status().toString());
+      ROS_ERROR_STREAM_NAMED(kLogger, scene.status().toString());
       return 2;
     }
     if (!specs->count(scene->robot)) {
-      ROS_ERROR_STREAM(path << ": robot '" << scene->robot << "' is not in config/robots.yaml");
+      ROS_ERROR_STREAM_NAMED(kLogger, path << ": robot '" << scene->robot << "' is not in config/robots.yaml");
       return 2;
     }
     const RobotSpec& robot = specs->at(scene->robot);
     Result<RobotModel> model = RobotModel::fromUrdfFile(robot.urdf, robot.base_link, robot.tip_link);
     if (!model.ok()) {
-      ROS_ERROR_STREAM(model.status().toString());
+      ROS_ERROR_STREAM_NAMED(kLogger, model.status().toString());
       return 2;
     }
     CandidateSpec spec = defaultCandidateSpec(item.substr(0, item.find('/')));
@@ -82,7 +84,7 @@ int runOnlineNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     Result<std::vector<CurveRow>> task_rows =
         runOnline(nh, ServiceNames{}, {path}, spec, jointLimitTable(model.value()), settings, profile);
     if (!task_rows.ok()) {
-      ROS_ERROR_STREAM(item << ": " << task_rows.status().toString());
+      ROS_ERROR_STREAM_NAMED(kLogger, item << ": " << task_rows.status().toString());
       return 1;
     }
     double first = 0.0, last = 0.0;
@@ -90,8 +92,9 @@ int runOnlineNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       if (r.round == 0) first += r.ndcg1 / seeds;
       if (r.round == rounds) last += r.ndcg1 / seeds;
     }
-    ROS_INFO_STREAM(item << ": TPP through learner_node, nDCG@1 " << first << " -> " << last << " after " << rounds
-                         << " feedbacks (" << seeds << " seeds, " << spec.count << " candidates)");
+    ROS_INFO_STREAM_NAMED(kLogger, item << ": TPP through learner_node, nDCG@1 " << first << " -> " << last << " after "
+                                        << rounds << " feedbacks (" << seeds << " seeds, " << spec.count
+                                        << " candidates)");
     rows.insert(rows.end(), task_rows->begin(), task_rows->end());
   }
   if (!out.empty()) {
@@ -102,7 +105,7 @@ int runOnlineNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
         << r.category << "," << r.seed << "," << r.round << "," << r.ndcg1 << "," << r.ndcg3 << "," << r.regret << "\n";
     }
     if (!f) {
-      ROS_ERROR_STREAM("cannot write " << out);
+      ROS_ERROR_STREAM_NAMED(kLogger, "cannot write " << out);
       return 1;
     }
   }
