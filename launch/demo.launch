@@ -1,4 +1,6 @@
 <launch>
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- The headless demo: the grocery-checkout setup on the simulated Baxter, driven by a simulated person
        (demo_user_node) who sees what the marker server shows, clicks paths through InteractiveMarkerFeedback exactly
        as Rviz publishes it, and corrects waypoints by holding and pushing the simulated wrist (zero-G). Its judgement

@@ -1,4 +1,6 @@
 <launch>
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- Grocery-checkout setting on Baxter: the planner, the learner, the interactive-marker server (re-rank: right-click
        a green or blue path, "prefer this trajectory") and the simulated Baxter playing the top trajectory (zero-G:
        hold the wrist on ~grasp or press the Rviz cuff marker, push it with ~wrist_wrench or drag the cuff, let go). -->

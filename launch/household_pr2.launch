@@ -1,4 +1,6 @@
 <launch>
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- Household setting on the PR2 arm (the paper's Rviz interface, Figs. 3 and 4): the planner, the learner, the
        interactive-marker server and robot_state_publisher animating the top trajectory. Feedback: re-rank (right-click
        a green or blue path, "prefer this trajectory") and interactive (drag a waypoint marker, "submit correction"). -->

@@ -1,4 +1,6 @@
 <launch>
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- learner_node: /coactive_learner/rank, feedback, get_weights, set_weights, reset_weights, rollback_weights.
        Every accepted feedback is journaled durably in store_dir before it is answered. -->
   <arg name="store_dir" default="" doc="weight store directory; empty: $ROS_HOME/coactive_learner (~/.ros/coactive_learner)"/>

@@ -1,4 +1,6 @@
 <launch>
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- planner_node: /coactive_planner/sample_trajectories, complete_trajectory and correct_waypoint for the chain
        base_link -> tip_link of the robot in `urdf` (loaded as robot_description). -->
   <arg name="urdf" default="$(dirname)/../urdf/baxter.urdf" doc="URDF file of the robot"/>
