@@ -15,7 +15,11 @@ all: build
 deps:
 	@bash $(ROOT)/scripts/install_deps.sh
 
+# The devel space's python directory must exist before the first configure: catkin snapshots the environment for
+# run_tests then (build/catkin_generated/setup_cached.sh) and leaves out directories that do not exist yet, and the
+# python rostests would then not find the generated coactive_msgs modules.
 build: deps
+	mkdir -p $(WS)/devel/lib/python3/dist-packages
 	$(CATKIN)
 
 test: build
