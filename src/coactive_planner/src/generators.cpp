@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coactive_planner/detour.h"
 #include "coactive_planner/trajectory_generator.h"
 
 namespace coactive {
@@ -253,6 +254,13 @@ std::optional<JointPath> followObjectPoses(const PlanningTask& task, const std::
   return path;
 }
 
+/// A posture for the arm's redundancy: the start moved by up to `spread` rad in every joint.
+Eigen::VectorXd samplePosture(const PlanningTask& task, double spread, std::mt19937& rng) {
+  Eigen::VectorXd posture = task.start;
+  for (int i = 0; i < posture.size(); ++i) posture[i] += uniform(rng, -spread, spread);
+  return task.model->clampToLimits(posture);
+}
+
 class RrtConnectGenerator : public TrajectoryGenerator {
  public:
   const std::string& name() const override { return name_; }
@@ -356,7 +364,52 @@ class ViaRrtGenerator : public TrajectoryGenerator {
   std::string name_ = "via_rrt";
 };
 
+class ViaAroundGenerator : public TrajectoryGenerator {
+ public:
+  const std::string& name() const override { return name_; }
+  std::optional<JointPath> generate(const PlanningTask& task, GeneratorWorkspace& /*workspace*/,
+                                    std::mt19937& rng) const override {
+    std::optional<DetourPlan> plan = planViaAround(task, rng);
+    if (!plan) return std::nullopt;
+    return std::move(plan->path);
+  }
+
+ private:
+  std::string name_ = "via_around";
+};
+
+class ViaLowGenerator : public TrajectoryGenerator {
+ public:
+  const std::string& name() const override { return name_; }
+  std::optional<JointPath> generate(const PlanningTask& task, GeneratorWorkspace& /*workspace*/,
+                                    std::mt19937& rng) const override {
+    std::optional<LowCarryPlan> plan = planViaLow(task, rng);
+    if (!plan) return std::nullopt;
+    return std::move(plan->path);
+  }
+
+ private:
+  std::string name_ = "via_low";
+};
+
 }  // namespace
+
+std::optional<DetourPlan> planViaAround(const PlanningTask& task, std::mt19937& rng) {
+  std::optional<Detour> detour = sampleDetour(*task.scene, task.start_object, task.scene->goal, rng);
+  if (!detour) return std::nullopt;
+  const Eigen::VectorXd posture = samplePosture(task, uniform(rng, 0.2, 0.8), rng);
+  std::optional<JointPath> path = followObjectPoses(task, detour->poses, posture);
+  if (!path) return std::nullopt;
+  return DetourPlan{std::move(*path), std::move(*detour)};
+}
+
+std::optional<LowCarryPlan> planViaLow(const PlanningTask& task, std::mt19937& rng) {
+  LowCarry carry = sampleLowCarry(*task.scene, task.start_object, task.scene->goal, rng);
+  const Eigen::VectorXd posture = samplePosture(task, uniform(rng, 0.2, 0.8), rng);
+  std::optional<JointPath> path = followObjectPoses(task, carry.poses, posture);
+  if (!path) return std::nullopt;
+  return LowCarryPlan{std::move(*path), std::move(carry)};
+}
 
 std::unique_ptr<TrajectoryGenerator> makeGenerator(const std::string& name) {
   if (name == "rrt_connect") return std::make_unique<RrtConnectGenerator>();
@@ -364,11 +417,14 @@ std::unique_ptr<TrajectoryGenerator> makeGenerator(const std::string& name) {
   if (name == "via_upright") return std::make_unique<ViaPoseGenerator>(name, ViaOrientation::kInterpolated);
   if (name == "via_tilted") return std::make_unique<ViaPoseGenerator>(name, ViaOrientation::kTilted);
   if (name == "via_rrt") return std::make_unique<ViaRrtGenerator>();
+  if (name == "via_around") return std::make_unique<ViaAroundGenerator>();
+  if (name == "via_low") return std::make_unique<ViaLowGenerator>();
   return nullptr;
 }
 
 const std::vector<std::string>& builtinGeneratorNames() {
-  static const std::vector<std::string> names = {"rrt_connect", "rrt", "via_upright", "via_tilted", "via_rrt"};
+  static const std::vector<std::string> names = {"rrt_connect", "rrt",        "via_upright", "via_tilted",
+                                                 "via_rrt",     "via_around", "via_low"};
   return names;
 }
 

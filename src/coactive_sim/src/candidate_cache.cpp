@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "coactive_planner/sampler.h"
+
 namespace coactive {
 namespace sim {
 namespace {
@@ -87,11 +89,23 @@ CandidateSpec defaultCandidateSpec(const std::string& setting) {
   return spec;
 }
 
+std::uint64_t samplerFingerprint() {
+  std::string mix;
+  for (const GeneratorShare& share : SamplerSettings{}.generators) {
+    char buffer[128];
+    std::snprintf(buffer, sizeof(buffer), "%s:%.17g,", share.name.c_str(), share.weight);
+    mix += buffer;
+  }
+  return fnv1a(mix);
+}
+
 std::string cacheKey(const TaskInfo& task, const CandidateSpec& spec, std::uint64_t urdf_hash) {
   char buffer[512];
-  std::snprintf(buffer, sizeof(buffer), "task=%s;hash=%016llx;robot=%016llx;times=ns;count=%d;seed=%u;waypoints=%d",
+  std::snprintf(buffer, sizeof(buffer),
+                "task=%s;hash=%016llx;robot=%016llx;sampler=%016llx;times=ns;count=%d;seed=%u;waypoints=%d",
                 task.name.c_str(), static_cast<unsigned long long>(task.content_hash),
-                static_cast<unsigned long long>(urdf_hash), spec.count, spec.seed, spec.num_waypoints);
+                static_cast<unsigned long long>(urdf_hash), static_cast<unsigned long long>(samplerFingerprint()),
+                spec.count, spec.seed, spec.num_waypoints);
   return buffer;
 }
 
@@ -99,7 +113,7 @@ std::string staleReason(const std::string& key, const TaskInfo& task, std::uint6
   const std::string want = cacheKey(task, CandidateSpec{}, urdf_hash);
   const std::string prefix = want.substr(0, want.find(";count="));
   if (key.compare(0, prefix.size(), prefix) != 0 || key.size() == prefix.size() || key[prefix.size()] != ';') {
-    return "made for '" + key + "', the task file or robot model is now '" + prefix + "'";
+    return "made for '" + key + "', the task file, robot model or sampler's generator mix is now '" + prefix + "'";
   }
   return "";
 }

@@ -371,8 +371,9 @@ std::string renderReport(const EvalResults& results, const EvalSettings& setting
   };
   md << "## Table 1: untrained, nDCG@1 (nDCG@3) averaged over " << settings.rounds << " feedbacks\n\n"
      << "Rankers: `geometric` ranks the shortest held-object path first (task-independent geometric planning); "
-     << "`geometric_generation` keeps the sampler's generation order, whose first slots are via-pose plans that "
-     << "keep the object upright (so it is not purely geometric); `manual` is coactive_learner's hand-coded "
+     << "`geometric_generation` keeps the sampler's generation order, whose first slots are a carry around a "
+     << "scene object and a via-pose plan that keeps the object upright (so it is not purely geometric); `manual` "
+     << "is coactive_learner's hand-coded "
      << "preferences; `mmp_online` is MMP-online with C chosen in hindsight (below); `tpp_<group>` is TPP with one "
      << "feature group only.\n\n";
   for (const auto& [setting, n] : results.tasks_per_setting) {

@@ -31,9 +31,12 @@
 //  - An object's attributes are its attribute set, plus `human` when is_human is set. Tables take part in phi_O
 //    like any object (a glass table is fragile) and in "below", but not in the horizontal distance.
 //
-// Scaling to order 1 (fixed constants below). Typical values lie within [-1, 1] or [0, a few]; band powers are
-// quadratic in amplitude and so heavy-tailed (the vertical-distance spectrogram, taken of the capped distance in m,
-// reaches tens where the surface below jumps, e.g. over a table's edge):
+// Scaling to order 1 (fixed constants below). Typical values lie within [-1, 1] or [0, a few]. Band powers are
+// quadratic in amplitude and so heavy-tailed; their scales were raised tenfold after the first evaluation, where
+// they reached 30-60 (sd ~2) and dominated the perceptron's steps (results/eval/analysis.md). Over the evaluation's
+// 3380 candidates every band-power feature now has its 99th percentile at or below 1.6 and its maximum below 10
+// (the vertical-distance spectrogram, taken of the capped distance in m, is largest where the surface below jumps,
+// e.g. over a table's edge):
 //  | feature                                   | raw                | stored                               |
 //  |-------------------------------------------|--------------------|--------------------------------------|
 //  | phi_O proximity x/y/z                     | |d_a| in m          | max(0, tau - |d_a|) / tau, summed/N  |
@@ -63,14 +66,14 @@ constexpr double kArmLengthScale = 1.0;           ///< m
 constexpr double kAngleScale = 3.14159265358979;  ///< rad
 // Band powers fall off with frequency on smooth paths, so each band has its own scale; a sinusoid of amplitude A
 // in one bin adds A^2 / 2 / (bins in the band) before scaling.
-constexpr double kPositionPowerScaleLow = 1e-3;   ///< m^2, phi_obj x/y/z low band
-constexpr double kPositionPowerScaleHigh = 1e-4;  ///< m^2, phi_obj x/y/z high band
-constexpr double kAnglePowerScaleLow = 1e-2;      ///< rad^2, phi_obj deviation angle low band
-constexpr double kAnglePowerScaleHigh = 1e-3;     ///< rad^2, phi_obj deviation angle high band
+constexpr double kPositionPowerScaleLow = 1e-2;   ///< m^2, phi_obj x/y/z low band
+constexpr double kPositionPowerScaleHigh = 1e-3;  ///< m^2, phi_obj x/y/z high band
+constexpr double kAnglePowerScaleLow = 1e-1;      ///< rad^2, phi_obj deviation angle low band
+constexpr double kAnglePowerScaleHigh = 1e-2;     ///< rad^2, phi_obj deviation angle high band
 /// m^2, spectrogram of the vertical distance, low and high band. Larger than for positions: the distance jumps
 /// where the surface below changes (an object's top edge, the table's edge), which the position signals never do.
-constexpr double kVerticalPowerScaleLow = 1e-2;
-constexpr double kVerticalPowerScaleHigh = 1e-3;
+constexpr double kVerticalPowerScaleLow = 1e-1;
+constexpr double kVerticalPowerScaleHigh = 1e-2;
 constexpr double kVerticalDistanceCap = 1.0;    ///< m
 constexpr double kHorizontalDistanceCap = 0.5;  ///< m
 constexpr double kTableDistanceCap = 1.0;       ///< m

@@ -67,9 +67,18 @@ class TrajectoryGenerator {
 ///  - "via_tilted": the same with the object tilted 50-110 degrees about a random horizontal axis at the via;
 ///  - "via_rrt": RRTConnect through a configuration that puts the object at a sampled via point (axis upright or
 ///    tilted, yaw free), each half lightly shortcut.
+///  - "via_around": a tool path around a group of scene objects near the start-goal corridor (sampleDetour and planViaAround
+///    in detour.h): lift, two via points beside the group with a sampled clearance, at a sampled height above the
+///    surface below (low, middle or high), object upright (tilted in a fifth of the samples), then lower onto the
+///    goal; objects far from the corridor push nothing, so skirting an object beside the corridor keeps the path
+///    at least the clearance away from it;
+///  - "via_low": a tool path that stays just above the surfaces below (sampleLowCarry), straight or bowed sideways,
+///    object upright.
 /// The via-pose generators follow the tool path with damped least-squares IK whose null space drifts towards a
 /// random posture, so one tool path can become different arm motions.
 /// Returns nullptr for an unknown name.
+/// Generators use only geometry (shapes, poses, tables as support surfaces, start and goal), never object
+/// attributes.
 std::unique_ptr<TrajectoryGenerator> makeGenerator(const std::string& name);
 const std::vector<std::string>& builtinGeneratorNames();
 

@@ -37,7 +37,12 @@ CandidateSpec defaultCandidateSpec(const std::string& setting);
 /// "task=<name>;hash=<hex>;robot=<hex>;times=ns;count=..;seed=..;waypoints=..": what the cached set was made from.
 std::string cacheKey(const TaskInfo& task, const CandidateSpec& spec, std::uint64_t urdf_hash);
 
-/// Empty when `key` was made from this task file and robot model (any count or seed), else the reason it is stale.
+/// Hash of the sampler's default generator mix (names and shares), part of the key: candidates sampled with another
+/// mix are stale. Other sampler settings (IK, resolution) are not in it.
+std::uint64_t samplerFingerprint();
+
+/// Empty when `key` was made from this task file, robot model and generator mix (any count or seed), else the reason
+/// it is stale.
 std::string staleReason(const std::string& key, const TaskInfo& task, std::uint64_t urdf_hash);
 
 /// `seconds` as a ROS message carries it (ros::Duration: whole seconds and rounded nanoseconds, back to a double).

@@ -15,7 +15,8 @@ namespace sim {
 
 /// Ranker names used in the results: "tpp", "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env",
 /// "geometric" (shortest held-object path first: task-independent geometric planning), "geometric_generation" (the
-/// sampler's generation order, whose first slots are via-pose plans that keep the object upright), "manual", and
+/// sampler's generation order, whose first slots are a carry around a scene object and an upright via-pose plan),
+/// "manual", and
 /// "mmp_online@<C>" (MMP-online
 /// with regularisation C, e.g. "mmp_online@0.1"; the evaluation picks C in hindsight and reports the winner as
 /// "mmp_online"). "oracle_svm" is trained, not made.
