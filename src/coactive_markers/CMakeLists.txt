@@ -46,7 +46,7 @@ target_link_libraries(coactive_markers_demo PUBLIC coactive_markers_core ${coact
 add_dependencies(coactive_markers_demo ${catkin_EXPORTED_TARGETS})
 
 # ROS glue: service clients, parameters, the InteractiveMarkerServer wiring, the demo user's interface actions.
-add_library(coactive_markers_ros src/ros/params.cpp src/ros/ros_services.cpp src/ros/settings.cpp
+add_library(coactive_markers_ros src/ros/ros_services.cpp src/ros/settings.cpp
   src/ros/marker_server.cpp src/ros/demo_user_ros.cpp)
 target_link_libraries(coactive_markers_ros PUBLIC coactive_markers_core coactive_markers_demo ${catkin_LIBRARIES}
   ${urdfdom_LIBRARIES})

@@ -37,7 +37,7 @@ target_link_libraries(coactive_planner_core PUBLIC coactive_scene ${urdfdom_LIBR
   Threads::Threads)
 
 # Glue: coactive_msgs <-> core types.
-add_library(coactive_planner_ros src/ros/conversions.cpp)
+add_library(coactive_planner_ros src/ros/conversions.cpp src/ros/ros_params.cpp)
 target_include_directories(coactive_planner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(coactive_planner_ros PUBLIC coactive_scene ${catkin_LIBRARIES})
 add_dependencies(coactive_planner_ros ${catkin_EXPORTED_TARGETS})

@@ -11,6 +11,7 @@
 #include "coactive_learner/names.h"
 #include "coactive_planner/conversions.h"
 #include "coactive_planner/names.h"
+#include "coactive_planner/ros_params.h"
 #include "coactive_sim/baxter_sim_names.h"
 
 namespace coactive {
@@ -22,45 +23,15 @@ constexpr char kCuffMarker[] = "cuff";
 constexpr std::uint32_t kHoldEntry = 1;
 constexpr std::uint32_t kLetGoEntry = 2;
 
+using ros_params::badParam;
+using ros_params::isNumber;
+using ros_params::readDouble;
+using ros_params::readRequiredString;
+using ros_params::toDouble;
 using XmlRpc::XmlRpcValue;
 
 static_assert(coactive_msgs::ExecutionState::HELD == static_cast<int>(ExecutionPhase::kHeld), "phases diverge");
 static_assert(coactive_msgs::ExecutionState::ABORTED == static_cast<int>(ExecutionPhase::kAborted), "phases diverge");
-
-Status badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& why) {
-  return Status::error(StatusCode::kInvalidArgument, "parameter " + nh.resolveName(key) + ": " + why);
-}
-
-bool isNumber(const XmlRpcValue& v) {
-  return v.getType() == XmlRpcValue::TypeDouble || v.getType() == XmlRpcValue::TypeInt;
-}
-
-double toDouble(XmlRpcValue& v) {
-  return v.getType() == XmlRpcValue::TypeInt ? static_cast<double>(static_cast<int>(v)) : static_cast<double>(v);
-}
-
-Status readDouble(const ros::NodeHandle& nh, const std::string& key, double min, double max, double* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (!isNumber(v)) return badParam(nh, key, "must be a number");
-  const double value = toDouble(v);
-  if (!std::isfinite(value) || value < min || value > max) {
-    return badParam(nh, key,
-                    std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-  }
-  *out = value;
-  return Status::success();
-}
-
-Status readRequiredString(const ros::NodeHandle& nh, const std::string& key, std::string* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return badParam(nh, key, "missing");
-  if (v.getType() != XmlRpcValue::TypeString || static_cast<std::string>(v).empty()) {
-    return badParam(nh, key, "must be a non-empty string");
-  }
-  *out = static_cast<std::string>(v);
-  return Status::success();
-}
 
 Status readNumberList(const ros::NodeHandle& nh, const std::string& key, std::vector<double>* out) {
   XmlRpcValue v;

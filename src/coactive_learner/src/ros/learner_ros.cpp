@@ -1,7 +1,6 @@
 #include "coactive_learner/learner_ros.h"
 
 #include <ros/serialization.h>
-#include <xmlrpcpp/XmlRpcValue.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -9,61 +8,16 @@
 
 #include "coactive_learner/names.h"
 #include "coactive_planner/conversions.h"
+#include "coactive_planner/ros_params.h"
 
 namespace coactive {
 namespace {
 
 constexpr char kLogger[] = "learner";
-using XmlRpc::XmlRpcValue;
 
 static_assert(coactive_msgs::SubmitFeedback::Request::RERANK == static_cast<int>(WeightChange::kRerank), "");
 static_assert(coactive_msgs::SubmitFeedback::Request::ZERO_G == static_cast<int>(WeightChange::kZeroG), "");
 static_assert(coactive_msgs::SubmitFeedback::Request::INTERACTIVE == static_cast<int>(WeightChange::kInteractive), "");
-
-Status badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& why) {
-  return Status::error(StatusCode::kInvalidArgument, "parameter " + nh.resolveName(key) + ": " + why);
-}
-
-Status readInt(const ros::NodeHandle& nh, const std::string& key, long long min, long long max, long long* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeInt) return badParam(nh, key, "must be an integer");
-  const long long value = static_cast<int>(v);
-  if (value < min || value > max) {
-    return badParam(nh, key,
-                    std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-  }
-  *out = value;
-  return Status::success();
-}
-
-Status readDouble(const ros::NodeHandle& nh, const std::string& key, double* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeDouble && v.getType() != XmlRpcValue::TypeInt) {
-    return badParam(nh, key, "must be a number");
-  }
-  const double value = v.getType() == XmlRpcValue::TypeInt ? static_cast<int>(v) : static_cast<double>(v);
-  if (!std::isfinite(value) || value <= 0.0) return badParam(nh, key, "must be finite and positive");
-  *out = value;
-  return Status::success();
-}
-
-Status readBool(const ros::NodeHandle& nh, const std::string& key, bool* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeBoolean) return badParam(nh, key, "must be true or false");
-  *out = static_cast<bool>(v);
-  return Status::success();
-}
-
-Status readString(const ros::NodeHandle& nh, const std::string& key, std::string* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeString) return badParam(nh, key, "must be a string");
-  *out = static_cast<std::string>(v);
-  return Status::success();
-}
 
 template <typename Response>
 bool reply(Response& res, const Status& status) {
@@ -98,14 +52,15 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   namespace n = learner_names;
   LearnerNodeSettings s;
   LearnerServiceSettings& service = s.service;
-  long long threads = s.threads;
-  long long snapshot_every = static_cast<long long>(s.snapshot_every);
-  long long max_trajectories = static_cast<long long>(service.max_trajectories);
-  long long max_waypoints = static_cast<long long>(service.max_waypoints);
-  long long max_objects = static_cast<long long>(service.max_objects);
-  long long max_joints = static_cast<long long>(service.max_joints);
-  long long tie_seed = static_cast<long long>(service.tie_seed);
-  long long feature_waypoints = service.features.num_waypoints;
+  using namespace ros_params;
+  int threads = s.threads;
+  int snapshot_every = static_cast<int>(s.snapshot_every);
+  int max_trajectories = static_cast<int>(service.max_trajectories);
+  int max_waypoints = static_cast<int>(service.max_waypoints);
+  int max_objects = static_cast<int>(service.max_objects);
+  int max_joints = static_cast<int>(service.max_joints);
+  int tie_seed = static_cast<int>(service.tie_seed);
+  int feature_waypoints = service.features.num_waypoints;
   Status status = readString(nh, n::kStoreDirParam, &s.store_dir);
   if (status.ok()) status = readInt(nh, n::kThreadsParam, 1, 64, &threads);
   if (status.ok()) status = readInt(nh, n::kSnapshotEveryParam, 0, 1000000, &snapshot_every);
@@ -115,18 +70,18 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   if (status.ok()) status = readInt(nh, n::kMaxJointsParam, 1, 1000, &max_joints);
   if (status.ok()) status = readInt(nh, n::kTieSeedParam, 0, 2147483647, &tie_seed);
   if (status.ok()) status = readInt(nh, n::kFeatureWaypointsParam, 6, 3000, &feature_waypoints);
-  if (status.ok()) status = readDouble(nh, n::kStartToleranceParam, &service.start_tolerance);
-  if (status.ok()) status = readDouble(nh, n::kTauParam, &service.features.tau);
+  if (status.ok()) status = readPositiveDouble(nh, n::kStartToleranceParam, &service.start_tolerance);
+  if (status.ok()) status = readPositiveDouble(nh, n::kTauParam, &service.features.tau);
   if (status.ok()) status = readBool(nh, n::kReferenceFeaturesParam, &service.features.reference);
   if (!status.ok()) return status;
-  s.threads = static_cast<int>(threads);
+  s.threads = threads;
   s.snapshot_every = static_cast<std::size_t>(snapshot_every);
   service.max_trajectories = static_cast<std::size_t>(max_trajectories);
   service.max_waypoints = static_cast<std::size_t>(max_waypoints);
   service.max_objects = static_cast<std::size_t>(max_objects);
   service.max_joints = static_cast<std::size_t>(max_joints);
   service.tie_seed = static_cast<std::uint64_t>(tie_seed);
-  service.features.num_waypoints = static_cast<int>(feature_waypoints);
+  service.features.num_waypoints = feature_waypoints;
   if (feature_waypoints % 3 != 0) return badParam(nh, n::kFeatureWaypointsParam, "must be a multiple of 3");
   if (s.store_dir.empty()) s.store_dir = defaultStoreDirectory();
   status = service.validate();

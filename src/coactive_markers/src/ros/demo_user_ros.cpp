@@ -16,7 +16,7 @@
 #include "coactive_planner/conversions.h"
 #include "coactive_planner/names.h"
 #include "coactive_planner/robot_model.h"
-#include "params.h"
+#include "coactive_planner/ros_params.h"
 
 namespace coactive {
 namespace markers {
@@ -54,16 +54,16 @@ Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& nh) {
   int seed = static_cast<int>(s.user.seed);
   std::string correction = "zero_g";
   for (const Status& status : {
-           params::readString(nh, "profile", &s.user.profile),
-           params::readInt(nh, "seed", 0, 1 << 30, &seed),
-           params::readInt(nh, "max_feedbacks", 1, 100, &s.user.max_feedbacks_per_task),
-           params::readDouble(nh, "judgement_noise", 0.0, 10.0, &s.user.judgement_noise),
-           params::readString(nh, "correction", &correction),
-           params::readString(nh, "robot_namespace", &s.robot_namespace),
-           params::readString(nh, "results_dir", &s.results_dir),
-           params::readString(nh, "screenshot_command", &s.screenshot_command),
-           params::readDouble(nh, "step_timeout", 1.0, 3600.0, &s.step_timeout),
-           params::readString(nh, "title", &s.title),
+           ros_params::readString(nh, "profile", &s.user.profile),
+           ros_params::readInt(nh, "seed", 0, 1 << 30, &seed),
+           ros_params::readInt(nh, "max_feedbacks", 1, 100, &s.user.max_feedbacks_per_task),
+           ros_params::readDouble(nh, "judgement_noise", 0.0, 10.0, &s.user.judgement_noise),
+           ros_params::readString(nh, "correction", &correction),
+           ros_params::readString(nh, "robot_namespace", &s.robot_namespace),
+           ros_params::readString(nh, "results_dir", &s.results_dir),
+           ros_params::readString(nh, "screenshot_command", &s.screenshot_command),
+           ros_params::readDouble(nh, "step_timeout", 1.0, 3600.0, &s.step_timeout),
+           ros_params::readString(nh, "title", &s.title),
        }) {
     if (!status.ok()) return status;
   }
@@ -73,10 +73,10 @@ Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& nh) {
   } else if (correction == "interactive") {
     s.correction = DemoUserRosSettings::Correction::kInteractive;
   } else {
-    return params::badParam(nh, "correction", "'" + correction + "' is not zero_g or interactive");
+    return ros_params::badParam(nh, "correction", "'" + correction + "' is not zero_g or interactive");
   }
   if (s.correction == DemoUserRosSettings::Correction::kZeroG && s.robot_namespace.empty()) {
-    return params::badParam(nh, "robot_namespace", "zero_g corrections need the robot's namespace");
+    return ros_params::badParam(nh, "robot_namespace", "zero_g corrections need the robot's namespace");
   }
   return s;
 }

@@ -5,14 +5,14 @@
 
 #include "coactive_markers/marker_server.h"
 #include "coactive_markers/names.h"
-#include "params.h"
+#include "coactive_planner/ros_params.h"
 
 namespace coactive {
 namespace markers {
 namespace {
 
 using XmlRpc::XmlRpcValue;
-using namespace params;
+using namespace ros_params;
 
 Status readTaskFiles(const ros::NodeHandle& nh, std::vector<std::string>* out) {
   XmlRpcValue v;

@@ -10,52 +10,19 @@
 #include "coactive_planner/conversions.h"
 #include "coactive_planner/names.h"
 #include "coactive_planner/ompl_logging.h"
+#include "coactive_planner/ros_params.h"
 
 namespace coactive {
 namespace {
 
+using ros_params::badParam;
+using ros_params::readInt;
+using ros_params::readPositiveDouble;
+using ros_params::readRequiredString;
 using XmlRpc::XmlRpcValue;
 namespace names = planner_names;
 
 constexpr char kLogger[] = "coactive_planner";
-
-Status badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& what) {
-  return Status::error(StatusCode::kInvalidArgument, "parameter " + nh.resolveName(key) + " " + what);
-}
-
-Status readString(const ros::NodeHandle& nh, const std::string& key, bool required, std::string* value) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return required ? badParam(nh, key, "is required but not set") : Status::success();
-  if (v.getType() != XmlRpcValue::TypeString) return badParam(nh, key, "must be a string");
-  *value = static_cast<std::string>(v);
-  if (required && value->empty()) return badParam(nh, key, "must not be empty");
-  return Status::success();
-}
-
-Status readInt(const ros::NodeHandle& nh, const std::string& key, int low, int high, int* value) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeInt) return badParam(nh, key, "must be an integer");
-  const int read = static_cast<int>(v);
-  if (read < low || read > high) {
-    return badParam(nh, key,
-                    "is " + std::to_string(read) + ", outside " + std::to_string(low) + ".." + std::to_string(high));
-  }
-  *value = read;
-  return Status::success();
-}
-
-Status readPositiveDouble(const ros::NodeHandle& nh, const std::string& key, double* value) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeDouble && v.getType() != XmlRpcValue::TypeInt) {
-    return badParam(nh, key, "must be a number");
-  }
-  const double read = v.getType() == XmlRpcValue::TypeInt ? static_cast<int>(v) : static_cast<double>(v);
-  if (!std::isfinite(read) || read <= 0.0) return badParam(nh, key, "must be a positive number");
-  *value = read;
-  return Status::success();
-}
 
 Status readJointPositions(const ros::NodeHandle& nh, const std::string& key, std::map<std::string, double>* value) {
   XmlRpcValue v;
@@ -117,9 +84,9 @@ Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const
   PlannerLimits& limits = config.planner.limits;
   SamplerSettings& sampler = config.planner.sampler;
   const Status checks[] = {
-      readString(nh, names::kRobotDescriptionParam, true, &config.robot_description),
-      readString(private_nh, names::kBaseLinkParam, true, &config.base_link),
-      readString(private_nh, names::kTipLinkParam, true, &config.tip_link),
+      readRequiredString(nh, names::kRobotDescriptionParam, &config.robot_description),
+      readRequiredString(private_nh, names::kBaseLinkParam, &config.base_link),
+      readRequiredString(private_nh, names::kTipLinkParam, &config.tip_link),
       readInt(private_nh, names::kMaxCountParam, 1, 100000, &limits.max_count),
       readInt(private_nh, names::kMaxObjectsParam, 0, 100000, &limits.max_objects),
       readInt(private_nh, names::kMaxWaypointsParam, 2, 1000000, &limits.max_waypoints),

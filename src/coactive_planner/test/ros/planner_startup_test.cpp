@@ -48,13 +48,13 @@ TEST(PlannerStartup, RobotDescriptionThatIsNotUrdfStopsTheNode) {
   expectFatal(runNode("__name:=bad_urdf robot_description:=/not_a_urdf _base_link:=base _tip_link:=right_gripper"),
               "not a valid URDF");
   expectFatal(runNode("__name:=no_urdf robot_description:=/nothing_here _base_link:=base _tip_link:=right_gripper"),
-              "nothing_here is required");
+              "nothing_here: is required");
 }
 
 TEST(PlannerStartup, MissingOrMistypedParametersStopTheNode) {
-  expectFatal(runNode("__name:=no_base _tip_link:=right_gripper"), "base_link is required");
+  expectFatal(runNode("__name:=no_base _tip_link:=right_gripper"), "base_link: is required");
   expectFatal(runNode("__name:=bad_threads _base_link:=base _tip_link:=right_gripper _threads:=many"),
-              "threads must be an integer");
+              "threads: must be an integer");
   expectFatal(runNode("__name:=zero_count _base_link:=base _tip_link:=right_gripper _max_count:=0"), "max_count");
   XmlRpc::XmlRpcValue others;
   others["left_s0"] = 0.2;
@@ -62,7 +62,7 @@ TEST(PlannerStartup, MissingOrMistypedParametersStopTheNode) {
   ros::param::set("/bad_others/other_joint_positions", others);
   expectFatal(runNode("__name:=bad_others _base_link:=base _tip_link:=right_gripper"), "no_such_joint");
   expectFatal(runNode("__name:=list_others _base_link:=base _tip_link:=right_gripper _other_joint_positions:=left_s0"),
-              "other_joint_positions must be a dictionary");
+              "other_joint_positions: must be a dictionary");
 }
 
 }  // namespace

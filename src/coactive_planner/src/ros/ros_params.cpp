@@ -1,10 +1,9 @@
-#include "params.h"
+#include "coactive_planner/ros_params.h"
 
 #include <cmath>
 
 namespace coactive {
-namespace markers {
-namespace params {
+namespace ros_params {
 
 using XmlRpc::XmlRpcValue;
 
@@ -29,6 +28,16 @@ Status readDouble(const ros::NodeHandle& nh, const std::string& key, double min,
     return badParam(nh, key,
                     std::to_string(value) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   }
+  *out = value;
+  return Status::success();
+}
+
+Status readPositiveDouble(const ros::NodeHandle& nh, const std::string& key, double* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (!isNumber(v)) return badParam(nh, key, "must be a number");
+  const double value = toDouble(v);
+  if (!std::isfinite(value) || value <= 0.0) return badParam(nh, key, "must be finite and positive");
   *out = value;
   return Status::success();
 }
@@ -62,6 +71,15 @@ Status readString(const ros::NodeHandle& nh, const std::string& key, std::string
   return Status::success();
 }
 
-}  // namespace params
-}  // namespace markers
+Status readRequiredString(const ros::NodeHandle& nh, const std::string& key, std::string* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return badParam(nh, key, "is required but not set");
+  if (v.getType() != XmlRpcValue::TypeString || static_cast<std::string>(v).empty()) {
+    return badParam(nh, key, "must be a non-empty string");
+  }
+  *out = static_cast<std::string>(v);
+  return Status::success();
+}
+
+}  // namespace ros_params
 }  // namespace coactive
