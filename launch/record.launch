@@ -3,7 +3,7 @@
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- make record: the grocery setup on the simulated Baxter with Rviz (record config) on $DISPLAY (an Xvfb display),
        one task, a fresh store; run_record.py films the top trajectory before and after a simulated person trains it. -->
-  <arg name="task" default="$(dirname)/../tasks/grocery/g07_coffee_checkout_b.yaml" doc="the task to film"/>
+  <arg name="task" default="$(dirname)/../tasks/grocery/g03_knife_checkout_a.yaml" doc="the task to film"/>
   <arg name="store_dir" default="" doc="learner store directory (run_record.py passes a fresh one); empty: the learner's default"/>
   <arg name="rviz" default="true" doc="start Rviz (record config) on $DISPLAY"/>
   <include file="$(dirname)/grocery_baxter.launch">
