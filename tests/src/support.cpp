@@ -77,6 +77,13 @@ void removeTemporaryStore(const std::string& dir) {
   std::filesystem::remove_all(dir, ec);
 }
 
+void removeLearnerStore() {
+  std::string dir;
+  if (ros::param::get(std::string("/") + learner_names::kNodeName + "/" + learner_names::kStoreDirParam, dir)) {
+    removeTemporaryStore(dir);
+  }
+}
+
 std::map<std::string, std::string> readTree(const std::string& dir) {
   std::map<std::string, std::string> files;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {

@@ -94,11 +94,7 @@ TEST(LearnerConcurrency, FourClientsRankWhileAFifthGivesFeedback) {
   get.request.latest = true;
   ASSERT_TRUE(ros::service::call(learnerService(learner_names::kGetWeightsService), get));
   EXPECT_EQ(get.response.latest_version, static_cast<std::uint64_t>(feedbacks));
-  std::string store_dir;
-  if (!HasFailure() &&
-      ros::param::get(std::string("/") + learner_names::kNodeName + "/" + learner_names::kStoreDirParam, store_dir)) {
-    test_support::removeTemporaryStore(store_dir);
-  }
+  if (!HasFailure()) test_support::removeLearnerStore();
 }
 
 }  // namespace

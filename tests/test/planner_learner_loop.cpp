@@ -81,11 +81,7 @@ TEST(PlannerLearnerLoop, ReRankFeedbackOnTheRankThreeTrajectoryMovesItToTheTop) 
   }
   EXPECT_EQ(order[0], chosen) << "the chosen trajectory reaches the top within 10 re-rank feedbacks";
   EXPECT_LT(positions.back(), positions.front()) << "it moved up";
-  std::string store_dir;
-  if (!HasFailure() &&
-      ros::param::get(std::string("/") + learner_names::kNodeName + "/" + learner_names::kStoreDirParam, store_dir)) {
-    test_support::removeTemporaryStore(store_dir);
-  }
+  if (!HasFailure()) test_support::removeLearnerStore();
 }
 
 }  // namespace

@@ -5,12 +5,23 @@ MP4 recordings (ffmpeg x11grab) and counting the red, green and blue path pixels
 Used by make record, make demo (stills) and the Rviz render rostest. Every process it starts is ended by its pid."""
 import os
 import signal
+import socket
 import subprocess
 import time
 
 # A path pixel: one channel saturated, the other two (almost) zero. Rviz draws line strips unlit, so the paths keep
 # their exact colours, while lit surfaces (Baxter's red arm, shaded spheres) always mix in the other channels.
 PATH_PIXEL = {'red': (0, 1, 2), 'green': (1, 0, 2), 'blue': (2, 0, 1)}
+
+
+def loopback_ros_env(env):
+    """A free port on 127.0.0.1 for a private roscore and `env` pointed at it (loopback only). Returns the port."""
+    with socket.socket() as s:
+        s.bind(('127.0.0.1', 0))
+        port = s.getsockname()[1]
+    env['ROS_MASTER_URI'] = 'http://127.0.0.1:%d' % port
+    env['ROS_IP'] = '127.0.0.1'
+    return port
 
 
 class Xvfb(object):

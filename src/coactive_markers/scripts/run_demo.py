@@ -4,7 +4,6 @@ the stills, shows the demo user's per-task progress, plots the learning curve an
 Usage: run_demo.py REPO_ROOT"""
 import os
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
@@ -14,12 +13,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import coactive_record  # noqa: E402
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
-
-
 def main(root):
     out = os.path.join(root, 'results', 'demo')
     shutil.rmtree(out, ignore_errors=True)
@@ -27,10 +20,8 @@ def main(root):
     store = tempfile.mkdtemp(prefix='coactive_demo_store_')
     xvfb = coactive_record.Xvfb(1280, 720)
     shot = 'xwd -root -silent -display %s | /usr/bin/convert xwd:- png:{file}' % xvfb.display
-    port = free_port()
     env = xvfb.env()
-    env['ROS_MASTER_URI'] = 'http://127.0.0.1:%d' % port
-    env['ROS_IP'] = '127.0.0.1'
+    port = coactive_record.loopback_ros_env(env)
     command = ['roslaunch', '-p', str(port), os.path.join(root, 'launch', 'demo.launch'), 'rviz:=true',
                'store_dir:=' + store, 'results_dir:=' + out, 'screenshot_command:=' + shot]
     log_path = os.path.join(tempfile.gettempdir(), 'coactive_demo_roslaunch_%d.log' % os.getpid())

@@ -6,7 +6,6 @@ that task until satisfied, and the learned top trajectory is filmed the same way
 Usage: run_record.py REPO_ROOT"""
 import os
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
@@ -14,12 +13,6 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import coactive_record  # noqa: E402
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
 
 
 class Recorder(object):
@@ -82,10 +75,8 @@ def main(root):
     os.makedirs(out)
     store = tempfile.mkdtemp(prefix='coactive_record_store_')
     xvfb = coactive_record.Xvfb(1280, 720)
-    port = free_port()
     env = xvfb.env()
-    env['ROS_MASTER_URI'] = 'http://127.0.0.1:%d' % port
-    env['ROS_IP'] = '127.0.0.1'
+    port = coactive_record.loopback_ros_env(env)
     os.environ.update({'ROS_MASTER_URI': env['ROS_MASTER_URI'], 'ROS_IP': '127.0.0.1'})
     log_path = os.path.join(tempfile.gettempdir(), 'coactive_record_roslaunch_%d.log' % os.getpid())
     print('record: roslaunch log in ' + log_path, flush=True)

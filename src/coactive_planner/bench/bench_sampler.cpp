@@ -2,9 +2,6 @@
 // (OMPL SimpleSetup + RRTConnect, one plan per call, per-link FCL checks without a broad phase).
 // Run from the repository root (make bench does). Counters: trajectories/s and collision checks/s.
 #include <benchmark/benchmark.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -15,6 +12,7 @@
 #include <iostream>
 #include <memory>
 
+#include "coactive_planner/fcl_shapes.h"
 #include "coactive_planner/ompl_logging.h"
 #include "coactive_planner/planner.h"
 #include "coactive_planner/scene_yaml.h"
@@ -80,25 +78,14 @@ class NaiveChecker {
  public:
   NaiveChecker(const RobotModel& model, const DisabledPairs& disabled, const Scene& scene, double margin)
       : model_(model) {
-    auto geometry = [](const Shape& shape) -> std::shared_ptr<fcl::CollisionGeometryd> {
-      switch (shape.type) {
-        case Shape::Type::kBox:
-          return std::make_shared<fcl::Boxd>(shape.dimensions.x(), shape.dimensions.y(), shape.dimensions.z());
-        case Shape::Type::kCylinder:
-          return std::make_shared<fcl::Cylinderd>(shape.dimensions.x(), shape.dimensions.y());
-        case Shape::Type::kSphere:
-          return std::make_shared<fcl::Sphered>(shape.dimensions.x());
-      }
-      return nullptr;
-    };
     for (const auto& g : model.movingGeometry()) {
-      moving_.push_back(std::make_unique<fcl::CollisionObjectd>(geometry(g.shape)));
+      moving_.push_back(std::make_unique<fcl::CollisionObjectd>(fclGeometry(g.shape)));
     }
     for (const auto& g : model.staticGeometry()) {
-      environment_.push_back(std::make_unique<fcl::CollisionObjectd>(geometry(g.shape), g.origin));
+      environment_.push_back(std::make_unique<fcl::CollisionObjectd>(fclGeometry(g.shape), g.origin));
     }
     for (const auto& object : scene.objects) {
-      environment_.push_back(std::make_unique<fcl::CollisionObjectd>(geometry(object.shape), object.pose));
+      environment_.push_back(std::make_unique<fcl::CollisionObjectd>(fclGeometry(object.shape), object.pose));
     }
     // The same contact margin as CollisionWorld: sizes shrink by the margin on every face.
     Shape held = scene.held.shape;
@@ -109,7 +96,7 @@ class NaiveChecker {
       held.dimensions.x() = reduce(held.dimensions.x(), margin);
       held.dimensions.y() = reduce(held.dimensions.y(), 2.0 * margin);
     }
-    held_ = std::make_unique<fcl::CollisionObjectd>(geometry(held));
+    held_ = std::make_unique<fcl::CollisionObjectd>(fclGeometry(held));
     std::vector<Eigen::Isometry3d> frames;
     const Eigen::VectorXd zero = model.clampToLimits(Eigen::VectorXd::Zero(model.dof()));
     model.forwardKinematics(zero, &frames);

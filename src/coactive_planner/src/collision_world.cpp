@@ -10,10 +10,11 @@
 #include <cmath>
 #include <random>
 
-namespace coactive {
-namespace {
+#include "coactive_planner/fcl_shapes.h"
 
-std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape& shape) {
+namespace coactive {
+
+std::shared_ptr<fcl::CollisionGeometryd> fclGeometry(const Shape& shape) {
   switch (shape.type) {
     case Shape::Type::kBox:
       return std::make_shared<fcl::Boxd>(shape.dimensions.x(), shape.dimensions.y(), shape.dimensions.z());
@@ -24,6 +25,8 @@ std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape& shape) {
   }
   return nullptr;
 }
+
+namespace {
 
 Shape shrink(const Shape& shape, double margin) {
   Shape shrunk = shape;
@@ -59,7 +62,7 @@ bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, con
 }
 
 std::unique_ptr<fcl::CollisionObjectd> makeObject(const Shape& shape, const Eigen::Isometry3d& pose) {
-  auto object = std::make_unique<fcl::CollisionObjectd>(makeGeometry(shape), pose);
+  auto object = std::make_unique<fcl::CollisionObjectd>(fclGeometry(shape), pose);
   object->computeAABB();
   return object;
 }

@@ -33,6 +33,10 @@ bool waitForService(const std::string& name, double seconds);
 /// Deletes a store directory the .test file made under /tmp (name "/tmp/coactive_*_store_*"); others are kept.
 void removeTemporaryStore(const std::string& dir);
 
+/// Removes the running learner_node's store (its ~store_dir parameter) when it is a temporary one; call it after a
+/// test passed, so that a failing test leaves its store for inspection.
+void removeLearnerStore();
+
 /// Every regular file below `dir` (relative path -> bytes).
 std::map<std::string, std::string> readTree(const std::string& dir);
 

@@ -48,6 +48,16 @@ bool fail(Response& res, const Status& status) {
   return true;
 }
 
+/// The request's scene, refused before conversion when it has more objects than the cap.
+Result<Scene> sceneWithinLimits(const coactive_msgs::Scene& msg, const PlannerLimits& limits) {
+  if (msg.objects.size() > static_cast<std::size_t>(limits.max_objects)) {
+    return Status::error(StatusCode::kRequestTooLarge, "scene.objects has " + std::to_string(msg.objects.size()) +
+                                                           " entries, the cap is " +
+                                                           std::to_string(limits.max_objects));
+  }
+  return conversions::sceneFromMsg(msg);
+}
+
 /// The annotated trajectory of a CorrectWaypoint request, or just its joint path when no annotation is given.
 Result<Trajectory> correctionInput(const coactive_msgs::Trajectory& msg) {
   const bool annotated = !msg.object_poses.empty() || !msg.tool_poses.empty() || !msg.shoulder_positions.empty() ||
@@ -155,12 +165,7 @@ bool PlannerServer::sampleTrajectories(coactive_msgs::SampleTrajectories::Reques
                                        coactive_msgs::SampleTrajectories::Response& res) {
   try {
     const PlannerLimits& limits = planner_.settings().limits;
-    if (req.scene.objects.size() > static_cast<std::size_t>(limits.max_objects)) {
-      return fail(res, Status::error(StatusCode::kRequestTooLarge,
-                                     "scene.objects has " + std::to_string(req.scene.objects.size()) +
-                                         " entries, the cap is " + std::to_string(limits.max_objects)));
-    }
-    Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+    Result<Scene> scene = sceneWithinLimits(req.scene, limits);
     if (!scene.ok()) return fail(res, scene.status());
     SampleRequest request;
     request.count = static_cast<int>(std::min<std::uint32_t>(req.count, INT_MAX));
@@ -187,17 +192,12 @@ bool PlannerServer::completeTrajectory(coactive_msgs::CompleteTrajectory::Reques
   res.first_invalid_waypoint = -1;
   try {
     const PlannerLimits& limits = planner_.settings().limits;
-    if (req.scene.objects.size() > static_cast<std::size_t>(limits.max_objects)) {
-      return fail(res, Status::error(StatusCode::kRequestTooLarge,
-                                     "scene.objects has " + std::to_string(req.scene.objects.size()) +
-                                         " entries, the cap is " + std::to_string(limits.max_objects)));
-    }
     if (req.path.points.size() > static_cast<std::size_t>(limits.max_waypoints)) {
       return fail(res, Status::error(StatusCode::kRequestTooLarge,
                                      "path has " + std::to_string(req.path.points.size()) + " points, the cap is " +
                                          std::to_string(limits.max_waypoints)));
     }
-    Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+    Result<Scene> scene = sceneWithinLimits(req.scene, limits);
     if (!scene.ok()) return fail(res, scene.status());
     Result<Trajectory> path = conversions::jointPathFromMsg(req.path);
     if (!path.ok()) return fail(res, path.status());
@@ -217,17 +217,12 @@ bool PlannerServer::correctWaypoint(coactive_msgs::CorrectWaypoint::Request& req
                                     coactive_msgs::CorrectWaypoint::Response& res) {
   try {
     const PlannerLimits& limits = planner_.settings().limits;
-    if (req.scene.objects.size() > static_cast<std::size_t>(limits.max_objects)) {
-      return fail(res, Status::error(StatusCode::kRequestTooLarge,
-                                     "scene.objects has " + std::to_string(req.scene.objects.size()) +
-                                         " entries, the cap is " + std::to_string(limits.max_objects)));
-    }
     if (req.trajectory.joint_trajectory.points.size() > static_cast<std::size_t>(limits.max_waypoints)) {
       return fail(res, Status::error(StatusCode::kRequestTooLarge,
                                      "trajectory has " + std::to_string(req.trajectory.joint_trajectory.points.size()) +
                                          " waypoints, the cap is " + std::to_string(limits.max_waypoints)));
     }
-    Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+    Result<Scene> scene = sceneWithinLimits(req.scene, limits);
     if (!scene.ok()) return fail(res, scene.status());
     Result<Trajectory> trajectory = correctionInput(req.trajectory);
     if (!trajectory.ok()) return fail(res, trajectory.status());
