@@ -112,6 +112,7 @@ class ZeroGTest(unittest.TestCase):
         cuff.publish(mu.feedback('cuff', InteractiveMarkerFeedback.MOUSE_UP, 'base', pose=target, control='hold'))
         robot.wait_any(lambda s: s.execution_id == replay.robot_execution_id and s.corrections == 1 and
                        s.state in (S.EXECUTING, S.FINISHED), 120.0, 'the cuff correction validated')
+        mu.remove_learner_store()
 
 
 if __name__ == '__main__':

@@ -11,6 +11,8 @@ import rosnode
 import rospy
 import rostest
 
+import markers_util as mu
+
 
 class DemoHeadlessTest(unittest.TestCase):
     def test_demo_finishes_and_writes_outputs(self):
@@ -36,6 +38,8 @@ class DemoHeadlessTest(unittest.TestCase):
         for r in rows:
             self.assertIn(int(r['top_label']), range(1, 6))
             self.assertTrue(0.0 <= float(r['ndcg_at_1']) <= 1.0 and 0.0 <= float(r['ndcg_at_3']) <= 1.0)
+        mu.remove_learner_store()
+        mu.remove_temporary(results)
 
 
 if __name__ == '__main__':

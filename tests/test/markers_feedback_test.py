@@ -153,6 +153,7 @@ class MarkerFeedbackTest(unittest.TestCase):
         self.assertNotEqual(after.scene.id, before.scene.id)
         self.assertEqual(after.feedback_count, 0)
         self.assertEqual(len(after.top), 3)
+        mu.remove_learner_store()  # the last test: the store is no longer needed
 
 
 if __name__ == '__main__':

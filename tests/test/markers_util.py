@@ -1,6 +1,7 @@
 # Helpers of the marker / simulated-Baxter / Rviz rostests (markers_*, baxter_*, rviz_*): waiting on latched state
 # topics, feedback messages built the way Rviz builds them, learner weight versions, URDF joint limits.
 import math
+import shutil
 import threading
 import time
 import xml.etree.ElementTree as ElementTree
@@ -125,3 +126,15 @@ def joint_limits(urdf_xml):
 
 def distance(a, b):
     return math.sqrt((a.x - b.x) ** 2 + (a.y - b.y) ** 2 + (a.z - b.z) ** 2)
+
+
+def remove_temporary(path):
+    """Deletes a directory a .test file made under /tmp (name /tmp/coactive_*); anything else is kept."""
+    if path and path.startswith('/tmp/coactive_'):
+        shutil.rmtree(path, ignore_errors=True)
+
+
+def remove_learner_store():
+    """Deletes the running learner's store when it is a temporary one; call it once a test has passed, so that a
+    failing test leaves its store for inspection."""
+    remove_temporary(rospy.get_param('/coactive_learner/store_dir', ''))

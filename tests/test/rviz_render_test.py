@@ -45,6 +45,7 @@ class RvizRenderTest(unittest.TestCase):
         for colour in ('red', 'green', 'blue'):
             self.assertGreaterEqual(counts[colour], MIN_PIXELS,
                                     '%s path: %d pixels in %s (all: %s)' % (colour, counts[colour], path, counts))
+        mu.remove_learner_store()
 
 
 if __name__ == '__main__':
