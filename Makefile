@@ -8,12 +8,18 @@ JOBS ?= 2
 CATKIN := cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release -j$(JOBS)
 ROSENV := source $(WS)/devel/setup.bash
 
-.PHONY: all deps build test bench candidates eval demo record clean
+.PHONY: all deps audit build test bench candidates eval demo record clean
 
 all: build
 
 deps:
 	@bash $(ROOT)/scripts/install_deps.sh
+
+# Fails, naming the culprit, when the project uses anything a Debian package outside deps/debian-packages.txt provides
+# (Python modules, CMake packages, headers, programs, ROS packages), so extra packages on this machine cannot hide a
+# missing install step.
+audit: deps
+	/usr/bin/python3 $(ROOT)/scripts/audit_deps.py
 
 # The devel space's python directory must exist before the first configure: catkin snapshots the environment for
 # run_tests then (build/catkin_generated/setup_cached.sh) and leaves out directories that do not exist yet, and the
@@ -22,7 +28,7 @@ build: deps
 	mkdir -p $(WS)/devel/lib/python3/dist-packages
 	$(CATKIN)
 
-test: build
+test: audit build
 	$(CATKIN) run_tests
 	cd $(WS) && catkin_test_results --verbose build/test_results
 

@@ -52,4 +52,8 @@ if(CATKIN_ENABLE_TESTING)
   set(COACTIVE_LAUNCH_CHECK_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/launch-check_all_launch_files.xml)
   catkin_run_tests_target("launch-check" "all_launch_files" "launch-check_all_launch_files.xml"
     COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/check_launch_files.py -o ${COACTIVE_LAUNCH_CHECK_XML} ${COACTIVE_CHECKED_LAUNCH_FILES}")
+  # The dependency audit itself (scripts/audit_deps.py, which make test runs before building).
+  set(COACTIVE_AUDIT_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-dependency_audit.xml)
+  catkin_run_tests_target("rosunit" "dependency_audit" "rosunit-dependency_audit.xml"
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_dep_audit.py --gtest_output=xml:${COACTIVE_AUDIT_XML}")
 endif()

@@ -22,4 +22,15 @@
   <test_depend>robot_state_publisher</test_depend>
   <test_depend>rviz</test_depend>
   <test_depend>python3-pil</test_depend>
+  <!-- the Python rostests: clients, the messages they publish and read, the launch check -->
+  <test_depend>rospy</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>rosnode</test_depend>
+  <test_depend>python3-rospkg</test_depend>
+  <test_depend>coactive_msgs</test_depend>
+  <test_depend>std_msgs</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>sensor_msgs</test_depend>
+  <test_depend>visualization_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
 </package>

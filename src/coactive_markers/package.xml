@@ -26,5 +26,13 @@
   <depend>eigen</depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <!-- scripts/: make demo and make record (rospy clients, rosrun, offscreen Rviz, stills, films, plots) -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
+  <exec_depend>xvfb</exec_depend>
+  <exec_depend>ffmpeg</exec_depend>
+  <exec_depend>imagemagick</exec_depend>
   <test_depend>rosunit</test_depend>
 </package>

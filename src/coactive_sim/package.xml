@@ -22,6 +22,7 @@
   <depend>visualization_msgs</depend>
   <depend>interactive_markers</depend>
   <depend>roslib</depend>
+  <exec_depend>python3-matplotlib</exec_depend>  <!-- scripts/plot_eval.py (make eval) -->
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
 </package>
