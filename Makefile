@@ -50,11 +50,11 @@ eval: build
 # The main job: a simulated person trains the robot through the real interfaces (launch/demo.launch, headless, with
 # Rviz stills from an offscreen display); per-task progress on the terminal, results under results/demo/.
 demo: build
-	$(ROSENV) && /usr/bin/python3 $(ROOT)/src/coactive_markers/scripts/run_demo.py $(ROOT)
+	$(ROSENV) && /usr/bin/python3 $(ROOT)/src/coactive_demo/scripts/run_demo.py $(ROOT)
 
 # Films a trajectory before and after learning in offscreen Rviz (like the paper's Figs. 10/11): results/record/.
 record: build
-	$(ROSENV) && /usr/bin/python3 $(ROOT)/src/coactive_markers/scripts/run_record.py $(ROOT)
+	$(ROSENV) && /usr/bin/python3 $(ROOT)/src/coactive_demo/scripts/run_record.py $(ROOT)
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel

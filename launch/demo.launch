@@ -34,7 +34,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="robot_speed" value="$(arg robot_speed)"/>
   </include>
-  <node pkg="coactive_markers" type="demo_user_node" name="demo_user" output="screen" required="$(arg required)">
+  <node pkg="coactive_demo" type="demo_user_node" name="demo_user" output="screen" required="$(arg required)">
     <param name="profile" value="$(arg user_profile)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="max_feedbacks" value="$(arg max_feedbacks)"/>

@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs coactive_planner coactive_learner)
+find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs coactive_ros coactive_planner coactive_learner)
 catkin_package()
 
 if(CATKIN_ENABLE_TESTING)
@@ -52,6 +52,13 @@ if(CATKIN_ENABLE_TESTING)
   set(COACTIVE_LAUNCH_CHECK_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/launch-check_all_launch_files.xml)
   catkin_run_tests_target("launch-check" "all_launch_files" "launch-check_all_launch_files.xml"
     COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/check_launch_files.py -o ${COACTIVE_LAUNCH_CHECK_XML} ${COACTIVE_CHECKED_LAUNCH_FILES}")
+  # The package layers (manifests, CMakeLists, what the built nodes load) and the function-length limit of src/.
+  set(COACTIVE_LAYERING_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/layering-check.xml)
+  catkin_run_tests_target("layering" "check" "layering-check.xml"
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/check_layering.py --repo ${COACTIVE_REPO_REAL_DIR} --devel ${CATKIN_DEVEL_PREFIX} -o ${COACTIVE_LAYERING_XML}")
+  set(COACTIVE_FUNCTIONS_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/function_length-check.xml)
+  catkin_run_tests_target("function_length" "check" "function_length-check.xml"
+    COMMAND "/usr/bin/python3 ${COACTIVE_REPO_REAL_DIR}/scripts/check_function_length.py --junit ${COACTIVE_FUNCTIONS_XML} ${COACTIVE_REPO_REAL_DIR}/src")
   # The dependency audit itself (scripts/audit_deps.py, which make test runs before building).
   set(COACTIVE_AUDIT_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-dependency_audit.xml)
   catkin_run_tests_target("rosunit" "dependency_audit" "rosunit-dependency_audit.xml"

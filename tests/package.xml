@@ -11,6 +11,8 @@
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>roscpp</build_depend>
   <build_depend>coactive_msgs</build_depend>
+  <build_depend>coactive_core</build_depend>
+  <build_depend>coactive_ros</build_depend>
   <build_depend>coactive_planner</build_depend>
   <build_depend>coactive_learner</build_depend>
   <test_depend>rostest</test_depend>
@@ -19,6 +21,7 @@
   <test_depend>coactive_learner</test_depend>
   <test_depend>coactive_markers</test_depend>
   <test_depend>coactive_sim</test_depend>
+  <test_depend>coactive_demo</test_depend>
   <test_depend>robot_state_publisher</test_depend>
   <test_depend>rviz</test_depend>
   <test_depend>python3-pil</test_depend>

@@ -8,24 +8,19 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS coactive_planner coactive_msgs roscpp)
+find_package(catkin REQUIRED COMPONENTS coactive_ros coactive_msgs roscpp)
+find_package(coactive_core REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(fcl REQUIRED)
 find_package(dlib REQUIRED)
 find_package(Threads REQUIRED)
 
-# The core links the planner's ROS-free scene library only, never coactive_planner_ros. Inside one catkin_make
-# tree it is a target; in an isolated build it is the library file catkin found.
-set(COACTIVE_SCENE_LIBRARY ${coactive_planner_LIBRARIES})
-list(FILTER COACTIVE_SCENE_LIBRARY INCLUDE REGEX "coactive_scene")
-if(NOT COACTIVE_SCENE_LIBRARY)
-  message(FATAL_ERROR "coactive_planner does not export the coactive_scene library")
-endif()
-
+# The learner needs no robot model and no planner: its core links the model (coactive_core, coactive_core_fcl),
+# its glue the thin ROS layer (coactive_ros). test_layering checks that learner_node never links OMPL.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES coactive_learner coactive_weight_store
-  CATKIN_DEPENDS coactive_planner coactive_msgs roscpp
+  LIBRARIES coactive_learner coactive_weight_store coactive_learner_service coactive_learner_ros
+  CATKIN_DEPENDS coactive_core coactive_ros coactive_msgs roscpp
   DEPENDS EIGEN3
 )
 
@@ -43,8 +38,8 @@ add_library(coactive_learner
   src/baselines.cpp
   src/svm_rankers.cpp
 )
-target_include_directories(coactive_learner PUBLIC include ${coactive_planner_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(coactive_learner PUBLIC ${COACTIVE_SCENE_LIBRARY} PRIVATE fcl dlib::dlib Threads::Threads)
+target_include_directories(coactive_learner PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(coactive_learner PUBLIC coactive_core PRIVATE coactive_core_fcl fcl dlib::dlib Threads::Threads)
 
 # Synthetic scenes, trajectories and a hidden preference for the tests and the benchmarks (not installed).
 add_library(coactive_learner_synthetic STATIC test/support/synthetic.cpp)
@@ -72,8 +67,8 @@ endif()
 # ---------------------------------------------------------------------------------------------------------------
 # Weight store (ROS-free core): versioned weights per profile, journal, snapshots, recovery (weight_store.h).
 add_library(coactive_weight_store src/store_format.cpp src/store_io.cpp src/weight_store.cpp)
-target_include_directories(coactive_weight_store PUBLIC include ${coactive_planner_INCLUDE_DIRS})
-target_link_libraries(coactive_weight_store PUBLIC ${COACTIVE_SCENE_LIBRARY})
+target_include_directories(coactive_weight_store PUBLIC include)
+target_link_libraries(coactive_weight_store PUBLIC coactive_core)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_weight_store test/test_weight_store.cpp)
   target_link_libraries(test_weight_store coactive_weight_store GTest::gtest_main)
@@ -94,7 +89,7 @@ add_library(coactive_learner_service src/learner_service.cpp)
 target_link_libraries(coactive_learner_service PUBLIC coactive_learner coactive_weight_store)
 add_library(coactive_learner_ros src/ros/learner_ros.cpp)
 target_include_directories(coactive_learner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(coactive_learner_ros PUBLIC coactive_learner_service ${catkin_LIBRARIES})
+target_link_libraries(coactive_learner_ros PUBLIC coactive_learner_service coactive_ros)
 add_dependencies(coactive_learner_ros ${catkin_EXPORTED_TARGETS})
 add_executable(learner_node src/nodes/learner_node.cpp)
 target_link_libraries(learner_node coactive_learner_ros)

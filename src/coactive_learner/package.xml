@@ -9,12 +9,13 @@
   <maintainer email="dev@coactive.invalid">coactive developers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
-  <depend>coactive_planner</depend>
+  <depend>coactive_core</depend>
+  <depend>coactive_ros</depend>
   <depend>coactive_msgs</depend>
   <depend>roscpp</depend>
   <depend>eigen</depend>
-  <depend>fcl</depend>
-  <depend>dlib</depend>
+  <depend>libfcl-dev</depend>
+  <depend>libdlib-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
 </package>

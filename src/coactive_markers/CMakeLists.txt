@@ -9,22 +9,17 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp coactive_msgs coactive_planner coactive_learner coactive_sim interactive_markers
-  geometry_msgs sensor_msgs std_msgs visualization_msgs)
+  roscpp coactive_msgs coactive_ros interactive_markers geometry_msgs sensor_msgs std_msgs visualization_msgs)
+find_package(coactive_core REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 
-# The core links the planner's ROS-free scene library only (see coactive_learner's CMakeLists for the same filter).
-set(COACTIVE_SCENE_LIBRARY ${coactive_planner_LIBRARIES})
-list(FILTER COACTIVE_SCENE_LIBRARY INCLUDE REGEX "coactive_scene")
-if(NOT COACTIVE_SCENE_LIBRARY)
-  message(FATAL_ERROR "coactive_planner does not export the coactive_scene library")
-endif()
-
+# The interface only serves markers: it needs the model (coactive_core) and the thin ROS layer (coactive_ros), never
+# the planner, the learner or the simulation (test_layering checks the manifest).
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES coactive_markers_core coactive_markers_ros coactive_markers_demo
-  CATKIN_DEPENDS roscpp coactive_msgs coactive_planner interactive_markers geometry_msgs sensor_msgs std_msgs
+  LIBRARIES coactive_markers_core coactive_markers_ros
+  CATKIN_DEPENDS roscpp coactive_msgs coactive_ros interactive_markers geometry_msgs sensor_msgs std_msgs
                  visualization_msgs
   DEPENDS EIGEN3
 )
@@ -34,27 +29,16 @@ catkin_package(
 add_library(coactive_markers_core src/colors.cpp src/display.cpp src/feedback.cpp src/session.cpp src/animation.cpp)
 target_include_directories(coactive_markers_core PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR}
                                                         ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(coactive_markers_core PUBLIC ${COACTIVE_SCENE_LIBRARY})
+target_link_libraries(coactive_markers_core PUBLIC coactive_core)
 add_dependencies(coactive_markers_core ${catkin_EXPORTED_TARGETS})
 
-# The demo's simulated person (ROS-free): decisions from coactive_sim's simulated expert, nDCG from the learner's
-# metrics.
-add_library(coactive_markers_demo src/demo_user.cpp)
-target_include_directories(coactive_markers_demo PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(coactive_markers_demo PUBLIC coactive_markers_core ${coactive_sim_LIBRARIES}
-  ${coactive_learner_LIBRARIES})
-add_dependencies(coactive_markers_demo ${catkin_EXPORTED_TARGETS})
-
-# ROS glue: service clients, parameters, the InteractiveMarkerServer wiring, the demo user's interface actions.
-add_library(coactive_markers_ros src/ros/ros_services.cpp src/ros/settings.cpp
-  src/ros/marker_server.cpp src/ros/demo_user_ros.cpp)
-target_link_libraries(coactive_markers_ros PUBLIC coactive_markers_core coactive_markers_demo ${catkin_LIBRARIES}
+# ROS glue: parameters, the InteractiveMarkerServer wiring (the service client is coactive_ros's).
+add_library(coactive_markers_ros src/ros/settings.cpp src/ros/marker_server.cpp)
+target_link_libraries(coactive_markers_ros PUBLIC coactive_markers_core coactive_ros ${catkin_LIBRARIES}
   ${urdfdom_LIBRARIES})
 
 add_executable(marker_server_node src/nodes/marker_server_node.cpp)
 target_link_libraries(marker_server_node coactive_markers_ros)
-add_executable(demo_user_node src/nodes/demo_user_node.cpp)
-target_link_libraries(demo_user_node coactive_markers_ros)
 
 if(CATKIN_ENABLE_TESTING)
   # Target names carry the package name: catkin_make builds every package in one CMake project.
@@ -63,11 +47,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_markers_${name} coactive_markers_core GTest::gtest_main)
   endforeach()
   target_link_libraries(test_markers_animation ${urdfdom_LIBRARIES})
-  catkin_add_gtest(test_markers_demo_user test/test_demo_user.cpp)
-  target_link_libraries(test_markers_demo_user coactive_markers_demo GTest::gtest_main)
 endif()
 
-install(TARGETS coactive_markers_core coactive_markers_ros coactive_markers_demo marker_server_node demo_user_node
+install(TARGETS coactive_markers_core coactive_markers_ros marker_server_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

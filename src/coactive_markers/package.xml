@@ -7,32 +7,23 @@
     red, green and blue paths with a "prefer this trajectory" menu (re-rank feedback), 6-DoF markers on the top
     trajectory's waypoints (interactive feedback), the scene coloured by attribute and the robot animating the
     top trajectory. ROS-light core (marker construction, feedback parsing, the interaction session) plus thin
-    ROS wiring.
+    ROS wiring; it talks to the planner and the learner through coactive_ros's service client only.
   </description>
   <maintainer email="dev@coactive.invalid">coactive developers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>coactive_msgs</depend>
-  <depend>coactive_planner</depend>
-  <depend>coactive_learner</depend>
-  <depend>coactive_sim</depend>
+  <depend>coactive_core</depend>
+  <depend>coactive_ros</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>interactive_markers</depend>
-  <depend>urdfdom</depend>
+  <depend>liburdfdom-dev</depend>
   <depend>eigen</depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
-  <!-- scripts/: make demo and make record (rospy clients, rosrun, offscreen Rviz, stills, films, plots) -->
-  <exec_depend>rospy</exec_depend>
-  <exec_depend>rosbash</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-pil</exec_depend>
-  <exec_depend>xvfb</exec_depend>
-  <exec_depend>ffmpeg</exec_depend>
-  <exec_depend>imagemagick</exec_depend>
   <test_depend>rosunit</test_depend>
 </package>

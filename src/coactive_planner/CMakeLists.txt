@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs geometry_msgs shape_msgs trajectory_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs coactive_ros geometry_msgs shape_msgs trajectory_msgs)
+find_package(coactive_core REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -18,29 +19,18 @@ find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES coactive_scene coactive_planner_core coactive_planner_ros
-  CATKIN_DEPENDS roscpp coactive_msgs geometry_msgs shape_msgs trajectory_msgs
+  LIBRARIES coactive_planner_core coactive_planner_server
+  CATKIN_DEPENDS coactive_core coactive_ros roscpp coactive_msgs geometry_msgs shape_msgs trajectory_msgs
   DEPENDS EIGEN3
 )
-
-# ROS-free core: scene model and task files.
-add_library(coactive_scene src/status.cpp src/scene.cpp src/trajectory.cpp src/scene_yaml.cpp)
-target_include_directories(coactive_scene PUBLIC include ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(coactive_scene PUBLIC yaml-cpp)
 
 # ROS-free core: robot model (urdfdom), collision world (FCL), sampler (OMPL).
 add_library(coactive_planner_core src/robot_model.cpp
   src/collision_world.cpp src/path_tools.cpp src/joint_space_planner.cpp src/detour.cpp src/generators.cpp
   src/sampler.cpp src/planner.cpp src/ompl_logging.cpp)
 target_include_directories(coactive_planner_core PUBLIC include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
-target_link_libraries(coactive_planner_core PUBLIC coactive_scene ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARIES}
+target_link_libraries(coactive_planner_core PUBLIC coactive_core_fcl ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARIES}
   Threads::Threads)
-
-# Glue: coactive_msgs <-> core types.
-add_library(coactive_planner_ros src/ros/conversions.cpp src/ros/ros_params.cpp)
-target_include_directories(coactive_planner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(coactive_planner_ros PUBLIC coactive_scene ${catkin_LIBRARIES})
-add_dependencies(coactive_planner_ros ${catkin_EXPORTED_TARGETS})
 
 # Task-file generator: tasks/<setting>/*.yaml from tools/suites/<setting>.yaml (tasks/README.md).
 add_executable(coactive_make_tasks tools/make_tasks.cpp)
@@ -48,7 +38,9 @@ target_link_libraries(coactive_make_tasks coactive_planner_core yaml-cpp)
 
 # Glue and node: planner_node serves sample_trajectories, complete_trajectory and correct_waypoint.
 add_library(coactive_planner_server src/ros/planner_server.cpp)
-target_link_libraries(coactive_planner_server PUBLIC coactive_planner_ros coactive_planner_core)
+target_include_directories(coactive_planner_server PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(coactive_planner_server PUBLIC coactive_ros coactive_planner_core)
+add_dependencies(coactive_planner_server ${catkin_EXPORTED_TARGETS})
 add_executable(planner_node src/nodes/planner_node.cpp)
 target_link_libraries(planner_node coactive_planner_server)
 
@@ -62,9 +54,6 @@ if(benchmark_FOUND)
 endif()
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_scene test/test_scene.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(test_scene coactive_scene GTest::gtest_main)
-
   # Robot models and task files (urdf/, tasks/). The reference robots are in ../shared beside the repository.
   get_filename_component(COACTIVE_PACKAGE_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(COACTIVE_REPO_DIR "${COACTIVE_PACKAGE_REAL_DIR}/../.." ABSOLUTE)
@@ -103,14 +92,14 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_planner_startup test/planner_startup.test test/ros/planner_startup_test.cpp)
   target_compile_definitions(test_planner_startup PRIVATE PLANNER_NODE_BINARY="$<TARGET_FILE:planner_node>")
   foreach(rostest_node test_planner_services test_planner_bad_input test_planner_startup)
-    target_link_libraries(${rostest_node} coactive_planner_ros coactive_planner_core GTest::gtest)
+    target_link_libraries(${rostest_node} coactive_ros coactive_planner_core GTest::gtest)
     add_dependencies(${rostest_node} planner_node)
   endforeach()
   # launch/planner.launch is exercised by planner_baxter.test and planner_pr2.test, which include it
   # (roslaunch_add_file_check cannot check a launch file outside a package: rospkg resolves its real path).
 endif()
 
-install(TARGETS coactive_scene coactive_planner_core coactive_planner_ros
+install(TARGETS coactive_planner_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS coactive_planner_server planner_node

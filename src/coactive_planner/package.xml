@@ -3,12 +3,14 @@
   <name>coactive_planner</name>
   <version>0.1.0</version>
   <description>
-    Scene model and task files, robot model from URDF (FK, Jacobian, IK), FCL collision world and the OMPL
-    trajectory sampler of the coactive stack (ROS-free core libraries), and planner_node serving them.
+    Robot model from URDF (FK, Jacobian, IK), FCL collision world and the OMPL trajectory sampler of the coactive
+    stack (ROS-free core library on coactive_core), and planner_node serving them.
   </description>
   <maintainer email="dev@coactive.invalid">coactive developers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>coactive_core</depend>
+  <depend>coactive_ros</depend>
   <depend>roscpp</depend>
   <depend>coactive_msgs</depend>
   <depend>geometry_msgs</depend>

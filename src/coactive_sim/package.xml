@@ -10,6 +10,8 @@
   <maintainer email="dev@coactive.invalid">coactive developers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>coactive_core</depend>
+  <depend>coactive_ros</depend>
   <depend>coactive_planner</depend>
   <depend>coactive_learner</depend>
   <depend>yaml-cpp</depend>

@@ -7,8 +7,8 @@
 #include <random>
 #include <sstream>
 
+#include "coactive_core/scene_yaml.h"
 #include "coactive_learner/names.h"
-#include "coactive_planner/scene_yaml.h"
 
 namespace coactive {
 namespace test_support {

@@ -13,7 +13,7 @@
 #include <cmath>
 
 #include "coactive_learner/names.h"
-#include "coactive_planner/conversions.h"
+#include "coactive_ros/conversions.h"
 #include "coactive_tests/support.h"
 
 namespace coactive {

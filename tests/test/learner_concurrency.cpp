@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "coactive_learner/names.h"
-#include "coactive_planner/conversions.h"
+#include "coactive_ros/conversions.h"
 #include "coactive_tests/support.h"
 
 namespace coactive {

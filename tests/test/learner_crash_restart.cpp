@@ -18,7 +18,7 @@
 #include "coactive_learner/features.h"
 #include "coactive_learner/names.h"
 #include "coactive_learner/store_io.h"
-#include "coactive_planner/conversions.h"
+#include "coactive_ros/conversions.h"
 #include "coactive_tests/support.h"
 
 namespace coactive {

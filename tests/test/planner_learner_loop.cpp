@@ -11,8 +11,8 @@
 #include <algorithm>
 
 #include "coactive_learner/names.h"
-#include "coactive_planner/conversions.h"
 #include "coactive_planner/names.h"
+#include "coactive_ros/conversions.h"
 #include "coactive_tests/support.h"
 
 namespace coactive {

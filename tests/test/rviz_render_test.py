@@ -11,7 +11,7 @@ import rospy
 import rostest
 from coactive_msgs.msg import DisplayState
 
-sys.path.insert(0, os.path.join(rospkg.RosPack().get_path('coactive_markers'), 'scripts'))
+sys.path.insert(0, os.path.join(rospkg.RosPack().get_path('coactive_demo'), 'scripts'))
 import coactive_record  # noqa: E402
 
 import markers_util as mu  # noqa: E402

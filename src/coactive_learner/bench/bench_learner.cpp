@@ -12,10 +12,10 @@
 #include <map>
 #include <utility>
 
+#include "coactive_core/scene_yaml.h"
 #include "coactive_learner/candidate_set.h"
 #include "coactive_learner/features.h"
 #include "coactive_learner/tpp.h"
-#include "coactive_planner/scene_yaml.h"
 #include "synthetic.h"
 
 namespace coactive {

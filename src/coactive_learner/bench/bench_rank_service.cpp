@@ -29,7 +29,7 @@
 
 #include "coactive_learner/learner_service.h"
 #include "coactive_learner/names.h"
-#include "coactive_planner/conversions.h"
+#include "coactive_ros/conversions.h"
 #include "synthetic.h"
 
 namespace coactive {

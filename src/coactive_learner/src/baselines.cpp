@@ -1,6 +1,6 @@
 #include "coactive_learner/baselines.h"
 
-#include "coactive_planner/trajectory.h"
+#include "coactive_core/trajectory.h"
 
 namespace coactive {
 namespace {

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <limits>
 
+#include "coactive_core/fcl_shapes.h"
+
 namespace coactive {
 namespace {
 
@@ -173,19 +175,7 @@ void PlacedShape::setPose(const Eigen::Isometry3d& new_pose) {
   }
 }
 
-void PlacedShape::addGeometry() {
-  switch (shape.type) {
-    case Shape::Type::kBox:
-      geometry = std::make_shared<fcl::Boxd>(shape.dimensions.x(), shape.dimensions.y(), shape.dimensions.z());
-      break;
-    case Shape::Type::kCylinder:
-      geometry = std::make_shared<fcl::Cylinderd>(shape.dimensions.x(), shape.dimensions.y());
-      break;
-    case Shape::Type::kSphere:
-      geometry = std::make_shared<fcl::Sphered>(shape.dimensions.x());
-      break;
-  }
-}
+void PlacedShape::addGeometry() { geometry = fclGeometry(shape); }
 
 Eigen::Vector3d PlacedShape::verticalSupport(int direction) const {
   const Eigen::Vector3d n(0, 0, direction > 0 ? 1.0 : -1.0);

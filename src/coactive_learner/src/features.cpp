@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
-#include <thread>
+
+#include "coactive_core/parallel.h"
 
 namespace coactive {
 namespace {
@@ -122,16 +124,12 @@ Status FeatureExtractor::computeAll(const PreparedScene& scene, const std::vecto
   const std::size_t chunks = std::min(wanted, std::max<std::size_t>(n, 1));
   if (chunks == 1) return computeRange(scene, trajectories, 0, n, out);
   std::vector<Status> results(chunks);
-  std::vector<std::thread> workers;
-  auto bounds = [&](std::size_t c) { return std::make_pair(c * n / chunks, (c + 1) * n / chunks); };
-  for (std::size_t c = 1; c < chunks; ++c) {
-    workers.emplace_back([&, c] {
-      FeatureExtractor worker(settings_);
-      results[c] = worker.computeRange(scene, trajectories, bounds(c).first, bounds(c).second, out);
-    });
-  }
-  results[0] = computeRange(scene, trajectories, bounds(0).first, bounds(0).second, out);
-  for (std::thread& worker : workers) worker.join();
+  std::vector<std::unique_ptr<FeatureExtractor>> helpers(chunks);
+  parallelFor(chunks, static_cast<int>(chunks), [&](std::size_t c, int worker) {
+    if (worker > 0 && !helpers[worker]) helpers[worker] = std::make_unique<FeatureExtractor>(settings_);
+    FeatureExtractor& extractor = worker == 0 ? *this : *helpers[worker];
+    results[c] = extractor.computeRange(scene, trajectories, c * n / chunks, (c + 1) * n / chunks, out);
+  });
   for (const Status& status : results) {
     if (!status.ok()) return status;
   }

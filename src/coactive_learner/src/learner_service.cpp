@@ -206,11 +206,12 @@ Result<RankResult> LearnerService::rank(const std::string& profile, const Scene&
 Result<WeightStore::VersionPtr> LearnerService::feedback(const std::string& profile, const Scene& scene,
                                                          const Trajectory& shown, const Trajectory& better,
                                                          std::uint8_t type, const std::string& payload) {
-  if (type > 2) {
+  const std::optional<FeedbackType> kind = feedbackTypeFromCode(type);
+  if (!kind) {
     return Status::error(StatusCode::kInvalidFeedbackType,
                          "type " + std::to_string(type) + " is not RERANK (0), ZERO_G (1) or INTERACTIVE (2)");
   }
-  const WeightChange change = static_cast<WeightChange>(type);
+  const WeightChange change = weightChange(*kind);
   Status status = WeightStore::validateProfile(profile, store_->settings().max_profile_length);
   if (status.ok()) status = validateScene(scene);
   if (status.ok()) status = validateTrajectory(scene, shown, "shown " + quoted(shown.id));

@@ -26,6 +26,18 @@ const char* weightChangeName(WeightChange change) {
   return "UNKNOWN_CHANGE";
 }
 
+WeightChange weightChange(FeedbackType type) {
+  switch (type) {
+    case FeedbackType::kRerank:
+      return WeightChange::kRerank;
+    case FeedbackType::kZeroG:
+      return WeightChange::kZeroG;
+    case FeedbackType::kInteractive:
+      return WeightChange::kInteractive;
+  }
+  return WeightChange::kRerank;
+}
+
 bool isFeedbackChange(WeightChange change) {
   return change == WeightChange::kRerank || change == WeightChange::kZeroG || change == WeightChange::kInteractive;
 }

@@ -6,7 +6,7 @@ namespace coactive {
 namespace markers {
 namespace {
 
-Status checkRanking(const Ranking& ranking, std::size_t num_candidates) {
+Status checkRanking(const TrajectoryRanking& ranking, std::size_t num_candidates) {
   if (ranking.order.size() != num_candidates) {
     return Status::error(StatusCode::kInternalError, "ranking.order has " + std::to_string(ranking.order.size()) +
                                                          " entries for " + std::to_string(num_candidates) +
@@ -25,18 +25,6 @@ Status checkRanking(const Ranking& ranking, std::size_t num_candidates) {
 
 }  // namespace
 
-const char* feedbackTypeName(FeedbackType type) {
-  switch (type) {
-    case FeedbackType::kRerank:
-      return "RERANK";
-    case FeedbackType::kZeroG:
-      return "ZERO_G";
-    case FeedbackType::kInteractive:
-      return "INTERACTIVE";
-  }
-  return "?";
-}
-
 InteractionSession::InteractionSession(CoactiveServices& services, SessionSettings settings)
     : services_(services), settings_(std::move(settings)) {}
 
@@ -46,7 +34,7 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   Result<std::vector<Trajectory>> sampled = services_.sampleTrajectories(scene, sampling);
   if (!sampled.ok()) return sampled.status();
   if (sampled->empty()) return Status::error(StatusCode::kPlanningFailed, "the planner returned no trajectories");
-  Result<Ranking> ranking = services_.rankTrajectories(settings_.profile, scene, sampled.value());
+  Result<TrajectoryRanking> ranking = services_.rankTrajectories(settings_.profile, scene, sampled.value());
   if (!ranking.ok()) return ranking.status();
   Status valid = checkRanking(ranking.value(), sampled->size());
   if (!valid.ok()) return valid;
@@ -72,7 +60,7 @@ const Trajectory* InteractionSession::topTrajectory() const {
 }
 
 Status InteractionSession::rerank() {
-  Result<Ranking> ranking = services_.rankTrajectories(settings_.profile, *scene_, candidates_);
+  Result<TrajectoryRanking> ranking = services_.rankTrajectories(settings_.profile, *scene_, candidates_);
   if (!ranking.ok()) return ranking.status();
   Status valid = checkRanking(ranking.value(), candidates_.size());
   if (!valid.ok()) return valid;
@@ -115,7 +103,8 @@ Status InteractionSession::correctWaypoint(std::size_t waypoint, const Eigen::Is
   }
   if (!isFinite(object_pose)) return Status::error(StatusCode::kNonFinite, "object pose is not finite");
   const Eigen::Isometry3d tool_pose = object_pose * scene_->held.grasp.inverse();
-  Result<Trajectory> corrected = services_.correctWaypointToolPose(*scene_, base, waypoint, tool_pose);
+  Result<Trajectory> corrected =
+      services_.correctWaypoint(*scene_, base, waypoint, WaypointTarget::toolPose(tool_pose));
   if (!corrected.ok()) return corrected.status();
   if (corrected->size() != base.size()) {
     return Status::error(StatusCode::kWaypointCountMismatch, "corrected trajectory has " +

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "coactive_core/testing.h"
 #include "coactive_markers/animation.h"
-#include "support/fixtures.h"
 
 namespace coactive {
 namespace markers {

@@ -1,8 +1,8 @@
 // Marker construction: path colours and names per rank, menus, waypoint markers, the correction overlay, the scene.
 #include <gtest/gtest.h>
 
+#include "coactive_core/testing.h"
 #include "coactive_markers/display.h"
-#include "support/fixtures.h"
 
 namespace coactive {
 namespace markers {

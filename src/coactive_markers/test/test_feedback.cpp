@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "coactive_core/testing.h"
 #include "coactive_markers/feedback.h"
-#include "support/fixtures.h"
 
 namespace coactive {
 namespace markers {

@@ -4,8 +4,8 @@
 
 #include <numeric>
 
+#include "coactive_core/testing.h"
 #include "coactive_markers/session.h"
-#include "support/fixtures.h"
 
 namespace coactive {
 namespace markers {
@@ -30,10 +30,10 @@ class FakeServices : public CoactiveServices {
     return set;
   }
 
-  Result<Ranking> rankTrajectories(const std::string&, const Scene&, const std::vector<Trajectory>& set) override {
+  Result<TrajectoryRanking> rankTrajectories(const std::string&, const Scene&, const std::vector<Trajectory>& set) override {
     ++rank_calls;
     if (fail_rank) return Status::error(StatusCode::kInternalError, "fake learner failure");
-    Ranking r;
+    TrajectoryRanking r;
     for (const auto& t : set) r.scores.push_back(weight * height(t) - 1e-6 * static_cast<double>(r.scores.size()));
     r.order.resize(set.size());
     std::iota(r.order.begin(), r.order.end(), 0);
@@ -53,8 +53,10 @@ class FakeServices : public CoactiveServices {
     return ++version;
   }
 
-  Result<Trajectory> correctWaypointToolPose(const Scene&, const Trajectory& trajectory, std::size_t waypoint,
-                                             const Eigen::Isometry3d& tool_pose) override {
+  Result<Trajectory> correctWaypoint(const Scene&, const Trajectory& trajectory, std::size_t waypoint,
+                                     const WaypointTarget& target) override {
+    if (target.mode != WaypointTarget::Mode::kToolPose) return Status::error(StatusCode::kInvalidArgument, "mode");
+    const Eigen::Isometry3d& tool_pose = target.tool_pose;
     last_tool_pose = tool_pose;
     correction_bases.push_back(trajectory.id);
     if (fail_correct) return Status::error(StatusCode::kTargetUnreachable, "fake IK failure");
@@ -62,6 +64,11 @@ class FakeServices : public CoactiveServices {
     corrected.waypoints[waypoint].tool = tool_pose;
     corrected.waypoints[waypoint].object = tool_pose * Eigen::Translation3d(0.0, 0.0, 0.08);
     return corrected;
+  }
+
+  Result<std::uint64_t> resetWeights(const std::string&) override {
+    weight = 0.0;
+    return ++version;
   }
 
   static double height(const Trajectory& t) {

@@ -12,10 +12,10 @@
 #include <iostream>
 #include <memory>
 
-#include "coactive_planner/fcl_shapes.h"
+#include "coactive_core/fcl_shapes.h"
+#include "coactive_core/scene_yaml.h"
 #include "coactive_planner/ompl_logging.h"
 #include "coactive_planner/planner.h"
-#include "coactive_planner/scene_yaml.h"
 
 namespace coactive {
 namespace {

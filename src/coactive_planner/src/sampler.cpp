@@ -1,13 +1,12 @@
 #include "coactive_planner/sampler.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <optional>
-#include <thread>
+
+#include "coactive_core/parallel.h"
 
 namespace coactive {
 namespace {
@@ -221,26 +220,10 @@ SampleResult TrajectorySampler::sample(const Scene& scene, const SampleRequest& 
 
   while (!pending.empty()) {
     std::vector<SlotOutcome> outcomes(pending.size());
-    std::atomic<std::size_t> next{0};
-    std::vector<std::exception_ptr> errors(threads);
-    auto worker = [&](int w) {
-      try {
-        if (!workspaces[w]) workspaces[w] = std::make_unique<GeneratorWorkspace>(base, settings_.resolution);
-        for (std::size_t t = next++; t < pending.size(); t = next++) {
-          outcomes[t] = runSlot(pending[t], next_attempt[pending[t]], *workspaces[w]);
-        }
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    };
-    const int used = std::min<int>(threads, static_cast<int>(pending.size()));
-    std::vector<std::thread> pool;
-    for (int w = 1; w < used; ++w) pool.emplace_back(worker, w);
-    worker(0);
-    for (std::thread& thread : pool) thread.join();
-    for (const std::exception_ptr& error : errors) {
-      if (error) std::rethrow_exception(error);
-    }
+    parallelFor(pending.size(), threads, [&](std::size_t t, int w) {
+      if (!workspaces[w]) workspaces[w] = std::make_unique<GeneratorWorkspace>(base, settings_.resolution);
+      outcomes[t] = runSlot(pending[t], next_attempt[pending[t]], *workspaces[w]);
+    });
 
     std::vector<int> retry;
     for (std::size_t t = 0; t < pending.size(); ++t) {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
+#include "coactive_core/scene_yaml.h"
 #include "coactive_planner/planner.h"
 #include "coactive_planner/robot_model.h"
-#include "coactive_planner/scene_yaml.h"
 
 namespace coactive {
 namespace test {

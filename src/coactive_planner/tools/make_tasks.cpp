@@ -28,11 +28,11 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/scene_yaml.h"
 #include "coactive_planner/collision_world.h"
 #include "coactive_planner/robot_model.h"
 #include "coactive_planner/sampler.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/scene_yaml.h"
 
 namespace coactive {
 namespace {

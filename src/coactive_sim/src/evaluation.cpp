@@ -6,8 +6,8 @@
 #include <cmath>
 #include <mutex>
 #include <numeric>
-#include <thread>
 
+#include "coactive_core/parallel.h"
 #include "coactive_learner/metrics.h"
 
 namespace coactive {
@@ -520,22 +520,15 @@ EvalResults runEvaluation(const std::map<std::string, std::vector<EvalTask>>& su
       if (phase[j] == which) schedule.push_back(j);
     }
     std::stable_sort(schedule.begin(), schedule.end(), [&](int a, int b) { return cost[a] > cost[b]; });
-    std::atomic<int> next{0};
-    auto worker = [&]() {
-      for (int k = next++; k < static_cast<int>(schedule.size()); k = next++) {
-        const int j = schedule[k];
-        jobs[j](slots[j]);
-        const int finished = ++done;
-        if (progress) {
-          std::lock_guard<std::mutex> lock(progress_mutex);
-          progress(finished, static_cast<int>(jobs.size()));
-        }
+    parallelFor(schedule.size(), settings.threads, [&](std::size_t k, int) {
+      const int j = schedule[k];
+      jobs[j](slots[j]);
+      const int finished = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(finished, static_cast<int>(jobs.size()));
       }
-    };
-    std::vector<std::thread> threads;
-    for (int t = 1; t < settings.threads; ++t) threads.emplace_back(worker);
-    worker();
-    for (std::thread& t : threads) t.join();
+    });
   };
   runPhase(1);
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "coactive_planner/scene_yaml.h"
+#include "coactive_core/scene_yaml.h"
 
 namespace coactive {
 namespace sim {

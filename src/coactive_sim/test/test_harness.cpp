@@ -5,7 +5,7 @@
 #include <fstream>
 #include <numeric>
 
-#include "coactive_planner/scene_yaml.h"
+#include "coactive_core/scene_yaml.h"
 #include "coactive_sim/candidate_cache.h"
 #include "coactive_sim/evaluation.h"
 #include "coactive_sim/report.h"
@@ -170,9 +170,9 @@ TEST(CandidateCache, RoundTripAndDamageDetection) {
   EXPECT_NE(staleReason(key, task, 8), "");
   EXPECT_NE(staleReason("task=x;hash=000000000000002a;robot=0000000000000007;count=80;seed=1;waypoints=30", task, 7),
             "");  // made before waypoint times were rounded to nanoseconds
-  EXPECT_NE(staleReason("task=x;hash=000000000000002a;robot=0000000000000007;times=ns;count=80;seed=1;waypoints=30",
-                        task, 7),
-            "");  // made before the generator mix was part of the key
+  EXPECT_NE(
+      staleReason("task=x;hash=000000000000002a;robot=0000000000000007;times=ns;count=80;seed=1;waypoints=30", task, 7),
+      "");  // made before the generator mix was part of the key
   // Nanosecond times as ros::Duration carries them.
   EXPECT_EQ(toNanosecondTime(1.25), 1.25);
   EXPECT_NEAR(toNanosecondTime(0.1234567891234), 0.123456789, 1e-15);

@@ -164,7 +164,7 @@ TEST(Independence, UsersLibraryLinksNoLearnerLibrary) {
   std::string error;
   const std::set<std::string> needed = neededClosure(manifest.at("library"), &error);
   ASSERT_FALSE(needed.empty()) << error;
-  EXPECT_TRUE(needed.count("libcoactive_scene.so")) << "the DT_NEEDED reader found no project library";
+  EXPECT_TRUE(needed.count("libcoactive_core.so")) << "the DT_NEEDED reader found no project library";
   for (const std::string& lib : needed) {
     EXPECT_EQ(lib.find("coactive_learner"), std::string::npos) << "needs " << lib;
     EXPECT_EQ(lib.find("libroscpp"), std::string::npos) << "needs " << lib << " (the users library is ROS-free)";

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include "coactive_core/scene_yaml.h"
 #include "coactive_learner/tpp.h"
 #include "coactive_planner/planner.h"
-#include "coactive_planner/scene_yaml.h"
 #include "coactive_sim/online.h"
 
 namespace coactive {
@@ -53,7 +53,8 @@ TEST(Online, MatchesOfflineOnOneTask) {
   ASSERT_TRUE(offline.ok()) << offline.status().toString();
 
   // Online: the same request through the nodes.
-  Result<std::vector<Trajectory>> through = sampleThroughPlanner(nh, ServiceNames{}, scene.value(), spec);
+  RosServices services(nh);
+  Result<std::vector<Trajectory>> through = sampleThroughPlanner(services, scene.value(), spec);
   ASSERT_TRUE(through.ok()) << through.status().toString();
   ASSERT_EQ(through->size(), sampled.trajectories.size());
   for (std::size_t i = 0; i < through->size(); ++i) {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "coactive_planner/scene.h"
-#include "coactive_planner/trajectory.h"
+#include "coactive_core/scene.h"
+#include "coactive_core/trajectory.h"
 
 namespace coactive {
 namespace test_support {

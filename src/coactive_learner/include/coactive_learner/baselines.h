@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 
+#include "coactive_core/scene.h"
 #include "coactive_learner/ranker.h"
-#include "coactive_planner/scene.h"
 
 namespace coactive {
 

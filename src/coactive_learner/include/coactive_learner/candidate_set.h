@@ -6,10 +6,10 @@
 #include <memory>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_learner/features.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
-#include "coactive_planner/trajectory.h"
 
 namespace coactive {
 

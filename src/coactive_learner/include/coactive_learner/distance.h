@@ -14,7 +14,7 @@
 #include <memory>
 #include <optional>
 
-#include "coactive_planner/scene.h"
+#include "coactive_core/scene.h"
 
 namespace fcl {
 template <typename S>

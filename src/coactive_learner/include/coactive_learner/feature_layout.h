@@ -33,7 +33,7 @@
 #include <array>
 #include <cstddef>
 
-#include "coactive_planner/scene.h"
+#include "coactive_core/scene.h"
 
 namespace coactive {
 

@@ -53,12 +53,12 @@
 #include <memory>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_learner/distance.h"
 #include "coactive_learner/feature_layout.h"
 #include "coactive_learner/spectrum.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
-#include "coactive_planner/trajectory.h"
 
 namespace coactive {
 

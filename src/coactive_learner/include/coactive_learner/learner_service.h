@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_learner/features.h"
 #include "coactive_learner/ranker.h"
 #include "coactive_learner/weight_store.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
-#include "coactive_planner/trajectory.h"
 
 namespace coactive {
 

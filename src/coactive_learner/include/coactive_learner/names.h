@@ -1,17 +1,11 @@
 #pragma once
-// Service and parameter names of the learner node (relative; the services are advertised on the node's private
-// handle, so with the default node name they are /coactive_learner/rank etc.).
+// Parameter names of the learner node (relative, private). The node and service names are in coactive_ros/names.h
+// (advertised on the node's private handle, so with the default node name they are /coactive_learner/rank etc.).
+
+#include "coactive_ros/names.h"
 
 namespace coactive {
 namespace learner_names {
-
-constexpr char kNodeName[] = "coactive_learner";
-constexpr char kRankService[] = "rank";                         ///< coactive_msgs/RankTrajectories
-constexpr char kFeedbackService[] = "feedback";                 ///< coactive_msgs/SubmitFeedback
-constexpr char kGetWeightsService[] = "get_weights";            ///< coactive_msgs/GetWeights
-constexpr char kSetWeightsService[] = "set_weights";            ///< coactive_msgs/SetWeights
-constexpr char kResetWeightsService[] = "reset_weights";        ///< coactive_msgs/ResetWeights
-constexpr char kRollbackWeightsService[] = "rollback_weights";  ///< coactive_msgs/RollbackWeights
 
 // Private parameters (all optional; checked at start, a wrong type or range stops the node naming the key).
 constexpr char kStoreDirParam[] = "store_dir";                  ///< string; default $ROS_HOME/coactive_learner

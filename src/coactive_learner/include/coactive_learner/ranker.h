@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/status.h"
 #include "coactive_learner/candidate_set.h"
 #include "coactive_learner/feature_layout.h"
-#include "coactive_planner/status.h"
 
 namespace coactive {
 

@@ -28,7 +28,8 @@
 #include <string>
 #include <vector>
 
-#include "coactive_planner/status.h"
+#include "coactive_core/services.h"
+#include "coactive_core/status.h"
 
 namespace coactive {
 
@@ -48,6 +49,8 @@ enum class WeightChange : std::uint8_t {
 const char* weightChangeName(WeightChange change);
 /// True for kRerank, kZeroG and kInteractive.
 bool isFeedbackChange(WeightChange change);
+/// The change a feedback of `type` makes (kRerank, kZeroG, kInteractive: the same values).
+WeightChange weightChange(FeedbackType type);
 
 /// One version of a profile's weights. Immutable once created; shared between the store and readers.
 struct WeightVersion {

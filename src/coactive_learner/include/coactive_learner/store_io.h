@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/status.h"
 #include "coactive_learner/weight_store.h"
-#include "coactive_planner/status.h"
 
 namespace coactive {
 namespace store {

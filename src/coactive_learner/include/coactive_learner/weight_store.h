@@ -54,8 +54,8 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/status.h"
 #include "coactive_learner/store_format.h"
-#include "coactive_planner/status.h"
 
 namespace coactive {
 

@@ -7,8 +7,8 @@
 #include <exception>
 
 #include "coactive_learner/names.h"
-#include "coactive_planner/conversions.h"
-#include "coactive_planner/ros_params.h"
+#include "coactive_ros/conversions.h"
+#include "coactive_ros/ros_params.h"
 
 namespace coactive {
 namespace {

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "coactive_planner/scene.h"
-#include "coactive_planner/trajectory.h"
+#include "coactive_core/scene.h"
+#include "coactive_core/trajectory.h"
 
 namespace coactive {
 namespace synthetic {

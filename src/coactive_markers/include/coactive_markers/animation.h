@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "coactive_planner/trajectory.h"
+#include "coactive_core/trajectory.h"
 
 namespace coactive {
 namespace markers {

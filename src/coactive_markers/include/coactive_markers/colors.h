@@ -15,7 +15,7 @@
 
 #include <array>
 
-#include "coactive_planner/scene.h"
+#include "coactive_core/scene.h"
 
 namespace coactive {
 namespace markers {

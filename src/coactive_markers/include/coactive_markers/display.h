@@ -26,9 +26,9 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_markers/colors.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/trajectory.h"
 
 namespace coactive {
 namespace markers {

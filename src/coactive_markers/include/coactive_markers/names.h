@@ -1,17 +1,13 @@
 #pragma once
-// Topic and parameter names of the interactive-marker server (relative; private ones start with "~").
+// Topic and parameter names of the interactive-marker server (relative; private ones start with "~"). The node name,
+// the marker server namespace and the topics other nodes read are in coactive_ros/names.h.
+
+#include "coactive_ros/names.h"
 
 namespace coactive {
 namespace marker_names {
 
-constexpr char kNodeName[] = "coactive_markers";
-/// Namespace of the InteractiveMarkerServer: Rviz subscribes to <ns>/update and publishes on <ns>/feedback.
-constexpr char kServerTopicNamespace[] = "coactive_markers";
-constexpr char kFeedbackTopicSuffix[] = "/feedback";
-constexpr char kSceneMarkersTopic[] = "scene_markers";  ///< private, latched visualization_msgs/MarkerArray
-constexpr char kDisplayStateTopic[] = "display_state";  ///< private, latched coactive_msgs/DisplayState
-constexpr char kHeldObjectTopic[] = "held_object";      ///< private, visualization_msgs/Marker moving with the robot
-constexpr char kJointStatesTopic[] = "joint_states";    ///< global, sensor_msgs/JointState for robot_state_publisher
+constexpr char kJointStatesTopic[] = "joint_states";  ///< global, sensor_msgs/JointState for robot_state_publisher
 
 constexpr char kTaskFilesParam[] = "task_files";             ///< private: list of task file paths ("next task" cycles)
 constexpr char kTaskFileParam[] = "task_file";               ///< private: one task file (when task_files is unset)
@@ -29,10 +25,6 @@ constexpr char kServiceTimeoutParam[] = "service_timeout";   ///< private: secon
 constexpr char kRobotDescriptionParam[] = "robot_description";  ///< global URDF, as robot_state_publisher reads it
 constexpr char kRobotNamespaceParam[] = "robot_namespace";      ///< private: robot node namespace (empty: no robot)
 constexpr char kRobotSpeedParam[] = "robot_speed";              ///< private: playback speed factor on the robot
-/// Below the robot namespace (coactive_sim's baxter_sim_names.h names them for the simulated Baxter).
-constexpr char kRobotExecuteService[] = "execute_trajectory";
-constexpr char kRobotStateTopic[] = "state";
-constexpr char kRobotTrajectoryTopic[] = "trajectory";
 
 }  // namespace marker_names
 }  // namespace coactive

@@ -5,10 +5,10 @@
 #include <urdf_parser/urdf_parser.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "coactive_core/scene_yaml.h"
 #include "coactive_markers/animation.h"
 #include "coactive_markers/names.h"
-#include "coactive_planner/conversions.h"
-#include "coactive_planner/scene_yaml.h"
+#include "coactive_ros/conversions.h"
 
 namespace coactive {
 namespace markers {
@@ -37,11 +37,10 @@ MarkerServer::MarkerServer(ros::NodeHandle nh, ros::NodeHandle private_nh, Marke
   }
   if (!settings_.robot_namespace.empty()) {
     const std::string& ns = settings_.robot_namespace;
-    execute_client_ =
-        nh_.serviceClient<coactive_msgs::ExecuteTrajectory>(ns + "/" + marker_names::kRobotExecuteService);
-    robot_state_sub_ = nh_.subscribe(ns + "/" + marker_names::kRobotStateTopic, 50, &MarkerServer::onRobotState, this);
+    execute_client_ = nh_.serviceClient<coactive_msgs::ExecuteTrajectory>(ns + "/" + robot_names::kExecuteService);
+    robot_state_sub_ = nh_.subscribe(ns + "/" + robot_names::kStateTopic, 50, &MarkerServer::onRobotState, this);
     robot_trajectory_sub_ =
-        nh_.subscribe(ns + "/" + marker_names::kRobotTrajectoryTopic, 5, &MarkerServer::onRobotTrajectory, this);
+        nh_.subscribe(ns + "/" + robot_names::kTrajectoryTopic, 5, &MarkerServer::onRobotTrajectory, this);
     state_.robot_namespace = nh_.resolveName(ns);
   }
   state_.task_count = static_cast<std::uint32_t>(settings_.task_files.size());

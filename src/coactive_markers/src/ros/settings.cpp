@@ -5,7 +5,7 @@
 
 #include "coactive_markers/marker_server.h"
 #include "coactive_markers/names.h"
-#include "coactive_planner/ros_params.h"
+#include "coactive_ros/ros_params.h"
 
 namespace coactive {
 namespace markers {
@@ -44,19 +44,6 @@ Status readTaskFiles(const ros::NodeHandle& nh, std::vector<std::string>* out) {
   return Status::success();
 }
 
-Status readHeldJoints(const ros::NodeHandle& nh, std::map<std::string, double>* out) {
-  XmlRpcValue v;
-  if (!nh.getParam(marker_names::kHeldJointsParam, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeStruct) return badParam(nh, marker_names::kHeldJointsParam, "must be a map");
-  for (auto& [name, value] : v) {
-    if (!isNumber(value) || !std::isfinite(toDouble(value))) {
-      return badParam(nh, marker_names::kHeldJointsParam, "joint " + name + " needs a finite number");
-    }
-    (*out)[name] = toDouble(value);
-  }
-  return Status::success();
-}
-
 }  // namespace
 
 Result<MarkerServerSettings> loadMarkerServerSettings(const ros::NodeHandle& nh) {
@@ -75,7 +62,7 @@ Result<MarkerServerSettings> loadMarkerServerSettings(const ros::NodeHandle& nh)
            readInt(nh, n::kWaypointStrideParam, 1, 1000, &s.display.waypoint_stride),
            readBool(nh, n::kAnimateParam, &s.animate),
            readDouble(nh, n::kAnimationRateParam, 0.1, 200.0, &s.animation_rate),
-           readHeldJoints(nh, &s.held_joint_positions),
+           readNumberMap(nh, n::kHeldJointsParam, &s.held_joint_positions),
            readDouble(nh, n::kServiceTimeoutParam, 0.0, 3600.0, &s.service_timeout),
            readString(nh, n::kRobotNamespaceParam, &s.robot_namespace),
            readDouble(nh, n::kRobotSpeedParam, 0.01, 10.0, &s.robot_speed),

@@ -3,8 +3,9 @@
 // held object attached to the tool frame and the scene objects. Robot-vs-environment goes through a broad phase
 // (the world boxes of the environment culled against the box of the whole arm, then against each arm body's box;
 // for the ~30 bodies of a scene this flat two-level culling costs a fraction of FCL's dynamic AABB tree queries),
-// then conservative capsule/box bounds, then FCL's narrow phase (libccd GJK). ROS-free. Thread safety: a CollisionWorld is NOT thread-safe (a check moves its FCL objects); copy it, one
-// copy per thread (copies share nothing mutable). DisabledPairs is immutable and may be shared freely.
+// then conservative capsule/box bounds, then FCL's narrow phase (libccd GJK). ROS-free. Thread safety: a CollisionWorld
+// is NOT thread-safe (a check moves its FCL objects); copy it, one copy per thread (copies share nothing mutable).
+// DisabledPairs is immutable and may be shared freely.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -12,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
 #include "coactive_planner/robot_model.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
 
 namespace coactive {
 

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "coactive_planner/scene.h"
+#include "coactive_core/scene.h"
 #include "coactive_planner/trajectory_generator.h"
 
 namespace coactive {

@@ -1,13 +1,11 @@
 #pragma once
-// Topic, service and parameter names of the planner node (relative; private ones start with "~").
+// Parameter names of the planner node (relative; private ones start with "~"). The node and service names are in
+// coactive_ros/names.h.
+
+#include "coactive_ros/names.h"
 
 namespace coactive {
 namespace planner_names {
-
-constexpr char kNodeName[] = "coactive_planner";
-constexpr char kSampleTrajectoriesService[] = "sample_trajectories";  ///< advertised on the private handle
-constexpr char kCompleteTrajectoryService[] = "complete_trajectory";
-constexpr char kCorrectWaypointService[] = "correct_waypoint";
 
 constexpr char kRobotDescriptionParam[] = "robot_description";  ///< global, as robot_state_publisher reads it
 constexpr char kBaseLinkParam[] = "base_link";                  ///< private, string, required: chain base

@@ -10,12 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/services.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_planner/collision_world.h"
 #include "coactive_planner/robot_model.h"
 #include "coactive_planner/sampler.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
-#include "coactive_planner/trajectory.h"
 
 namespace coactive {
 
@@ -40,14 +41,6 @@ struct CompleteResult {
   Trajectory trajectory;
   int first_invalid_waypoint = -1;          ///< waypoint (or start of the segment) that fails, -1 when valid
   std::vector<std::string> colliding_pair;  ///< two body names (see Contact) at the first collision, else empty
-};
-
-/// The new configuration of a corrected waypoint: from IK of a tool pose or given directly.
-struct WaypointTarget {
-  enum class Mode { kToolPose, kJointPositions };
-  Mode mode = Mode::kToolPose;
-  Eigen::Isometry3d tool_pose = Eigen::Isometry3d::Identity();  ///< tip link pose in the scene frame
-  Eigen::VectorXd joint_positions;                              ///< chain order
 };
 
 struct CorrectResult {

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/status.h"
 #include "coactive_planner/planner.h"
 #include "coactive_planner/robot_model.h"
-#include "coactive_planner/status.h"
 
 namespace coactive {
 

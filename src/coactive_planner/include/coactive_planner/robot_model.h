@@ -5,20 +5,19 @@
 // Thread safety: a RobotModel is immutable after construction; all const methods may run concurrently.
 
 #include <Eigen/Geometry>
-
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
 
 namespace coactive {
 
 struct JointLimits {
-  double lower = 0.0;     ///< rad (or m for prismatic joints)
+  double lower = 0.0;  ///< rad (or m for prismatic joints)
   double upper = 0.0;
   double velocity = 1.0;  ///< rad/s from the URDF <limit velocity>; positive
   /// Continuous joints get lower/upper = -2pi/2pi for planning, so a path may pass through +-pi without a
@@ -58,12 +57,12 @@ struct ArmPoints {
 };
 
 struct IkSettings {
-  int max_iterations = 200;       ///< per attempt
-  int max_attempts = 20;          ///< the first attempt starts at the seed, later ones at random configurations
-  double position_tolerance = 1e-4;   ///< m
+  int max_iterations = 200;             ///< per attempt
+  int max_attempts = 20;                ///< the first attempt starts at the seed, later ones at random configurations
+  double position_tolerance = 1e-4;     ///< m
   double orientation_tolerance = 1e-3;  ///< rad
-  double damping = 1e-3;          ///< damped least squares lambda
-  bool position_only = false;     ///< ignore orientation
+  double damping = 1e-3;                ///< damped least squares lambda
+  bool position_only = false;           ///< ignore orientation
 };
 
 class RobotModel {

@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_planner/collision_world.h"
 #include "coactive_planner/robot_model.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
-#include "coactive_planner/trajectory.h"
 #include "coactive_planner/trajectory_generator.h"
 
 namespace coactive {
@@ -61,9 +61,9 @@ struct SamplerSettings {
   IkSettings goal_ik;                            ///< IK of single poses (goal, via points); random restarts allowed
   IkSettings path_ik = defaultPathIkSettings();  ///< IK of each step along a tool path
   /// The mix of generators; slots are assigned by smooth weighted round robin in this order.
-  std::vector<GeneratorShare> generators = {
-      {"via_upright", 2.0}, {"via_around", 4.0}, {"via_tilted", 2.0}, {"via_low", 2.0},
-      {"rrt_connect", 2.0}, {"via_rrt", 2.0},    {"rrt", 1.0}};
+  std::vector<GeneratorShare> generators = {{"via_upright", 2.0}, {"via_around", 4.0},  {"via_tilted", 2.0},
+                                            {"via_low", 2.0},     {"rrt_connect", 2.0}, {"via_rrt", 2.0},
+                                            {"rrt", 1.0}};
 };
 
 struct SampleRequest {

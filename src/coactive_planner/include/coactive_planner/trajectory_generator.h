@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/scene.h"
 #include "coactive_planner/collision_world.h"
 #include "coactive_planner/joint_space_planner.h"
 #include "coactive_planner/path_tools.h"
 #include "coactive_planner/robot_model.h"
-#include "coactive_planner/scene.h"
 
 namespace coactive {
 
@@ -67,7 +67,8 @@ class TrajectoryGenerator {
 ///  - "via_tilted": the same with the object tilted 50-110 degrees about a random horizontal axis at the via;
 ///  - "via_rrt": RRTConnect through a configuration that puts the object at a sampled via point (axis upright or
 ///    tilted, yaw free), each half lightly shortcut.
-///  - "via_around": a tool path around a group of scene objects near the start-goal corridor (sampleDetour and planViaAround
+///  - "via_around": a tool path around a group of scene objects near the start-goal corridor (sampleDetour and
+///  planViaAround
 ///    in detour.h): lift, two via points beside the group with a sampled clearance, at a sampled height above the
 ///    surface below (low, middle or high), object upright (tilted in a fifth of the samples), then lower onto the
 ///    goal; objects far from the corridor push nothing, so skirting an object beside the corridor keeps the path

@@ -1,16 +1,14 @@
 #include "coactive_planner/planner_server.h"
 
-#include <xmlrpcpp/XmlRpcValue.h>
-
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <exception>
 
-#include "coactive_planner/conversions.h"
 #include "coactive_planner/names.h"
 #include "coactive_planner/ompl_logging.h"
-#include "coactive_planner/ros_params.h"
+#include "coactive_ros/conversions.h"
+#include "coactive_ros/ros_params.h"
 
 namespace coactive {
 namespace {
@@ -19,27 +17,9 @@ using ros_params::badParam;
 using ros_params::readInt;
 using ros_params::readPositiveDouble;
 using ros_params::readRequiredString;
-using XmlRpc::XmlRpcValue;
 namespace names = planner_names;
 
 constexpr char kLogger[] = "coactive_planner";
-
-Status readJointPositions(const ros::NodeHandle& nh, const std::string& key, std::map<std::string, double>* value) {
-  XmlRpcValue v;
-  if (!nh.getParam(key, v)) return Status::success();
-  if (v.getType() != XmlRpcValue::TypeStruct) return badParam(nh, key, "must be a dictionary {joint: position}");
-  for (auto it = v.begin(); it != v.end(); ++it) {
-    const XmlRpcValue& entry = it->second;
-    if (entry.getType() != XmlRpcValue::TypeDouble && entry.getType() != XmlRpcValue::TypeInt) {
-      return badParam(nh, key + "/" + it->first, "must be a number");
-    }
-    XmlRpcValue copy = entry;
-    const double position = copy.getType() == XmlRpcValue::TypeInt ? static_cast<int>(copy) : static_cast<double>(copy);
-    if (!std::isfinite(position)) return badParam(nh, key + "/" + it->first, "must be finite");
-    (*value)[it->first] = position;
-  }
-  return Status::success();
-}
 
 template <typename Response>
 bool fail(Response& res, const Status& status) {
@@ -104,7 +84,8 @@ Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const
       readPositiveDouble(private_nh, names::kMaxTimeBudgetParam, &limits.max_time_budget),
       readInt(private_nh, names::kThreadsParam, 1, 64, &sampler.threads),
       readInt(private_nh, names::kNumWaypointsParam, 2, 1000000, &sampler.num_waypoints),
-      readJointPositions(private_nh, names::kOtherJointPositionsParam, &config.model_options.other_joint_positions),
+      ros_params::readNumberMap(private_nh, names::kOtherJointPositionsParam,
+                                &config.model_options.other_joint_positions),
   };
   for (const Status& status : checks) {
     if (!status.ok()) return status;

@@ -9,10 +9,10 @@
 #include <functional>
 #include <limits>
 
-#include "coactive_planner/conversions.h"
+#include "coactive_core/scene_yaml.h"
 #include "coactive_planner/names.h"
 #include "coactive_planner/robot_model.h"
-#include "coactive_planner/scene_yaml.h"
+#include "coactive_ros/conversions.h"
 
 namespace coactive {
 namespace {

@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_planner/collision_world.h"
 #include "coactive_planner/robot_model.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
-#include "coactive_planner/trajectory.h"
 
 namespace coactive {
 namespace sim {

@@ -1,14 +1,14 @@
 #pragma once
 // Topic, service and parameter names of the simulated Baxter node (relative; private ones start with "~").
 
+#include "coactive_ros/names.h"
+
 namespace coactive {
 namespace baxter_sim_names {
 
 constexpr char kNodeName[] = "baxter_sim";
-constexpr char kExecuteService[] = "execute_trajectory";  ///< private, coactive_msgs/ExecuteTrajectory
-constexpr char kStateTopic[] = "state";  ///< private, latched coactive_msgs/ExecutionState (every tick while playing or
-                                         ///< held, on every change, else twice a second)
-constexpr char kTrajectoryTopic[] = "trajectory";     ///< private, latched coactive_msgs/Trajectory being played
+// The robot interface it serves on its private handle (execute_trajectory, state, trajectory) is
+// coactive_ros/names.h's robot_names.
 constexpr char kGraspTopic[] = "grasp";               ///< private, std_msgs/Bool: true while the wrist is held
 constexpr char kWrenchTopic[] = "wrist_wrench";       ///< private, geometry_msgs/WrenchStamped at the wrist
 constexpr char kWristTargetTopic[] = "wrist_target";  ///< private, geometry_msgs/PoseStamped wrist target

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "coactive_ros/service_client.h"
 #include "coactive_sim/baxter_sim.h"
 
 namespace coactive {
@@ -70,6 +71,7 @@ class BaxterSimRos {
   ros::NodeHandle private_nh_;
   BaxterSimRosSettings settings_;
   RobotModel model_;
+  RosServices services_;  ///< the planner's correct_waypoint and the learner's feedback
   std::unique_ptr<BaxterSim> sim_;
   interactive_markers::InteractiveMarkerServer cuff_server_;
 

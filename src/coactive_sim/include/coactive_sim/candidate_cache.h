@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "coactive_planner/status.h"
-#include "coactive_planner/trajectory.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_sim/task_suite.h"
 
 namespace coactive {

@@ -20,9 +20,9 @@
 #include <functional>
 #include <random>
 
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
-#include "coactive_planner/trajectory.h"
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_sim/expert.h"
 #include "coactive_sim/feedback.h"
 

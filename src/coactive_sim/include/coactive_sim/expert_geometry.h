@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "coactive_planner/scene.h"
+#include "coactive_core/scene.h"
 
 namespace coactive {
 namespace sim {

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "coactive_planner/status.h"
+#include "coactive_core/status.h"
 
 namespace coactive {
 namespace sim {

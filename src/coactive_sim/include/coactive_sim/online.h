@@ -1,7 +1,7 @@
 #pragma once
 // The evaluation's online mode: the same protocol as the offline harness, with the candidates sampled by
 // planner_node (SampleTrajectories) and the ranking and learning done by learner_node (RankTrajectories,
-// SubmitFeedback, ResetWeights) through their ROS services. ROS glue (roscpp); the protocol itself is
+// SubmitFeedback, ResetWeights) through their ROS services (coactive_ros's RosServices). ROS glue; the protocol is
 // protocolSession() of the ROS-free harness, so both modes give the same numbers when the services agree with the
 // libraries.
 // Thread safety: a ServiceRanker and the functions here use their own service clients; use one per thread.
@@ -11,26 +11,20 @@
 #include <string>
 #include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
 #include "coactive_learner/ranker.h"
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
-#include "coactive_planner/trajectory.h"
+#include "coactive_ros/service_client.h"
 #include "coactive_sim/candidate_cache.h"
 #include "coactive_sim/evaluation.h"
 
 namespace coactive {
 namespace sim {
 
-/// Where the nodes' services live (their private namespaces).
-struct ServiceNames {
-  std::string planner = "/coactive_planner";
-  std::string learner = "/coactive_learner";
-  double wait_seconds = 30.0;  ///< how long to wait for a service to appear
-};
-
-/// Samples `spec.count` trajectories for `scene` with seed `spec.seed` through planner_node. The status names the
-/// service and its status when the call or the node fails.
-Result<std::vector<Trajectory>> sampleThroughPlanner(ros::NodeHandle& nh, const ServiceNames& names, const Scene& scene,
+/// Samples `spec.count` trajectories for `scene` with seed `spec.seed` through planner_node (all of them, or an
+/// error naming the service).
+Result<std::vector<Trajectory>> sampleThroughPlanner(RosServices& services, const Scene& scene,
                                                      const CandidateSpec& spec);
 
 /// A Ranker whose scores are learner_node's for one profile and whose updates are the node's feedback service.
@@ -54,8 +48,7 @@ class ServiceRanker : public Ranker {
   std::uint64_t weightVersion() const { return version_; }
 
  private:
-  ros::NodeHandle nh_;
-  ServiceNames names_;
+  mutable RosServices services_;
   std::string profile_;
   mutable std::vector<std::uint32_t> last_order_;
   mutable std::uint64_t version_ = 0;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "coactive_planner/status.h"
+#include "coactive_core/status.h"
 #include "coactive_sim/evaluation.h"
 
 namespace coactive {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "coactive_planner/scene.h"
-#include "coactive_planner/status.h"
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
 
 namespace coactive {
 namespace sim {

@@ -1,0 +1,71 @@
+#pragma once
+// The planner's and the learner's services as the rest of the stack sees them, ROS-free: the request and result
+// types and one small interface. coactive_ros's RosServices implements it with ROS service clients; tests implement
+// it with fakes; the marker session, the demo person, the simulated robot and the online evaluation call it.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
+
+namespace coactive {
+
+/// The kinds of feedback a person gives; the values are coactive_msgs/SubmitFeedback's RERANK, ZERO_G, INTERACTIVE.
+enum class FeedbackType : std::uint8_t { kRerank = 0, kZeroG = 1, kInteractive = 2 };
+/// "RERANK", "ZERO_G" or "INTERACTIVE".
+const char* feedbackTypeName(FeedbackType type);
+/// The type of a SubmitFeedback type code; nullopt for any other value.
+std::optional<FeedbackType> feedbackTypeFromCode(std::uint8_t code);
+
+/// A SampleTrajectories request.
+struct SamplingSettings {
+  std::uint32_t count = 60;  ///< candidates per task
+  std::uint32_t seed = 1;
+  double time_budget = 0.0;         ///< s; 0 lets the planner choose
+  std::uint32_t num_waypoints = 0;  ///< 0 lets the planner choose (30)
+  /// Accept a PLANNING_FAILED answer that still carries trajectories (fewer than asked); else it is an error.
+  bool accept_partial = true;
+};
+
+/// A RankTrajectories answer.
+struct TrajectoryRanking {
+  std::vector<std::size_t> order;  ///< indices into the candidate set, best first
+  std::vector<double> scores;      ///< per candidate, candidate order
+  std::uint64_t weight_version = 0;
+};
+
+/// The new configuration of a corrected waypoint: from IK of a tool pose or given directly (CorrectWaypoint's
+/// TOOL_POSE and JOINT_POSITIONS modes).
+struct WaypointTarget {
+  enum class Mode { kToolPose, kJointPositions };
+  Mode mode = Mode::kToolPose;
+  Eigen::Isometry3d tool_pose = Eigen::Isometry3d::Identity();  ///< tip link pose in the scene frame
+  Eigen::VectorXd joint_positions;                              ///< chain order
+
+  static WaypointTarget toolPose(const Eigen::Isometry3d& pose);
+  static WaypointTarget jointPositions(const Eigen::VectorXd& positions);
+};
+
+/// The planner and learner calls (SPEC 3.1). Implementations report every failure in the Result; none throws.
+class CoactiveServices {
+ public:
+  virtual ~CoactiveServices() = default;
+  virtual Result<std::vector<Trajectory>> sampleTrajectories(const Scene& scene, const SamplingSettings& settings) = 0;
+  virtual Result<TrajectoryRanking> rankTrajectories(const std::string& profile, const Scene& scene,
+                                                     const std::vector<Trajectory>& candidates) = 0;
+  /// Returns the profile's weight version after the update.
+  virtual Result<std::uint64_t> submitFeedback(const std::string& profile, const Scene& scene, const Trajectory& shown,
+                                               const Trajectory& better, FeedbackType type) = 0;
+  /// CorrectWaypoint: `trajectory` with waypoint `waypoint` moved to `target`, validated; the same waypoint count.
+  virtual Result<Trajectory> correctWaypoint(const Scene& scene, const Trajectory& trajectory, std::size_t waypoint,
+                                             const WaypointTarget& target) = 0;
+  /// ResetWeights; returns the new version (kUnknownProfile for a profile that never learned).
+  virtual Result<std::uint64_t> resetWeights(const std::string& profile) = 0;
+};
+
+}  // namespace coactive

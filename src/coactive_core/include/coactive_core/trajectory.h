@@ -1,0 +1,36 @@
+#pragma once
+// An annotated candidate trajectory: timed joint path plus the forward-kinematics quantities per waypoint.
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace coactive {
+
+struct Waypoint {
+  double time = 0.0;                                         ///< seconds from start
+  Eigen::VectorXd positions;                                 ///< joint positions, chain order
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();    ///< tip link pose in the scene frame
+  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();  ///< held object's centre in the scene frame
+  Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();
+  Eigen::Vector3d elbow = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wrist = Eigen::Vector3d::Zero();
+};
+
+struct Trajectory {
+  std::string id;
+  std::string scene_id;
+  std::string generator;
+  std::vector<std::string> joint_names;
+  std::vector<Waypoint> waypoints;
+
+  std::size_t size() const { return waypoints.size(); }
+  double duration() const { return waypoints.empty() ? 0.0 : waypoints.back().time; }
+};
+
+/// Joint-space path length (sum of Euclidean joint steps).
+double jointPathLength(const Trajectory& trajectory);
+/// Cartesian path length of the held object's centre.
+double objectPathLength(const Trajectory& trajectory);
+
+}  // namespace coactive

@@ -1,0 +1,98 @@
+#pragma once
+// The simulated person of the demo: looks at what the marker server shows (the ranked candidates) and decides what
+// to do, with the judgement of coactive_sim's simulated expert (a user profile's hidden s*, perceived with noise):
+// accept the top (satisfied), prefer a lower shown path (click-one-to-replace-top over ranks 2 and 3), or correct
+// the top's worst waypoint (coactive_sim's CorrectionSimulator through the planner). The ROS node (demo_user_node)
+// turns decisions into InteractiveMarkerFeedback and wrist wrenches. ROS-free; seeded.
+// Threading: not thread-safe; one owner thread.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "coactive_core/scene.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
+#include "coactive_sim/correction.h"
+#include "coactive_sim/expert.h"
+#include "coactive_sim/feedback.h"
+
+namespace coactive {
+namespace demo {
+
+struct DemoUserSettings {
+  std::string profile = sim::kExpertProfile;  ///< coactive_sim user profile whose s* judges
+  double judgement_noise = 0.05;              ///< sd of the perceived s* (coactive_sim FeedbackSettings)
+  int max_feedbacks_per_task = 8;             ///< then the person gives up and moves on
+  int shown_paths = 3;                        ///< ranks the person can see (path_rank_1 .. 3)
+  std::uint32_t seed = 1;
+};
+
+/// How good the shown ranking is by the person's true (noise-free) s*.
+struct RankingQuality {
+  int top_label = 0;        ///< Likert 1..5 of the top trajectory
+  double top_score = 0.0;   ///< s* of the top trajectory
+  double best_score = 0.0;  ///< s* of the best candidate
+  double ndcg_at_1 = 0.0;   ///< over the whole candidate set, labels from s*
+  double ndcg_at_3 = 0.0;
+};
+
+struct Decision {
+  enum class Kind { kSatisfied, kPrefer, kCorrect, kGiveUp };
+  Kind kind = Kind::kGiveUp;
+  int rank = 0;              ///< kPrefer: the shown rank (2 or 3) that is better than the top
+  std::size_t waypoint = 0;  ///< kCorrect: the waypoint the person moves
+  Trajectory corrected;      ///< kCorrect: the planner-validated trajectory the person aims for
+  std::string reason;        ///< a short human-readable explanation
+};
+const char* decisionName(Decision::Kind kind);
+
+class DemoUser {
+ public:
+  /// Fails (kInvalidArgument) for an unknown profile. `limits` lets s* judge joint limits (may be empty).
+  static Result<DemoUser> create(const DemoUserSettings& settings, sim::JointLimitTable limits);
+
+  /// True labels and nDCG of `ranked` (candidates in rank order). Requires a non-empty list.
+  RankingQuality judge(const Scene& scene, const std::vector<Trajectory>& ranked) const;
+
+  /// What the person does next on this task after `feedbacks` feedbacks: satisfied (perceived top at or above the
+  /// profile's satisfied score), prefer the first shown lower rank that looks better, or else a waypoint correction
+  /// through `corrector` (the planner) that moves the wrist visibly (up to kCorrectionAttempts rounds); give up
+  /// when nothing better is found or after max_feedbacks_per_task.
+  Decision decide(const Scene& scene, const std::vector<Trajectory>& ranked, int feedbacks,
+                  const sim::WaypointCorrector& corrector);
+
+  const DemoUserSettings& settings() const { return settings_; }
+  const sim::SimulatedExpert& expert() const { return expert_; }
+
+ private:
+  DemoUser(const DemoUserSettings& settings, sim::SimulatedExpert expert);
+
+  DemoUserSettings settings_;
+  sim::SimulatedExpert expert_;
+  sim::RerankSimulator rerank_;
+  sim::CorrectionSimulator correction_;
+  std::mt19937 rng_;
+};
+
+/// A correction a person can show moves the wrist (tool) at least this far at the corrected waypoint.
+constexpr double kVisibleTranslation = 0.01;  ///< m
+constexpr double kVisibleRotation = 0.05;     ///< rad
+/// Rounds of the correction simulator before the person concludes no visible correction is better.
+constexpr int kCorrectionAttempts = 3;
+/// True when `to` differs from `from` by kVisibleTranslation or kVisibleRotation.
+bool visiblyMoved(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to);
+
+/// Index of the waypoint in `candidates` (e.g. the shown 6-DoF markers) nearest to `waypoint`; `waypoint` itself
+/// when `candidates` is empty.
+std::size_t nearestWaypoint(const std::vector<std::size_t>& candidates, std::size_t waypoint);
+
+/// The wrench a person applies to pull the wrist towards `target`: a spring (force_gain N/m, torque_gain N m/rad)
+/// capped at max_force / max_torque. Base frame. Returns force (head) and torque (tail).
+Eigen::Matrix<double, 6, 1> guidingWrench(const Eigen::Isometry3d& wrist, const Eigen::Isometry3d& target,
+                                          double force_gain, double torque_gain, double max_force, double max_torque);
+
+}  // namespace demo
+}  // namespace coactive

@@ -1,0 +1,100 @@
+#pragma once
+// The demo's simulated person on the real interfaces: reads ~display_state of the marker server (what a person sees
+// in Rviz), decides with DemoUser, and acts exactly as a person would: InteractiveMarkerFeedback on the server's
+// feedback topic as Rviz publishes it (MENU_SELECT on a path or the task menu; MOUSE_DOWN, POSE_UPDATEs, MOUSE_UP on
+// a waypoint marker), and on the simulated Baxter the grasp topic plus a guiding wrench at the wrist. It walks
+// through every task until satisfied (or out of patience), writes progress.csv and summary.md, then returns.
+//
+// Threading: run() executes the script on the calling thread; an AsyncSpinner(1) started by run() delivers the
+// subscriptions, whose callbacks only store the latest message under a mutex.
+
+#include <coactive_msgs/DisplayState.h>
+#include <coactive_msgs/ExecutionState.h>
+#include <ros/ros.h>
+#include <visualization_msgs/InteractiveMarkerFeedback.h>
+
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coactive_demo/demo_user.h"
+#include "coactive_ros/service_client.h"
+
+namespace coactive {
+namespace demo {
+
+struct DemoUserRosSettings {
+  DemoUserSettings user;
+  enum class Correction { kZeroG, kInteractive } correction = Correction::kZeroG;
+  std::string robot_namespace = "baxter_sim";  ///< zero-G: the simulated robot
+  std::string results_dir;                     ///< progress.csv, summary.md, stills; empty: write nothing
+  std::string screenshot_command;              ///< shell command with {file}; empty: no stills
+  double step_timeout = 60.0;                  ///< s to wait for the interface to react to one action
+  std::string title = "coactive demo";         ///< heading of summary.md
+};
+
+/// Reads the private parameters (profile, seed, max_feedbacks, correction: zero_g | interactive, robot_namespace,
+/// results_dir, screenshot_command, step_timeout, title, base_link/tip_link for the joint-limit table).
+Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& private_nh);
+
+/// The arm's joint limits for s* (robot_description with ~base_link / ~tip_link); empty, with a warning, when they
+/// are not given or do not load.
+sim::JointLimitTable jointLimitsFromParams(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
+
+class DemoUserRos {
+ public:
+  DemoUserRos(ros::NodeHandle nh, DemoUserRosSettings settings, DemoUser user);
+  /// Runs every task; OK when all tasks were worked through and the outputs were written.
+  Status run();
+
+ private:
+  struct Step {
+    std::uint32_t task = 0;
+    std::string task_id;
+    int feedbacks = 0;
+    std::string action;
+    RankingQuality quality;
+    std::uint64_t weight_version = 0;
+    double seconds = 0.0;
+  };
+  struct TaskSummary {
+    std::string task_id;
+    int rerank = 0, zero_g = 0, interactive = 0, failed = 0;
+    bool satisfied = false;
+    RankingQuality first, last;
+    std::string end_reason;
+  };
+
+  void onDisplayState(const coactive_msgs::DisplayStateConstPtr& msg);
+  void onRobotState(const coactive_msgs::ExecutionStateConstPtr& msg);
+  coactive_msgs::DisplayStateConstPtr display() const;
+  coactive_msgs::ExecutionStateConstPtr robot() const;
+  /// Polls until `done` holds for the latest display (and robot) state or the step timeout passes.
+  bool waitFor(const std::function<bool()>& done, double timeout);
+
+  void sendMenu(const std::string& marker, std::uint32_t entry);
+  void sendPose(const std::string& marker, std::uint8_t event, const geometry_msgs::Pose& pose);
+  Status prefer(int rank);
+  Status nextTask();
+  Status correctInteractive(const Decision& decision);
+  Status correctZeroG(const Decision& decision);
+  void screenshot(const std::string& name);
+  Status writeOutputs(const std::vector<TaskSummary>& tasks, double seconds);
+
+  ros::NodeHandle nh_;
+  DemoUserRosSettings settings_;
+  DemoUser user_;
+  RosServices services_;  ///< the planner's correct_waypoint (a zero-G push's target, seen before pushing)
+  ros::Subscriber display_sub_, robot_sub_;
+  ros::Publisher feedback_pub_, grasp_pub_, wrench_pub_;
+  mutable std::mutex mutex_;
+  coactive_msgs::DisplayStateConstPtr display_;
+  coactive_msgs::ExecutionStateConstPtr robot_;
+  std::vector<Step> steps_;
+  std::vector<std::string> stills_;
+  ros::WallTime start_;
+};
+
+}  // namespace demo
+}  // namespace coactive

@@ -1,0 +1,158 @@
+#include "coactive_demo/demo_user.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "coactive_learner/metrics.h"
+
+namespace coactive {
+namespace demo {
+namespace {
+
+sim::FeedbackSettings rerankSettings(const DemoUserSettings& s, const sim::UserProfile& profile) {
+  sim::FeedbackSettings f;
+  f.judgement_noise = s.judgement_noise;
+  f.max_scan = std::max(1, s.shown_paths - 1);
+  f.stop_when_satisfied = true;
+  f.satisfied_score = profile.satisfied_score;
+  return f;
+}
+
+sim::CorrectionSettings correctionSettings(const DemoUserSettings& s) {
+  sim::CorrectionSettings c;
+  c.judgement_noise = s.judgement_noise;
+  return c;
+}
+
+}  // namespace
+
+bool visiblyMoved(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
+  return (from.translation() - to.translation()).norm() >= kVisibleTranslation ||
+         Eigen::AngleAxisd(to.rotation() * from.rotation().transpose()).angle() >= kVisibleRotation;
+}
+
+const char* decisionName(Decision::Kind kind) {
+  switch (kind) {
+    case Decision::Kind::kSatisfied:
+      return "satisfied";
+    case Decision::Kind::kPrefer:
+      return "prefer";
+    case Decision::Kind::kCorrect:
+      return "correct";
+    case Decision::Kind::kGiveUp:
+      return "give_up";
+  }
+  return "?";
+}
+
+Result<DemoUser> DemoUser::create(const DemoUserSettings& settings, sim::JointLimitTable limits) {
+  Result<sim::UserProfile> profile = sim::userProfileByName(settings.profile);
+  if (!profile.ok()) return profile.status();
+  if (settings.max_feedbacks_per_task < 1 || settings.shown_paths < 2 || !(settings.judgement_noise >= 0.0)) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "demo user settings: max_feedbacks_per_task >= 1, shown_paths >= 2, judgement_noise >= 0");
+  }
+  return DemoUser(settings, sim::SimulatedExpert(profile.value(), std::move(limits)));
+}
+
+DemoUser::DemoUser(const DemoUserSettings& settings, sim::SimulatedExpert expert)
+    : settings_(settings),
+      expert_(std::move(expert)),
+      rerank_(sim::RerankStrategy::kClickOneToReplaceTop, rerankSettings(settings, expert_.profile())),
+      correction_(expert_, correctionSettings(settings)),
+      rng_(settings.seed) {}
+
+RankingQuality DemoUser::judge(const Scene& scene, const std::vector<Trajectory>& ranked) const {
+  std::vector<double> labels;
+  std::vector<std::uint32_t> order;
+  RankingQuality quality;
+  quality.best_score = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < ranked.size(); ++i) {
+    const double s = expert_.score(scene, ranked[i]);
+    labels.push_back(sim::likertLabel(s));
+    order.push_back(static_cast<std::uint32_t>(i));
+    quality.best_score = std::max(quality.best_score, s);
+    if (i == 0) quality.top_score = s;
+  }
+  quality.top_label = static_cast<int>(labels.front());
+  quality.ndcg_at_1 = ndcgAtK(order, labels, 1);
+  quality.ndcg_at_3 = ndcgAtK(order, labels, 3);
+  return quality;
+}
+
+Decision DemoUser::decide(const Scene& scene, const std::vector<Trajectory>& ranked, int feedbacks,
+                          const sim::WaypointCorrector& corrector) {
+  Decision decision;
+  if (ranked.empty()) {
+    decision.reason = "nothing is shown";
+    return decision;
+  }
+  const std::size_t shown = std::min<std::size_t>(static_cast<std::size_t>(settings_.shown_paths), ranked.size());
+  std::vector<double> scores;
+  std::vector<int> order;
+  for (std::size_t i = 0; i < shown; ++i) {
+    scores.push_back(expert_.score(scene, ranked[i]));
+    order.push_back(static_cast<int>(i));
+  }
+  const sim::FeedbackResponse response = rerank_.respond(scores, order, rng_);
+  if (response.outcome == sim::FeedbackResponse::Outcome::kSatisfied) {
+    decision.kind = Decision::Kind::kSatisfied;
+    decision.reason = "the top trajectory looks good enough";
+    return decision;
+  }
+  if (feedbacks >= settings_.max_feedbacks_per_task) {
+    decision.reason = "no satisfying trajectory after " + std::to_string(feedbacks) + " feedbacks";
+    return decision;
+  }
+  if (response.outcome == sim::FeedbackResponse::Outcome::kBetter) {
+    decision.kind = Decision::Kind::kPrefer;
+    decision.rank = response.better + 1;
+    decision.reason = "rank " + std::to_string(decision.rank) + " looks better than the top";
+    return decision;
+  }
+  int targets = 0, failures = 0;
+  for (int attempt = 0; attempt < kCorrectionAttempts; ++attempt) {
+    const sim::CorrectionResponse correction = correction_.respond(scene, ranked.front(), corrector, rng_);
+    targets += correction.targets;
+    failures += correction.corrector_failures;
+    if (correction.outcome != sim::FeedbackResponse::Outcome::kBetter || correction.waypoint <= 0) break;
+    const std::size_t j = static_cast<std::size_t>(correction.waypoint);
+    if (j >= correction.corrected.size() || j >= ranked.front().size()) break;
+    // A person can only show a correction that moves the wrist visibly; a "better" look at an unchanged pose is
+    // judgement noise, so they look again.
+    if (!visiblyMoved(ranked.front().waypoints[j].tool, correction.corrected.waypoints[j].tool)) continue;
+    decision.kind = Decision::Kind::kCorrect;
+    decision.waypoint = j;
+    decision.corrected = correction.corrected;
+    decision.reason = "waypoint " + std::to_string(j) + " of the top should move";
+    return decision;
+  }
+  decision.reason = "no shown path and no waypoint correction looks better (" + std::to_string(targets) +
+                    " targets tried, " + std::to_string(failures) + " unreachable)";
+  return decision;
+}
+
+std::size_t nearestWaypoint(const std::vector<std::size_t>& candidates, std::size_t waypoint) {
+  if (candidates.empty()) return waypoint;
+  return *std::min_element(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
+    const auto da = a > waypoint ? a - waypoint : waypoint - a;
+    const auto db = b > waypoint ? b - waypoint : waypoint - b;
+    return da < db;
+  });
+}
+
+Eigen::Matrix<double, 6, 1> guidingWrench(const Eigen::Isometry3d& wrist, const Eigen::Isometry3d& target,
+                                          double force_gain, double torque_gain, double max_force, double max_torque) {
+  Eigen::Vector3d force = force_gain * (target.translation() - wrist.translation());
+  const Eigen::AngleAxisd turn(target.rotation() * wrist.rotation().transpose());
+  Eigen::Vector3d torque = torque_gain * turn.angle() * turn.axis();
+  if (force.norm() > max_force) force *= max_force / force.norm();
+  if (torque.norm() > max_torque) torque *= max_torque / torque.norm();
+  Eigen::Matrix<double, 6, 1> wrench;
+  wrench << force, torque;
+  return wrench;
+}
+
+}  // namespace demo
+}  // namespace coactive

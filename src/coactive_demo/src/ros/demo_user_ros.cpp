@@ -1,0 +1,469 @@
+#include "coactive_demo/demo_user_ros.h"
+
+#include <geometry_msgs/WrenchStamped.h>
+#include <std_msgs/Bool.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "coactive_markers/display.h"
+#include "coactive_planner/robot_model.h"
+#include "coactive_ros/conversions.h"
+#include "coactive_ros/names.h"
+#include "coactive_ros/ros_params.h"
+
+namespace coactive {
+namespace demo {
+namespace {
+
+// The marker protocol of coactive_markers (display.h): marker names and menu entries, as Rviz sends them.
+using markers::kCorrectedPathMarker;
+using markers::kExecuteEntry;
+using markers::kNextTaskEntry;
+using markers::kPreferEntry;
+using markers::kSubmitCorrectionEntry;
+using markers::kTaskMenuMarker;
+using markers::pathMarkerName;
+using markers::waypointMarkerName;
+
+constexpr char kLogger[] = "demo_user";
+using visualization_msgs::InteractiveMarkerFeedback;
+using State = coactive_msgs::ExecutionState;
+
+std::string fixed(double value, int digits) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value;
+  return out.str();
+}
+
+std::vector<Trajectory> rankedFrom(const coactive_msgs::DisplayState& display, Status* status) {
+  std::vector<Trajectory> ranked;
+  for (std::size_t i = 0; i < display.ranked.size(); ++i) {
+    Result<Trajectory> t = conversions::trajectoryFromMsg(display.ranked[i]);
+    if (!t.ok()) {
+      *status = Status::error(t.status().code, "display ranked[" + std::to_string(i) + "]: " + t.status().message);
+      return {};
+    }
+    ranked.push_back(std::move(t).value());
+  }
+  *status = ranked.empty() ? Status::error(StatusCode::kInvalidArgument, "the display shows no trajectories")
+                           : Status::success();
+  return ranked;
+}
+
+}  // namespace
+
+Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& nh) {
+  DemoUserRosSettings s;
+  int seed = static_cast<int>(s.user.seed);
+  std::string correction = "zero_g";
+  for (const Status& status : {
+           ros_params::readString(nh, "profile", &s.user.profile),
+           ros_params::readInt(nh, "seed", 0, 1 << 30, &seed),
+           ros_params::readInt(nh, "max_feedbacks", 1, 100, &s.user.max_feedbacks_per_task),
+           ros_params::readDouble(nh, "judgement_noise", 0.0, 10.0, &s.user.judgement_noise),
+           ros_params::readString(nh, "correction", &correction),
+           ros_params::readString(nh, "robot_namespace", &s.robot_namespace),
+           ros_params::readString(nh, "results_dir", &s.results_dir),
+           ros_params::readString(nh, "screenshot_command", &s.screenshot_command),
+           ros_params::readDouble(nh, "step_timeout", 1.0, 3600.0, &s.step_timeout),
+           ros_params::readString(nh, "title", &s.title),
+       }) {
+    if (!status.ok()) return status;
+  }
+  s.user.seed = static_cast<std::uint32_t>(seed);
+  if (correction == "zero_g") {
+    s.correction = DemoUserRosSettings::Correction::kZeroG;
+  } else if (correction == "interactive") {
+    s.correction = DemoUserRosSettings::Correction::kInteractive;
+  } else {
+    return ros_params::badParam(nh, "correction", "'" + correction + "' is not zero_g or interactive");
+  }
+  if (s.correction == DemoUserRosSettings::Correction::kZeroG && s.robot_namespace.empty()) {
+    return ros_params::badParam(nh, "robot_namespace", "zero_g corrections need the robot's namespace");
+  }
+  return s;
+}
+
+sim::JointLimitTable jointLimitsFromParams(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh) {
+  std::string urdf, base, tip;
+  if (!nh.getParam("robot_description", urdf) || !private_nh.getParam("base_link", base) ||
+      !private_nh.getParam("tip_link", tip)) {
+    ROS_WARN_NAMED(kLogger, "no robot_description / ~base_link / ~tip_link: s* ignores joint limits");
+    return {};
+  }
+  Result<RobotModel> model = RobotModel::fromUrdf(urdf, base, tip);
+  if (!model.ok()) {
+    ROS_WARN_NAMED(kLogger, "robot model: %s; s* ignores joint limits", model.status().toString().c_str());
+    return {};
+  }
+  return sim::jointLimitTable(model.value());
+}
+
+DemoUserRos::DemoUserRos(ros::NodeHandle nh, DemoUserRosSettings settings, DemoUser user)
+    : nh_(nh), settings_(std::move(settings)), user_(std::move(user)), services_(nh) {
+  const std::string server = marker_names::kNodeName;
+  display_sub_ = nh_.subscribe(server + "/" + marker_names::kDisplayStateTopic, 5, &DemoUserRos::onDisplayState, this);
+  feedback_pub_ = nh_.advertise<InteractiveMarkerFeedback>(
+      std::string(marker_names::kServerTopicNamespace) + marker_names::kFeedbackTopicSuffix, 100);
+  if (settings_.correction == DemoUserRosSettings::Correction::kZeroG) {
+    const std::string& ns = settings_.robot_namespace;
+    robot_sub_ = nh_.subscribe(ns + "/" + robot_names::kStateTopic, 50, &DemoUserRos::onRobotState, this);
+    grasp_pub_ = nh_.advertise<std_msgs::Bool>(ns + "/grasp", 10);
+    wrench_pub_ = nh_.advertise<geometry_msgs::WrenchStamped>(ns + "/wrist_wrench", 10);
+  }
+}
+
+void DemoUserRos::onDisplayState(const coactive_msgs::DisplayStateConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  display_ = msg;
+}
+
+void DemoUserRos::onRobotState(const coactive_msgs::ExecutionStateConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  robot_ = msg;
+}
+
+coactive_msgs::DisplayStateConstPtr DemoUserRos::display() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return display_;
+}
+
+coactive_msgs::ExecutionStateConstPtr DemoUserRos::robot() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return robot_;
+}
+
+bool DemoUserRos::waitFor(const std::function<bool()>& done, double timeout) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    if (done()) return true;
+    ros::WallDuration(0.02).sleep();
+  }
+  return done();
+}
+
+void DemoUserRos::sendMenu(const std::string& marker, std::uint32_t entry) {
+  InteractiveMarkerFeedback f;
+  const auto d = display();
+  f.header.frame_id = d ? d->scene.frame_id : "";
+  f.client_id = ros::this_node::getName() + "/InteractiveMarkers";
+  f.marker_name = marker;
+  f.control_name = "menu";
+  f.event_type = InteractiveMarkerFeedback::MENU_SELECT;
+  f.menu_entry_id = entry;
+  f.pose.orientation.w = 1.0;
+  feedback_pub_.publish(f);
+}
+
+void DemoUserRos::sendPose(const std::string& marker, std::uint8_t event, const geometry_msgs::Pose& pose) {
+  InteractiveMarkerFeedback f;
+  const auto d = display();
+  f.header.frame_id = d ? d->scene.frame_id : "";
+  f.client_id = ros::this_node::getName() + "/InteractiveMarkers";
+  f.marker_name = marker;
+  f.control_name = "drag";
+  f.event_type = event;
+  f.pose = pose;
+  feedback_pub_.publish(f);
+}
+
+Status DemoUserRos::prefer(int rank) {
+  const auto before = display();
+  sendMenu(pathMarkerName(rank), kPreferEntry);
+  const bool reacted = waitFor(
+      [&] {
+        const auto d = display();
+        return d->feedback_messages > before->feedback_messages;
+      },
+      settings_.step_timeout);
+  if (!reacted) return Status::error(StatusCode::kInternalError, "the marker server did not react to the click");
+  const auto after = display();
+  if (after->feedback_count <= before->feedback_count) return conversions::fromMsg(after->last_status);
+  return Status::success("re-rank feedback on rank " + std::to_string(rank));
+}
+
+Status DemoUserRos::nextTask() {
+  const auto before = display();
+  sendMenu(kTaskMenuMarker, kNextTaskEntry);
+  const bool moved = waitFor([&] { return display()->task_index != before->task_index; }, settings_.step_timeout);
+  return moved ? Status::success() : Status::error(StatusCode::kInternalError, "the next task did not load");
+}
+
+Status DemoUserRos::correctInteractive(const Decision& decision) {
+  const auto before = display();
+  std::vector<std::size_t> shown(before->waypoint_indices.begin(), before->waypoint_indices.end());
+  const std::size_t j = nearestWaypoint(shown, decision.waypoint);
+  if (j >= decision.corrected.size()) return Status::error(StatusCode::kIndexOutOfRange, "no waypoint marker");
+  const std::string marker = waypointMarkerName(j);
+  const geometry_msgs::Pose from = before->top.front().object_poses.at(j);
+  const Eigen::Isometry3d a = conversions::fromMsg(from);
+  const Eigen::Isometry3d b = decision.corrected.waypoints[j].object;
+  sendPose(marker, InteractiveMarkerFeedback::MOUSE_DOWN, from);
+  for (int k = 1; k <= 10; ++k) {  // a drag, as Rviz reports it while the mouse moves
+    const double s = k / 10.0;
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.linear() = Eigen::Quaterniond(a.rotation()).slerp(s, Eigen::Quaterniond(b.rotation())).toRotationMatrix();
+    p.translation() = (1.0 - s) * a.translation() + s * b.translation();
+    sendPose(marker, InteractiveMarkerFeedback::POSE_UPDATE, conversions::toMsg(p));
+    ros::WallDuration(0.03).sleep();
+  }
+  sendPose(marker, InteractiveMarkerFeedback::MOUSE_UP, conversions::toMsg(b));
+  if (!waitFor([&] { return display()->revision != before->revision || display()->last_status.code != 0; },
+               settings_.step_timeout) ||
+      !display()->correction_pending) {
+    return Status::error(StatusCode::kInternalError,
+                         "the drag of " + marker + " gave no correction: " + display()->last_status.message);
+  }
+  const auto corrected = display();
+  sendMenu(kCorrectedPathMarker, kSubmitCorrectionEntry);
+  waitFor([&] { return display()->feedback_messages > corrected->feedback_messages; }, settings_.step_timeout);
+  if (display()->feedback_count <= before->feedback_count) return conversions::fromMsg(display()->last_status);
+  return Status::success("interactive correction of waypoint " + std::to_string(j));
+}
+
+Status DemoUserRos::correctZeroG(const Decision& decision) {
+  const auto before = display();
+  const std::size_t j = decision.waypoint;
+  const Eigen::Isometry3d target = decision.corrected.waypoints[j].tool;
+  // Play the top on the robot and take the wrist as it passes waypoint j.
+  bool grasped = false;
+  for (int attempt = 0; attempt < 2 && !grasped; ++attempt) {
+    const auto d = display();
+    sendMenu(pathMarkerName(1), kExecuteEntry);
+    if (!waitFor([&] { return display()->robot_execution_id != d->robot_execution_id; }, settings_.step_timeout)) {
+      return Status::error(StatusCode::kInternalError, "the robot did not start the top trajectory");
+    }
+    const std::uint32_t id = display()->robot_execution_id;
+    waitFor(
+        [&] {
+          const auto r = robot();
+          return r && r->execution_id == id &&
+                 (r->next_waypoint > j || r->state == State::FINISHED || r->state == State::ABORTED);
+        },
+        settings_.step_timeout);
+    const auto r = robot();
+    if (!r || r->execution_id != id || r->state != State::EXECUTING) continue;
+    std_msgs::Bool hold;
+    hold.data = true;
+    grasp_pub_.publish(hold);
+    grasped = waitFor([&] { return robot()->state == State::HELD; }, settings_.step_timeout);
+  }
+  if (!grasped)
+    return Status::error(StatusCode::kInternalError, "could not take the wrist near waypoint " + std::to_string(j));
+  // Guide the wrist towards the better pose like a person pushing the cuff, for at most a few seconds.
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(6.0);
+  ros::WallRate rate(50.0);
+  while (ros::ok() && ros::WallTime::now() < until) {
+    const Eigen::Isometry3d wrist = conversions::fromMsg(robot()->tool_pose);
+    if ((wrist.translation() - target.translation()).norm() < 0.01 &&
+        Eigen::AngleAxisd(target.rotation() * wrist.rotation().transpose()).angle() < 0.05) {
+      break;
+    }
+    const auto w = guidingWrench(wrist, target, 150.0, 4.0, 15.0, 2.0);
+    geometry_msgs::WrenchStamped wrench;
+    wrench.header.stamp = ros::Time::now();
+    wrench.header.frame_id = before->scene.frame_id;
+    wrench.wrench.force.x = w[0];
+    wrench.wrench.force.y = w[1];
+    wrench.wrench.force.z = w[2];
+    wrench.wrench.torque.x = w[3];
+    wrench.wrench.torque.y = w[4];
+    wrench.wrench.torque.z = w[5];
+    wrench_pub_.publish(wrench);
+    rate.sleep();
+  }
+  const std::uint32_t corrections = robot()->corrections;
+  std_msgs::Bool release;
+  release.data = false;
+  grasp_pub_.publish(release);
+  waitFor([&] { return robot()->state != State::HELD && robot()->state != State::VALIDATING; }, settings_.step_timeout);
+  if (robot()->corrections <= corrections) {
+    return Status::error(StatusCode::kInternalError,
+                         "the robot did not accept the zero-G correction: " + robot()->last_status.message);
+  }
+  if (!waitFor([&] { return display()->feedback_count > before->feedback_count; }, settings_.step_timeout)) {
+    return Status::error(StatusCode::kInternalError,
+                         "the marker server did not take up the zero-G correction: " + robot()->last_status.message);
+  }
+  return Status::success("zero-G correction near waypoint " + std::to_string(j));
+}
+
+void DemoUserRos::screenshot(const std::string& name) {
+  if (settings_.screenshot_command.empty() || settings_.results_dir.empty()) return;
+  std::error_code error;
+  std::filesystem::create_directories(settings_.results_dir, error);
+  ros::WallDuration(1.5).sleep();  // let Rviz draw the new state
+  const std::string file = settings_.results_dir + "/" + name;
+  std::string command = settings_.screenshot_command;
+  const std::size_t at = command.find("{file}");
+  if (at == std::string::npos) return;
+  command.replace(at, 6, "'" + file + "'");
+  if (std::system(command.c_str()) == 0) {
+    stills_.push_back(name);
+  } else {
+    ROS_WARN_NAMED(kLogger, "screenshot command failed: %s", command.c_str());
+  }
+}
+
+Status DemoUserRos::run() {
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  start_ = ros::WallTime::now();
+  if (!waitFor([&] { return display() && !display()->ranked.empty(); }, settings_.step_timeout)) {
+    return Status::error(StatusCode::kInternalError, "no display state from the marker server");
+  }
+  if (settings_.correction == DemoUserRosSettings::Correction::kZeroG &&
+      !waitFor([&] { return robot() != nullptr; }, settings_.step_timeout)) {
+    return Status::error(StatusCode::kInternalError, "no state from the robot " + settings_.robot_namespace);
+  }
+  ros::WallDuration(0.5).sleep();  // let the marker server's feedback subscriber connect to us
+
+  std::vector<TaskSummary> tasks;
+  int failures_in_a_row = 0;
+  while (ros::ok()) {
+    const auto d = display();
+    Result<Scene> scene = conversions::sceneFromMsg(d->scene);
+    if (!scene.ok()) return scene.status();
+    Status ranked_status;
+    const std::vector<Trajectory> ranked = rankedFrom(*d, &ranked_status);
+    if (!ranked_status.ok()) return ranked_status;
+    if (tasks.empty() || tasks.back().task_id != scene->id) {
+      if (!tasks.empty()) failures_in_a_row = 0;
+      TaskSummary task;
+      task.task_id = scene->id;
+      task.first = user_.judge(scene.value(), ranked);
+      tasks.push_back(task);
+      std::printf("task %u/%u %s: %u candidates, top label %d, nDCG@1 %.2f nDCG@3 %.2f\n", d->task_index + 1,
+                  d->task_count, scene->id.c_str(), d->num_candidates, task.first.top_label, task.first.ndcg_at_1,
+                  task.first.ndcg_at_3);
+      std::fflush(stdout);
+      screenshot("task" + std::to_string(d->task_index + 1) + "_before.png");
+    }
+    TaskSummary& task = tasks.back();
+    task.last = user_.judge(scene.value(), ranked);
+    const int feedbacks = static_cast<int>(d->feedback_count);
+    const sim::WaypointCorrector corrector = [&](const Trajectory& t, int index, const Eigen::Isometry3d& pose) {
+      return services_.correctWaypoint(scene.value(), t, static_cast<std::size_t>(index),
+                                       WaypointTarget::toolPose(pose));
+    };
+    Decision decision = user_.decide(scene.value(), ranked, feedbacks + task.failed, corrector);
+    if (failures_in_a_row >= 2 && decision.kind != Decision::Kind::kSatisfied) {
+      decision.kind = Decision::Kind::kGiveUp;
+      decision.reason = "the interface did not take two feedbacks in a row";
+    }
+    Step step{d->task_index,
+              scene->id,
+              feedbacks,
+              decisionName(decision.kind),
+              task.last,
+              d->weight_version,
+              (ros::WallTime::now() - start_).toSec()};
+    steps_.push_back(step);
+
+    if (decision.kind == Decision::Kind::kSatisfied || decision.kind == Decision::Kind::kGiveUp) {
+      task.satisfied = decision.kind == Decision::Kind::kSatisfied;
+      task.end_reason = decision.reason;
+      std::printf("  %s after %d feedbacks (%s): top %s label %d, nDCG@1 %.2f nDCG@3 %.2f\n",
+                  task.satisfied ? "satisfied" : "gave up", feedbacks, decision.reason.c_str(),
+                  ranked.front().id.c_str(), task.last.top_label, task.last.ndcg_at_1, task.last.ndcg_at_3);
+      std::fflush(stdout);
+      screenshot("task" + std::to_string(d->task_index + 1) + "_after.png");
+      if (d->task_index + 1 >= d->task_count) break;
+      const Status next = nextTask();
+      if (!next.ok()) return next;
+      continue;
+    }
+
+    Status done;
+    std::string kind;
+    if (decision.kind == Decision::Kind::kPrefer) {
+      kind = "re-rank";
+      done = prefer(decision.rank);
+      if (done.ok()) ++task.rerank;
+    } else if (settings_.correction == DemoUserRosSettings::Correction::kZeroG) {
+      kind = "zero-G";
+      done = correctZeroG(decision);
+      if (done.ok()) ++task.zero_g;
+    } else {
+      kind = "interactive";
+      done = correctInteractive(decision);
+      if (done.ok()) ++task.interactive;
+    }
+    if (!done.ok()) {
+      ++task.failed;
+      ++failures_in_a_row;
+    } else {
+      failures_in_a_row = 0;
+    }
+    const auto after = display();
+    Status after_status;
+    const std::vector<Trajectory> now = rankedFrom(*after, &after_status);
+    const RankingQuality q = after_status.ok() ? user_.judge(scene.value(), now) : task.last;
+    std::printf("  feedback %u (%s: %s)%s -> top %s label %d, nDCG@1 %.2f nDCG@3 %.2f, weights v%lu\n",
+                after->feedback_count, kind.c_str(), decision.reason.c_str(),
+                done.ok() ? "" : (" FAILED: " + done.message).c_str(), now.empty() ? "-" : now.front().id.c_str(),
+                q.top_label, q.ndcg_at_1, q.ndcg_at_3, static_cast<unsigned long>(after->weight_version));
+    std::fflush(stdout);
+  }
+  const double seconds = (ros::WallTime::now() - start_).toSec();
+  spinner.stop();
+  return writeOutputs(tasks, seconds);
+}
+
+Status DemoUserRos::writeOutputs(const std::vector<TaskSummary>& tasks, double seconds) {
+  if (settings_.results_dir.empty()) return Status::success();
+  std::error_code error;
+  std::filesystem::create_directories(settings_.results_dir, error);
+  std::ofstream csv(settings_.results_dir + "/progress.csv");
+  csv << "task,task_id,step,seconds,feedbacks,action,top_label,top_score,best_score,ndcg_at_1,ndcg_at_3,"
+         "weight_version\n";
+  for (std::size_t i = 0; i < steps_.size(); ++i) {
+    const Step& s = steps_[i];
+    csv << s.task + 1 << ',' << s.task_id << ',' << i << ',' << fixed(s.seconds, 2) << ',' << s.feedbacks << ','
+        << s.action << ',' << s.quality.top_label << ',' << fixed(s.quality.top_score, 4) << ','
+        << fixed(s.quality.best_score, 4) << ',' << fixed(s.quality.ndcg_at_1, 4) << ','
+        << fixed(s.quality.ndcg_at_3, 4) << ',' << s.weight_version << '\n';
+  }
+  std::ofstream md(settings_.results_dir + "/summary.md");
+  md << "# " << settings_.title << "\n\n"
+     << "A simulated person (coactive_sim profile `" << user_.settings().profile << "`, judgement noise "
+     << user_.settings().judgement_noise << ", seed " << user_.settings().seed
+     << ") trained the robot through the real interfaces: InteractiveMarkerFeedback on the marker server "
+        "as Rviz publishes it"
+     << (settings_.correction == DemoUserRosSettings::Correction::kZeroG
+             ? ", and the grasp topic plus a guiding wrench on the simulated Baxter's wrist (zero-G)."
+             : ", including 6-DoF waypoint drags (interactive feedback).")
+     << " Labels and nDCG use the person's true, noise-free s* over the whole candidate set.\n\n"
+     << "| task | re-rank | "
+     << (settings_.correction == DemoUserRosSettings::Correction::kZeroG ? "zero-G" : "interactive")
+     << " | failed | outcome | top label | nDCG@1 | nDCG@3 |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  int total = 0, satisfied = 0;
+  for (const TaskSummary& t : tasks) {
+    const int corrections = t.zero_g + t.interactive;
+    total += t.rerank + corrections;
+    satisfied += t.satisfied ? 1 : 0;
+    md << "| " << t.task_id << " | " << t.rerank << " | " << corrections << " | " << t.failed << " | "
+       << (t.satisfied ? "satisfied" : "gave up") << " | " << t.first.top_label << " → " << t.last.top_label << " | "
+       << fixed(t.first.ndcg_at_1, 2) << " → " << fixed(t.last.ndcg_at_1, 2) << " | " << fixed(t.first.ndcg_at_3, 2)
+       << " → " << fixed(t.last.ndcg_at_3, 2) << " |\n";
+  }
+  md << "\n"
+     << tasks.size() << " tasks, " << total << " feedbacks, satisfied on " << satisfied << ", " << fixed(seconds, 1)
+     << " s of interaction. Per-step values: `progress.csv`; learning curve: `learning_curve.png`"
+     << " (written by plot_demo.py).\n";
+  if (!stills_.empty()) {
+    md << "\n## Rviz stills (offscreen)\n\n";
+    for (const std::string& still : stills_) md << "![" << still << "](" << still << ")\n";
+  }
+  if (!csv || !md) return Status::error(StatusCode::kStoreError, "could not write to " + settings_.results_dir);
+  ROS_INFO_NAMED(kLogger, "wrote %s/summary.md and progress.csv", settings_.results_dir.c_str());
+  return Status::success();
+}
+
+}  // namespace demo
+}  // namespace coactive

@@ -1,0 +1,148 @@
+// The demo's simulated person: judging a ranking with s*, and choosing satisfied / prefer / correct / give up.
+#include <gtest/gtest.h>
+
+#include "coactive_core/testing.h"
+#include "coactive_demo/demo_user.h"
+
+namespace coactive {
+namespace demo {
+namespace {
+
+/// A straight carry of the scene's cup of water beside the laptop, upright or tilted by `tilt` rad about x in the
+/// middle third.
+Trajectory carry(const std::string& id, double tilt) {
+  Trajectory t = testing::makeTrajectory(id, 12, 0.0);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    Waypoint& w = t.waypoints[i];
+    const double s = static_cast<double>(i) / 11.0;
+    w.object.translation() = Eigen::Vector3d(0.3, 0.3 - 0.6 * s, 0.1);  // clear of the laptop
+    w.object.linear() = Eigen::AngleAxisd((i >= 4 && i <= 7) ? tilt : 0.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    w.tool = w.object * Eigen::Translation3d(0.0, 0.0, -0.08);
+  }
+  return t;
+}
+
+DemoUser makeUser() {
+  DemoUserSettings settings;
+  settings.judgement_noise = 0.0;
+  Result<DemoUser> user = DemoUser::create(settings, {});
+  if (!user.ok()) throw std::runtime_error(user.status().toString());
+  return user.value();
+}
+
+const sim::WaypointCorrector kUnreachable = [](const Trajectory&, int, const Eigen::Isometry3d&) {
+  return Result<Trajectory>(Status::error(StatusCode::kTargetUnreachable, "test"));
+};
+
+TEST(DemoUser, JudgesTheRankingWithTrueLabels) {
+  const DemoUser user = makeUser();
+  const Scene scene = testing::makeScene();
+  const RankingQuality good = user.judge(scene, {carry("upright", 0.0), carry("tilted", 1.2)});
+  EXPECT_EQ(good.top_label, 5);
+  EXPECT_DOUBLE_EQ(good.ndcg_at_1, 1.0);
+  const RankingQuality bad = user.judge(scene, {carry("tilted", 1.2), carry("upright", 0.0)});
+  EXPECT_LT(bad.top_label, 5);
+  EXPECT_LT(bad.ndcg_at_1, 0.5);
+  EXPECT_GT(bad.best_score, bad.top_score);
+}
+
+TEST(DemoUser, SatisfiedWithAGoodTop) {
+  DemoUser user = makeUser();
+  const Decision d = user.decide(testing::makeScene(), {carry("upright", 0.0), carry("tilted", 1.2)}, 0, kUnreachable);
+  EXPECT_EQ(d.kind, Decision::Kind::kSatisfied) << d.reason;
+}
+
+TEST(DemoUser, PrefersTheFirstBetterShownRank) {
+  DemoUser user = makeUser();
+  const Decision d = user.decide(testing::makeScene(),
+                                 {carry("tilted", 1.2), carry("worse", 1.5), carry("upright", 0.0), carry("u2", 0.0)},
+                                 0, kUnreachable);
+  ASSERT_EQ(d.kind, Decision::Kind::kPrefer) << d.reason;
+  EXPECT_EQ(d.rank, 3);
+}
+
+TEST(DemoUser, NeverClicksAHiddenRank) {
+  DemoUser user = makeUser();
+  const Decision d = user.decide(
+      testing::makeScene(), {carry("tilted", 1.2), carry("worse", 1.5), carry("worst", 1.5), carry("upright", 0.0)}, 0,
+      kUnreachable);
+  EXPECT_EQ(d.kind, Decision::Kind::kGiveUp) << d.reason;  // rank 4 is not shown; no correction reachable
+}
+
+TEST(DemoUser, CorrectsTheTopWhenNoShownPathIsBetter) {
+  DemoUser user = makeUser();
+  int calls = 0;
+  const sim::WaypointCorrector straighten = [&](const Trajectory& t, int, const Eigen::Isometry3d&) {
+    ++calls;
+    Trajectory fixed = carry(t.id + "_fixed", 0.0);
+    return Result<Trajectory>(fixed);
+  };
+  const Decision d = user.decide(testing::makeScene(), {carry("tilted", 1.2), carry("worse", 1.5), carry("worst", 1.5)},
+                                 0, straighten);
+  ASSERT_EQ(d.kind, Decision::Kind::kCorrect) << d.reason;
+  EXPECT_GT(calls, 0);
+  EXPECT_GT(d.waypoint, 0u);
+  EXPECT_LT(d.waypoint, 11u);
+  EXPECT_EQ(d.corrected.id, "tilted_fixed");
+}
+
+TEST(DemoUser, AnInvisibleCorrectionIsNoCorrection) {
+  DemoUser user = makeUser();
+  int calls = 0;
+  // The planner "corrects" by returning the top itself with a new id: nothing a person could show.
+  const sim::WaypointCorrector same = [&](const Trajectory& t, int, const Eigen::Isometry3d&) {
+    ++calls;
+    Trajectory copy = t;
+    copy.id = t.id + "_same";
+    return Result<Trajectory>(copy);
+  };
+  const Decision d =
+      user.decide(testing::makeScene(), {carry("tilted", 1.2), carry("worse", 1.5), carry("worst", 1.5)}, 0, same);
+  EXPECT_NE(d.kind, Decision::Kind::kCorrect) << d.reason;
+  Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = a;
+  b.translation().x() = 0.005;
+  EXPECT_FALSE(visiblyMoved(a, b));
+  b.translation().x() = 0.02;
+  EXPECT_TRUE(visiblyMoved(a, b));
+  b = a;
+  b.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_TRUE(visiblyMoved(a, b));
+}
+
+TEST(DemoUser, GivesUpAfterTheFeedbackBudget) {
+  DemoUser user = makeUser();
+  const Decision d = user.decide(testing::makeScene(), {carry("tilted", 1.2), carry("upright", 0.0)},
+                                 user.settings().max_feedbacks_per_task, kUnreachable);
+  EXPECT_EQ(d.kind, Decision::Kind::kGiveUp);
+}
+
+TEST(DemoUser, UnknownProfileRefused) {
+  DemoUserSettings settings;
+  settings.profile = "nobody";
+  EXPECT_EQ(DemoUser::create(settings, {}).status().code, StatusCode::kInvalidArgument);
+}
+
+TEST(DemoUser, NearestShownWaypoint) {
+  EXPECT_EQ(nearestWaypoint({5, 10, 15}, 12), 10u);
+  EXPECT_EQ(nearestWaypoint({5, 10, 15}, 13), 15u);
+  EXPECT_EQ(nearestWaypoint({}, 7), 7u);
+}
+
+TEST(DemoUser, GuidingWrenchPullsTowardsTheTargetAndIsCapped) {
+  Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.translation() = Eigen::Vector3d(0.0, 0.02, 0.0);
+  target.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto w = guidingWrench(wrist, target, 100.0, 5.0, 10.0, 1.0);
+  EXPECT_NEAR(w[1], 2.0, 1e-12);
+  EXPECT_NEAR(w[5], 0.5, 1e-12);
+  target.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
+  target.linear() = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const auto capped = guidingWrench(wrist, target, 100.0, 5.0, 10.0, 1.0);
+  EXPECT_NEAR(capped.head<3>().norm(), 10.0, 1e-9);
+  EXPECT_NEAR(capped.tail<3>().norm(), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace demo
+}  // namespace coactive

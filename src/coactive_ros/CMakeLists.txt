@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.10)
+project(coactive_ros)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS coactive_msgs roscpp xmlrpcpp geometry_msgs trajectory_msgs)
+find_package(coactive_core REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES coactive_ros
+  CATKIN_DEPENDS coactive_core coactive_msgs roscpp xmlrpcpp geometry_msgs trajectory_msgs
+)
+
+# Conversions, parameter readers, the service client. Links the model (coactive_core, a target of the same
+# catkin_make tree) and roscpp, never the FCL geometry or a planner.
+add_library(coactive_ros src/conversions.cpp src/ros_params.cpp src/service_client.cpp)
+target_include_directories(coactive_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(coactive_ros PUBLIC coactive_core ${catkin_LIBRARIES})
+add_dependencies(coactive_ros ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS coactive_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

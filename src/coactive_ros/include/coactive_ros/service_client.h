@@ -1,0 +1,54 @@
+#pragma once
+// CoactiveServices over ROS: the planner's and the learner's services (coactive_ros/names.h) through
+// ros::ServiceClient — the one client of those services in the stack (the marker server, the demo person, the
+// simulated robot and the online evaluation use it).
+// Every call resolves the service in the node handle's namespace, waits up to `wait_timeout` for it to appear and
+// reports a missing service, a failed call and a refused request as a Status naming the service; nothing throws.
+// Threading: each call blocks the calling thread until the service answers; one instance per thread.
+
+#include <ros/ros.h>
+
+#include <string>
+#include <vector>
+
+#include "coactive_core/services.h"
+
+namespace coactive {
+
+/// Where the nodes' services live: the namespaces the planner and the learner advertise them in (their private
+/// handles), resolved relative to the client's node handle.
+struct ServiceNames {
+  std::string planner = "coactive_planner";
+  std::string learner = "coactive_learner";
+  double wait_timeout = 30.0;  ///< s to wait for a service that does not exist (yet)
+};
+
+class RosServices : public CoactiveServices {
+ public:
+  RosServices(ros::NodeHandle nh, ServiceNames names = {});
+
+  /// Waits up to `timeout` seconds for every planner and learner service; the Status names the first one missing.
+  Status waitForServices(double timeout);
+
+  Result<std::vector<Trajectory>> sampleTrajectories(const Scene& scene, const SamplingSettings& settings) override;
+  Result<TrajectoryRanking> rankTrajectories(const std::string& profile, const Scene& scene,
+                                   const std::vector<Trajectory>& candidates) override;
+  Result<std::uint64_t> submitFeedback(const std::string& profile, const Scene& scene, const Trajectory& shown,
+                                       const Trajectory& better, FeedbackType type) override;
+  Result<Trajectory> correctWaypoint(const Scene& scene, const Trajectory& trajectory, std::size_t waypoint,
+                                     const WaypointTarget& target) override;
+  Result<std::uint64_t> resetWeights(const std::string& profile) override;
+
+  /// The resolved name of a planner or learner service, e.g. "/coactive_planner/sample_trajectories".
+  std::string plannerService(const std::string& service) const;
+  std::string learnerService(const std::string& service) const;
+
+ private:
+  template <typename Srv>
+  Status call(const std::string& name, Srv* srv);
+
+  ros::NodeHandle nh_;
+  ServiceNames names_;
+};
+
+}  // namespace coactive

@@ -1,0 +1,331 @@
+#include "coactive_ros/conversions.h"
+
+#include <cmath>
+
+namespace coactive {
+namespace conversions {
+namespace {
+
+static_assert(coactive_msgs::Status::OK == static_cast<int>(StatusCode::kOk), "status codes diverge");
+static_assert(coactive_msgs::Status::WRONG_JOINT_COUNT == static_cast<int>(StatusCode::kWrongJointCount), "");
+static_assert(coactive_msgs::Status::INDEX_OUT_OF_RANGE == static_cast<int>(StatusCode::kIndexOutOfRange), "");
+static_assert(coactive_msgs::Status::TARGET_UNREACHABLE == static_cast<int>(StatusCode::kTargetUnreachable), "");
+static_assert(coactive_msgs::Status::INVALID_FEEDBACK_TYPE == static_cast<int>(StatusCode::kInvalidFeedbackType), "");
+static_assert(coactive_msgs::Status::INTERNAL_ERROR == static_cast<int>(StatusCode::kInternalError), "");
+static_assert(coactive_msgs::SceneObject::HUMAN == static_cast<int>(Attribute::kHuman), "attributes diverge");
+static_assert(coactive_msgs::Scene::HUMAN_CENTRIC == static_cast<int>(TaskCategory::kHumanCentric), "");
+static_assert(coactive_msgs::Scene::INSERT == static_cast<int>(Activity::kInsert), "");
+
+bool finite(const geometry_msgs::Pose& p) {
+  return std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z) &&
+         std::isfinite(p.orientation.x) && std::isfinite(p.orientation.y) && std::isfinite(p.orientation.z) &&
+         std::isfinite(p.orientation.w);
+}
+
+bool finite(const geometry_msgs::Point& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+Eigen::Vector3d pointFromMsg(const geometry_msgs::Point& p) { return Eigen::Vector3d(p.x, p.y, p.z); }
+
+Result<Shape> shapeFromMsg(const shape_msgs::SolidPrimitive& msg, const std::string& where) {
+  Shape shape;
+  std::size_t expected = 0;
+  switch (msg.type) {
+    case shape_msgs::SolidPrimitive::BOX:
+      shape.type = Shape::Type::kBox;
+      expected = 3;
+      break;
+    case shape_msgs::SolidPrimitive::CYLINDER:
+      shape.type = Shape::Type::kCylinder;
+      expected = 2;
+      break;
+    case shape_msgs::SolidPrimitive::SPHERE:
+      shape.type = Shape::Type::kSphere;
+      expected = 1;
+      break;
+    default:
+      return Status::error(StatusCode::kInvalidShape,
+                           where + ": shape type " + std::to_string(msg.type) + " is not BOX, CYLINDER or SPHERE");
+  }
+  if (msg.dimensions.size() != expected) {
+    return Status::error(StatusCode::kInvalidShape, where + ": a " + shapeTypeName(shape.type) + " needs " +
+                                                        std::to_string(expected) + " dimensions, got " +
+                                                        std::to_string(msg.dimensions.size()));
+  }
+  if (shape.type == Shape::Type::kBox) {
+    shape.dimensions = Eigen::Vector3d(msg.dimensions[0], msg.dimensions[1], msg.dimensions[2]);
+  } else if (shape.type == Shape::Type::kCylinder) {
+    shape.dimensions = Eigen::Vector3d(msg.dimensions[shape_msgs::SolidPrimitive::CYLINDER_RADIUS],
+                                       msg.dimensions[shape_msgs::SolidPrimitive::CYLINDER_HEIGHT], 0.0);
+  } else {
+    shape.dimensions = Eigen::Vector3d(msg.dimensions[0], 0.0, 0.0);
+  }
+  Status status = shape.validate(where);
+  if (!status.ok()) return status;
+  return shape;
+}
+
+shape_msgs::SolidPrimitive toMsg(const Shape& shape) {
+  shape_msgs::SolidPrimitive msg;
+  switch (shape.type) {
+    case Shape::Type::kBox:
+      msg.type = shape_msgs::SolidPrimitive::BOX;
+      msg.dimensions = {shape.dimensions.x(), shape.dimensions.y(), shape.dimensions.z()};
+      break;
+    case Shape::Type::kCylinder:
+      msg.type = shape_msgs::SolidPrimitive::CYLINDER;
+      msg.dimensions.resize(2);
+      msg.dimensions[shape_msgs::SolidPrimitive::CYLINDER_HEIGHT] = shape.dimensions.y();
+      msg.dimensions[shape_msgs::SolidPrimitive::CYLINDER_RADIUS] = shape.dimensions.x();
+      break;
+    case Shape::Type::kSphere:
+      msg.type = shape_msgs::SolidPrimitive::SPHERE;
+      msg.dimensions = {shape.dimensions.x()};
+      break;
+  }
+  return msg;
+}
+
+Result<AttributeSet> attributesFromMsg(const std::vector<uint8_t>& values, const std::string& where) {
+  AttributeSet set;
+  for (uint8_t value : values) {
+    if (value >= kNumAttributes) {
+      return Status::error(StatusCode::kInvalidArgument,
+                           where + ": attribute value " + std::to_string(value) + " is not in HEAVY..HUMAN (0..6)");
+    }
+    set.set(value);
+  }
+  return set;
+}
+
+std::vector<uint8_t> toMsg(const AttributeSet& set) {
+  std::vector<uint8_t> values;
+  for (int i = 0; i < kNumAttributes; ++i) {
+    if (set.test(i)) values.push_back(static_cast<uint8_t>(i));
+  }
+  return values;
+}
+
+Result<Eigen::Isometry3d> poseFromMsg(const geometry_msgs::Pose& msg, const std::string& where) {
+  if (!finite(msg)) return Status::error(StatusCode::kNonFinite, where + " contains NaN or infinity");
+  const double norm = std::sqrt(msg.orientation.x * msg.orientation.x + msg.orientation.y * msg.orientation.y +
+                                msg.orientation.z * msg.orientation.z + msg.orientation.w * msg.orientation.w);
+  if (std::abs(norm - 1.0) > 1e-3) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         where + " has a quaternion of norm " + std::to_string(norm) + " (must be unit)");
+  }
+  return fromMsg(msg);
+}
+
+}  // namespace
+
+Eigen::Isometry3d fromMsg(const geometry_msgs::Pose& pose) {
+  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
+  result.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  Eigen::Quaterniond q(pose.orientation.w, pose.orientation.x, pose.orientation.y, pose.orientation.z);
+  if (q.norm() > 1e-12) result.linear() = q.normalized().toRotationMatrix();
+  return result;
+}
+
+geometry_msgs::Pose toMsg(const Eigen::Isometry3d& pose) {
+  geometry_msgs::Pose msg;
+  msg.position.x = pose.translation().x();
+  msg.position.y = pose.translation().y();
+  msg.position.z = pose.translation().z();
+  const Eigen::Quaterniond q(pose.linear());
+  msg.orientation.x = q.x();
+  msg.orientation.y = q.y();
+  msg.orientation.z = q.z();
+  msg.orientation.w = q.w();
+  return msg;
+}
+
+geometry_msgs::Point toPointMsg(const Eigen::Vector3d& point) {
+  geometry_msgs::Point msg;
+  msg.x = point.x();
+  msg.y = point.y();
+  msg.z = point.z();
+  return msg;
+}
+
+Result<Scene> sceneFromMsg(const coactive_msgs::Scene& msg) {
+  Scene scene;
+  scene.id = msg.id;
+  scene.frame_id = msg.frame_id;
+  scene.robot = msg.robot;
+  scene.arm = msg.arm;
+  scene.environment = msg.environment;
+  if (msg.category > coactive_msgs::Scene::HUMAN_CENTRIC) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "scene.category " + std::to_string(msg.category) + " is unknown");
+  }
+  if (msg.activity > coactive_msgs::Scene::INSERT) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "scene.activity " + std::to_string(msg.activity) + " is unknown");
+  }
+  scene.category = static_cast<TaskCategory>(msg.category);
+  scene.activity = static_cast<Activity>(msg.activity);
+  scene.joint_names = msg.joint_names;
+  scene.start = Eigen::Map<const Eigen::VectorXd>(msg.start_positions.data(),
+                                                  static_cast<Eigen::Index>(msg.start_positions.size()));
+  Result<Eigen::Isometry3d> goal = poseFromMsg(msg.goal_pose, "scene.goal_pose");
+  if (!goal.ok()) return goal.status();
+  scene.goal = goal.value();
+
+  scene.held.name = msg.held_object.name;
+  scene.held.type = msg.held_object.type;
+  Result<Shape> held_shape = shapeFromMsg(msg.held_object.shape, "scene.held_object.shape");
+  if (!held_shape.ok()) return held_shape.status();
+  scene.held.shape = held_shape.value();
+  Result<AttributeSet> held_attributes = attributesFromMsg(msg.held_object.attributes, "scene.held_object.attributes");
+  if (!held_attributes.ok()) return held_attributes.status();
+  scene.held.attributes = held_attributes.value();
+  Result<Eigen::Isometry3d> grasp = poseFromMsg(msg.held_object.grasp, "scene.held_object.grasp");
+  if (!grasp.ok()) return grasp.status();
+  scene.held.grasp = grasp.value();
+
+  scene.objects.reserve(msg.objects.size());
+  for (std::size_t i = 0; i < msg.objects.size(); ++i) {
+    const coactive_msgs::SceneObject& o = msg.objects[i];
+    const std::string where = "scene.objects[" + std::to_string(i) + "] '" + o.id + "'";
+    SceneObject object;
+    object.id = o.id;
+    object.type = o.type;
+    Result<Shape> shape = shapeFromMsg(o.shape, where + ".shape");
+    if (!shape.ok()) return shape.status();
+    object.shape = shape.value();
+    Result<Eigen::Isometry3d> pose = poseFromMsg(o.pose, where + ".pose");
+    if (!pose.ok()) return pose.status();
+    object.pose = pose.value();
+    Result<AttributeSet> attributes = attributesFromMsg(o.attributes, where + ".attributes");
+    if (!attributes.ok()) return attributes.status();
+    object.attributes = attributes.value();
+    object.is_table = o.is_table;
+    object.is_human = o.is_human;
+    if (object.is_human) object.attributes.set(static_cast<int>(Attribute::kHuman));
+    scene.objects.push_back(object);
+  }
+  Status status = scene.validate();
+  if (!status.ok()) return status;
+  return scene;
+}
+
+coactive_msgs::Scene toMsg(const Scene& scene) {
+  coactive_msgs::Scene msg;
+  msg.id = scene.id;
+  msg.frame_id = scene.frame_id;
+  msg.robot = scene.robot;
+  msg.arm = scene.arm;
+  msg.environment = scene.environment;
+  msg.category = static_cast<uint8_t>(scene.category);
+  msg.activity = static_cast<uint8_t>(scene.activity);
+  msg.joint_names = scene.joint_names;
+  msg.start_positions.assign(scene.start.data(), scene.start.data() + scene.start.size());
+  msg.goal_pose = toMsg(scene.goal);
+  msg.held_object.name = scene.held.name;
+  msg.held_object.type = scene.held.type;
+  msg.held_object.shape = toMsg(scene.held.shape);
+  msg.held_object.attributes = toMsg(scene.held.attributes);
+  msg.held_object.grasp = toMsg(scene.held.grasp);
+  for (const SceneObject& object : scene.objects) {
+    coactive_msgs::SceneObject o;
+    o.id = object.id;
+    o.type = object.type;
+    o.shape = toMsg(object.shape);
+    o.pose = toMsg(object.pose);
+    o.attributes = toMsg(object.attributes);
+    o.is_table = object.is_table;
+    o.is_human = object.is_human;
+    msg.objects.push_back(o);
+  }
+  return msg;
+}
+
+Result<Trajectory> jointPathFromMsg(const trajectory_msgs::JointTrajectory& msg) {
+  Trajectory trajectory;
+  trajectory.joint_names = msg.joint_names;
+  const std::size_t dof = msg.joint_names.size();
+  trajectory.waypoints.resize(msg.points.size());
+  for (std::size_t i = 0; i < msg.points.size(); ++i) {
+    const trajectory_msgs::JointTrajectoryPoint& point = msg.points[i];
+    const std::string where = "joint_trajectory.points[" + std::to_string(i) + "]";
+    if (point.positions.size() != dof) {
+      return Status::error(StatusCode::kWrongJointCount, where + " has " + std::to_string(point.positions.size()) +
+                                                             " positions for " + std::to_string(dof) + " joint_names");
+    }
+    Waypoint& waypoint = trajectory.waypoints[i];
+    waypoint.positions = Eigen::Map<const Eigen::VectorXd>(point.positions.data(), static_cast<Eigen::Index>(dof));
+    if (!waypoint.positions.allFinite()) {
+      return Status::error(StatusCode::kNonFinite, where + ".positions contains NaN or infinity");
+    }
+    waypoint.time = point.time_from_start.toSec();
+  }
+  return trajectory;
+}
+
+Result<Trajectory> trajectoryFromMsg(const coactive_msgs::Trajectory& msg) {
+  Result<Trajectory> path = jointPathFromMsg(msg.joint_trajectory);
+  if (!path.ok()) return path.status();
+  Trajectory trajectory = std::move(path).value();
+  trajectory.id = msg.id;
+  trajectory.scene_id = msg.scene_id;
+  trajectory.generator = msg.generator;
+  const std::size_t n = trajectory.waypoints.size();
+  auto mismatch = [&](const char* field, std::size_t size) {
+    return Status::error(StatusCode::kWaypointCountMismatch, "trajectory '" + msg.id + "': " + field + " has " +
+                                                                 std::to_string(size) + " entries for " +
+                                                                 std::to_string(n) + " waypoints");
+  };
+  if (msg.object_poses.size() != n) return mismatch("object_poses", msg.object_poses.size());
+  if (msg.tool_poses.size() != n) return mismatch("tool_poses", msg.tool_poses.size());
+  if (msg.shoulder_positions.size() != n) return mismatch("shoulder_positions", msg.shoulder_positions.size());
+  if (msg.elbow_positions.size() != n) return mismatch("elbow_positions", msg.elbow_positions.size());
+  if (msg.wrist_positions.size() != n) return mismatch("wrist_positions", msg.wrist_positions.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string where = "trajectory '" + msg.id + "' waypoint " + std::to_string(i);
+    if (!finite(msg.object_poses[i]) || !finite(msg.tool_poses[i]) || !finite(msg.shoulder_positions[i]) ||
+        !finite(msg.elbow_positions[i]) || !finite(msg.wrist_positions[i])) {
+      return Status::error(StatusCode::kNonFinite, where + ": an annotation contains NaN or infinity");
+    }
+    Waypoint& waypoint = trajectory.waypoints[i];
+    waypoint.object = fromMsg(msg.object_poses[i]);
+    waypoint.tool = fromMsg(msg.tool_poses[i]);
+    waypoint.shoulder = pointFromMsg(msg.shoulder_positions[i]);
+    waypoint.elbow = pointFromMsg(msg.elbow_positions[i]);
+    waypoint.wrist = pointFromMsg(msg.wrist_positions[i]);
+    if (!std::isfinite(waypoint.time)) return Status::error(StatusCode::kNonFinite, where + ": time is not finite");
+  }
+  return trajectory;
+}
+
+coactive_msgs::Trajectory toMsg(const Trajectory& trajectory) {
+  coactive_msgs::Trajectory msg;
+  msg.id = trajectory.id;
+  msg.scene_id = trajectory.scene_id;
+  msg.generator = trajectory.generator;
+  msg.joint_trajectory.joint_names = trajectory.joint_names;
+  msg.joint_trajectory.points.resize(trajectory.waypoints.size());
+  for (std::size_t i = 0; i < trajectory.waypoints.size(); ++i) {
+    const Waypoint& waypoint = trajectory.waypoints[i];
+    trajectory_msgs::JointTrajectoryPoint& point = msg.joint_trajectory.points[i];
+    point.positions.assign(waypoint.positions.data(), waypoint.positions.data() + waypoint.positions.size());
+    point.time_from_start = ros::Duration(waypoint.time);
+    msg.object_poses.push_back(toMsg(waypoint.object));
+    msg.tool_poses.push_back(toMsg(waypoint.tool));
+    msg.shoulder_positions.push_back(toPointMsg(waypoint.shoulder));
+    msg.elbow_positions.push_back(toPointMsg(waypoint.elbow));
+    msg.wrist_positions.push_back(toPointMsg(waypoint.wrist));
+  }
+  return msg;
+}
+
+coactive_msgs::Status toMsg(const Status& status) {
+  coactive_msgs::Status msg;
+  msg.code = static_cast<uint8_t>(status.code);
+  msg.message = status.message;
+  return msg;
+}
+
+Status fromMsg(const coactive_msgs::Status& msg) { return {static_cast<StatusCode>(msg.code), msg.message}; }
+
+}  // namespace conversions
+}  // namespace coactive
