@@ -1,5 +1,6 @@
 <launch>
-  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind every socket to it unless ROS_IP is set (README,
+       "Network exposure"; nodes of other packages run through coactive_ros's loopback_only). -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- Grocery-checkout setting on Baxter: the planner, the learner, the interactive-marker server (re-rank: right-click
        a green or blue path, "prefer this trajectory") and the simulated Baxter playing the top trajectory (zero-G:
@@ -26,7 +27,8 @@
   <include file="$(dirname)/learner.launch">
     <arg name="store_dir" value="$(arg store_dir)"/>
   </include>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"
+        launch-prefix="$(find coactive_ros)/scripts/loopback_only"/>
   <node pkg="coactive_sim" type="baxter_sim_node" name="baxter_sim" output="screen">
     <param name="base_link" value="base"/>
     <param name="tip_link" value="right_gripper"/>
@@ -40,5 +42,6 @@
     <param name="robot_namespace" value="baxter_sim"/>
     <param name="robot_speed" value="$(arg robot_speed)"/>
   </node>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base $(arg rviz_args)"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base $(arg rviz_args)"
+        launch-prefix="$(find coactive_ros)/scripts/loopback_only"/>
 </launch>

@@ -1,5 +1,6 @@
 <launch>
-  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind every socket to it unless ROS_IP is set (README,
+       "Network exposure"; nodes of other packages run through coactive_ros's loopback_only). -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- Household setting on the PR2 arm (the paper's Rviz interface, Figs. 3 and 4): the planner, the learner, the
        interactive-marker server and robot_state_publisher animating the top trajectory. Feedback: re-rank (right-click
@@ -25,12 +26,14 @@
   <include file="$(dirname)/learner.launch">
     <arg name="store_dir" value="$(arg store_dir)"/>
   </include>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"
+        launch-prefix="$(find coactive_ros)/scripts/loopback_only"/>
   <node pkg="coactive_markers" type="marker_server_node" name="coactive_markers" output="screen">
     <param name="task_files" value="$(arg task) $(arg more_tasks)"/>
     <param name="profile" value="$(arg profile)"/>
     <param name="num_candidates" value="$(arg num_candidates)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base_link $(arg rviz_args)"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base_link $(arg rviz_args)"
+        launch-prefix="$(find coactive_ros)/scripts/loopback_only"/>
 </launch>

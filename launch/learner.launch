@@ -1,5 +1,6 @@
 <launch>
-  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind every socket to it unless ROS_IP is set (README,
+       "Network exposure"; nodes of other packages run through coactive_ros's loopback_only). -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- learner_node: /coactive_learner/rank, feedback, get_weights, set_weights, reset_weights, rollback_weights.
        Every accepted feedback is journaled durably in store_dir before it is answered. -->

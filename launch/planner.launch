@@ -1,5 +1,6 @@
 <launch>
-  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind every socket to it unless ROS_IP is set (README,
+       "Network exposure"; nodes of other packages run through coactive_ros's loopback_only). -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- planner_node: /coactive_planner/sample_trajectories, complete_trajectory and correct_waypoint for the chain
        base_link -> tip_link of the robot in `urdf` (loaded as robot_description). -->

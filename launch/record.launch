@@ -1,5 +1,6 @@
 <launch>
-  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind their XML-RPC servers to it unless ROS_IP is set. -->
+  <!-- Loopback by default: nodes advertise 127.0.0.1 and bind every socket to it unless ROS_IP is set (README,
+       "Network exposure"; nodes of other packages run through coactive_ros's loopback_only). -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- make record: the grocery setup on the simulated Baxter with Rviz (record config) on $DISPLAY (an Xvfb display),
        one task, a fresh store; run_record.py films the top trajectory before and after a simulated person trains it. -->

@@ -59,6 +59,10 @@ if(CATKIN_ENABLE_TESTING)
   set(COACTIVE_FUNCTIONS_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/function_length-check.xml)
   catkin_run_tests_target("function_length" "check" "function_length-check.xml"
     COMMAND "/usr/bin/python3 ${COACTIVE_REPO_REAL_DIR}/scripts/check_function_length.py --junit ${COACTIVE_FUNCTIONS_XML} ${COACTIVE_REPO_REAL_DIR}/src")
+  # No port of the grocery setup is reachable through a non-loopback address (README, "Network exposure").
+  set(COACTIVE_EXPOSURE_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-network_exposure.xml)
+  catkin_run_tests_target("rosunit" "network_exposure" "rosunit-network_exposure.xml"
+    COMMAND "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/network_exposure_test.py --repo ${COACTIVE_REPO_REAL_DIR} --gtest_output=xml:${COACTIVE_EXPOSURE_XML}")
   # The dependency audit itself (scripts/audit_deps.py, which make test runs before building).
   set(COACTIVE_AUDIT_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-dependency_audit.xml)
   catkin_run_tests_target("rosunit" "dependency_audit" "rosunit-dependency_audit.xml"

@@ -35,6 +35,7 @@ target_link_libraries(coactive_demo_ros PUBLIC coactive_demo_user coactive_marke
 add_dependencies(coactive_demo_ros ${catkin_EXPORTED_TARGETS})
 add_executable(demo_user_node src/nodes/demo_user_node.cpp)
 target_link_libraries(demo_user_node coactive_demo_ros)
+coactive_bind_loopback(demo_user_node)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_demo_user test/test_demo_user.cpp)

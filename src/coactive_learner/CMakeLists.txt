@@ -93,6 +93,7 @@ target_link_libraries(coactive_learner_ros PUBLIC coactive_learner_service coact
 add_dependencies(coactive_learner_ros ${catkin_EXPORTED_TARGETS})
 add_executable(learner_node src/nodes/learner_node.cpp)
 target_link_libraries(learner_node coactive_learner_ros)
+coactive_bind_loopback(learner_node)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_learner_service test/test_learner_service.cpp)
   target_link_libraries(test_learner_service coactive_learner_service coactive_learner_synthetic GTest::gtest_main)

@@ -39,6 +39,7 @@ target_link_libraries(coactive_markers_ros PUBLIC coactive_markers_core coactive
 
 add_executable(marker_server_node src/nodes/marker_server_node.cpp)
 target_link_libraries(marker_server_node coactive_markers_ros)
+coactive_bind_loopback(marker_server_node)
 
 if(CATKIN_ENABLE_TESTING)
   # Target names carry the package name: catkin_make builds every package in one CMake project.

@@ -27,7 +27,7 @@ catkin_package(
 # ROS-free core: robot model (urdfdom), collision world (FCL), sampler (OMPL).
 add_library(coactive_planner_core src/robot_model.cpp
   src/collision_world.cpp src/path_tools.cpp src/joint_space_planner.cpp src/detour.cpp src/generators.cpp
-  src/sampler.cpp src/planner.cpp src/ompl_logging.cpp)
+  src/sampler.cpp src/planner.cpp src/planner_correction.cpp src/deformation.cpp src/ompl_logging.cpp)
 target_include_directories(coactive_planner_core PUBLIC include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(coactive_planner_core PUBLIC coactive_core_fcl ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARIES}
   Threads::Threads)
@@ -43,6 +43,7 @@ target_link_libraries(coactive_planner_server PUBLIC coactive_ros coactive_plann
 add_dependencies(coactive_planner_server ${catkin_EXPORTED_TARGETS})
 add_executable(planner_node src/nodes/planner_node.cpp)
 target_link_libraries(planner_node coactive_planner_server)
+coactive_bind_loopback(planner_node)
 
 # Benchmark (make bench): bench_sampler lands in devel/lib/coactive_planner/, where scripts/run_benchmarks.sh finds it.
 find_package(benchmark QUIET)
@@ -75,7 +76,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_task_files coactive_planner_core GTest::gtest_main)
 
   # Collision world, path tools, sampler and planner core (no roscore).
-  foreach(planner_test test_collision_world test_path_tools test_sampler test_planner test_detour)
+  foreach(planner_test test_collision_world test_path_tools test_sampler test_planner test_detour test_deformation)
     catkin_add_gtest(${planner_test} test/${planner_test}.cpp)
     target_compile_definitions(${planner_test} PRIVATE ${COACTIVE_MODEL_PATHS}
       COACTIVE_PLANNER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
@@ -90,8 +91,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/planner_pr2.test DEPENDENCIES test_planner_services)
   add_rostest_gtest(test_planner_bad_input test/planner_bad_input.test test/ros/planner_bad_input_test.cpp)
   add_rostest_gtest(test_planner_startup test/planner_startup.test test/ros/planner_startup_test.cpp)
+  add_rostest_gtest(test_planner_deadline test/planner_deadline.test test/ros/planner_deadline_test.cpp)
   target_compile_definitions(test_planner_startup PRIVATE PLANNER_NODE_BINARY="$<TARGET_FILE:planner_node>")
-  foreach(rostest_node test_planner_services test_planner_bad_input test_planner_startup)
+  foreach(rostest_node test_planner_services test_planner_bad_input test_planner_startup test_planner_deadline)
     target_link_libraries(${rostest_node} coactive_ros coactive_planner_core GTest::gtest)
     add_dependencies(${rostest_node} planner_node)
   endforeach()

@@ -59,6 +59,7 @@ target_link_libraries(coactive_sim_online PUBLIC coactive_sim_eval coactive_ros 
 add_dependencies(coactive_sim_online ${catkin_EXPORTED_TARGETS})
 add_executable(eval_online_node src/nodes/eval_online_node.cpp)
 target_link_libraries(eval_online_node coactive_sim_online)
+coactive_bind_loopback(eval_online_node)
 
 add_library(coactive_baxter_sim_ros src/ros/baxter_sim_ros.cpp)
 target_include_directories(coactive_baxter_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
@@ -66,6 +67,7 @@ target_link_libraries(coactive_baxter_sim_ros PUBLIC coactive_baxter_sim coactiv
 add_dependencies(coactive_baxter_sim_ros ${catkin_EXPORTED_TARGETS})
 add_executable(baxter_sim_node src/nodes/baxter_sim_node.cpp)
 target_link_libraries(baxter_sim_node coactive_baxter_sim_ros)
+coactive_bind_loopback(baxter_sim_node)
 
 # ---------------------------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

@@ -25,18 +25,32 @@ std::optional<FeedbackType> feedbackTypeFromCode(std::uint8_t code) {
   }
 }
 
-WaypointTarget WaypointTarget::toolPose(const Eigen::Isometry3d& pose) {
+WaypointTarget WaypointTarget::toolPose(std::size_t waypoint, const Eigen::Isometry3d& pose) {
   WaypointTarget target;
+  target.waypoint = waypoint;
   target.mode = Mode::kToolPose;
   target.tool_pose = pose;
   return target;
 }
 
-WaypointTarget WaypointTarget::jointPositions(const Eigen::VectorXd& positions) {
+WaypointTarget WaypointTarget::jointPositions(std::size_t waypoint, const Eigen::VectorXd& positions) {
   WaypointTarget target;
+  target.waypoint = waypoint;
   target.mode = Mode::kJointPositions;
   target.joint_positions = positions;
   return target;
+}
+
+const char* correctionMethodName(CorrectionMethod method) {
+  switch (method) {
+    case CorrectionMethod::kDeformed:
+      return "deformed";
+    case CorrectionMethod::kNarrowed:
+      return "narrowed";
+    case CorrectionMethod::kReplanned:
+      return "replanned";
+  }
+  return "?";
 }
 
 }  // namespace coactive

@@ -30,6 +30,8 @@ const char* statusCodeName(StatusCode code) {
       return "WAYPOINT_COUNT_MISMATCH";
     case StatusCode::kIndexOutOfRange:
       return "INDEX_OUT_OF_RANGE";
+    case StatusCode::kInvalidTrajectory:
+      return "INVALID_TRAJECTORY";
     case StatusCode::kStartInCollision:
       return "START_IN_COLLISION";
     case StatusCode::kStartOutOfLimits:
@@ -44,6 +46,8 @@ const char* statusCodeName(StatusCode code) {
       return "LIMITS_VIOLATED";
     case StatusCode::kTargetUnreachable:
       return "TARGET_UNREACHABLE";
+    case StatusCode::kDeadlineExceeded:
+      return "DEADLINE_EXCEEDED";
     case StatusCode::kUnknownProfile:
       return "UNKNOWN_PROFILE";
     case StatusCode::kUnknownVersion:

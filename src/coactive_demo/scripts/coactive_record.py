@@ -14,13 +14,30 @@ import time
 PATH_PIXEL = {'red': (0, 1, 2), 'green': (1, 0, 2), 'blue': (2, 0, 1)}
 
 
+PRELOAD = 'libcoactive_loopback_preload.so'
+
+
+def loopback_preload(env):
+    """coactive_ros's loopback-only bind() library, found on the sourced workspace's LD_LIBRARY_PATH."""
+    for directory in env.get('LD_LIBRARY_PATH', '').split(':'):
+        path = os.path.join(directory, PRELOAD)
+        if directory and os.path.isfile(path):
+            return path
+    raise RuntimeError(PRELOAD + ' is not on LD_LIBRARY_PATH: source catkin_ws/devel/setup.bash')
+
+
 def loopback_ros_env(env):
-    """A free port on 127.0.0.1 for a private roscore and `env` pointed at it (loopback only). Returns the port."""
+    """A free port on 127.0.0.1 for a private roscore and `env` pointed at it, loopback only: every process started
+    with it (roslaunch, its master and rosout, every node, Rviz) advertises 127.0.0.1 and binds its sockets there
+    (README, "Network exposure"). Returns the port."""
     with socket.socket() as s:
         s.bind(('127.0.0.1', 0))
         port = s.getsockname()[1]
     env['ROS_MASTER_URI'] = 'http://127.0.0.1:%d' % port
     env['ROS_IP'] = '127.0.0.1'
+    env.pop('ROS_HOSTNAME', None)
+    preload = loopback_preload(env)
+    env['LD_PRELOAD'] = preload + (':' + env['LD_PRELOAD'] if env.get('LD_PRELOAD') else '')
     return port
 
 

@@ -43,6 +43,7 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   candidates_ = std::move(sampled).value();
   ranking_ = std::move(ranking).value();
   correction_.reset();
+  preview_.reset();
   feedback_count_ = 0;
   ++revision_;
   return Status::success("task " + scene.id + ": " + std::to_string(candidates_.size()) + " candidates");
@@ -84,6 +85,7 @@ Status InteractionSession::prefer(int rank) {
   if (!version.ok()) return version.status();
   ++feedback_count_;
   correction_.reset();
+  preview_.reset();
   ++revision_;
   Status ranked = rerank();
   if (!ranked.ok()) {
@@ -93,33 +95,67 @@ Status InteractionSession::prefer(int rank) {
   return Status::success("re-rank feedback accepted, weight version " + std::to_string(version.value()));
 }
 
-Status InteractionSession::correctWaypoint(std::size_t waypoint, const Eigen::Isometry3d& object_pose) {
-  if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");
-  const Trajectory& base = correction_ ? correction_->corrected : *topTrajectory();
-  if (waypoint == 0 || waypoint + 1 >= base.size()) {
-    return Status::error(StatusCode::kIndexOutOfRange, "waypoint " + std::to_string(waypoint) +
-                                                           " is the start, the goal or beyond the " +
-                                                           std::to_string(base.size()) + " waypoints");
-  }
-  if (!isFinite(object_pose)) return Status::error(StatusCode::kNonFinite, "object pose is not finite");
-  const Eigen::Isometry3d tool_pose = object_pose * scene_->held.grasp.inverse();
-  Result<Trajectory> corrected =
-      services_.correctWaypoint(*scene_, base, waypoint, WaypointTarget::toolPose(tool_pose));
+Result<Correction> InteractionSession::deform(std::vector<WaypointTarget> targets,
+                                              std::vector<std::size_t> moved) const {
+  const Trajectory& top = *topTrajectory();
+  CorrectionRequest request;
+  request.targets = std::move(targets);
+  Result<CorrectionResult> corrected = services_.correctWaypoints(*scene_, top, request);
   if (!corrected.ok()) return corrected.status();
-  if (corrected->size() != base.size()) {
+  if (corrected->trajectory.size() != top.size()) {
     return Status::error(StatusCode::kWaypointCountMismatch, "corrected trajectory has " +
-                                                                 std::to_string(corrected->size()) +
-                                                                 " waypoints, expected " + std::to_string(base.size()));
+                                                                 std::to_string(corrected->trajectory.size()) +
+                                                                 " waypoints, expected " + std::to_string(top.size()));
   }
   Correction next;
-  next.corrected = std::move(corrected).value();
-  next.corrected.id = topTrajectory()->id + "_corrected_" + std::to_string(++correction_serial_);
+  next.corrected = std::move(corrected->trajectory);
   next.corrected.scene_id = scene_->id;
-  if (correction_) next.moved = correction_->moved;
-  if (std::find(next.moved.begin(), next.moved.end(), waypoint) == next.moved.end()) next.moved.push_back(waypoint);
-  correction_ = std::move(next);
+  next.targets = std::move(request.targets);
+  next.moved = std::move(moved);
+  return next;
+}
+
+Result<Correction> InteractionSession::withTarget(std::size_t waypoint, const Eigen::Isometry3d& object_pose) {
+  if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");
+  const Trajectory& top = *topTrajectory();
+  if (waypoint == 0 || waypoint + 1 >= top.size()) {
+    return Status::error(StatusCode::kIndexOutOfRange, "waypoint " + std::to_string(waypoint) +
+                                                           " is the start, the goal or beyond the " +
+                                                           std::to_string(top.size()) + " waypoints");
+  }
+  if (!isFinite(object_pose)) return Status::error(StatusCode::kNonFinite, "object pose is not finite");
+  std::vector<WaypointTarget> targets = correction_ ? correction_->targets : std::vector<WaypointTarget>{};
+  std::vector<std::size_t> moved = correction_ ? correction_->moved : std::vector<std::size_t>{};
+  const WaypointTarget target = WaypointTarget::toolPose(waypoint, object_pose * scene_->held.grasp.inverse());
+  auto same = [&](const WaypointTarget& t) { return t.waypoint == waypoint; };
+  const auto existing = std::find_if(targets.begin(), targets.end(), same);
+  if (existing != targets.end()) {
+    *existing = target;
+  } else {
+    targets.push_back(target);
+    moved.push_back(waypoint);
+  }
+  return deform(std::move(targets), std::move(moved));
+}
+
+Status InteractionSession::correctWaypoint(std::size_t waypoint, const Eigen::Isometry3d& object_pose) {
+  Result<Correction> next = withTarget(waypoint, object_pose);
+  if (!next.ok()) return next.status();
+  correction_ = std::move(next).value();
+  correction_->corrected.id = topTrajectory()->id + "_corrected_" + std::to_string(++correction_serial_);
+  preview_.reset();
   ++revision_;
-  return Status::success("waypoint " + std::to_string(waypoint) + " corrected");
+  return Status::success("waypoint " + std::to_string(waypoint) + " corrected (" +
+                         std::to_string(correction_->moved.size()) + " moved so far)");
+}
+
+Status InteractionSession::previewWaypoint(std::size_t waypoint, const Eigen::Isometry3d& object_pose) {
+  Result<Correction> next = withTarget(waypoint, object_pose);
+  if (!next.ok()) return next.status();
+  preview_ = std::move(next).value();
+  preview_->corrected.id = topTrajectory()->id + "_preview";
+  ++revision_;
+  return Status::success("waypoint " + std::to_string(waypoint) + " previewed");
 }
 
 Status InteractionSession::submitCorrection() {
@@ -131,6 +167,7 @@ Status InteractionSession::submitCorrection() {
   ++feedback_count_;
   candidates_.push_back(correction_->corrected);
   correction_.reset();
+  preview_.reset();
   ++revision_;
   Status ranked = rerank();
   if (!ranked.ok()) {
@@ -158,6 +195,7 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
   ++feedback_count_;
   candidates_.push_back(std::move(better));
   correction_.reset();
+  preview_.reset();
   ++revision_;
   Status ranked = rerank();
   if (!ranked.ok()) return ranked;
@@ -167,6 +205,7 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
 bool InteractionSession::discardCorrection() {
   if (!correction_) return false;
   correction_.reset();
+  preview_.reset();
   ++revision_;
   return true;
 }

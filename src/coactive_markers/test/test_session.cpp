@@ -30,7 +30,8 @@ class FakeServices : public CoactiveServices {
     return set;
   }
 
-  Result<TrajectoryRanking> rankTrajectories(const std::string&, const Scene&, const std::vector<Trajectory>& set) override {
+  Result<TrajectoryRanking> rankTrajectories(const std::string&, const Scene&,
+                                             const std::vector<Trajectory>& set) override {
     ++rank_calls;
     if (fail_rank) return Status::error(StatusCode::kInternalError, "fake learner failure");
     TrajectoryRanking r;
@@ -53,17 +54,20 @@ class FakeServices : public CoactiveServices {
     return ++version;
   }
 
-  Result<Trajectory> correctWaypoint(const Scene&, const Trajectory& trajectory, std::size_t waypoint,
-                                     const WaypointTarget& target) override {
-    if (target.mode != WaypointTarget::Mode::kToolPose) return Status::error(StatusCode::kInvalidArgument, "mode");
-    const Eigen::Isometry3d& tool_pose = target.tool_pose;
-    last_tool_pose = tool_pose;
+  Result<CorrectionResult> correctWaypoints(const Scene&, const Trajectory& trajectory,
+                                            const CorrectionRequest& request) override {
     correction_bases.push_back(trajectory.id);
+    correction_targets.push_back(request.targets.size());
     if (fail_correct) return Status::error(StatusCode::kTargetUnreachable, "fake IK failure");
-    Trajectory corrected = trajectory;
-    corrected.waypoints[waypoint].tool = tool_pose;
-    corrected.waypoints[waypoint].object = tool_pose * Eigen::Translation3d(0.0, 0.0, 0.08);
-    return corrected;
+    CorrectionResult result;
+    result.trajectory = trajectory;
+    for (const WaypointTarget& target : request.targets) {
+      if (target.mode != WaypointTarget::Mode::kToolPose) return Status::error(StatusCode::kInvalidArgument, "mode");
+      last_tool_pose = target.tool_pose;
+      result.trajectory.waypoints[target.waypoint].tool = target.tool_pose;
+      result.trajectory.waypoints[target.waypoint].object = target.tool_pose * Eigen::Translation3d(0.0, 0.0, 0.08);
+    }
+    return result;
   }
 
   Result<std::uint64_t> resetWeights(const std::string&) override {
@@ -84,6 +88,7 @@ class FakeServices : public CoactiveServices {
   std::string last_profile;
   std::vector<FeedbackCall> feedback;
   std::vector<std::string> correction_bases;
+  std::vector<std::size_t> correction_targets;  ///< targets per correction request
   Eigen::Isometry3d last_tool_pose = Eigen::Isometry3d::Identity();
   bool fail_sample = false, fail_rank = false, fail_feedback = false, fail_correct = false, broken_order = false;
 };
@@ -176,8 +181,33 @@ TEST_F(SessionTest, CorrectionConvertsObjectPoseToToolPoseAndAccumulates) {
   EXPECT_NE(first_id, "t0");
   EXPECT_EQ(session_.correction()->moved, (std::vector<std::size_t>{5}));
   ASSERT_TRUE(session_.correctWaypoint(7, object).ok());
-  EXPECT_EQ(services_.correction_bases.back(), first_id);
+  // Drags accumulate as targets of one deformation of the top trajectory, not as corrections of corrections.
+  EXPECT_EQ(services_.correction_bases.back(), "t0");
+  EXPECT_EQ(services_.correction_targets.back(), 2u);
   EXPECT_EQ(session_.correction()->moved, (std::vector<std::size_t>{5, 7}));
+  EXPECT_NE(session_.correction()->corrected.id, first_id);
+  // Dragging waypoint 5 again replaces its target.
+  ASSERT_TRUE(session_.correctWaypoint(5, object).ok());
+  EXPECT_EQ(services_.correction_targets.back(), 2u);
+  EXPECT_EQ(session_.correction()->moved, (std::vector<std::size_t>{5, 7}));
+}
+
+TEST_F(SessionTest, PreviewShowsTheDeformationWithoutCommittingIt) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
+  object.translation() = Eigen::Vector3d(0.5, 0.1, 0.4);
+  ASSERT_TRUE(session_.previewWaypoint(5, object).ok());
+  ASSERT_TRUE(session_.preview().has_value());
+  EXPECT_FALSE(session_.correction().has_value());
+  EXPECT_EQ(session_.preview()->moved, (std::vector<std::size_t>{5}));
+  ASSERT_TRUE(session_.correctWaypoint(5, object).ok());
+  EXPECT_FALSE(session_.preview().has_value());
+  ASSERT_TRUE(session_.previewWaypoint(8, object).ok());
+  EXPECT_EQ(session_.preview()->moved, (std::vector<std::size_t>{5, 8}));
+  EXPECT_EQ(session_.correction()->moved, (std::vector<std::size_t>{5}));
+  services_.fail_correct = true;
+  EXPECT_FALSE(session_.previewWaypoint(9, object).ok());
+  EXPECT_EQ(session_.preview()->moved, (std::vector<std::size_t>{5, 8})) << "a failed preview keeps the last one";
 }
 
 TEST_F(SessionTest, CorrectionOfStartGoalOrMissingWaypointRefused) {

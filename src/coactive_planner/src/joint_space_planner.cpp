@@ -113,6 +113,16 @@ std::optional<JointPath> JointSpacePlanner::plan(const Eigen::VectorXd& start,
   const int dof = world_->model().dof();
   impl_->rng.seed(seed);
   const ob::SpaceInformationPtr& si = impl_->si;
+  // OMPL waits (sleeping, until the termination condition holds) for a goal it can sample; with no valid goal or
+  // start there is nothing to plan, so say so at once instead of spending the whole deadline.
+  const RobotModel& model = world_->model();
+  std::vector<Eigen::VectorXd> valid_goals;
+  for (const Eigen::VectorXd& goal : goals) {
+    if (goal.size() == dof && model.withinLimits(goal, 1e-9) && !world_->inCollision(goal)) valid_goals.push_back(goal);
+  }
+  if (valid_goals.empty() || start.size() != dof || !model.withinLimits(start, 1e-9) || world_->inCollision(start)) {
+    return std::nullopt;
+  }
 
   auto toState = [&](const Eigen::VectorXd& q, ob::ScopedState<ob::RealVectorStateSpace>* state) {
     for (int i = 0; i < dof; ++i) (*state)[i] = q[i];
@@ -122,7 +132,7 @@ std::optional<JointPath> JointSpacePlanner::plan(const Eigen::VectorXd& start,
   toState(start, &start_state);
   pdef->addStartState(start_state);
   auto goal_states = std::make_shared<ob::GoalStates>(si);
-  for (const Eigen::VectorXd& goal : goals) {
+  for (const Eigen::VectorXd& goal : valid_goals) {
     ob::ScopedState<ob::RealVectorStateSpace> goal_state(impl_->space);
     toState(goal, &goal_state);
     goal_states->addState(goal_state);
@@ -164,10 +174,10 @@ std::optional<JointPath> JointSpacePlanner::plan(const Eigen::VectorXd& start,
   if (result.empty()) return std::nullopt;
   // Snap the end onto the goal it reached so the path ends exactly at a goal configuration.
   std::size_t nearest = 0;
-  for (std::size_t g = 1; g < goals.size(); ++g) {
-    if ((goals[g] - result.back()).norm() < (goals[nearest] - result.back()).norm()) nearest = g;
+  for (std::size_t g = 1; g < valid_goals.size(); ++g) {
+    if ((valid_goals[g] - result.back()).norm() < (valid_goals[nearest] - result.back()).norm()) nearest = g;
   }
-  result.back() = goals[nearest];
+  result.back() = valid_goals[nearest];
   result.front() = start;
   return result;
 }

@@ -1,6 +1,9 @@
 // Planner core: request validation (one status per fault), CompleteTrajectory and CorrectWaypoint semantics.
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "coactive_planner/deformation.h"
 #include "coactive_planner/path_tools.h"
 #include "coactive_planner/planner.h"
 #include "planner_test_support.h"
@@ -218,9 +221,10 @@ TEST_F(PlannerTest, CorrectMovesAWaypointToAReachableToolPose) {
   target.tool_pose.translation() += Eigen::Vector3d(0.0, 0.04, 0.06);
   const CorrectResult result = planner_->correct(scene_, original, j, target);
   ASSERT_TRUE(result.status.ok()) << result.status.toString();
-  const Trajectory& corrected = result.trajectory;
+  const Trajectory& corrected = result.correction.trajectory;
   ASSERT_EQ(corrected.size(), original.size());
-  EXPECT_TRUE(corrected.waypoints[j].positions.isApprox(result.waypoint_positions));
+  ASSERT_EQ(result.correction.positions.size(), 1u);
+  EXPECT_TRUE(corrected.waypoints[j].positions.isApprox(result.correction.positions[0]));
   EXPECT_LT((corrected.waypoints[j].tool.translation() - target.tool_pose.translation()).norm(), 1e-3);
   EXPECT_TRUE(corrected.waypoints.front().positions.isApprox(original.waypoints.front().positions));
   EXPECT_TRUE(corrected.waypoints.back().positions.isApprox(original.waypoints.back().positions));
@@ -236,7 +240,7 @@ TEST_F(PlannerTest, CorrectMovesAWaypointToAReachableToolPose) {
     corrected_step =
         std::max(corrected_step, (corrected.waypoints[k].positions - corrected.waypoints[k - 1].positions).norm());
   }
-  const double moved = (result.waypoint_positions - original.waypoints[j].positions).norm();
+  const double moved = (result.correction.positions[0] - original.waypoints[j].positions).norm();
   EXPECT_LE(corrected_step, original_step + moved);
   EXPECT_GT((corrected.waypoints[j - 1].positions - original.waypoints[j - 1].positions).norm(), 0.0);
   EXPECT_EQ(corrected.scene_id, scene_.id);
@@ -253,7 +257,7 @@ TEST_F(PlannerTest, CorrectWithJointPositionsAndItsFailures) {
   target.joint_positions[6] -= 0.1;
   CorrectResult result = planner_->correct(scene_, original, j, target);
   ASSERT_TRUE(result.status.ok()) << result.status.toString();
-  EXPECT_EQ(result.trajectory.waypoints[j].positions, target.joint_positions);
+  EXPECT_EQ(result.correction.trajectory.waypoints[j].positions, target.joint_positions);
 
   EXPECT_EQ(planner_->correct(scene_, original, 0, target).status.code, StatusCode::kIndexOutOfRange);
   EXPECT_EQ(planner_->correct(scene_, original, 29, target).status.code, StatusCode::kIndexOutOfRange);
@@ -266,7 +270,7 @@ TEST_F(PlannerTest, CorrectWithJointPositionsAndItsFailures) {
   folded.joint_positions << 0.0, 0.0, 0.0, 2.6, 0.0, 2.09, 0.0;
   result = planner_->correct(scene_, original, j, folded);
   EXPECT_EQ(result.status.code, StatusCode::kInCollision);
-  EXPECT_TRUE(result.trajectory.waypoints.empty());
+  EXPECT_TRUE(result.correction.trajectory.waypoints.empty());
 
   WaypointTarget far;
   far.tool_pose.translation() = Eigen::Vector3d(2.0, 0.0, 0.0);
@@ -277,43 +281,198 @@ TEST_F(PlannerTest, CorrectWithJointPositionsAndItsFailures) {
   EXPECT_EQ(planner_->correct(scene_, other_scene, j, target).status.code, StatusCode::kSceneMismatch);
 }
 
-TEST_F(PlannerTest, CorrectReplansWhenBlendingWouldCollide) {
-  // A straight carry 20 cm above the counter; waypoint 5 is pushed over a wall placed beside the path, so any
-  // blend of the neighbours cuts through the wall and the segments must be replanned around it.
-  Scene scene = scene_;
-  scene.objects.resize(1);
-  const Eigen::Isometry3d start_tool = model_.toolPose(scene.start);
+/// A straight carry 20 cm above the counter (11 waypoints) and the scene it is valid in.
+struct StraightCarry {
+  Scene scene;
+  JointPath path;
+  Trajectory trajectory;
+};
+
+StraightCarry straightCarry(const RobotModel& model, const Scene& base) {
+  StraightCarry carry;
+  carry.scene = base;
+  carry.scene.objects.resize(1);
+  const Eigen::Isometry3d start_tool = model.toolPose(carry.scene.start);
   std::mt19937 rng(4);
   IkSettings ik;
-  JointPath path;
   for (int k = 0; k < 11; ++k) {
     Eigen::Isometry3d tool = start_tool;
     tool.translation() += Eigen::Vector3d(0.0, 0.03 * k, k == 0 ? 0.0 : 0.15);
-    Result<Eigen::VectorXd> q = model_.inverseKinematics(tool, path.empty() ? scene.start : path.back(), rng, ik);
-    ASSERT_TRUE(q.ok());
-    path.push_back(q.value());
+    Result<Eigen::VectorXd> q =
+        model.inverseKinematics(tool, carry.path.empty() ? carry.scene.start : carry.path.back(), rng, ik);
+    if (!q.ok()) throw std::runtime_error("IK of the straight carry failed");
+    carry.path.push_back(q.value());
   }
-  scene.goal = model_.toolPose(path.back()) * scene.held.grasp;
-  Trajectory trajectory = pathOf(path);
-  trajectory.scene_id = scene.id;
-  ASSERT_TRUE(planner_->complete(scene, trajectory, 0).status.ok());
+  carry.scene.goal = model.toolPose(carry.path.back()) * carry.scene.held.grasp;
+  carry.trajectory.joint_names = model.jointNames();
+  carry.trajectory.scene_id = carry.scene.id;
+  carry.trajectory.id = "carry";
+  for (const Eigen::VectorXd& q : carry.path) {
+    Waypoint waypoint;
+    waypoint.positions = q;
+    carry.trajectory.waypoints.push_back(waypoint);
+  }
+  return carry;
+}
 
+TEST_F(PlannerTest, CorrectDeformsTheWholeMotionWithinTheSmoothnessBound) {
+  const Trajectory original = sampledTrajectory();
+  const int j = 12;
+  WaypointTarget target;
+  target.tool_pose = original.waypoints[j].tool;
+  target.tool_pose.translation() += Eigen::Vector3d(0.0, -0.05, 0.08);
+  const CorrectResult result = planner_->correct(scene_, original, j, target);
+  ASSERT_TRUE(result.status.ok()) << result.status.toString();
+  const CorrectionResult& c = result.correction;
+  EXPECT_EQ(c.method, CorrectionMethod::kDeformed);
+  int changed = 0;
+  for (std::size_t k = 0; k < original.size(); ++k) {
+    changed += (c.trajectory.waypoints[k].positions - original.waypoints[k].positions).norm() > 1e-4 ? 1 : 0;
+  }
+  EXPECT_GT(changed, 5);
+  EXPECT_EQ(c.trajectory.waypoints.front().positions, original.waypoints.front().positions);
+  EXPECT_EQ(c.trajectory.waypoints.back().positions, original.waypoints.back().positions);
+  EXPECT_LE(c.smoothness_corrected, (c.smoothness_shown + c.smoothness_required) * (1.0 + 1e-9));
+  EXPECT_NEAR(c.smoothness_shown, jerkNorm(jointPath(original)), 1e-9);
+  EXPECT_NEAR(c.smoothness_corrected, jerkNorm(jointPath(c.trajectory)), 1e-9);
+  // Deterministic: the same request gives the same trajectory.
+  const CorrectResult again = planner_->correct(scene_, original, j, target);
+  ASSERT_TRUE(again.status.ok());
+  for (std::size_t k = 0; k < original.size(); ++k) {
+    EXPECT_EQ(again.correction.trajectory.waypoints[k].positions, c.trajectory.waypoints[k].positions);
+  }
+}
+
+TEST_F(PlannerTest, CorrectSatisfiesSeveralTargetsTogether) {
+  const Trajectory original = sampledTrajectory();
+  CorrectionRequest request;
+  for (int k : {8, 15, 21}) {
+    Eigen::VectorXd q = original.waypoints[k].positions;
+    q[0] += 0.04;
+    q[3] -= 0.05;
+    request.targets.push_back(WaypointTarget::jointPositions(static_cast<std::size_t>(k), q));
+  }
+  const CorrectResult result = planner_->correct(scene_, original, request);
+  ASSERT_TRUE(result.status.ok()) << result.status.toString();
+  ASSERT_EQ(result.correction.positions.size(), 3u);
+  for (const WaypointTarget& target : request.targets) {
+    const Eigen::VectorXd& reached = result.correction.trajectory.waypoints[target.waypoint].positions;
+    EXPECT_LT((reached - target.joint_positions).cwiseAbs().maxCoeff(), 1e-6) << "waypoint " << target.waypoint;
+  }
+  EXPECT_NE(result.correction.trajectory.id.find("_c8+15+21"), std::string::npos) << result.correction.trajectory.id;
+  CollisionWorld world(model_, planner_->sharedDisabledPairs(), scene_);
+  EXPECT_TRUE(checkTrajectory(world, result.correction.trajectory, planner_->settings().sampler.resolution).ok());
+
+  request.targets.push_back(request.targets.front());
+  EXPECT_EQ(planner_->correct(scene_, original, request).status.code, StatusCode::kInvalidArgument);
+  request.targets.pop_back();
+  request.span_begin = 10;
+  request.span_end = 25;
+  EXPECT_EQ(planner_->correct(scene_, original, request).status.code, StatusCode::kIndexOutOfRange)
+      << "waypoint 8 lies outside the span";
+}
+
+TEST_F(PlannerTest, CorrectNarrowsTheSpanWhenTheWideDeformationCollidesAndSaysSo) {
+  Scene open = scene_;
+  open.objects.resize(1);  // the counter only: room for a large push
+  SampleRequest sample;
+  sample.count = 1;
+  sample.seed = 8;
+  const SampleResult sampled = planner_->sample(open, sample);
+  ASSERT_TRUE(sampled.status.ok()) << sampled.status.toString();
+  const Trajectory& original = sampled.trajectories.front();
+  const std::size_t j = 8;
+  // The largest of a few pushes that the wide deformation takes without a fallback.
+  Eigen::VectorXd q;
+  CorrectResult wide;
+  for (double scale : {2.0, 1.5, 1.0, 0.7, 0.5}) {
+    q = original.waypoints[j].positions;
+    q[0] += 0.3 * scale;
+    q[1] -= 0.2 * scale;
+    wide = planner_->correct(open, original, j, WaypointTarget::jointPositions(j, q));
+    if (wide.status.ok() && wide.correction.method == CorrectionMethod::kDeformed) break;
+  }
+  ASSERT_TRUE(wide.status.ok()) << wide.status.toString();
+  ASSERT_EQ(wide.correction.method, CorrectionMethod::kDeformed);
+  const WaypointTarget target = WaypointTarget::jointPositions(j, q);
+  // A small ball where the wide deformation carries the object, far along the path from the target and clear of
+  // the shown trajectory, makes the wide deformation collide.
+  Scene blocked;
+  double moved = 0.0;
+  for (std::size_t k = j + 6; k + 1 < original.size(); ++k) {
+    const Eigen::Vector3d at = wide.correction.trajectory.waypoints[k].object.translation();
+    if ((at - original.waypoints[k].object.translation()).norm() < moved) continue;
+    Scene candidate = open;
+    SceneObject ball;
+    ball.id = "ball";
+    ball.shape = Shape::sphere(0.015);
+    ball.pose.translation() = at;
+    candidate.objects.push_back(ball);
+    if (!planner_->complete(candidate, original, 0).status.ok()) continue;
+    moved = (at - original.waypoints[k].object.translation()).norm();
+    blocked = candidate;
+  }
+  ASSERT_GT(moved, 0.0) << "no waypoint where the deformation moved the object clear of the shown path";
+  const CorrectResult narrowed = planner_->correct(blocked, original, j, target);
+  ASSERT_TRUE(narrowed.status.ok()) << narrowed.status.toString();
+  EXPECT_EQ(narrowed.correction.method, CorrectionMethod::kNarrowed);
+  EXPECT_NE(narrowed.status.message.find("fell back"), std::string::npos) << narrowed.status.message;
+  const CorrectionResult& c = narrowed.correction;
+  EXPECT_LT((c.trajectory.waypoints[j].positions - q).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LE(c.smoothness_corrected, (c.smoothness_shown + c.smoothness_required) * (1.0 + 1e-9));
+  CollisionWorld world(model_, planner_->sharedDisabledPairs(), blocked);
+  EXPECT_TRUE(checkTrajectory(world, c.trajectory, planner_->settings().sampler.resolution).ok());
+}
+
+TEST_F(PlannerTest, CorrectRefusesWhatOnlyAJerkyDetourCouldReach) {
+  // Waypoint 5 of a straight carry is pushed beyond a wall beside the path: every deformation cuts through the
+  // wall, and a detour around it needs far more jerk than the push alone requires, so nothing is returned.
+  StraightCarry carry = straightCarry(model_, scene_);
+  ASSERT_TRUE(planner_->complete(carry.scene, carry.trajectory, 0).status.ok());
+  const Eigen::Isometry3d start_tool = model_.toolPose(carry.scene.start);
   SceneObject wall;
   wall.id = "wall";
   wall.shape = Shape::box(0.02, 0.3, 0.25);
   wall.pose.translation() = start_tool.translation() + Eigen::Vector3d(0.12, 0.15, 0.05);
-  scene.objects.push_back(wall);
-  ASSERT_TRUE(planner_->complete(scene, trajectory, 0).status.ok()) << "the original path must clear the wall";
-
+  carry.scene.objects.push_back(wall);
+  ASSERT_TRUE(planner_->complete(carry.scene, carry.trajectory, 0).status.ok()) << "the shown path clears the wall";
   WaypointTarget target;
-  target.tool_pose = model_.toolPose(path[5]);
+  target.tool_pose = model_.toolPose(carry.path[5]);
   target.tool_pose.translation().x() += 0.24;  // beyond the wall
-  const CorrectResult result = planner_->correct(scene, trajectory, 5, target);
-  ASSERT_TRUE(result.status.ok()) << result.status.toString();
-  EXPECT_EQ(result.trajectory.size(), path.size());
-  CollisionWorld world(model_, planner_->sharedDisabledPairs(), scene);
-  EXPECT_TRUE(checkTrajectory(world, result.trajectory, planner_->settings().sampler.resolution).ok());
-  EXPECT_LT((result.trajectory.waypoints[5].tool.translation() - target.tool_pose.translation()).norm(), 1e-3);
+  const CorrectResult result = planner_->correct(carry.scene, carry.trajectory, 5, target);
+  EXPECT_EQ(result.status.code, StatusCode::kInCollision) << result.status.toString();
+  EXPECT_NE(result.status.message.find("bound"), std::string::npos) << result.status.message;
+  EXPECT_TRUE(result.correction.trajectory.waypoints.empty());
+
+  // With no time for the fallbacks, the answer is the deadline.
+  CorrectionRequest hurried;
+  hurried.targets = {target};
+  hurried.targets.front().waypoint = 5;
+  hurried.time_budget = 1e-9;
+  EXPECT_EQ(planner_->correct(carry.scene, carry.trajectory, hurried).status.code, StatusCode::kDeadlineExceeded);
+}
+
+TEST_F(PlannerTest, CorrectRefusesATrajectoryThatIsNotValidInTheScene) {
+  // The request that wedged planner_node: a trajectory outside the joint limits, or colliding with an object added
+  // since planning. It is refused at once with its own status.
+  const Trajectory original = sampledTrajectory();
+  WaypointTarget target = WaypointTarget::jointPositions(10, original.waypoints[10].positions);
+  target.joint_positions[0] += 0.02;
+  Trajectory outside = original;
+  outside.waypoints[20].positions[1] = model_.limits()[1].upper + 0.5;
+  CorrectResult result = planner_->correct(scene_, outside, 10, target);
+  EXPECT_EQ(result.status.code, StatusCode::kInvalidTrajectory) << result.status.toString();
+  EXPECT_NE(result.status.message.find("waypoint 20"), std::string::npos) << result.status.message;
+
+  Scene crowded = scene_;
+  SceneObject block;
+  block.id = "new_block";
+  block.shape = Shape::box(0.3, 0.3, 0.3);
+  block.pose.translation() = original.waypoints[15].object.translation();
+  crowded.objects.push_back(block);
+  result = planner_->correct(crowded, original, 10, target);
+  EXPECT_EQ(result.status.code, StatusCode::kInvalidTrajectory) << result.status.toString();
+  EXPECT_NE(result.status.message.find("new_block"), std::string::npos) << result.status.message;
 }
 
 }  // namespace

@@ -9,6 +9,10 @@ namespace {
 static_assert(coactive_msgs::Status::OK == static_cast<int>(StatusCode::kOk), "status codes diverge");
 static_assert(coactive_msgs::Status::WRONG_JOINT_COUNT == static_cast<int>(StatusCode::kWrongJointCount), "");
 static_assert(coactive_msgs::Status::INDEX_OUT_OF_RANGE == static_cast<int>(StatusCode::kIndexOutOfRange), "");
+static_assert(coactive_msgs::Status::INVALID_TRAJECTORY == static_cast<int>(StatusCode::kInvalidTrajectory), "");
+static_assert(coactive_msgs::Status::DEADLINE_EXCEEDED == static_cast<int>(StatusCode::kDeadlineExceeded), "");
+static_assert(coactive_msgs::CorrectWaypoint::Response::REPLANNED == static_cast<int>(CorrectionMethod::kReplanned),
+              "");
 static_assert(coactive_msgs::Status::TARGET_UNREACHABLE == static_cast<int>(StatusCode::kTargetUnreachable), "");
 static_assert(coactive_msgs::Status::INVALID_FEEDBACK_TYPE == static_cast<int>(StatusCode::kInvalidFeedbackType), "");
 static_assert(coactive_msgs::Status::INTERNAL_ERROR == static_cast<int>(StatusCode::kInternalError), "");
@@ -326,6 +330,121 @@ coactive_msgs::Status toMsg(const Status& status) {
 }
 
 Status fromMsg(const coactive_msgs::Status& msg) { return {static_cast<StatusCode>(msg.code), msg.message}; }
+
+Result<Eigen::Isometry3d> unitPoseFromMsg(const geometry_msgs::Pose& pose, const std::string& field) {
+  const auto& p = pose.position;
+  const auto& q = pose.orientation;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(q.x) || !std::isfinite(q.y) ||
+      !std::isfinite(q.z) || !std::isfinite(q.w)) {
+    return Status::error(StatusCode::kNonFinite, field + " contains NaN or infinity");
+  }
+  const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  if (std::abs(norm - 1.0) > 1e-3) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         field + " orientation has norm " + std::to_string(norm) + " (must be a unit quaternion)");
+  }
+  return fromMsg(pose);
+}
+
+Result<CorrectionRequest> correctionRequestFromMsg(const coactive_msgs::CorrectWaypoint::Request& msg) {
+  using Request = coactive_msgs::CorrectWaypoint::Request;
+  const bool several = !msg.waypoint_indices.empty();
+  const std::vector<std::uint32_t> indices =
+      several ? msg.waypoint_indices : std::vector<std::uint32_t>{msg.waypoint_index};
+  CorrectionRequest request;
+  request.span_begin = msg.span_begin;
+  request.span_end = msg.span_end;
+  request.time_budget = msg.time_budget;
+  if (!std::isfinite(msg.time_budget)) return Status::error(StatusCode::kNonFinite, "time_budget is not finite");
+  if (msg.mode == Request::TOOL_POSE) {
+    if (several && msg.tool_poses.size() != indices.size()) {
+      return Status::error(StatusCode::kWaypointCountMismatch,
+                           "tool_poses has " + std::to_string(msg.tool_poses.size()) + " entries for " +
+                               std::to_string(indices.size()) + " waypoint_indices");
+    }
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      const std::string field = several ? "tool_poses[" + std::to_string(k) + "]" : "tool_pose";
+      Result<Eigen::Isometry3d> pose = unitPoseFromMsg(several ? msg.tool_poses[k] : msg.tool_pose, field);
+      if (!pose.ok()) return pose.status();
+      request.targets.push_back(WaypointTarget::toolPose(indices[k], pose.value()));
+    }
+  } else if (msg.mode == Request::JOINT_POSITIONS) {
+    const std::size_t values = msg.joint_positions.size();
+    if (values == 0 || values % indices.size() != 0) {
+      return Status::error(StatusCode::kWrongJointCount, "joint_positions has " + std::to_string(values) +
+                                                             " values, not a multiple of the " +
+                                                             std::to_string(indices.size()) + " waypoints");
+    }
+    const std::size_t dof = values / indices.size();
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      const Eigen::VectorXd q =
+          Eigen::Map<const Eigen::VectorXd>(msg.joint_positions.data() + k * dof, static_cast<Eigen::Index>(dof));
+      request.targets.push_back(WaypointTarget::jointPositions(indices[k], q));
+    }
+  } else {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "mode " + std::to_string(msg.mode) + " is neither TOOL_POSE nor JOINT_POSITIONS");
+  }
+  return request;
+}
+
+void toMsg(const CorrectionRequest& request, coactive_msgs::CorrectWaypoint::Request* msg) {
+  using Request = coactive_msgs::CorrectWaypoint::Request;
+  const bool joints = !request.targets.empty() && request.targets.front().mode == WaypointTarget::Mode::kJointPositions;
+  msg->mode = joints ? Request::JOINT_POSITIONS : Request::TOOL_POSE;
+  msg->waypoint_indices.clear();
+  msg->tool_poses.clear();
+  msg->joint_positions.clear();
+  for (const WaypointTarget& target : request.targets) {
+    msg->waypoint_indices.push_back(static_cast<std::uint32_t>(target.waypoint));
+    if (joints) {
+      msg->joint_positions.insert(msg->joint_positions.end(), target.joint_positions.data(),
+                                  target.joint_positions.data() + target.joint_positions.size());
+    } else {
+      msg->tool_poses.push_back(toMsg(target.tool_pose));
+    }
+  }
+  if (request.targets.size() == 1) {
+    msg->waypoint_index = msg->waypoint_indices.front();
+    if (!joints) msg->tool_pose = msg->tool_poses.front();
+  }
+  msg->span_begin = static_cast<std::uint32_t>(request.span_begin);
+  msg->span_end = static_cast<std::uint32_t>(request.span_end);
+  msg->time_budget = request.time_budget;
+}
+
+void toMsg(const CorrectionResult& result, coactive_msgs::CorrectWaypoint::Response* msg) {
+  msg->trajectory = toMsg(result.trajectory);
+  msg->waypoint_positions.clear();
+  for (const Eigen::VectorXd& q : result.positions) {
+    msg->waypoint_positions.insert(msg->waypoint_positions.end(), q.data(), q.data() + q.size());
+  }
+  msg->method = static_cast<std::uint8_t>(result.method);
+  msg->smoothness_shown = result.smoothness_shown;
+  msg->smoothness_corrected = result.smoothness_corrected;
+  msg->smoothness_required = result.smoothness_required;
+}
+
+Result<CorrectionResult> correctionResultFromMsg(const coactive_msgs::CorrectWaypoint::Response& msg) {
+  Result<Trajectory> trajectory = trajectoryFromMsg(msg.trajectory);
+  if (!trajectory.ok()) return trajectory.status();
+  if (msg.method > static_cast<std::uint8_t>(CorrectionMethod::kReplanned)) {
+    return Status::error(StatusCode::kInvalidArgument, "method " + std::to_string(msg.method) + " is unknown");
+  }
+  CorrectionResult result;
+  result.trajectory = std::move(trajectory).value();
+  result.method = static_cast<CorrectionMethod>(msg.method);
+  result.message = msg.status.message;
+  result.smoothness_shown = msg.smoothness_shown;
+  result.smoothness_corrected = msg.smoothness_corrected;
+  result.smoothness_required = msg.smoothness_required;
+  const std::size_t dof = result.trajectory.joint_names.size();
+  for (std::size_t k = 0; dof > 0 && k + dof <= msg.waypoint_positions.size(); k += dof) {
+    result.positions.push_back(
+        Eigen::Map<const Eigen::VectorXd>(msg.waypoint_positions.data() + k, static_cast<Eigen::Index>(dof)));
+  }
+  return result;
+}
 
 }  // namespace conversions
 }  // namespace coactive

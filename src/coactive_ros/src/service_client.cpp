@@ -1,6 +1,5 @@
 #include "coactive_ros/service_client.h"
 
-#include <coactive_msgs/CorrectWaypoint.h>
 #include <coactive_msgs/RankTrajectories.h>
 #include <coactive_msgs/ResetWeights.h>
 #include <coactive_msgs/SampleTrajectories.h>
@@ -90,7 +89,7 @@ Result<std::vector<Trajectory>> RosServices::sampleTrajectories(const Scene& sce
 }
 
 Result<TrajectoryRanking> RosServices::rankTrajectories(const std::string& profile, const Scene& scene,
-                                              const std::vector<Trajectory>& candidates) {
+                                                        const std::vector<Trajectory>& candidates) {
   coactive_msgs::RankTrajectories srv;
   srv.request.profile = profile;
   srv.request.scene = conversions::toMsg(scene);
@@ -126,26 +125,18 @@ Result<std::uint64_t> RosServices::submitFeedback(const std::string& profile, co
   return static_cast<std::uint64_t>(srv.response.version);
 }
 
-Result<Trajectory> RosServices::correctWaypoint(const Scene& scene, const Trajectory& trajectory, std::size_t waypoint,
-                                                const WaypointTarget& target) {
+Result<CorrectionResult> RosServices::correctWaypoints(const Scene& scene, const Trajectory& trajectory,
+                                                       const CorrectionRequest& request) {
   coactive_msgs::CorrectWaypoint srv;
   srv.request.scene = conversions::toMsg(scene);
   srv.request.trajectory = conversions::toMsg(trajectory);
-  srv.request.waypoint_index = static_cast<std::uint32_t>(waypoint);
-  if (target.mode == WaypointTarget::Mode::kToolPose) {
-    srv.request.mode = coactive_msgs::CorrectWaypoint::Request::TOOL_POSE;
-    srv.request.tool_pose = conversions::toMsg(target.tool_pose);
-  } else {
-    srv.request.mode = coactive_msgs::CorrectWaypoint::Request::JOINT_POSITIONS;
-    srv.request.joint_positions.assign(target.joint_positions.data(),
-                                       target.joint_positions.data() + target.joint_positions.size());
-  }
+  conversions::toMsg(request, &srv.request);
   const std::string name = plannerService(planner_names::kCorrectWaypointService);
   const Status status = call(name, &srv);
   if (!status.ok()) return status;
-  Result<Trajectory> corrected = conversions::trajectoryFromMsg(srv.response.trajectory);
+  Result<CorrectionResult> corrected = conversions::correctionResultFromMsg(srv.response);
   if (!corrected.ok()) {
-    return Status::error(corrected.status().code, name + " returned a bad trajectory: " + corrected.status().message);
+    return Status::error(corrected.status().code, name + " returned a bad correction: " + corrected.status().message);
   }
   return corrected;
 }

@@ -17,7 +17,7 @@ WaypointCorrector plannerCorrector(const Planner& planner, const Scene& scene) {
     target.tool_pose = tool;
     CorrectResult result = p->correct(*s, trajectory, index, target);
     if (!result.status.ok()) return result.status;
-    return std::move(result.trajectory);
+    return std::move(result.correction.trajectory);
   };
 }
 

@@ -39,16 +39,43 @@ struct TrajectoryRanking {
   std::uint64_t weight_version = 0;
 };
 
-/// The new configuration of a corrected waypoint: from IK of a tool pose or given directly (CorrectWaypoint's
-/// TOOL_POSE and JOINT_POSITIONS modes).
+/// A corrected waypoint: waypoint `waypoint` moves to a configuration from IK of a tool pose or given directly
+/// (CorrectWaypoint's TOOL_POSE and JOINT_POSITIONS modes).
 struct WaypointTarget {
   enum class Mode { kToolPose, kJointPositions };
+  std::size_t waypoint = 0;
   Mode mode = Mode::kToolPose;
   Eigen::Isometry3d tool_pose = Eigen::Isometry3d::Identity();  ///< tip link pose in the scene frame
   Eigen::VectorXd joint_positions;                              ///< chain order
 
-  static WaypointTarget toolPose(const Eigen::Isometry3d& pose);
-  static WaypointTarget jointPositions(const Eigen::VectorXd& positions);
+  static WaypointTarget toolPose(std::size_t waypoint, const Eigen::Isometry3d& pose);
+  static WaypointTarget jointPositions(std::size_t waypoint, const Eigen::VectorXd& positions);
+};
+
+/// A CorrectWaypoint request: one or more waypoint targets satisfied together by one smooth deformation of the
+/// trajectory between span_begin and span_end (both kept; 0 and 0 mean the whole trajectory, first and last
+/// waypoint fixed).
+struct CorrectionRequest {
+  std::vector<WaypointTarget> targets;
+  std::size_t span_begin = 0;
+  std::size_t span_end = 0;
+  double time_budget = 0.0;  ///< s for the planner's fallbacks; 0 lets the planner choose
+};
+
+/// How a correction was made: the minimum-jerk deformation over the requested span, the same over a narrower
+/// span (the wide one collided), or replanned segments through the targets (every deformation collided).
+enum class CorrectionMethod : std::uint8_t { kDeformed = 0, kNarrowed = 1, kReplanned = 2 };
+const char* correctionMethodName(CorrectionMethod method);
+
+/// A CorrectWaypoint answer.
+struct CorrectionResult {
+  Trajectory trajectory;                   ///< the corrected trajectory, same waypoint count
+  std::vector<Eigen::VectorXd> positions;  ///< the configuration now at each target, request order
+  CorrectionMethod method = CorrectionMethod::kDeformed;
+  std::string message;                ///< what was done; says so when it had to fall back
+  double smoothness_shown = 0.0;      ///< jerk norm of the shown trajectory's joint path
+  double smoothness_corrected = 0.0;  ///< ... of the corrected one; at most shown + required
+  double smoothness_required = 0.0;   ///< ... of the minimum-jerk deformation reaching the targets
 };
 
 /// The planner and learner calls (SPEC 3.1). Implementations report every failure in the Result; none throws.
@@ -61,9 +88,9 @@ class CoactiveServices {
   /// Returns the profile's weight version after the update.
   virtual Result<std::uint64_t> submitFeedback(const std::string& profile, const Scene& scene, const Trajectory& shown,
                                                const Trajectory& better, FeedbackType type) = 0;
-  /// CorrectWaypoint: `trajectory` with waypoint `waypoint` moved to `target`, validated; the same waypoint count.
-  virtual Result<Trajectory> correctWaypoint(const Scene& scene, const Trajectory& trajectory, std::size_t waypoint,
-                                             const WaypointTarget& target) = 0;
+  /// CorrectWaypoint: `trajectory` smoothly deformed through the request's targets, validated.
+  virtual Result<CorrectionResult> correctWaypoints(const Scene& scene, const Trajectory& trajectory,
+                                                    const CorrectionRequest& request) = 0;
   /// ResetWeights; returns the new version (kUnknownProfile for a profile that never learned).
   virtual Result<std::uint64_t> resetWeights(const std::string& profile) = 0;
 };

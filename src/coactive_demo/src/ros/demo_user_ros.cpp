@@ -348,8 +348,11 @@ Status DemoUserRos::run() {
     task.last = user_.judge(scene.value(), ranked);
     const int feedbacks = static_cast<int>(d->feedback_count);
     const sim::WaypointCorrector corrector = [&](const Trajectory& t, int index, const Eigen::Isometry3d& pose) {
-      return services_.correctWaypoint(scene.value(), t, static_cast<std::size_t>(index),
-                                       WaypointTarget::toolPose(pose));
+      CorrectionRequest request;
+      request.targets = {WaypointTarget::toolPose(static_cast<std::size_t>(index), pose)};
+      Result<CorrectionResult> corrected = services_.correctWaypoints(scene.value(), t, request);
+      return corrected.ok() ? Result<Trajectory>(std::move(corrected->trajectory))
+                            : Result<Trajectory>(corrected.status());
     };
     Decision decision = user_.decide(scene.value(), ranked, feedbacks + task.failed, corrector);
     if (failures_in_a_row >= 2 && decision.kind != Decision::Kind::kSatisfied) {

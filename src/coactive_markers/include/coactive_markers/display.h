@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "coactive_core/scene.h"
+#include "coactive_core/services.h"
 #include "coactive_core/trajectory.h"
 #include "coactive_markers/colors.h"
 
@@ -58,11 +59,12 @@ struct DisplaySettings {
   bool robot_menu = false;       ///< offer "execute on robot" (a robot executes the top trajectory)
 };
 
-/// A correction being prepared: the top trajectory with one or more waypoints moved (and re-validated by the
-/// planner); `moved` lists the waypoint indices changed so far.
+/// A correction being prepared: the top trajectory deformed (by the planner, which validated it) through every
+/// waypoint moved so far; `moved` lists those waypoint indices and `targets` their tool poses, in drag order.
 struct Correction {
   Trajectory corrected;
   std::vector<std::size_t> moved;
+  std::vector<WaypointTarget> targets;
 };
 
 enum class MarkerKind { kPath, kWaypoint, kCorrectedPath, kTaskMenu };

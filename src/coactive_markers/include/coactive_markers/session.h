@@ -40,10 +40,16 @@ class InteractionSession {
   /// Re-rank feedback: the trajectory shown at `rank` (2 .. min(3, candidates)) is better than the top one.
   /// Discards a pending correction, then re-ranks.
   Status prefer(int rank);
-  /// Moves `waypoint` of the top trajectory (or of the pending correction, so corrections accumulate) so that the
-  /// held object's centre lands on `object_pose`; the planner validates the result. kIndexOutOfRange for the
-  /// first, the last or a missing waypoint.
+  /// Moves `waypoint` so that the held object's centre lands on `object_pose`, together with every waypoint moved
+  /// before in the pending correction (drags accumulate; a waypoint dragged again gets its new pose): the planner
+  /// deforms the top trajectory smoothly through all of them and validates it. The preview is dropped.
+  /// kIndexOutOfRange for the first, the last or a missing waypoint.
   Status correctWaypoint(std::size_t waypoint, const Eigen::Isometry3d& object_pose);
+  /// The same without committing: the deformed path while a marker is being dragged (shown live). On failure the
+  /// previous preview stays.
+  Status previewWaypoint(std::size_t waypoint, const Eigen::Isometry3d& object_pose);
+  /// The live deformation of the drag in progress, if any.
+  const std::optional<Correction>& preview() const { return preview_; }
   /// Interactive feedback: the pending correction is better than the top trajectory. The corrected trajectory
   /// joins the candidate set, then everything is re-ranked.
   Status submitCorrection();
@@ -76,7 +82,13 @@ class InteractionSession {
   std::optional<Scene> scene_;
   std::vector<Trajectory> candidates_;
   TrajectoryRanking ranking_;
+  /// The correction of the top trajectory through `targets` (kIndexOutOfRange, planner errors).
+  Result<Correction> deform(std::vector<WaypointTarget> targets, std::vector<std::size_t> moved) const;
+  /// The pending targets with `waypoint` moved to `object_pose` (added, or replacing its earlier target).
+  Result<Correction> withTarget(std::size_t waypoint, const Eigen::Isometry3d& object_pose);
+
   std::optional<Correction> correction_;
+  std::optional<Correction> preview_;
   int feedback_count_ = 0;
   int correction_serial_ = 0;
   std::uint64_t revision_ = 0;

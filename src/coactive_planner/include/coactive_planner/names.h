@@ -18,6 +18,8 @@ constexpr char kMaxWaypointsParam[] = "max_waypoints";             ///< int >= 2
 constexpr char kDefaultTimeBudgetParam[] = "default_time_budget";  ///< double > 0, s: budget when a request gives 0
 constexpr char kMaxTimeBudgetParam[] = "max_time_budget";          ///< double > 0, s: larger budgets are clamped (120)
 constexpr char kThreadsParam[] = "threads";                        ///< int 1..64: sampler worker threads (2)
+constexpr char kServiceThreadsParam[] = "service_threads";  ///< int 1..64: threads serving calls concurrently (4)
+constexpr char kCorrectTimeBudgetParam[] = "correct_time_budget";  ///< double > 0, s: deadline of a correction (5)
 constexpr char kNumWaypointsParam[] = "num_waypoints";             ///< int >= 2: default waypoints per trajectory (30)
 /// dict {joint name: position}: joints outside the chain (e.g. Baxter's left arm), which fix the static obstacles.
 constexpr char kOtherJointPositionsParam[] = "other_joint_positions";

@@ -1,6 +1,8 @@
 #pragma once
 // The planner core behind planner_node's three services: request validation against the robot, sampling,
-// completing (validating + annotating) a given joint path, and correcting one waypoint. ROS-free.
+// completing (validating + annotating) a given joint path, and correcting waypoints by a smooth deformation
+// (deformation.h). ROS-free. Every call is bounded in time: sampling by its time budget, corrections by
+// PlannerSettings::correct_time_budget (or the request's), and every OMPL plan inside by that wall-clock deadline.
 // Thread safety: a Planner is immutable after create(); every method is const and may run concurrently
 // (each call builds its own collision world). Copies share the same immutable state.
 
@@ -32,7 +34,8 @@ struct PlannerSettings {
   SamplerSettings sampler;
   CollisionSettings collision;
   PlannerLimits limits;
-  double default_time_budget = 10.0;  ///< seconds, used when a request gives 0
+  double default_time_budget = 10.0;  ///< seconds, used when a sampling request gives 0
+  double correct_time_budget = 5.0;   ///< seconds a correction may take when its request gives 0
 };
 
 /// Outcome of complete(): the annotated trajectory is filled even when the path is invalid.
@@ -43,10 +46,10 @@ struct CompleteResult {
   std::vector<std::string> colliding_pair;  ///< two body names (see Contact) at the first collision, else empty
 };
 
+/// Outcome of correct(): the correction when status is OK.
 struct CorrectResult {
   Status status;
-  Trajectory trajectory;               ///< same waypoint count; empty unless status is OK
-  Eigen::VectorXd waypoint_positions;  ///< the configuration now at the corrected waypoint
+  CorrectionResult correction;
 };
 
 class Planner {
@@ -76,13 +79,23 @@ class Planner {
   /// densely. Path times are ignored.
   CompleteResult complete(const Scene& scene, const Trajectory& path, int num_waypoints) const;
 
-  /// CorrectWaypoint: waypoint `index` (not the first or last) becomes the target configuration (tool-pose IK
-  /// seeded with the old waypoint; if that fails or collides, the collision-free solution nearest the old waypoint
-  /// from seeds scattered around it; kInCollision when all collide); its neighbours are blended towards it
-  /// with a raised-cosine weight so the path stays smooth (several blend widths are tried), and when every blend
-  /// collides the segments to the neighbouring unchanged waypoints are replanned with RRTConnect and resampled to
-  /// their old waypoint counts. The result keeps the waypoint count and is validated densely; its id is the
-  /// original id + "_c<index>", its generator the original's.
+  /// CorrectWaypoint. Checks the scene (prepareScene), the trajectory (chain joints, finite, at least 3 waypoints,
+  /// for this scene) and that it is valid in this scene — within the limits and collision-free (kInvalidTrajectory
+  /// otherwise: a trajectory planned before an object was added, or edited by hand) — and the targets: interior
+  /// waypoints inside the span, each at most once (kIndexOutOfRange, kInvalidArgument); joint positions of the right
+  /// size, finite, within the limits and collision-free (kWrongJointCount, kNonFinite, kLimitsViolated, kInCollision);
+  /// tool poses reachable (IK seeded with the old waypoint, then seeds scattered around it, keeping the
+  /// collision-free solution nearest the old waypoint: kTargetUnreachable, kInCollision).
+  /// Then, until the deadline (the request's time budget, else correct_time_budget; kDeadlineExceeded when it
+  /// passes): the minimum-jerk deformation over the span through every target; when it collides or leaves the
+  /// limits, the same over narrower spans around the targets; when those fail too, replanned segments (RRTConnect)
+  /// through the targets, smoothed by jerk descent while they stay valid. Whatever is returned passed the dense
+  /// check and satisfies the smoothness bound: its jerk norm is at most the shown path's plus the deformation's
+  /// (kInCollision naming the best candidate's problem otherwise); the message says when a fallback was used.
+  /// The result keeps the waypoint count; its id is the original id + "_c" + the target indices joined by "+", its
+  /// generator the original's.
+  CorrectResult correct(const Scene& scene, const Trajectory& trajectory, const CorrectionRequest& request) const;
+  /// One target (waypoint `index`), the whole trajectory as the span, the default time budget.
   CorrectResult correct(const Scene& scene, const Trajectory& trajectory, int index,
                         const WaypointTarget& target) const;
 

@@ -2,8 +2,9 @@
 // ROS glue of planner_node: its settings from parameters, OMPL's console routed into rosconsole, and the three
 // services as thin wrappers that convert coactive_msgs to core types, call the Planner and fill the status.
 //
-// Threading: callbacks run on the node's spinner thread; the Planner they call is immutable and re-entrant, and
-// each sample call runs its own worker threads (~threads).
+// Threading: callbacks run on an AsyncSpinner with ~service_threads threads, so a long sampling or correction never
+// blocks the other services; the Planner they call is immutable and re-entrant, and each sample call runs its own
+// worker threads (~threads). Every call is bounded by a wall-clock deadline (planner.h).
 
 #include <coactive_msgs/CompleteTrajectory.h>
 #include <coactive_msgs/CorrectWaypoint.h>
@@ -27,6 +28,7 @@ struct PlannerNodeConfig {
   std::string tip_link;
   RobotModelOptions model_options;
   PlannerSettings planner;
+  int service_threads = 4;  ///< AsyncSpinner threads: one slow call never blocks the others
 };
 
 /// Reads `robot_description` (resolved in `nh`) and the private parameters of names.h from `private_nh`.

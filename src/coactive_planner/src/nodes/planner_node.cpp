@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
     ROS_FATAL_STREAM("planner_node cannot start: " << server.status().toString());
     return 1;
   }
-  ros::spin();
+  ros::AsyncSpinner spinner(config->service_threads);
+  spinner.start();
+  ros::waitForShutdown();
   return 0;
 }

@@ -52,21 +52,6 @@ Result<Trajectory> correctionInput(const coactive_msgs::Trajectory& msg) {
   return trajectory;
 }
 
-Result<Eigen::Isometry3d> toolPoseFromMsg(const geometry_msgs::Pose& pose) {
-  const auto& p = pose.position;
-  const auto& q = pose.orientation;
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(q.x) || !std::isfinite(q.y) ||
-      !std::isfinite(q.z) || !std::isfinite(q.w)) {
-    return Status::error(StatusCode::kNonFinite, "tool_pose contains NaN or infinity");
-  }
-  const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-  if (std::abs(norm - 1.0) > 1e-3) {
-    return Status::error(StatusCode::kInvalidArgument,
-                         "tool_pose orientation has norm " + std::to_string(norm) + " (must be a unit quaternion)");
-  }
-  return conversions::fromMsg(pose);
-}
-
 }  // namespace
 
 Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh) {
@@ -83,6 +68,8 @@ Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const
       readPositiveDouble(private_nh, names::kDefaultTimeBudgetParam, &config.planner.default_time_budget),
       readPositiveDouble(private_nh, names::kMaxTimeBudgetParam, &limits.max_time_budget),
       readInt(private_nh, names::kThreadsParam, 1, 64, &sampler.threads),
+      readInt(private_nh, names::kServiceThreadsParam, 1, 64, &config.service_threads),
+      readPositiveDouble(private_nh, names::kCorrectTimeBudgetParam, &config.planner.correct_time_budget),
       readInt(private_nh, names::kNumWaypointsParam, 2, 1000000, &sampler.num_waypoints),
       ros_params::readNumberMap(private_nh, names::kOtherJointPositionsParam,
                                 &config.model_options.other_joint_positions),
@@ -207,28 +194,17 @@ bool PlannerServer::correctWaypoint(coactive_msgs::CorrectWaypoint::Request& req
     if (!scene.ok()) return fail(res, scene.status());
     Result<Trajectory> trajectory = correctionInput(req.trajectory);
     if (!trajectory.ok()) return fail(res, trajectory.status());
-    WaypointTarget target;
-    if (req.mode == coactive_msgs::CorrectWaypoint::Request::TOOL_POSE) {
-      target.mode = WaypointTarget::Mode::kToolPose;
-      Result<Eigen::Isometry3d> pose = toolPoseFromMsg(req.tool_pose);
-      if (!pose.ok()) return fail(res, pose.status());
-      target.tool_pose = pose.value();
-    } else if (req.mode == coactive_msgs::CorrectWaypoint::Request::JOINT_POSITIONS) {
-      target.mode = WaypointTarget::Mode::kJointPositions;
-      target.joint_positions = Eigen::Map<const Eigen::VectorXd>(req.joint_positions.data(),
-                                                                 static_cast<Eigen::Index>(req.joint_positions.size()));
-    } else {
-      return fail(res, Status::error(StatusCode::kInvalidArgument,
-                                     "mode " + std::to_string(req.mode) + " is neither TOOL_POSE nor JOINT_POSITIONS"));
+    Result<CorrectionRequest> request = conversions::correctionRequestFromMsg(req);
+    if (!request.ok()) return fail(res, request.status());
+    if (request->targets.size() > static_cast<std::size_t>(limits.max_waypoints)) {
+      return fail(res, Status::error(StatusCode::kRequestTooLarge,
+                                     "waypoint_indices has " + std::to_string(request->targets.size()) +
+                                         " entries, the cap is " + std::to_string(limits.max_waypoints)));
     }
-    const int index = static_cast<int>(std::min<std::uint32_t>(req.waypoint_index, INT_MAX));
-    const CorrectResult result = planner_.correct(scene.value(), trajectory.value(), index, target);
+    const CorrectResult result = planner_.correct(scene.value(), trajectory.value(), request.value());
     res.status = conversions::toMsg(result.status);
-    if (result.status.ok()) {
-      res.trajectory = conversions::toMsg(result.trajectory);
-      res.waypoint_positions.assign(result.waypoint_positions.data(),
-                                    result.waypoint_positions.data() + result.waypoint_positions.size());
-    }
+    if (result.status.ok()) conversions::toMsg(result.correction, &res);
+    ROS_INFO_STREAM_NAMED(kLogger, "correct_waypoint '" << req.trajectory.id << "': " << result.status.toString());
   } catch (const std::exception& error) {
     return fail(res, Status::error(StatusCode::kInternalError, std::string("correct_waypoint: ") + error.what()));
   }

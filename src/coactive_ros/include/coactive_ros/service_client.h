@@ -32,11 +32,11 @@ class RosServices : public CoactiveServices {
 
   Result<std::vector<Trajectory>> sampleTrajectories(const Scene& scene, const SamplingSettings& settings) override;
   Result<TrajectoryRanking> rankTrajectories(const std::string& profile, const Scene& scene,
-                                   const std::vector<Trajectory>& candidates) override;
+                                             const std::vector<Trajectory>& candidates) override;
   Result<std::uint64_t> submitFeedback(const std::string& profile, const Scene& scene, const Trajectory& shown,
                                        const Trajectory& better, FeedbackType type) override;
-  Result<Trajectory> correctWaypoint(const Scene& scene, const Trajectory& trajectory, std::size_t waypoint,
-                                     const WaypointTarget& target) override;
+  Result<CorrectionResult> correctWaypoints(const Scene& scene, const Trajectory& trajectory,
+                                            const CorrectionRequest& request) override;
   Result<std::uint64_t> resetWeights(const std::string& profile) override;
 
   /// The resolved name of a planner or learner service, e.g. "/coactive_planner/sample_trajectories".

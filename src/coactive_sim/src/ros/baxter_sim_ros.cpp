@@ -253,8 +253,11 @@ void BaxterSimRos::handleRelease() {
     return;
   }
   publishState();
-  Result<Trajectory> corrected = services_.correctWaypoint(scene_, shown, replacement->waypoint,
-                                                           WaypointTarget::jointPositions(replacement->positions));
+  CorrectionRequest request;
+  request.targets = {WaypointTarget::jointPositions(replacement->waypoint, replacement->positions)};
+  Result<CorrectionResult> correction = services_.correctWaypoints(scene_, shown, request);
+  Result<Trajectory> corrected =
+      correction.ok() ? Result<Trajectory>(std::move(correction->trajectory)) : Result<Trajectory>(correction.status());
   if (!corrected.ok()) {
     ROS_WARN_NAMED(kLogger, "zero-G correction of waypoint %zu rejected by the planner: %s; retracing",
                    replacement->waypoint, corrected.status().toString().c_str());

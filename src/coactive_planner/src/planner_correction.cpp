@@ -1,0 +1,358 @@
+// Planner::correct: waypoint targets, the minimum-jerk deformation and its fallbacks (planner.h, deformation.h).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <random>
+#include <set>
+
+#include "coactive_planner/deformation.h"
+#include "coactive_planner/joint_space_planner.h"
+#include "coactive_planner/planner.h"
+#include "planner_impl.h"
+
+namespace coactive {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string indexList(const std::vector<DeformationTarget>& targets, const char* separator) {
+  std::string text;
+  for (const DeformationTarget& t : targets) text += (text.empty() ? "" : separator) + std::to_string(t.index);
+  return text;
+}
+
+/// Collects candidate paths for one correction and keeps the first that is valid and within the smoothness bound.
+class CandidateFilter {
+ public:
+  CandidateFilter(CollisionWorld* world, double resolution, double bound, Clock::time_point deadline)
+      : world_(world), resolution_(resolution), bound_(bound), deadline_(deadline) {}
+
+  /// True when `path` is taken (then accepted() holds it). Fallbacks are refused once the deadline has passed; the
+  /// first candidate (the requested deformation, cheap to check) is always judged.
+  bool offer(JointPath path, CorrectionMethod method, std::string note) {
+    if (accepted_ || (method != CorrectionMethod::kDeformed && expired())) return false;
+    const PathCheck check = checkPath(*world_, path, resolution_);
+    if (!check.ok()) {
+      problem_ = Status::error(check.code, check.message);
+      return false;
+    }
+    const double jerk = jerkNorm(path);
+    if (jerk > bound_) {
+      problem_ =
+          Status::error(StatusCode::kInCollision, "the only valid paths found have jerk norm " + std::to_string(jerk) +
+                                                      ", above the bound " + std::to_string(bound_));
+      return false;
+    }
+    accepted_ = Accepted{std::move(path), method, std::move(note), jerk};
+    return true;
+  }
+
+  bool expired() const { return Clock::now() > deadline_; }
+  bool done() const { return accepted_.has_value() || expired(); }
+  Clock::time_point deadline() const { return deadline_; }
+
+  struct Accepted {
+    JointPath path;
+    CorrectionMethod method = CorrectionMethod::kDeformed;
+    std::string note;
+    double jerk = 0.0;
+  };
+  const std::optional<Accepted>& accepted() const { return accepted_; }
+  /// Why the last rejected candidate was rejected.
+  const Status& problem() const { return problem_; }
+
+ private:
+  CollisionWorld* world_;
+  double resolution_;
+  double bound_;
+  Clock::time_point deadline_;
+  std::optional<Accepted> accepted_;
+  Status problem_ = Status::error(StatusCode::kInCollision, "no candidate");
+};
+
+/// Lowers the jerk of `path` by gradient steps on ||K path||^2 that move only the free waypoints, keeping every
+/// step whose path stays valid, until the jerk norm is at most `target` (or the steps stop helping, or time runs
+/// out). The step 1/64 is below 2 / lambda_max(K^T K), so each full step lowers the jerk.
+void smoothByJerkDescent(CollisionWorld& world, double resolution, const std::vector<bool>& fixed, double target,
+                         Clock::time_point deadline, JointPath* path) {
+  constexpr double kStencil[4] = {-1.0, 3.0, -3.0, 1.0};
+  const std::size_t n = path->size();
+  for (int iteration = 0; iteration < 200 && jerkNorm(*path) > target && Clock::now() < deadline; ++iteration) {
+    JointPath gradient(n, Eigen::VectorXd::Zero(path->front().size()));
+    for (std::size_t i = 0; i + 3 < n; ++i) {
+      const Eigen::VectorXd residual = (*path)[i + 3] - 3.0 * (*path)[i + 2] + 3.0 * (*path)[i + 1] - (*path)[i];
+      for (int k = 0; k < 4; ++k) gradient[i + k] += kStencil[k] * residual;
+    }
+    bool improved = false;
+    for (double step = 1.0 / 64.0; step > 1.0 / 1024.0 && !improved; step *= 0.5) {
+      JointPath next = *path;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!fixed[i]) next[i] -= step * gradient[i];
+      }
+      if (checkPath(world, next, resolution).ok()) {
+        *path = std::move(next);
+        improved = true;
+      }
+    }
+    if (!improved) return;
+  }
+}
+
+/// RRTConnect segments from waypoint `first` through the targets to waypoint `last`, each resampled to its old
+/// waypoint count, then smoothed by jerk descent with the knots fixed. nullopt when a segment cannot be planned.
+std::optional<JointPath> replanThroughTargets(CollisionWorld& world, const PlannerSettings& settings,
+                                              const JointPath& path, const std::vector<DeformationTarget>& targets,
+                                              std::size_t first, std::size_t last, double smooth_target,
+                                              Clock::time_point deadline, std::mt19937& rng) {
+  const double resolution = settings.sampler.resolution;
+  JointSpacePlanner planner(&world, resolution);
+  JointPlanSettings plan_settings;
+  plan_settings.max_checks = settings.sampler.max_checks_per_plan;
+  plan_settings.deadline = deadline;
+  std::vector<std::pair<std::size_t, Eigen::VectorXd>> knots = {{first, path[first]}};
+  for (const DeformationTarget& t : targets) knots.emplace_back(t.index, t.positions);
+  knots.emplace_back(last, path[last]);
+  JointPath result(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(first));
+  for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
+    std::optional<JointPath> segment = planner.plan(knots[k].second, {knots[k + 1].second}, plan_settings, rng());
+    if (!segment) return std::nullopt;
+    planner.shortcut(&*segment, 30, rng);
+    const JointPath resampled = resamplePath(*segment, static_cast<int>(knots[k + 1].first - knots[k].first + 1));
+    result.insert(result.end(), resampled.begin() + (k == 0 ? 0 : 1), resampled.end());
+  }
+  result.insert(result.end(), path.begin() + static_cast<std::ptrdiff_t>(last) + 1, path.end());
+  std::vector<bool> fixed(path.size(), false);
+  for (std::size_t i = 0; i <= first; ++i) fixed[i] = true;
+  for (std::size_t i = last; i < path.size(); ++i) fixed[i] = true;
+  for (const DeformationTarget& t : targets) fixed[t.index] = true;
+  smoothByJerkDescent(world, resolution, fixed, smooth_target, deadline, &result);
+  return result;
+}
+
+/// The deformation of `path` through `targets` on [first, last], or nullopt when the span is too small for them.
+std::optional<JointPath> deformed(const JointPath& path, const std::vector<DeformationTarget>& targets,
+                                  std::size_t first, std::size_t last) {
+  Result<JointPath> h = minimumJerkDeformation(path, targets, first, last);
+  if (!h.ok()) return std::nullopt;
+  return addDeformation(path, h.value());
+}
+
+/// The spans tried after the requested one: around the targets, each about half as wide as the one before.
+std::vector<std::pair<std::size_t, std::size_t>> narrowerSpans(std::size_t first, std::size_t last, std::size_t lo,
+                                                               std::size_t hi) {
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
+  for (std::size_t margin = (last - first) / 2; margin >= 1; margin /= 2) {
+    const std::pair<std::size_t, std::size_t> span(lo > first + margin ? lo - margin : first,
+                                                   std::min(last, hi + margin));
+    if (span != std::make_pair(first, last) && (spans.empty() || spans.back() != span)) spans.push_back(span);
+    if (margin == 1) break;
+  }
+  return spans;
+}
+
+}  // namespace
+
+Result<Eigen::VectorXd> Planner::Impl::targetConfiguration(CollisionWorld& world, const JointPath& path,
+                                                           const WaypointTarget& target) const {
+  const std::string where = "target of waypoint " + std::to_string(target.waypoint);
+  Contact contact;
+  if (target.mode == WaypointTarget::Mode::kJointPositions) {
+    const Eigen::VectorXd& q = target.joint_positions;
+    if (q.size() != model.dof()) {
+      return Status::error(StatusCode::kWrongJointCount, where + ": joint_positions has " + std::to_string(q.size()) +
+                                                             " values, the chain has " + std::to_string(model.dof()));
+    }
+    if (!q.allFinite()) return Status::error(StatusCode::kNonFinite, where + ": joint_positions contains NaN");
+    if (!model.withinLimits(q, 1e-6)) {
+      return Status::error(StatusCode::kLimitsViolated, where + ": joint_positions are outside the joint limits");
+    }
+    if (world.inCollision(q, &contact)) {
+      return Status::error(StatusCode::kInCollision, "the new configuration of waypoint " +
+                                                         std::to_string(target.waypoint) +
+                                                         " collides: " + contact.body_a + " with " + contact.body_b);
+    }
+    return q;
+  }
+  if (!isFinite(target.tool_pose)) return Status::error(StatusCode::kNonFinite, where + ": tool_pose contains NaN");
+  // IK seeded with the old waypoint; when that fails or collides, seeds scattered ever wider around it, keeping the
+  // collision-free solution closest to the old waypoint (a dragged marker should not flip the elbow).
+  const Eigen::VectorXd& old = path[target.waypoint];
+  std::mt19937 rng(static_cast<std::uint32_t>(target.waypoint) * 2654435761u + 17u);
+  IkSettings ik = settings.sampler.goal_ik;
+  ik.max_attempts = 1;
+  constexpr int kSeeds = 24;
+  bool reached = false;
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd chosen;
+  for (int attempt = 0; attempt <= kSeeds; ++attempt) {
+    Eigen::VectorXd seed = old;
+    if (attempt > 0) {
+      std::normal_distribution<double> spread(0.0, 1.5 * attempt / kSeeds);
+      for (int i = 0; i < seed.size(); ++i) seed[i] += spread(rng);
+      seed = model.clampToLimits(seed);
+    }
+    const Result<Eigen::VectorXd> solution = model.inverseKinematics(target.tool_pose, seed, rng, ik);
+    if (!solution.ok()) continue;
+    reached = true;
+    const double distance = (solution.value() - old).norm();
+    if (distance < best && !world.inCollision(solution.value(), &contact)) {
+      best = distance;
+      chosen = solution.value();
+    }
+    if (attempt == 0 && chosen.size() > 0) break;
+  }
+  if (!reached) {
+    return Status::error(StatusCode::kTargetUnreachable, "no IK solution within the joint limits for tool_pose " +
+                                                             vectorText(target.tool_pose.translation()) + " (" + where +
+                                                             ")");
+  }
+  if (chosen.size() == 0) {
+    return Status::error(StatusCode::kInCollision, "every IK solution for tool_pose " +
+                                                       vectorText(target.tool_pose.translation()) + " collides (e.g. " +
+                                                       contact.body_a + " with " + contact.body_b + ")");
+  }
+  return chosen;
+}
+
+CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory, int index,
+                               const WaypointTarget& target) const {
+  CorrectionRequest request;
+  request.targets = {target};
+  request.targets.front().waypoint =
+      index < 0 ? std::numeric_limits<std::size_t>::max() : static_cast<std::size_t>(index);
+  return correct(scene, trajectory, request);
+}
+
+CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
+                               const CorrectionRequest& request) const {
+  const Impl& impl = *impl_;
+  const PlannerLimits& limits = impl.settings.limits;
+  CorrectResult result;
+  auto fail = [&](Status status) {
+    result.status = std::move(status);
+    return result;
+  };
+  Result<Scene> prepared = prepareScene(scene, false);
+  if (!prepared.ok()) return fail(prepared.status());
+  const std::size_t n = trajectory.waypoints.size();
+  if (n > static_cast<std::size_t>(limits.max_waypoints)) {
+    return fail(Status::error(
+        StatusCode::kRequestTooLarge,
+        "trajectory has " + std::to_string(n) + " waypoints, the cap is " + std::to_string(limits.max_waypoints)));
+  }
+  if (n < 3) {
+    return fail(Status::error(StatusCode::kInvalidArgument,
+                              "trajectory has " + std::to_string(n) + " waypoints; correcting one needs at least 3"));
+  }
+  if (!trajectory.scene_id.empty() && trajectory.scene_id != scene.id) {
+    return fail(Status::error(StatusCode::kSceneMismatch, "trajectory '" + trajectory.id + "' is for scene '" +
+                                                              trajectory.scene_id + "', not '" + scene.id + "'"));
+  }
+  Result<JointPath> joints = impl.chainPath(trajectory, "trajectory");
+  if (!joints.ok()) return fail(joints.status());
+  const JointPath& path = joints.value();
+  if (!std::isfinite(request.time_budget) || request.time_budget < 0.0) {
+    return fail(Status::error(StatusCode::kInvalidArgument, "time_budget must be finite and not negative"));
+  }
+  const double budget = request.time_budget > 0.0 ? std::min(request.time_budget, limits.max_time_budget)
+                                                  : impl.settings.correct_time_budget;
+  const std::size_t first = request.span_begin;
+  const std::size_t last = request.span_begin == 0 && request.span_end == 0 ? n - 1 : request.span_end;
+  if (last >= n || first + 2 > last) {
+    return fail(Status::error(StatusCode::kIndexOutOfRange, "span " + std::to_string(first) + ".." +
+                                                                std::to_string(last) + " does not fit the " +
+                                                                std::to_string(n) + " waypoints"));
+  }
+  if (request.targets.empty()) return fail(Status::error(StatusCode::kInvalidArgument, "no waypoint to correct"));
+  std::set<std::size_t> indices;
+  for (const WaypointTarget& target : request.targets) {
+    if (target.waypoint <= first || target.waypoint >= last) {
+      const std::string shown =
+          target.waypoint == std::numeric_limits<std::size_t>::max() ? "-1" : std::to_string(target.waypoint);
+      return fail(Status::error(StatusCode::kIndexOutOfRange,
+                                "waypoint_index " + shown + " is outside " + std::to_string(first + 1) + ".." +
+                                    std::to_string(last - 1) + " (the first and last waypoints are fixed)"));
+    }
+    if (!indices.insert(target.waypoint).second) {
+      return fail(Status::error(StatusCode::kInvalidArgument,
+                                "waypoint " + std::to_string(target.waypoint) + " has two targets"));
+    }
+  }
+
+  CollisionWorld world(impl.model, impl.disabled, prepared.value(), impl.settings.collision);
+  const Status given = impl.checkGiven(world, path, "trajectory '" + trajectory.id + "'");
+  if (!given.ok()) return fail(given);
+  std::vector<DeformationTarget> targets;
+  for (const WaypointTarget& target : request.targets) {
+    Result<Eigen::VectorXd> q = impl.targetConfiguration(world, path, target);
+    if (!q.ok()) return fail(q.status());
+    targets.push_back({target.waypoint, q.value()});
+  }
+  std::vector<DeformationTarget> sorted = targets;
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
+  Result<JointPath> h = minimumJerkDeformation(path, sorted, first, last);
+  if (!h.ok()) return fail(h.status());
+  // The bound on every candidate: the shown path's jerk norm plus what the targets alone require (the pure
+  // deformation's); the triangle inequality makes the deformed path meet it.
+  const double shown = jerkNorm(path);
+  const double needed = jerkNorm(h.value());
+  const double bound = (shown + needed) * (1.0 + 1e-9) + 1e-12;
+  CandidateFilter filter(&world, impl.settings.sampler.resolution, bound, deadline);
+  const std::string span_text = std::to_string(first) + ".." + std::to_string(last);
+  filter.offer(addDeformation(path, h.value()), CorrectionMethod::kDeformed,
+               "deformed waypoints " + span_text + " through waypoint(s) " + indexList(sorted, ", "));
+  for (const auto& [a, b] : narrowerSpans(first, last, sorted.front().index, sorted.back().index)) {
+    if (filter.done()) break;
+    const std::optional<JointPath> narrow = deformed(path, sorted, a, b);
+    if (narrow) {
+      filter.offer(*narrow, CorrectionMethod::kNarrowed,
+                   "fell back: the deformation over " + span_text + " was not valid, deformed " + std::to_string(a) +
+                       ".." + std::to_string(b) + " instead");
+    }
+  }
+  std::mt19937 rng(static_cast<std::uint32_t>(sorted.front().index) * 2654435761u + 17u);
+  for (std::size_t margin : {n / 4, n / 2, n}) {
+    if (filter.done()) break;
+    const std::size_t a = sorted.front().index > first + margin ? sorted.front().index - margin : first;
+    const std::size_t b = std::min(last, sorted.back().index + std::max<std::size_t>(margin, 1));
+    std::optional<JointPath> replanned =
+        replanThroughTargets(world, impl.settings, path, sorted, a, b, shown + needed, deadline, rng);
+    if (replanned) {
+      filter.offer(*replanned, CorrectionMethod::kReplanned,
+                   "fell back: every deformation was not valid, replanned waypoints " + std::to_string(a) + ".." +
+                       std::to_string(b) + " through the targets and smoothed them");
+    }
+  }
+  if (!filter.accepted()) {
+    if (filter.expired()) {
+      return fail(Status::error(StatusCode::kDeadlineExceeded,
+                                "no valid correction of waypoint(s) " + indexList(sorted, ", ") + " within " +
+                                    std::to_string(budget) + " s; last problem: " + filter.problem().message));
+    }
+    return fail(Status::error(
+        filter.problem().code == StatusCode::kOk ? StatusCode::kInCollision : filter.problem().code,
+        "no valid correction of waypoint(s) " + indexList(sorted, ", ") + ": " + filter.problem().message));
+  }
+
+  const CandidateFilter::Accepted& accepted = *filter.accepted();
+  CorrectionResult& correction = result.correction;
+  correction.trajectory =
+      makeTrajectory(impl.model, prepared.value(), accepted.path, impl.settings.sampler.velocity_scaling);
+  correction.trajectory.generator = trajectory.generator.empty() ? "corrected" : trajectory.generator;
+  correction.trajectory.id = (trajectory.id.empty() ? "trajectory" : trajectory.id) + "_c" + indexList(sorted, "+");
+  for (const DeformationTarget& target : targets) correction.positions.push_back(target.positions);
+  correction.method = accepted.method;
+  correction.message = accepted.note;
+  correction.smoothness_shown = shown;
+  correction.smoothness_corrected = accepted.jerk;
+  correction.smoothness_required = needed;
+  result.status = Status::success(accepted.note);
+  return result;
+}
+
+}  // namespace coactive

@@ -1,0 +1,43 @@
+#pragma once
+// Planner's private state, shared by planner.cpp (validation, sampling, completion) and planner_correction.cpp
+// (corrections). Immutable after Planner::create().
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coactive_planner/path_tools.h"
+#include "coactive_planner/planner.h"
+
+namespace coactive {
+
+struct Planner::Impl {
+  Impl(const RobotModel& robot, const PlannerSettings& planner_settings) : model(robot), settings(planner_settings) {}
+
+  RobotModel model;
+  PlannerSettings settings;
+  std::shared_ptr<const DisabledPairs> disabled;
+  std::shared_ptr<const TrajectorySampler> sampler;
+
+  /// order[i] = index in `names` of chain joint i; `names` must be a permutation of the chain's joints.
+  Result<std::vector<int>> chainOrder(const std::vector<std::string>& names, const std::string& where) const;
+  static Eigen::VectorXd reorder(const Eigen::VectorXd& q, const std::vector<int>& order);
+  /// kStartOutOfLimits / kStartInCollision for the prepared scene's start.
+  Status startProblem(const Scene& scene) const;
+  /// A path in chain order from a trajectory whose joint names may be any permutation of the chain's.
+  Result<JointPath> chainPath(const Trajectory& trajectory, const std::string& where) const;
+  /// kInvalidTrajectory when `path` leaves the limits or collides in `world` (the message says where).
+  Status checkGiven(CollisionWorld& world, const JointPath& path, const std::string& what) const;
+
+  /// The chain configuration of one correction target: given joint positions (checked) or IK of a tool pose
+  /// seeded with waypoint `target.waypoint` of `path`.
+  Result<Eigen::VectorXd> targetConfiguration(CollisionWorld& world, const JointPath& path,
+                                              const WaypointTarget& target) const;
+};
+
+/// "a, b, c".
+std::string joinNames(const std::vector<std::string>& names);
+/// "(x, y, z)" with millimetre precision.
+std::string vectorText(const Eigen::Vector3d& v);
+
+}  // namespace coactive
