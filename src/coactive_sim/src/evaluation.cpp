@@ -225,371 +225,374 @@ void pretrain(Ranker& ranker, const std::vector<const EvalTask*>& training, cons
   }
 }
 
-EvalResults runEvaluation(const std::map<std::string, std::vector<EvalTask>>& suites, const RankerRegistry& rankers,
-                          const EvalSettings& settings, const CorrectionBackend* backend, const ProgressFn& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  EvalResults results;
-  for (const std::string& note : rankers.missing()) results.notes.push_back("missing ranker " + note);
-  const bool corrections = backend != nullptr && backend->corrector_for && backend->make_extractor;
-  if (!corrections) results.notes.push_back("no planner backend: zero-G / interactive corrections not run");
-
-  // Each job fills its own slot; slots are concatenated in job order, so the output does not depend on timing.
-  struct Slot {
-    std::vector<CurveRow> curves;
-    std::vector<std::pair<std::string, InformativenessMeter>> meters;  // key "setting|feedback"
-    std::vector<StudyRow> study;
-  };
-  std::vector<std::function<void(Slot&)>> jobs;
-  std::vector<int> cost;   // rough relative run time, so that the long jobs start first
-  std::vector<int> phase;  // 1: runs before MMP-online's C is chosen in hindsight; 2: after, with that C
-  auto add = [&](int c, std::function<void(Slot&)> job, int p = 2) {
-    cost.push_back(c);
-    phase.push_back(p);
-    jobs.push_back(std::move(job));
-  };
-  std::map<std::string, std::string> mmp;  // setting -> the MMP-online ranker name with the C chosen in hindsight
-  const int grid_seeds = std::min<int>(settings.mmp_grid_seeds, static_cast<int>(settings.seeds.size()));
-
-  for (const auto& entry : suites) {
-    const std::string setting = entry.first;
-    const std::vector<EvalTask>* suite = &entry.second;
-    const std::vector<EvalTask>& tasks = *suite;
-    results.tasks_per_setting[setting] = static_cast<int>(tasks.size());
-    for (const EvalTask& t : tasks) {
-      TaskSummary summary;
-      summary.setting = setting;
-      summary.task = t.info.name;
-      summary.category = categoryLabel(t.info.scene.category);
-      for (int label : t.profile_labels[t.expert]) ++summary.histogram[std::clamp(label, 1, 5) - 1];
-      summary.best = t.best;
-      summary.difficulty = t.difficulty;
-      results.tasks.push_back(summary);
-    }
-    const int n = static_cast<int>(tasks.size());
-    std::vector<TaskInfo> infos;
-    for (const EvalTask& t : tasks) infos.push_back(t.info);
-
-    if (settings.table1) {
-      for (int ti = 0; ti < n; ++ti) {
-        for (std::uint32_t seed : settings.seeds) {
-          add(
-              3,
-              [=, &settings, &rankers](Slot& slot) {
-                const std::vector<EvalTask>& tasks = *suite;
-                const EvalTask& task = tasks[ti];
-                for (const char* name : kTable1Rankers) {
-                  std::unique_ptr<Ranker> ranker = rankers.make(name);
-                  if (!ranker) continue;
-                  const SessionResult session = protocolSession(*ranker, task, settings, seed, name);
-                  CurveRow base{"table1",
-                                setting,
-                                "",
-                                name,
-                                strategyName(settings.strategy),
-                                task.info.name,
-                                categoryLabel(task.info.scene.category),
-                                seed};
-                  appendCurve(&slot.curves, base, session);
-                }
-              },
-              1);
-        }
-        for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
-          const std::uint32_t seed = settings.seeds[si];
-          const bool grid = static_cast<int>(si) < grid_seeds;
-          // On the first grid_seeds seeds every C of the grid runs (phase 1); the other seeds run the chosen one.
-          add(
-              grid ? 6 : 3,
-              [=, &settings, &rankers, &mmp](Slot& slot) {
-                const EvalTask& task = (*suite)[ti];
-                std::vector<std::string> names;
-                if (grid) {
-                  for (double c : settings.mmp_c) names.push_back(RankerRegistry::mmpName(c));
-                } else {
-                  names.push_back(mmp.at(setting));
-                }
-                for (const std::string& name : names) {
-                  std::unique_ptr<Ranker> ranker = rankers.make(name);
-                  if (!ranker) continue;
-                  const SessionResult session = protocolSession(*ranker, task, settings, seed, name);
-                  CurveRow base{"table1",
-                                setting,
-                                "",
-                                grid ? name : "mmp_online",
-                                strategyName(settings.strategy),
-                                task.info.name,
-                                categoryLabel(task.info.scene.category),
-                                seed};
-                  appendCurve(&slot.curves, base, session);
-                }
-              },
-              grid ? 1 : 2);
-        }
-      }
-    }
-
-    if (settings.generalisation) {
-      for (int s = 0; s < kNumSplits; ++s) {
-        const Split split = static_cast<Split>(s);
-        int with_training = 0;
-        for (int ti = 0; ti < n; ++ti) {
-          const std::vector<int> train = trainingTasks(infos, ti, split);
-          if (train.empty()) continue;
-          ++with_training;
-          std::vector<const EvalTask*> training;
-          for (int i : train) training.push_back(&tasks[i]);
-          for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
-            const std::uint32_t seed = settings.seeds[si];
-            add(static_cast<int>(si) < settings.mmp_pretrained_seeds ? 30 : 10,
-                [=, &settings, &rankers, &mmp](Slot& slot) {
-                  const std::vector<EvalTask>& tasks = *suite;
-                  const EvalTask& task = tasks[ti];
-                  const std::string key = "generalisation/" + setting + "/" + splitName(split) + "/" + task.info.name +
-                                          "/" + std::to_string(seed);
-                  SessionSpec spec;
-                  spec.rounds = settings.rounds;
-                  spec.strategy = settings.strategy;
-                  spec.profile = task.expert;
-                  for (const std::string& ranker_name : {std::string("tpp"), std::string("mmp_online")}) {
-                    const bool is_mmp = ranker_name == "mmp_online";
-                    if (is_mmp && (static_cast<int>(si) >= settings.mmp_pretrained_seeds || !mmp.count(setting)))
-                      continue;
-                    const std::string name = is_mmp ? mmp.at(setting) : ranker_name;
-                    std::unique_ptr<Ranker> ranker = rankers.make(name);
-                    if (!ranker) continue;
-                    std::mt19937 rng = seeded(key + "/" + ranker_name);
-                    pretrain(*ranker, training, settings, rng);
-                    const SessionResult session = runSession(*ranker, task, spec, settings, rng);
-                    CurveRow base{"generalisation",
-                                  setting,
-                                  splitName(split),
-                                  ranker_name + "_pretrained",
-                                  strategyName(settings.strategy),
-                                  task.info.name,
-                                  categoryLabel(task.info.scene.category),
-                                  seed};
-                    appendCurve(&slot.curves, base, session);
-                  }
-                  if (si == 0 && rankers.hasOracle()) {
-                    std::vector<const CandidateSet*> sets;
-                    std::vector<const std::vector<double>*> labels;
-                    for (const EvalTask* t : training) {
-                      sets.push_back(&t->candidates);
-                      labels.push_back(&t->labels);
-                    }
-                    std::unique_ptr<Ranker> oracle = rankers.trainOracle(sets, labels);
-                    if (oracle) {
-                      std::mt19937 rng = seeded(key + "/oracle_svm");
-                      SessionSpec fixed = spec;
-                      const SessionResult session = runSession(*oracle, task, fixed, settings, rng);
-                      CurveRow base{"generalisation",
-                                    setting,
-                                    splitName(split),
-                                    "oracle_svm",
-                                    "none",
-                                    task.info.name,
-                                    categoryLabel(task.info.scene.category),
-                                    seed};
-                      appendCurve(&slot.curves, base, session);
-                    }
-                  }
-                });
-          }
-        }
-        results.training_tasks[setting][splitName(split)] = with_training;
-      }
-    }
-
-    if (settings.feedback_types) {
-      for (int ti = 0; ti < n; ++ti) {
-        for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
-          const std::uint32_t seed = settings.seeds[si];
-          add(corrections && static_cast<int>(si) < settings.correction_seeds ? 50 : 5, [=, &settings,
-                                                                                         &rankers](Slot& slot) {
-            const std::vector<EvalTask>& tasks = *suite;
-            const EvalTask& task = tasks[ti];
-            SessionSpec spec;
-            spec.rounds = settings.feedback_type_rounds;
-            spec.profile = task.expert;
-            for (RerankStrategy strategy : kStrategies) {
-              std::unique_ptr<Ranker> ranker = rankers.make("tpp");
-              if (!ranker) return;
-              spec.strategy = strategy;
-              std::mt19937 rng = seeded("feedback_types/" + setting + "/" + task.info.name + "/" +
-                                        std::to_string(seed) + "/" + strategyName(strategy));
-              const SessionResult session = runSession(*ranker, task, spec, settings, rng);
-              CurveRow base{"feedback_types",
-                            setting,
-                            "",
-                            "tpp",
-                            strategyName(strategy),
-                            task.info.name,
-                            categoryLabel(task.info.scene.category),
-                            seed};
-              appendCurve(&slot.curves, base, session);
-              slot.meters.emplace_back(setting + "|" + strategyName(strategy), session.meter);
-            }
-            if (corrections && static_cast<int>(si) < settings.correction_seeds) {
-              const WaypointCorrector corrector = backend->corrector_for(task);
-              std::unique_ptr<FeatureExtractor> extractor = backend->make_extractor();
-              std::unique_ptr<Ranker> ranker = rankers.make("tpp");
-              if (!corrector || !extractor || !ranker) return;
-              spec.correction = true;
-              std::mt19937 rng = seeded("feedback_types/" + setting + "/" + task.info.name + "/" +
-                                        std::to_string(seed) + "/" + kZeroG);
-              const SessionResult session = runSession(*ranker, task, spec, settings, rng, &corrector, extractor.get());
-              CurveRow base{"feedback_types",
-                            setting,
-                            "",
-                            "tpp",
-                            kZeroG,
-                            task.info.name,
-                            categoryLabel(task.info.scene.category),
-                            seed};
-              appendCurve(&slot.curves, base, session);
-              slot.meters.emplace_back(setting + "|" + kZeroG, session.meter);
-            }
-          });
-        }
-      }
-    }
-
-    if (settings.user_study) {
-      std::vector<int> levels(n, 1);
-      std::vector<int> by_difficulty(n);
-      std::iota(by_difficulty.begin(), by_difficulty.end(), 0);
-      std::stable_sort(by_difficulty.begin(), by_difficulty.end(),
-                       [&](int a, int b) { return tasks[a].difficulty < tasks[b].difficulty; });
-      for (int rank = 0; rank < n; ++rank) levels[by_difficulty[rank]] = 1 + (5 * rank) / std::max(1, n);
-      const int study_seeds = std::min<int>(settings.study_seeds, static_cast<int>(settings.seeds.size()));
-      for (int si = 0; si < study_seeds; ++si) {
-        const std::uint32_t seed = settings.seeds[si];
-        for (int p = 0; p < static_cast<int>(userProfiles().size()); ++p) {
-          add(corrections ? 100 : 20, [=, &settings, &rankers](Slot& slot) {
-            const std::vector<EvalTask>& tasks = *suite;
-            const UserProfile& profile = userProfiles()[p];
-            std::mt19937 rng = seeded("study/" + setting + "/" + std::to_string(seed) + "/" + profile.name);
-            std::vector<int> order(n);
-            std::iota(order.begin(), order.end(), 0);
-            for (int i = n; i > 1; --i) {
-              std::uniform_int_distribution<int> pick(0, i - 1);
-              std::swap(order[i - 1], order[pick(rng)]);
-            }
-            std::unique_ptr<Ranker> ranker = rankers.make("tpp");
-            if (!ranker) return;
-            std::unique_ptr<FeatureExtractor> extractor = corrections ? backend->make_extractor() : nullptr;
-            for (int k = 0; k < n; ++k) {
-              const EvalTask& task = tasks[order[k]];
-              SessionSpec spec;
-              spec.rounds = settings.study_max_rounds;
-              spec.strategy = RerankStrategy::kClickOneFromFive;
-              spec.profile = p;
-              spec.study = true;
-              WaypointCorrector corrector;
-              if (corrections) corrector = backend->corrector_for(task);
-              const bool correct = corrections && corrector && extractor;
-              const SessionResult session =
-                  runSession(*ranker, task, spec, settings, rng, correct ? &corrector : nullptr,
-                             correct ? extractor.get() : nullptr);
-              StudyRow row;
-              row.setting = setting;
-              row.profile = profile.name;
-              row.task = task.info.name;
-              row.seed = seed;
-              row.order = k;
-              row.difficulty = task.difficulty;
-              row.difficulty_level = levels[order[k]];
-              row.rerank = session.rerank_feedbacks;
-              row.correction = session.correction_feedbacks;
-              row.satisfied = session.satisfied;
-              row.final_top = session.final_top;
-              slot.study.push_back(row);
-            }
-          });
-        }
-      }
+MmpChoice chooseMmpC(const std::vector<const CurveRow*>& rows, const std::string& setting,
+                     const EvalSettings& settings) {
+  std::map<std::string, std::pair<double, int>> sums;  // grid ranker -> sum of 0.5 (nDCG@1 + nDCG@3), rankings
+  for (const CurveRow* r : rows) {
+    if (r->experiment != "table1" || r->setting != setting || r->round >= settings.rounds) continue;
+    if (r->ranker.rfind("mmp_online@", 0) != 0) continue;
+    sums[r->ranker].first += 0.5 * (r->ndcg1 + r->ndcg3);
+    ++sums[r->ranker].second;
+  }
+  MmpChoice choice;
+  double best = -1.0;
+  for (double c : settings.mmp_c) {
+    const std::string name = RankerRegistry::mmpName(c);
+    const auto it = sums.find(name);
+    if (it == sums.end()) continue;
+    const double q = it->second.first / it->second.second;
+    choice.quality.emplace_back(name, q);
+    if (q > best) {
+      best = q;
+      choice.chosen = name;
     }
   }
+  return choice;
+}
 
-  std::vector<Slot> slots(jobs.size());
-  std::atomic<int> done{0};
-  std::mutex progress_mutex;
-  auto runPhase = [&](int which) {
+namespace {
+
+// Each job fills its own slot; slots are concatenated in job order, so the output does not depend on timing.
+struct Slot {
+  std::vector<CurveRow> curves;
+  std::vector<std::pair<std::string, InformativenessMeter>> meters;  // key "setting|feedback"
+  std::vector<StudyRow> study;
+};
+
+class JobList {
+ public:
+  /// `cost`: rough relative run time, so that the long jobs start first. `phase` 1 runs before MMP-online's C is
+  /// chosen in hindsight, phase 2 after, with that C.
+  void add(int cost, std::function<void(Slot&)> job, int phase = 2) {
+    cost_.push_back(cost);
+    phase_.push_back(phase);
+    jobs_.push_back(std::move(job));
+  }
+  std::size_t size() const { return jobs_.size(); }
+
+  void run(int phase, int threads, const ProgressFn& progress, std::vector<Slot>* slots) {
     std::vector<int> schedule;
-    for (int j = 0; j < static_cast<int>(jobs.size()); ++j) {
-      if (phase[j] == which) schedule.push_back(j);
+    for (int j = 0; j < static_cast<int>(jobs_.size()); ++j) {
+      if (phase_[j] == phase) schedule.push_back(j);
     }
-    std::stable_sort(schedule.begin(), schedule.end(), [&](int a, int b) { return cost[a] > cost[b]; });
-    parallelFor(schedule.size(), settings.threads, [&](std::size_t k, int) {
+    std::stable_sort(schedule.begin(), schedule.end(), [&](int a, int b) { return cost_[a] > cost_[b]; });
+    parallelFor(schedule.size(), threads, [&](std::size_t k, int) {
       const int j = schedule[k];
-      jobs[j](slots[j]);
-      const int finished = ++done;
+      jobs_[j]((*slots)[j]);
+      const int finished = ++done_;
       if (progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(finished, static_cast<int>(jobs.size()));
+        std::lock_guard<std::mutex> lock(progress_mutex_);
+        progress(finished, static_cast<int>(jobs_.size()));
       }
     });
-  };
-  runPhase(1);
+  }
 
-  // MMP-online's C in hindsight: per setting, the grid value with the best mean of nDCG@1 and nDCG@3 over the
-  // Table 1 rankings of the grid seeds; its rows are also reported as "mmp_online".
-  for (const auto& entry : suites) {
-    std::map<std::string, std::pair<double, int>> quality;
-    for (const Slot& slot : slots) {
-      for (const CurveRow& r : slot.curves) {
-        if (r.experiment != "table1" || r.setting != entry.first || r.round >= settings.rounds) continue;
-        if (r.ranker.rfind("mmp_online@", 0) != 0) continue;
-        quality[r.ranker].first += 0.5 * (r.ndcg1 + r.ndcg3);
-        ++quality[r.ranker].second;
-      }
+ private:
+  std::vector<std::function<void(Slot&)>> jobs_;
+  std::vector<int> cost_;
+  std::vector<int> phase_;
+  std::atomic<int> done_{0};
+  std::mutex progress_mutex_;
+};
+
+/// What the job builders of one setting share; everything it points to outlives the jobs.
+struct SuiteJobs {
+  std::string setting;
+  const std::vector<EvalTask>* suite;
+  const RankerRegistry* rankers;
+  const EvalSettings* settings;
+  const CorrectionBackend* backend;               // nullptr when corrections do not run
+  const std::map<std::string, std::string>* mmp;  // setting -> MMP-online with the hindsight C, set before phase 2
+  JobList* jobs;
+};
+
+CurveRow sessionRow(const char* experiment, const std::string& setting, const std::string& split,
+                    const std::string& ranker, const std::string& feedback, const EvalTask& task, std::uint32_t seed) {
+  return {experiment, setting, split, ranker, feedback, task.info.name, categoryLabel(task.info.scene.category), seed};
+}
+
+void table1Session(const SuiteJobs& c, const EvalTask& task, std::uint32_t seed, const std::string& name,
+                   const std::string& reported_as, Slot& slot) {
+  std::unique_ptr<Ranker> ranker = c.rankers->make(name);
+  if (!ranker) return;
+  const SessionResult session = protocolSession(*ranker, task, *c.settings, seed, name);
+  appendCurve(&slot.curves,
+              sessionRow("table1", c.setting, "", reported_as, strategyName(c.settings->strategy), task, seed),
+              session);
+}
+
+/// On the first grid_seeds seeds every C of MMP-online's grid runs (phase 1); the other seeds run the chosen one.
+void addTable1Jobs(const SuiteJobs& c) {
+  const EvalSettings& settings = *c.settings;
+  const int grid_seeds = std::min<int>(settings.mmp_grid_seeds, static_cast<int>(settings.seeds.size()));
+  for (int ti = 0; ti < static_cast<int>(c.suite->size()); ++ti) {
+    for (std::uint32_t seed : settings.seeds) {
+      c.jobs->add(
+          3,
+          [c, ti, seed](Slot& slot) {
+            for (const char* name : kTable1Rankers) table1Session(c, (*c.suite)[ti], seed, name, name, slot);
+          },
+          1);
     }
-    double best = -1.0;
-    for (double c : settings.mmp_c) {
-      const std::string name = RankerRegistry::mmpName(c);
-      if (!quality.count(name)) continue;
-      const double q = quality[name].first / quality[name].second;
-      if (q > best) {
-        best = q;
-        mmp[entry.first] = name;
-      }
-    }
-    if (!mmp.count(entry.first)) {
-      if (!settings.mmp_c.empty()) mmp[entry.first] = RankerRegistry::mmpName(settings.mmp_c.front());
-      continue;
-    }
-    results.mmp_c[entry.first] = mmp[entry.first].substr(std::string("mmp_online@").size());
-    for (Slot& slot : slots) {
-      std::vector<CurveRow> chosen;
-      for (const CurveRow& r : slot.curves) {
-        if (r.experiment == "table1" && r.setting == entry.first && r.ranker == mmp[entry.first]) {
-          chosen.push_back(r);
-          chosen.back().ranker = "mmp_online";
-        }
-      }
-      slot.curves.insert(slot.curves.end(), chosen.begin(), chosen.end());
+    for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
+      const std::uint32_t seed = settings.seeds[si];
+      const bool grid = static_cast<int>(si) < grid_seeds;
+      c.jobs->add(
+          grid ? 6 : 3,
+          [c, ti, seed, grid](Slot& slot) {
+            if (!grid) {
+              table1Session(c, (*c.suite)[ti], seed, c.mmp->at(c.setting), "mmp_online", slot);
+              return;
+            }
+            for (double value : c.settings->mmp_c) {
+              const std::string name = RankerRegistry::mmpName(value);
+              table1Session(c, (*c.suite)[ti], seed, name, name, slot);
+            }
+          },
+          grid ? 1 : 2);
     }
   }
-  runPhase(2);
+}
 
+void oracleSession(const SuiteJobs& c, Split split, const EvalTask& task, std::uint32_t seed, const std::string& key,
+                   const SessionSpec& spec, const std::vector<const EvalTask*>& training, Slot& slot) {
+  std::vector<const CandidateSet*> sets;
+  std::vector<const std::vector<double>*> labels;
+  for (const EvalTask* t : training) {
+    sets.push_back(&t->candidates);
+    labels.push_back(&t->labels);
+  }
+  std::unique_ptr<Ranker> oracle = c.rankers->trainOracle(sets, labels);
+  if (!oracle) return;
+  std::mt19937 rng = seeded(key + "/oracle_svm");
+  const SessionResult session = runSession(*oracle, task, spec, *c.settings, rng);
+  appendCurve(&slot.curves, sessionRow("generalisation", c.setting, splitName(split), "oracle_svm", "none", task, seed),
+              session);
+}
+
+void generalisationJob(const SuiteJobs& c, Split split, int ti, std::size_t si,
+                       const std::vector<const EvalTask*>& training, Slot& slot) {
+  const EvalSettings& settings = *c.settings;
+  const EvalTask& task = (*c.suite)[ti];
+  const std::uint32_t seed = settings.seeds[si];
+  const std::string key =
+      "generalisation/" + c.setting + "/" + splitName(split) + "/" + task.info.name + "/" + std::to_string(seed);
+  SessionSpec spec;
+  spec.rounds = settings.rounds;
+  spec.strategy = settings.strategy;
+  spec.profile = task.expert;
+  for (const std::string& ranker_name : {std::string("tpp"), std::string("mmp_online")}) {
+    const bool is_mmp = ranker_name == "mmp_online";
+    if (is_mmp && (static_cast<int>(si) >= settings.mmp_pretrained_seeds || !c.mmp->count(c.setting))) continue;
+    std::unique_ptr<Ranker> ranker = c.rankers->make(is_mmp ? c.mmp->at(c.setting) : ranker_name);
+    if (!ranker) continue;
+    std::mt19937 rng = seeded(key + "/" + ranker_name);
+    pretrain(*ranker, training, settings, rng);
+    const SessionResult session = runSession(*ranker, task, spec, settings, rng);
+    appendCurve(&slot.curves,
+                sessionRow("generalisation", c.setting, splitName(split), ranker_name + "_pretrained",
+                           strategyName(settings.strategy), task, seed),
+                session);
+  }
+  if (si == 0 && c.rankers->hasOracle()) oracleSession(c, split, task, seed, key, spec, training, slot);
+}
+
+/// Per split, each task with training tasks in it; `training_tasks`: split -> how many tasks that is.
+void addGeneralisationJobs(const SuiteJobs& c, std::map<std::string, int>* training_tasks) {
+  const std::vector<EvalTask>& tasks = *c.suite;
+  std::vector<TaskInfo> infos;
+  for (const EvalTask& t : tasks) infos.push_back(t.info);
+  for (int s = 0; s < kNumSplits; ++s) {
+    const Split split = static_cast<Split>(s);
+    int with_training = 0;
+    for (int ti = 0; ti < static_cast<int>(tasks.size()); ++ti) {
+      const std::vector<int> train = trainingTasks(infos, ti, split);
+      if (train.empty()) continue;
+      ++with_training;
+      std::vector<const EvalTask*> training;
+      for (int i : train) training.push_back(&tasks[i]);
+      for (std::size_t si = 0; si < c.settings->seeds.size(); ++si) {
+        c.jobs->add(static_cast<int>(si) < c.settings->mmp_pretrained_seeds ? 30 : 10,
+                    [c, split, ti, si, training](Slot& slot) { generalisationJob(c, split, ti, si, training, slot); });
+      }
+    }
+    (*training_tasks)[splitName(split)] = with_training;
+  }
+}
+
+void feedbackSession(const SuiteJobs& c, const EvalTask& task, std::uint32_t seed, const SessionSpec& spec,
+                     const std::string& feedback, Ranker& ranker, const WaypointCorrector* corrector,
+                     FeatureExtractor* extractor, Slot& slot) {
+  std::mt19937 rng =
+      seeded("feedback_types/" + c.setting + "/" + task.info.name + "/" + std::to_string(seed) + "/" + feedback);
+  const SessionResult session = runSession(ranker, task, spec, *c.settings, rng, corrector, extractor);
+  appendCurve(&slot.curves, sessionRow("feedback_types", c.setting, "", "tpp", feedback, task, seed), session);
+  slot.meters.emplace_back(c.setting + "|" + feedback, session.meter);
+}
+
+void feedbackTypesJob(const SuiteJobs& c, int ti, std::size_t si, Slot& slot) {
+  const EvalTask& task = (*c.suite)[ti];
+  const std::uint32_t seed = c.settings->seeds[si];
+  SessionSpec spec;
+  spec.rounds = c.settings->feedback_type_rounds;
+  spec.profile = task.expert;
+  for (RerankStrategy strategy : kStrategies) {
+    std::unique_ptr<Ranker> ranker = c.rankers->make("tpp");
+    if (!ranker) return;
+    spec.strategy = strategy;
+    feedbackSession(c, task, seed, spec, strategyName(strategy), *ranker, nullptr, nullptr, slot);
+  }
+  if (c.backend == nullptr || static_cast<int>(si) >= c.settings->correction_seeds) return;
+  const WaypointCorrector corrector = c.backend->corrector_for(task);
+  std::unique_ptr<FeatureExtractor> extractor = c.backend->make_extractor();
+  std::unique_ptr<Ranker> ranker = c.rankers->make("tpp");
+  if (!corrector || !extractor || !ranker) return;
+  spec.correction = true;
+  feedbackSession(c, task, seed, spec, kZeroG, *ranker, &corrector, extractor.get(), slot);
+}
+
+void addFeedbackTypeJobs(const SuiteJobs& c) {
+  for (int ti = 0; ti < static_cast<int>(c.suite->size()); ++ti) {
+    for (std::size_t si = 0; si < c.settings->seeds.size(); ++si) {
+      const bool corrects = c.backend != nullptr && static_cast<int>(si) < c.settings->correction_seeds;
+      c.jobs->add(corrects ? 50 : 5, [c, ti, si](Slot& slot) { feedbackTypesJob(c, ti, si, slot); });
+    }
+  }
+}
+
+/// Per task, 1 (easiest) .. 5 (hardest): its quintile of difficulty within the suite.
+std::vector<int> difficultyLevels(const std::vector<EvalTask>& tasks) {
+  const int n = static_cast<int>(tasks.size());
+  std::vector<int> levels(n, 1);
+  std::vector<int> by_difficulty(n);
+  std::iota(by_difficulty.begin(), by_difficulty.end(), 0);
+  std::stable_sort(by_difficulty.begin(), by_difficulty.end(),
+                   [&](int a, int b) { return tasks[a].difficulty < tasks[b].difficulty; });
+  for (int rank = 0; rank < n; ++rank) levels[by_difficulty[rank]] = 1 + (5 * rank) / std::max(1, n);
+  return levels;
+}
+
+/// One simulated user (profile p) teaches one TPP every task of the suite, in a seeded order.
+void studyJob(const SuiteJobs& c, std::uint32_t seed, int p, const std::vector<int>& levels, Slot& slot) {
+  const std::vector<EvalTask>& tasks = *c.suite;
+  const int n = static_cast<int>(tasks.size());
+  const UserProfile& profile = userProfiles()[p];
+  std::mt19937 rng = seeded("study/" + c.setting + "/" + std::to_string(seed) + "/" + profile.name);
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  for (int i = n; i > 1; --i) {
+    std::uniform_int_distribution<int> pick(0, i - 1);
+    std::swap(order[i - 1], order[pick(rng)]);
+  }
+  std::unique_ptr<Ranker> ranker = c.rankers->make("tpp");
+  if (!ranker) return;
+  std::unique_ptr<FeatureExtractor> extractor = c.backend ? c.backend->make_extractor() : nullptr;
+  for (int k = 0; k < n; ++k) {
+    const EvalTask& task = tasks[order[k]];
+    SessionSpec spec;
+    spec.rounds = c.settings->study_max_rounds;
+    spec.strategy = RerankStrategy::kClickOneFromFive;
+    spec.profile = p;
+    spec.study = true;
+    WaypointCorrector corrector;
+    if (c.backend) corrector = c.backend->corrector_for(task);
+    const bool correct = c.backend && corrector && extractor;
+    const SessionResult session = runSession(*ranker, task, spec, *c.settings, rng, correct ? &corrector : nullptr,
+                                             correct ? extractor.get() : nullptr);
+    StudyRow row;
+    row.setting = c.setting;
+    row.profile = profile.name;
+    row.task = task.info.name;
+    row.seed = seed;
+    row.order = k;
+    row.difficulty = task.difficulty;
+    row.difficulty_level = levels[order[k]];
+    row.rerank = session.rerank_feedbacks;
+    row.correction = session.correction_feedbacks;
+    row.satisfied = session.satisfied;
+    row.final_top = session.final_top;
+    slot.study.push_back(row);
+  }
+}
+
+void addStudyJobs(const SuiteJobs& c) {
+  const std::vector<int> levels = difficultyLevels(*c.suite);
+  const int study_seeds = std::min<int>(c.settings->study_seeds, static_cast<int>(c.settings->seeds.size()));
+  for (int si = 0; si < study_seeds; ++si) {
+    const std::uint32_t seed = c.settings->seeds[si];
+    for (int p = 0; p < static_cast<int>(userProfiles().size()); ++p) {
+      c.jobs->add(c.backend ? 100 : 20, [c, seed, p, levels](Slot& slot) { studyJob(c, seed, p, levels, slot); });
+    }
+  }
+}
+
+std::vector<TaskSummary> summarise(const std::string& setting, const std::vector<EvalTask>& tasks) {
+  std::vector<TaskSummary> out;
+  for (const EvalTask& t : tasks) {
+    TaskSummary summary;
+    summary.setting = setting;
+    summary.task = t.info.name;
+    summary.category = categoryLabel(t.info.scene.category);
+    for (int label : t.profile_labels[t.expert]) ++summary.histogram[std::clamp(label, 1, 5) - 1];
+    summary.best = t.best;
+    summary.difficulty = t.difficulty;
+    out.push_back(summary);
+  }
+  return out;
+}
+
+/// MMP-online's C in hindsight from the phase-1 Table 1 rows (chooseMmpC); the chosen value's rows are also
+/// reported as "mmp_online". A setting without grid rows falls back to the grid's first value.
+void chooseMmpPerSetting(const std::map<std::string, std::vector<EvalTask>>& suites, const EvalSettings& settings,
+                         std::vector<Slot>* slots, std::map<std::string, std::string>* mmp,
+                         std::map<std::string, std::string>* chosen_c) {
+  std::vector<const CurveRow*> rows;
+  for (const Slot& slot : *slots) {
+    for (const CurveRow& r : slot.curves) rows.push_back(&r);
+  }
+  std::map<std::string, std::string> chosen;  // all first: the copies below may reallocate what `rows` points into
+  for (const auto& entry : suites) chosen[entry.first] = chooseMmpC(rows, entry.first, settings).chosen;
+  for (const auto& [setting, name] : chosen) {
+    if (name.empty()) {
+      if (!settings.mmp_c.empty()) (*mmp)[setting] = RankerRegistry::mmpName(settings.mmp_c.front());
+      continue;
+    }
+    (*mmp)[setting] = name;
+    (*chosen_c)[setting] = name.substr(std::string("mmp_online@").size());
+    for (Slot& slot : *slots) {
+      std::vector<CurveRow> copies;
+      for (const CurveRow& r : slot.curves) {
+        if (r.experiment == "table1" && r.setting == setting && r.ranker == name) {
+          copies.push_back(r);
+          copies.back().ranker = "mmp_online";
+        }
+      }
+      slot.curves.insert(slot.curves.end(), copies.begin(), copies.end());
+    }
+  }
+}
+
+void mergeSlots(std::vector<Slot>* slots, EvalResults* results) {
   std::map<std::string, InformativenessMeter> meters;
-  for (Slot& slot : slots) {
-    results.curves.insert(results.curves.end(), slot.curves.begin(), slot.curves.end());
+  for (Slot& slot : *slots) {
+    results->curves.insert(results->curves.end(), slot.curves.begin(), slot.curves.end());
     for (auto& [key, meter] : slot.meters) meters[key].merge(meter);
-    results.study.insert(results.study.end(), slot.study.begin(), slot.study.end());
+    results->study.insert(results->study.end(), slot.study.begin(), slot.study.end());
   }
   for (const auto& [key, meter] : meters) {
     const auto bar = key.find('|');
-    results.informativeness.push_back({key.substr(0, bar), key.substr(bar + 1), meter.summary()});
+    results->informativeness.push_back({key.substr(0, bar), key.substr(bar + 1), meter.summary()});
   }
+}
 
-  // Self and cross scores: each user's Likert label of their own final top and of the other users' final tops.
+/// Self and cross scores: each user's Likert label of their own final top and of the other users' final tops.
+void addStudyScores(const std::map<std::string, std::vector<EvalTask>>& suites, std::vector<StudyRow>* study) {
   std::map<std::string, const EvalTask*> task_by_key;
   for (const auto& [setting, tasks] : suites) {
     for (const EvalTask& t : tasks) task_by_key[setting + "/" + t.info.name] = &t;
   }
   std::map<std::string, std::vector<StudyRow*>> same_task;  // setting/task/seed -> rows of every profile
-  for (StudyRow& row : results.study) {
+  for (StudyRow& row : *study) {
     same_task[row.setting + "/" + row.task + "/" + std::to_string(row.seed)].push_back(&row);
   }
   for (auto& [key, rows] : same_task) {
@@ -607,6 +610,37 @@ EvalResults runEvaluation(const std::map<std::string, std::vector<EvalTask>>& su
       row->cross_score = others > 0 ? cross / others : 0.0;
     }
   }
+}
+
+}  // namespace
+
+EvalResults runEvaluation(const std::map<std::string, std::vector<EvalTask>>& suites, const RankerRegistry& rankers,
+                          const EvalSettings& settings, const CorrectionBackend* backend, const ProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  EvalResults results;
+  for (const std::string& note : rankers.missing()) results.notes.push_back("missing ranker " + note);
+  const bool corrections = backend != nullptr && backend->corrector_for && backend->make_extractor;
+  if (!corrections) results.notes.push_back("no planner backend: zero-G / interactive corrections not run");
+
+  JobList jobs;
+  std::map<std::string, std::string> mmp;  // setting -> the MMP-online ranker name with the C chosen in hindsight
+  for (const auto& [setting, tasks] : suites) {
+    results.tasks_per_setting[setting] = static_cast<int>(tasks.size());
+    const std::vector<TaskSummary> summaries = summarise(setting, tasks);
+    results.tasks.insert(results.tasks.end(), summaries.begin(), summaries.end());
+    const SuiteJobs c{setting, &tasks, &rankers, &settings, corrections ? backend : nullptr, &mmp, &jobs};
+    if (settings.table1) addTable1Jobs(c);
+    if (settings.generalisation) addGeneralisationJobs(c, &results.training_tasks[setting]);
+    if (settings.feedback_types) addFeedbackTypeJobs(c);
+    if (settings.user_study) addStudyJobs(c);
+  }
+
+  std::vector<Slot> slots(jobs.size());
+  jobs.run(1, settings.threads, progress, &slots);
+  chooseMmpPerSetting(suites, settings, &slots, &mmp, &results.mmp_c);
+  jobs.run(2, settings.threads, progress, &slots);
+  mergeSlots(&slots, &results);
+  addStudyScores(suites, &results.study);
   results.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return results;
 }

@@ -25,6 +25,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coactive_learner/candidate_set.h"
@@ -146,6 +147,17 @@ struct CurveRow {
   int round = 0;
   double ndcg1 = 0.0, ndcg3 = 0.0, regret = 0.0;
 };
+
+/// MMP-online's C chosen in hindsight for one setting (EvalSettings::mmp_c); the evaluation and the report share it.
+struct MmpChoice {
+  /// Per grid value that has Table 1 rankings in the setting, in grid order: its ranker name ("mmp_online@<C>") and
+  /// the mean of (nDCG@1 + nDCG@3) / 2 over those rankings of rounds before EvalSettings::rounds.
+  std::vector<std::pair<std::string, double>> quality;
+  std::string chosen;  ///< ranker name of the best mean (the first on ties); empty when no grid value has rankings
+};
+/// Chooses from `rows` (any experiments; only the setting's Table 1 grid rows count).
+MmpChoice chooseMmpC(const std::vector<const CurveRow*>& rows, const std::string& setting,
+                     const EvalSettings& settings);
 
 struct InformativenessRow {
   std::string setting;
