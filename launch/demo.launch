@@ -15,7 +15,7 @@
        doc="space-separated task files that follow"/>
   <arg name="store_dir" default="/tmp/coactive_demo_store" doc="learner store; use a fresh directory per run"/>
   <arg name="results_dir" default="" doc="where progress.csv, summary.md and stills go; empty: nothing written"/>
-  <arg name="screenshot_command" default="" doc="shell command taking a still, {file} = the PNG path"/>
+  <arg name="screenshot_command" default="" doc="program and arguments (no shell) taking a still, {file} = the PNG path"/>
   <arg name="user_profile" default="careful" doc="coactive_sim user profile whose s* judges"/>
   <arg name="seed" default="1" doc="sampling and judgement seed"/>
   <arg name="max_feedbacks" default="10" doc="feedbacks per task before the person gives up"/>

@@ -33,7 +33,8 @@ target_link_libraries(coactive_markers_core PUBLIC coactive_core)
 add_dependencies(coactive_markers_core ${catkin_EXPORTED_TARGETS})
 
 # ROS glue: parameters, the InteractiveMarkerServer wiring (the service client is coactive_ros's).
-add_library(coactive_markers_ros src/ros/settings.cpp src/ros/marker_server.cpp)
+add_library(coactive_markers_ros src/ros/settings.cpp src/ros/feedback_intake.cpp src/ros/robot_link.cpp
+  src/ros/marker_server.cpp)
 target_link_libraries(coactive_markers_ros PUBLIC coactive_markers_core coactive_ros ${catkin_LIBRARIES}
   ${urdfdom_LIBRARIES})
 

@@ -20,7 +20,7 @@ catkin_package(
 
 # Conversions, parameter readers, the service client. Links the model (coactive_core, a target of the same
 # catkin_make tree) and roscpp, never the FCL geometry or a planner.
-add_library(coactive_ros src/conversions.cpp src/ros_params.cpp src/service_client.cpp)
+add_library(coactive_ros src/conversions.cpp src/ros_params.cpp src/service_client.cpp src/bounded_service.cpp)
 target_include_directories(coactive_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(coactive_ros PUBLIC coactive_core ${catkin_LIBRARIES})
 add_dependencies(coactive_ros ${catkin_EXPORTED_TARGETS})

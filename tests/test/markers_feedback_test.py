@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 # The marker server on raw InteractiveMarkerFeedback, as Rviz publishes it: MENU_SELECT "prefer" on the rank-3 path,
-# a waypoint drag (MOUSE_DOWN, POSE_UPDATE, MOUSE_UP), "submit correction", and malformed feedback that must be
-# ignored with a logged reason and change nothing.
+# a waypoint drag (MOUSE_DOWN, POSE_UPDATE, MOUSE_UP) and its live preview, "submit correction", malformed feedback
+# that must be ignored with a logged reason and change nothing, a flood of it that must not cost a real click, and
+# "next task" past a broken task file.
 import copy
 import math
 import sys
@@ -108,6 +109,32 @@ class MarkerFeedbackTest(unittest.TestCase):
         self.assertEqual(after.num_candidates, shown.num_candidates + 1)
         self.assertIn(corrected.id, [t.id for t in after.ranked])
 
+    def test_2a_dragging_shows_the_deformation_live_and_the_release_keeps_it(self):
+        before = self.display.get()
+        frame = before.scene.frame_id
+        name = before.waypoint_markers[0]
+        index = before.waypoint_indices[0]
+        start = before.top[0].object_poses[index]
+        dragged = copy.deepcopy(start)
+        dragged.position.z += 0.04
+        self.send(mu.feedback(name, F.MOUSE_DOWN, frame, pose=start, control='move_z'),
+                  mu.feedback(name, F.POSE_UPDATE, frame, pose=dragged, control='move_z'))
+        live = self.display.wait(lambda d: d.preview_shown, STEP_TIMEOUT, 'the live preview of the drag')
+        self.assertFalse(live.correction_pending)
+        preview = live.preview
+        self.assertLess(mu.distance(preview.object_poses[index].position, dragged.position), 0.01)
+        moved = [k for k in range(len(preview.object_poses))
+                 if mu.distance(preview.object_poses[k].position, before.top[0].object_poses[k].position) > 1e-4]
+        self.assertGreater(len(moved), 3, 'the whole motion follows the drag, not one waypoint')
+        self.markers.wait(lambda m: 'preview_path' in set(x.name for x in m.markers), STEP_TIMEOUT,
+                          'the preview_path marker on update_full')
+        self.send(mu.feedback(name, F.MOUSE_UP, frame, pose=dragged, control='move_z'))
+        released = self.display.wait(lambda d: d.correction_pending and not d.preview_shown, STEP_TIMEOUT,
+                                     'the drag became the pending correction')
+        self.assertEqual(list(released.corrected_waypoints), [index])
+        self.send(mu.feedback('corrected_path', F.MENU_SELECT, frame, menu_entry=mu.DISCARD))
+        self.display.wait(lambda d: not d.correction_pending, STEP_TIMEOUT, 'the correction discarded')
+
     def test_3_malformed_feedback_is_ignored_with_a_reason_and_changes_nothing(self):
         before = self.display.get()
         frame = before.scene.frame_id
@@ -146,10 +173,32 @@ class MarkerFeedbackTest(unittest.TestCase):
         for marker in init.markers:
             self.assertFalse(math.isnan(marker.pose.position.x), marker.name)
 
-    def test_4_next_task_loads_the_second_task(self):
+    def test_3b_a_flood_of_malformed_feedback_does_not_cost_a_real_click(self):
+        before = self.display.get()
+        frame = before.scene.frame_id
+        version = mu.latest_weight_version(self.profile)
+        flood = rospy.Publisher('/coactive_markers/feedback', F, queue_size=5000)
+        deadline = rospy.Time.now() + rospy.Duration(10.0)
+        while flood.get_num_connections() == 0 and rospy.Time.now() < deadline:
+            rospy.sleep(0.05)
+        junk = mu.feedback('no_such_marker', F.MENU_SELECT, frame, menu_entry=mu.PREFER)
+        for i in range(3000):
+            if i == 1500:
+                flood.publish(mu.feedback('path_rank_2', F.MENU_SELECT, frame, menu_entry=mu.PREFER))
+            flood.publish(junk)
+        after = self.display.wait(lambda d: d.feedback_count == before.feedback_count + 1 and
+                                  d.rejected_messages >= before.rejected_messages + 3000, STEP_TIMEOUT,
+                                  'the click learned and the flood rejected')
+        self.assertEqual(after.rejected_messages, before.rejected_messages + 3000)
+        self.assertEqual(mu.latest_weight_version(self.profile), version + 1)
+
+    def test_4_next_task_skips_a_broken_task_file(self):
         before = self.display.get()
         self.send(mu.feedback('task_menu', F.MENU_SELECT, before.scene.frame_id, menu_entry=mu.NEXT_TASK))
-        after = self.display.wait(lambda d: d.task_index == 1, 300.0, 'the second task')
+        after = self.display.wait(lambda d: d.task_index == 2 and 'bad_task.yaml' in d.last_status.message, 300.0,
+                                  'the third task, the broken second one skipped')
+        self.assertIn('bad_task.yaml', after.last_status.message)
+        self.assertIn('duplicate key', after.last_status.message)
         self.assertNotEqual(after.scene.id, before.scene.id)
         self.assertEqual(after.feedback_count, 0)
         self.assertEqual(len(after.top), 3)

@@ -128,8 +128,20 @@ std::optional<Activity> activityFromName(const std::string& name) {
 
 bool isFinite(const Eigen::Isometry3d& pose) { return pose.matrix().allFinite(); }
 
+Status checkIdLength(const std::string& field, const std::string& value) {
+  if (value.size() <= kMaxIdLength) return Status::success();
+  return Status::error(StatusCode::kInvalidArgument, field + " is " + std::to_string(value.size()) +
+                                                         " characters long, at most " + std::to_string(kMaxIdLength) +
+                                                         " allowed ('" + value.substr(0, 32) + "...')");
+}
+
 Status Scene::validate() const {
   if (id.empty()) return Status::error(StatusCode::kInvalidArgument, "scene id is empty");
+  for (const auto& [field, value] : {std::make_pair("scene id", &id), std::make_pair("scene frame_id", &frame_id),
+                                     std::make_pair("held object name", &held.name)}) {
+    const Status length = checkIdLength(field, *value);
+    if (!length.ok()) return length;
+  }
   if (frame_id.empty()) return Status::error(StatusCode::kUnknownFrame, "scene frame_id is empty");
   if (joint_names.empty()) return Status::error(StatusCode::kWrongJointCount, "scene joint_names is empty");
   if (static_cast<std::size_t>(start.size()) != joint_names.size()) {
@@ -147,6 +159,8 @@ Status Scene::validate() const {
   std::set<std::string> ids;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const SceneObject& object = objects[i];
+    const Status length = checkIdLength("objects[" + std::to_string(i) + "].id", object.id);
+    if (!length.ok()) return length;
     const std::string where = "objects[" + std::to_string(i) + "] '" + object.id + "'";
     if (object.id.empty()) return Status::error(StatusCode::kInvalidArgument, where + ": id is empty");
     if (!ids.insert(object.id).second) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <set>
 #include <sstream>
 
 namespace coactive {
@@ -22,8 +23,21 @@ struct YamlError {
   throw YamlError{code, key, message};
 }
 
+std::string join(const std::string& path, const std::string& key);
+
+/// A mapping may not repeat a key: YAML parsers keep one of the values silently, so a typo'd file would load.
+void checkUniqueKeys(const YAML::Node& node, const std::string& path) {
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    if (!seen.insert(key).second) fail(join(path, key), "duplicate key");
+  }
+}
+
 YAML::Node child(const YAML::Node& node, const std::string& key, const std::string& path, bool required) {
   if (!node.IsMap()) fail(path, "expected a mapping");
+  checkUniqueKeys(node, path);
   YAML::Node value = node[key];
   if (!value.IsDefined() || value.IsNull()) {
     if (required) fail(path.empty() ? key : path + "." + key, "required key is missing");
@@ -140,6 +154,7 @@ AttributeSet toAttributes(const YAML::Node& node, const std::string& path) {
 }
 
 void checkKeys(const YAML::Node& node, const std::string& path, std::initializer_list<const char*> allowed) {
+  checkUniqueKeys(node, path);
   for (const auto& entry : node) {
     const std::string key = entry.first.Scalar();
     bool known = false;

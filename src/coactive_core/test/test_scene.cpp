@@ -77,6 +77,17 @@ TEST(SceneYaml, ReportsEachKindOfMistake) {
        StatusCode::kInvalidArgument, "objects[0].pose"},
       {base + "start: [0, 1]\ncolour: red\n", StatusCode::kInvalidArgument, "colour"},
       {"id: [unclosed\n", StatusCode::kInvalidArgument, "YAML syntax error"},
+      {base + "start: [0, 1]\nstart: [1, 0]\n", StatusCode::kInvalidArgument, "start: duplicate key"},
+      {base + "start: [0, 1]\nobjects: [{id: o, id: p, shape: {type: sphere, dimensions: [1]}, "
+              "pose: {position: [0, 0, 0]}}]\n",
+       StatusCode::kInvalidArgument, "objects[0].id: duplicate key"},
+      {base + "start: [0, 1]\nobjects: [{id: o, shape: {type: sphere, dimensions: [1]}, "
+              "pose: {position: [0, 0, 0], position: [1, 0, 0]}}]\n",
+       StatusCode::kInvalidArgument, "objects[0].pose.position: duplicate key"},
+      {base + "start: [0, 1]\nobjects: [{id: " + std::string(300, 'x') +
+           ", shape: {type: sphere, "
+           "dimensions: [1]}, pose: {position: [0, 0, 0]}}]\n",
+       StatusCode::kInvalidArgument, "objects[0].id is 300 characters long"},
   };
   for (const Case& c : cases) {
     Result<Scene> scene = parseSceneYaml(c.text, "case.yaml");

@@ -19,7 +19,9 @@ def main(root):
     os.makedirs(out)
     store = tempfile.mkdtemp(prefix='coactive_demo_store_')
     xvfb = coactive_record.Xvfb(1280, 720)
-    shot = 'xwd -root -silent -display %s | /usr/bin/convert xwd:- png:{file}' % xvfb.display
+    # One program, no shell (demo_user_node runs it with an argument vector).
+    shot = 'ffmpeg -loglevel error -y -f x11grab -video_size %dx%d -i %s -frames:v 1 {file}' % (
+        xvfb.width, xvfb.height, xvfb.display)
     env = xvfb.env()
     port = coactive_record.loopback_ros_env(env)
     command = ['roslaunch', '-p', str(port), os.path.join(root, 'launch', 'demo.launch'), 'rviz:=true',

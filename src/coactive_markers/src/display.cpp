@@ -167,8 +167,29 @@ std::vector<std::size_t> waypointMarkerIndices(std::size_t num_waypoints, int st
   return indices;
 }
 
+namespace {
+
+/// A corrected path (the pending correction or the live preview) with its moved waypoints old and new.
+InteractiveMarker correctionMarker(const Scene& scene, const Trajectory& shown, const Correction& correction,
+                                   const std::string& name, const std::string& description, const Rgba& color,
+                                   const DisplaySettings& settings) {
+  InteractiveMarker marker = baseMarker(scene, name, description);
+  std::vector<Marker> visuals = {pathLine(correction.corrected, color, settings.path_width)};
+  for (std::size_t j : correction.moved) {
+    if (j >= shown.size() || j >= correction.corrected.size()) continue;
+    visuals.push_back(sphere(shown.waypoints[j].object.translation(), 4.0 * settings.path_width, kOldWaypointColor));
+    visuals.push_back(
+        sphere(correction.corrected.waypoints[j].object.translation(), 4.0 * settings.path_width, kNewWaypointColor));
+  }
+  marker.controls.push_back(menuControl(std::move(visuals)));
+  return marker;
+}
+
+}  // namespace
+
 Display buildDisplay(const Scene& scene, const std::vector<const Trajectory*>& top,
-                     const std::optional<Correction>& correction, const DisplaySettings& settings) {
+                     const std::optional<Correction>& correction, const DisplaySettings& settings,
+                     const std::optional<Correction>& preview) {
   Display display;
   const std::size_t num_paths = std::min<std::size_t>(3, top.size());
   for (std::size_t i = 0; i < num_paths; ++i) {
@@ -216,18 +237,19 @@ Display buildDisplay(const Scene& scene, const std::vector<const Trajectory*>& t
   }
 
   if (correction) {
-    InteractiveMarker marker = baseMarker(scene, kCorrectedPathMarker, "corrected");
-    std::vector<Marker> visuals = {pathLine(correction->corrected, kCorrectedPathColor, settings.path_width)};
-    for (std::size_t j : correction->moved) {
-      if (j >= shown.size() || j >= correction->corrected.size()) continue;
-      visuals.push_back(sphere(shown.waypoints[j].object.translation(), 4.0 * settings.path_width, kOldWaypointColor));
-      visuals.push_back(sphere(correction->corrected.waypoints[j].object.translation(), 4.0 * settings.path_width,
-                               kNewWaypointColor));
-    }
-    marker.controls.push_back(menuControl(std::move(visuals)));
+    InteractiveMarker marker =
+        correctionMarker(scene, shown, *correction, kCorrectedPathMarker, "corrected", kCorrectedPathColor, settings);
     MarkerInfo info;
     info.kind = MarkerKind::kCorrectedPath;
     addMenu(&marker, &info, {kSubmitCorrectionEntry, kDiscardCorrectionEntry});
+    display.registry[marker.name] = info;
+    display.markers.push_back(std::move(marker));
+  }
+  if (preview) {
+    InteractiveMarker marker = correctionMarker(scene, shown, *preview, kPreviewPathMarker, "preview while dragging",
+                                                kPreviewPathColor, settings);
+    MarkerInfo info;
+    info.kind = MarkerKind::kPreviewPath;
     display.registry[marker.name] = info;
     display.markers.push_back(std::move(marker));
   }

@@ -55,9 +55,15 @@ Rejected reject(const InteractiveMarkerFeedback& f, const std::string& why) {
 }  // namespace
 
 const char* commandName(const FeedbackCommand& command) {
-  static const char* const kNames[] = {
-      "prefer", "correct_waypoint", "submit_correction", "discard_correction", "next_task", "execute",
-      "no_op",  "rejected"};
+  static const char* const kNames[] = {"prefer",
+                                       "correct_waypoint",
+                                       "preview_waypoint",
+                                       "submit_correction",
+                                       "discard_correction",
+                                       "next_task",
+                                       "execute",
+                                       "no_op",
+                                       "rejected"};
   return kNames[command.index()];
 }
 
@@ -106,7 +112,7 @@ FeedbackCommand parseFeedback(const InteractiveMarkerFeedback& f, const MarkerRe
       if (f.header.frame_id != frame_id) {
         return reject(f, "header.frame_id '" + f.header.frame_id + "' is not the scene frame '" + frame_id + "'");
       }
-      if (f.event_type == InteractiveMarkerFeedback::POSE_UPDATE) return NoOpCommand{"POSE_UPDATE preview"};
+      if (f.event_type == InteractiveMarkerFeedback::POSE_UPDATE) return PreviewWaypointCommand{info.waypoint, *pose};
       return CorrectWaypointCommand{info.waypoint, *pose};
     }
   }

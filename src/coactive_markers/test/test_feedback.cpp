@@ -68,7 +68,11 @@ TEST_F(FeedbackTest, NextTaskFromPathsAndTaskMenu) {
 
 TEST_F(FeedbackTest, DragReleaseRequestsCorrectionWithNormalisedPose) {
   InteractiveMarkerFeedback preview = feedback("waypoint_10", InteractiveMarkerFeedback::POSE_UPDATE);
-  EXPECT_TRUE(std::holds_alternative<NoOpCommand>(parseFeedback(preview, shown_, "base")));
+  preview.pose.position.x = 0.4;
+  const FeedbackCommand dragging = parseFeedback(preview, shown_, "base");
+  ASSERT_TRUE(std::holds_alternative<PreviewWaypointCommand>(dragging)) << commandName(dragging);
+  EXPECT_EQ(std::get<PreviewWaypointCommand>(dragging).waypoint, 10u);
+  EXPECT_NEAR(std::get<PreviewWaypointCommand>(dragging).object_pose.translation().x(), 0.4, 1e-12);
   InteractiveMarkerFeedback up = feedback("waypoint_10", InteractiveMarkerFeedback::MOUSE_UP);
   up.pose.position.x = 0.5;
   up.pose.position.z = 0.3;

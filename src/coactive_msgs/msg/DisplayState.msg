@@ -17,6 +17,8 @@ uint32[] waypoint_indices       # waypoint index of each of those markers, same 
 bool correction_pending         # a corrected path is shown and can be submitted
 Trajectory corrected            # the pending corrected trajectory; empty unless correction_pending
 uint32[] corrected_waypoints    # waypoint indices moved so far in the pending correction
+bool preview_shown              # a waypoint marker is being dragged and its deformation is shown (preview_path)
+Trajectory preview              # that live deformation (pending targets plus the drag); empty unless preview_shown
 uint32 feedback_count           # feedbacks the learner accepted for the current task
 uint32 feedback_messages        # InteractiveMarkerFeedback messages handled since start (every event type)
 uint32 rejected_messages        # of those, how many were ignored as malformed or inapplicable

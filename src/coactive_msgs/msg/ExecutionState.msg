@@ -19,5 +19,7 @@ float64[] positions             # their positions now (rad or m), joint_names or
 geometry_msgs/Pose tool_pose    # tool (tip link) pose now, in header.frame_id
 bool in_collision               # the current configuration collides (never true unless something is wrong)
 uint32 corrections              # zero-G corrections the planner validated during this execution (now played)
+Trajectory corrected            # the trajectory played since the last accepted correction (its id is trajectory_id);
+                                # empty before the first
 uint64 weight_version           # learner weight version after the last accepted ZERO_G feedback; 0 if none yet
 Status last_status              # outcome of the last correction (validation + feedback), or of the request

@@ -246,6 +246,8 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
     return fail(Status::error(StatusCode::kInvalidArgument,
                               "trajectory has " + std::to_string(n) + " waypoints; correcting one needs at least 3"));
   }
+  const Status id_length = checkIdLength("trajectory id", trajectory.id);
+  if (!id_length.ok()) return fail(id_length);
   if (!trajectory.scene_id.empty() && trajectory.scene_id != scene.id) {
     return fail(Status::error(StatusCode::kSceneMismatch, "trajectory '" + trajectory.id + "' is for scene '" +
                                                               trajectory.scene_id + "', not '" + scene.id + "'"));

@@ -323,9 +323,13 @@ coactive_msgs::Trajectory toMsg(const Trajectory& trajectory) {
 }
 
 coactive_msgs::Status toMsg(const Status& status) {
+  // A message quotes ids and names from the request; however long those were, the answer stays small.
+  constexpr std::size_t kMaxMessage = 2000;
   coactive_msgs::Status msg;
   msg.code = static_cast<uint8_t>(status.code);
-  msg.message = status.message;
+  msg.message = status.message.size() <= kMaxMessage ? status.message
+                                                     : status.message.substr(0, kMaxMessage) + "... (" +
+                                                           std::to_string(status.message.size()) + " characters)";
   return msg;
 }
 

@@ -42,6 +42,12 @@ struct Shape {
   Status validate(const std::string& where) const;
 };
 
+/// Longest id (scene, object, trajectory) or name a request may carry; longer ones are refused, so no answer echoes
+/// megabytes back.
+constexpr std::size_t kMaxIdLength = 256;
+/// kInvalidArgument naming `field` when `value` is longer than kMaxIdLength (the message shows its start only).
+Status checkIdLength(const std::string& field, const std::string& value);
+
 const char* shapeTypeName(Shape::Type type);
 std::optional<Shape::Type> shapeTypeFromName(const std::string& name);
 

@@ -29,9 +29,11 @@ struct DemoUserRosSettings {
   enum class Correction { kZeroG, kInteractive } correction = Correction::kZeroG;
   std::string robot_namespace = "baxter_sim";  ///< zero-G: the simulated robot
   std::string results_dir;                     ///< progress.csv, summary.md, stills; empty: write nothing
-  std::string screenshot_command;              ///< shell command with {file}; empty: no stills
-  double step_timeout = 60.0;                  ///< s to wait for the interface to react to one action
-  std::string title = "coactive demo";         ///< heading of summary.md
+  /// A program and its arguments (space-separated, run without a shell) taking a still; "{file}" in an argument is
+  /// the PNG path. Empty: no stills.
+  std::string screenshot_command;
+  double step_timeout = 60.0;           ///< s to wait for the interface to react to one action
+  std::string title = "coactive demo";  ///< heading of summary.md
 };
 
 /// Reads the private parameters (profile, seed, max_feedbacks, correction: zero_g | interactive, robot_namespace,

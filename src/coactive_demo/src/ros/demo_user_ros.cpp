@@ -1,7 +1,10 @@
 #include "coactive_demo/demo_user_ros.h"
 
 #include <geometry_msgs/WrenchStamped.h>
+#include <spawn.h>
 #include <std_msgs/Bool.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -299,14 +302,24 @@ void DemoUserRos::screenshot(const std::string& name) {
   std::filesystem::create_directories(settings_.results_dir, error);
   ros::WallDuration(1.5).sleep();  // let Rviz draw the new state
   const std::string file = settings_.results_dir + "/" + name;
-  std::string command = settings_.screenshot_command;
-  const std::size_t at = command.find("{file}");
-  if (at == std::string::npos) return;
-  command.replace(at, 6, "'" + file + "'");
-  if (std::system(command.c_str()) == 0) {
+  // The command is a program and its arguments, run without a shell: a path in a parameter cannot become a command.
+  std::vector<std::string> argv;
+  std::istringstream words(settings_.screenshot_command);
+  for (std::string word; words >> word;) {
+    const std::size_t at = word.find("{file}");
+    if (at != std::string::npos) word.replace(at, 6, file);
+    argv.push_back(word);
+  }
+  std::vector<char*> args;
+  for (std::string& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  int status = -1;
+  if (::posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ) == 0 && ::waitpid(pid, &status, 0) == pid &&
+      WIFEXITED(status) && WEXITSTATUS(status) == 0) {
     stills_.push_back(name);
   } else {
-    ROS_WARN_NAMED(kLogger, "screenshot command failed: %s", command.c_str());
+    ROS_WARN_NAMED(kLogger, "screenshot command failed: %s", settings_.screenshot_command.c_str());
   }
 }
 

@@ -38,7 +38,12 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& priva
 /// Advertises the services on `private_nh` for as long as it lives.
 class LearnerRos {
  public:
-  LearnerRos(ros::NodeHandle private_nh, std::shared_ptr<LearnerService> service);
+  /// Requests above `max_request_bytes` are refused before they are decoded (coactive_ros/bounded_service.h).
+  LearnerRos(ros::NodeHandle private_nh, std::shared_ptr<LearnerService> service,
+             std::size_t max_request_bytes = kDefaultMaxRequestBytes);
+
+  /// 1000 candidates of 30 waypoints take about 11 MB.
+  static constexpr std::size_t kDefaultMaxRequestBytes = 128u << 20;
 
   bool rank(coactive_msgs::RankTrajectories::Request& req, coactive_msgs::RankTrajectories::Response& res);
   bool feedback(coactive_msgs::SubmitFeedback::Request& req, coactive_msgs::SubmitFeedback::Response& res);

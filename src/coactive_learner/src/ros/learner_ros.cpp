@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "coactive_learner/names.h"
+#include "coactive_ros/bounded_service.h"
 #include "coactive_ros/conversions.h"
 #include "coactive_ros/ros_params.h"
 
@@ -89,15 +90,24 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   return s;
 }
 
-LearnerRos::LearnerRos(ros::NodeHandle private_nh, std::shared_ptr<LearnerService> service)
+LearnerRos::LearnerRos(ros::NodeHandle private_nh, std::shared_ptr<LearnerService> service,
+                       std::size_t max_request_bytes)
     : nh_(std::move(private_nh)), service_(std::move(service)) {
   namespace n = learner_names;
-  servers_.push_back(nh_.advertiseService(n::kRankService, &LearnerRos::rank, this));
-  servers_.push_back(nh_.advertiseService(n::kFeedbackService, &LearnerRos::feedback, this));
-  servers_.push_back(nh_.advertiseService(n::kGetWeightsService, &LearnerRos::getWeights, this));
-  servers_.push_back(nh_.advertiseService(n::kSetWeightsService, &LearnerRos::setWeights, this));
-  servers_.push_back(nh_.advertiseService(n::kResetWeightsService, &LearnerRos::resetWeights, this));
-  servers_.push_back(nh_.advertiseService(n::kRollbackWeightsService, &LearnerRos::rollbackWeights, this));
+  // Every request is checked against its bytes before it is decoded (bounded_service.h).
+  const std::size_t cap = max_request_bytes;
+  servers_.push_back(
+      advertiseBoundedService<coactive_msgs::RankTrajectories>(nh_, n::kRankService, cap, &LearnerRos::rank, this));
+  servers_.push_back(advertiseBoundedService<coactive_msgs::SubmitFeedback>(nh_, n::kFeedbackService, cap,
+                                                                            &LearnerRos::feedback, this));
+  servers_.push_back(advertiseBoundedService<coactive_msgs::GetWeights>(nh_, n::kGetWeightsService, cap,
+                                                                        &LearnerRos::getWeights, this));
+  servers_.push_back(advertiseBoundedService<coactive_msgs::SetWeights>(nh_, n::kSetWeightsService, cap,
+                                                                        &LearnerRos::setWeights, this));
+  servers_.push_back(advertiseBoundedService<coactive_msgs::ResetWeights>(nh_, n::kResetWeightsService, cap,
+                                                                          &LearnerRos::resetWeights, this));
+  servers_.push_back(advertiseBoundedService<coactive_msgs::RollbackWeights>(nh_, n::kRollbackWeightsService, cap,
+                                                                             &LearnerRos::rollbackWeights, this));
 }
 
 Status LearnerRos::checkSceneSize(const coactive_msgs::Scene& scene) const {

@@ -3,7 +3,8 @@
 //
 // Legend (also in the package README):
 //   trajectory paths     rank 1 red (1, 0, 0), rank 2 green (0, 1, 0), rank 3 blue (0, 0, 1)
-//   correction           corrected path magenta, old waypoint red, new waypoint green
+//   correction           corrected path magenta, old waypoint red, new waypoint green; while dragging, the live
+//                        deformation cyan
 //   scene objects        coloured by their most safety-relevant attribute, in this priority:
 //                        human skin (0.95, 0.76, 0.62), sharp steel (0.72, 0.74, 0.80), hot orange (1.0, 0.5, 0.0),
 //                        liquid sky (0.35, 0.75, 1.0), electronic teal (0.05, 0.55, 0.5),
@@ -39,6 +40,7 @@ Rgba attributeSetColor(const AttributeSet& attributes);
 Rgba objectColor(const SceneObject& object);
 
 constexpr Rgba kCorrectedPathColor{1.f, 0.f, 1.f, 1.f};
+constexpr Rgba kPreviewPathColor{0.f, 0.85f, 0.85f, 1.f};  ///< cyan: the deformation a drag in progress would give
 constexpr Rgba kOldWaypointColor{1.f, 0.f, 0.f, 1.f};
 constexpr Rgba kNewWaypointColor{0.f, 1.f, 0.f, 1.f};
 constexpr Rgba kTableColor{0.55f, 0.42f, 0.28f, 1.f};

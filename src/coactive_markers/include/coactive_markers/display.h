@@ -11,6 +11,7 @@
 //                    entries kSubmitCorrectionEntry, kDiscardCorrectionEntry (only while a correction is pending)
 //                    and kNextTaskEntry
 //   corrected_path   only while a correction is pending; entries kSubmitCorrectionEntry, kDiscardCorrectionEntry
+//   preview_path     only while a waypoint is being dragged: the deformation the drag would give; no menu
 //   task_menu        a label above the goal; entries kNextTaskEntry (+ submit/discard while a correction is pending,
 //                    + kExecuteEntry with robot_menu)
 // buildDisplay() returns the markers together with a MarkerRegistry describing exactly those markers, which is what
@@ -46,6 +47,7 @@ enum MenuEntryId : std::uint32_t {
 const char* menuEntryTitle(std::uint32_t id);
 
 constexpr char kCorrectedPathMarker[] = "corrected_path";
+constexpr char kPreviewPathMarker[] = "preview_path";
 constexpr char kTaskMenuMarker[] = "task_menu";
 std::string pathMarkerName(int rank);
 std::string waypointMarkerName(std::size_t waypoint);
@@ -67,7 +69,7 @@ struct Correction {
   std::vector<WaypointTarget> targets;
 };
 
-enum class MarkerKind { kPath, kWaypoint, kCorrectedPath, kTaskMenu };
+enum class MarkerKind { kPath, kWaypoint, kCorrectedPath, kPreviewPath, kTaskMenu };
 
 /// What one shown interactive marker is, for validating feedback about it.
 struct MarkerInfo {
@@ -87,10 +89,12 @@ struct Display {
 /// Interior waypoint indices that get a 6-DoF marker: stride, 2*stride, ... below num_waypoints - 1.
 std::vector<std::size_t> waypointMarkerIndices(std::size_t num_waypoints, int stride);
 
-/// The interactive markers for the top trajectories (rank order, at most three are drawn) and an optional pending
-/// correction of top[0]. Waypoint markers sit on the corrected trajectory while a correction is pending.
+/// The interactive markers for the top trajectories (rank order, at most three are drawn), an optional pending
+/// correction of top[0] and the live preview of a drag in progress. Waypoint markers sit on the corrected trajectory
+/// while a correction is pending.
 Display buildDisplay(const Scene& scene, const std::vector<const Trajectory*>& top,
-                     const std::optional<Correction>& correction, const DisplaySettings& settings);
+                     const std::optional<Correction>& correction, const DisplaySettings& settings,
+                     const std::optional<Correction>& preview = std::nullopt);
 
 /// The static scene: a DELETEALL, then one shape per scene object coloured by attribute (namespace "objects"),
 /// labels ("labels") and the held object translucent at its goal ("goal").

@@ -4,8 +4,9 @@
 //
 // Rviz's event sequence: MOUSE_DOWN on press, POSE_UPDATE while dragging a 6-DoF control, MOUSE_UP on release
 // (each carrying the marker's current pose in header.frame_id), MENU_SELECT with menu_entry_id, KEEP_ALIVE while
-// a control is held. A waypoint correction is requested on MOUSE_UP; POSE_UPDATE only previews (the server moves
-// the marker). Anything that does not fit the shown markers is Rejected with a reason and must change nothing.
+// a control is held. A waypoint correction is requested on MOUSE_UP; POSE_UPDATE only previews it (the server shows
+// the deformation the drag would give, and moves the marker). Anything that does not fit the shown markers is Rejected
+// with a reason and must change nothing.
 
 #include <visualization_msgs/InteractiveMarkerFeedback.h>
 
@@ -27,12 +28,17 @@ struct CorrectWaypointCommand {
   std::size_t waypoint = 0;
   Eigen::Isometry3d object_pose = Eigen::Isometry3d::Identity();  ///< held object's centre, scene frame
 };
+/// A waypoint marker being dragged (POSE_UPDATE): show the deformation the drag would give, commit nothing.
+struct PreviewWaypointCommand {
+  std::size_t waypoint = 0;
+  Eigen::Isometry3d object_pose = Eigen::Isometry3d::Identity();  ///< held object's centre, scene frame
+};
 struct SubmitCorrectionCommand {};
 struct DiscardCorrectionCommand {};
 struct NextTaskCommand {};
 /// "execute on robot": play the top trajectory on the robot.
 struct ExecuteCommand {};
-/// Well-formed feedback that needs no action (KEEP_ALIVE, MOUSE_DOWN, POSE_UPDATE previews, clicks on paths).
+/// Well-formed feedback that needs no action (KEEP_ALIVE, MOUSE_DOWN, clicks on paths).
 struct NoOpCommand {
   std::string what;
 };
@@ -41,8 +47,9 @@ struct Rejected {
   std::string reason;
 };
 
-using FeedbackCommand = std::variant<PreferCommand, CorrectWaypointCommand, SubmitCorrectionCommand,
-                                     DiscardCorrectionCommand, NextTaskCommand, ExecuteCommand, NoOpCommand, Rejected>;
+using FeedbackCommand =
+    std::variant<PreferCommand, CorrectWaypointCommand, PreviewWaypointCommand, SubmitCorrectionCommand,
+                 DiscardCorrectionCommand, NextTaskCommand, ExecuteCommand, NoOpCommand, Rejected>;
 
 /// Name of the command alternative, e.g. "prefer" or "rejected", for logs.
 const char* commandName(const FeedbackCommand& command);

@@ -3,36 +3,38 @@
 // interactive_markers::InteractiveMarkerServer showing buildDisplay()'s markers, the scene on a MarkerArray, the
 // robot animating the top trajectory on joint_states, and the feedback Rviz sends turned into session commands.
 //
-// Threading: everything runs on the thread that spins the global callback queue (the node calls ros::spin()):
-// the feedback subscriber, the animation timer and the InteractiveMarkerServer's own feedback bookkeeping and
-// keep-alive (the server is created with spin_thread = false). Planner and learner calls block that thread, so the
-// animation pauses while they run. Marker changes reach Rviz at InteractiveMarkerServer::applyChanges(), which is
-// called once per redraw.
+// Threading: feedback is received and screened on the FeedbackIntake's own thread (so a flood of messages never
+// starves a real click); everything else runs on the thread that spins the global callback queue (the node calls
+// ros::spin()): draining the intake (a timer), the animation timer, the robot link and the InteractiveMarkerServer's
+// own bookkeeping (spin_thread = false). Planner and learner calls block that thread, so the animation pauses while
+// they run. Marker changes reach Rviz at InteractiveMarkerServer::applyChanges(), called once per redraw.
 //
-// Feedback is read from <server ns>/feedback by this class's own subscriber rather than through per-marker server
-// callbacks, because the server silently drops feedback for names it does not know; this way every message is
-// parsed, and malformed ones are logged (logger "markers") and counted on ~display_state. Every redraw re-inserts
-// every marker, so a pose the server recorded from a rejected POSE_UPDATE is overwritten before it is published.
+// Feedback is read from <server ns>/feedback by the intake rather than through per-marker server callbacks, because
+// the server silently drops feedback for names it does not know; this way every message is parsed, and malformed
+// ones are logged (logger "coactive.markers.intake") and counted on ~display_state. Every redraw re-inserts every
+// marker, so a pose the server recorded from a rejected POSE_UPDATE is overwritten before it is published. While a
+// waypoint marker is dragged (POSE_UPDATE), the deformation the drag would give is shown live (preview_path, at most
+// every ~preview_interval); the release (MOUSE_UP) adds it to the pending correction.
 //
-// With a robot (~robot_namespace, e.g. the simulated Baxter "baxter_sim"), the top trajectory is played on it
-// (<ns>/execute_trajectory) whenever it changes and the wrist is not being held, and on "execute on robot". A zero-G
-// correction the robot validated and the learner accepted (<ns>/state, <ns>/trajectory) joins the candidate set
-// and everything is re-ranked.
+// With a robot (~robot_namespace, e.g. the simulated Baxter "baxter_sim"), a RobotLink plays the top trajectory on it
+// whenever it changes and the wrist is not being held, and on "execute on robot"; a zero-G correction the robot
+// validated and the learner accepted joins the candidate set and everything is re-ranked.
 
 #include <coactive_msgs/DisplayState.h>
-#include <coactive_msgs/ExecutionState.h>
-#include <coactive_msgs/Trajectory.h>
 #include <interactive_markers/interactive_marker_server.h>
 #include <ros/ros.h>
 #include <visualization_msgs/InteractiveMarkerFeedback.h>
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "coactive_markers/display.h"
 #include "coactive_markers/feedback.h"
+#include "coactive_markers/feedback_intake.h"
+#include "coactive_markers/robot_link.h"
 #include "coactive_markers/session.h"
 
 namespace coactive {
@@ -49,6 +51,7 @@ struct MarkerServerSettings {
   double service_timeout = 60.0;                       ///< s to wait for the planner and learner at start
   std::string robot_namespace;                         ///< robot executing the top trajectory; empty: none
   double robot_speed = 1.0;                            ///< playback speed factor sent with each execution
+  double preview_interval = 0.1;                       ///< s between two live previews of a drag
 };
 
 /// Reads the private parameters of names.h; the Status names the parameter at fault (missing, wrong type, range).
@@ -62,18 +65,22 @@ class MarkerServer {
 
   /// Loads task `index` (blocks while the planner samples and the learner ranks) and redraws.
   Status loadTask(std::size_t index);
-  /// Handles one feedback message (what the subscriber calls).
+  /// Loads the first task from `index` on that loads, so one bad task file never blocks the ones after it; the
+  /// status names every file skipped.
+  Status loadTaskFrom(std::size_t index);
+  /// Handles one screened feedback message (what draining the intake does for each).
   void handleFeedback(const visualization_msgs::InteractiveMarkerFeedback& feedback);
 
  private:
-  void onFeedback(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback);
+  void onDrainTimer(const ros::TimerEvent& event);
   void onAnimationTimer(const ros::TimerEvent& event);
-  void onRobotState(const coactive_msgs::ExecutionStateConstPtr& state);
-  void onRobotTrajectory(const coactive_msgs::TrajectoryConstPtr& trajectory);
   /// Plays the top trajectory on the robot when it changed (or always with `force`) unless the wrist is held.
   Status executeTop(bool force);
-  void incorporateRobotCorrection();
+  void onRobotCorrection(const Trajectory& corrected);
+  void onRobotToolPose(const std::string& frame_id, const Eigen::Isometry3d& tool);
   Status execute(const FeedbackCommand& command);
+  /// Shows the latest drag pose's deformation, at most every preview_interval.
+  void showPendingPreview();
   void redraw();
   void publishDisplayState();
 
@@ -82,23 +89,17 @@ class MarkerServer {
   MarkerServerSettings settings_;
   InteractionSession session_;
   interactive_markers::InteractiveMarkerServer server_;
-  ros::Subscriber feedback_sub_;
+  FeedbackIntake intake_;
+  ros::Timer drain_timer_;
+  std::optional<PreviewWaypointCommand> pending_preview_;
+  ros::WallTime last_preview_;
   ros::Publisher scene_pub_;
   ros::Publisher held_object_pub_;
   ros::Publisher state_pub_;
   ros::Publisher joint_pub_;
   ros::Timer animation_timer_;
   std::vector<std::pair<std::string, double>> held_joints_;
-  ros::ServiceClient execute_client_;
-  ros::Subscriber robot_state_sub_;
-  ros::Subscriber robot_trajectory_sub_;
-  std::uint8_t robot_phase_ = coactive_msgs::ExecutionState::IDLE;
-  std::uint32_t robot_execution_id_ = 0;
-  std::uint32_t robot_corrections_seen_ = 0;
-  std::uint64_t robot_weight_version_ = 0;
-  std::string executed_id_;          ///< id of the trajectory last sent to (or corrected on) the robot
-  std::string robot_correction_id_;  ///< id of a learned zero-G correction waiting to be incorporated
-  coactive_msgs::TrajectoryConstPtr robot_trajectory_;
+  std::unique_ptr<RobotLink> robot_;  ///< null without ~robot_namespace
 
   Display display_;
   std::size_t task_index_ = 0;

@@ -25,6 +25,7 @@ constexpr char kServiceTimeoutParam[] = "service_timeout";   ///< private: secon
 constexpr char kRobotDescriptionParam[] = "robot_description";  ///< global URDF, as robot_state_publisher reads it
 constexpr char kRobotNamespaceParam[] = "robot_namespace";      ///< private: robot node namespace (empty: no robot)
 constexpr char kRobotSpeedParam[] = "robot_speed";              ///< private: playback speed factor on the robot
+constexpr char kPreviewIntervalParam[] = "preview_interval";    ///< private: s between live previews of a drag
 
 }  // namespace marker_names
 }  // namespace coactive

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   MarkerServer server(nh, private_nh, settings.value(), services);
-  if (!server.loadTask(0).ok()) return 1;
+  if (!server.loadTaskFrom(0).ok()) return 1;
   ros::spin();
   return 0;
 }

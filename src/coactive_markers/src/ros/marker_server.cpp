@@ -24,9 +24,9 @@ MarkerServer::MarkerServer(ros::NodeHandle nh, ros::NodeHandle private_nh, Marke
       private_nh_(private_nh),
       settings_(std::move(settings)),
       session_(services, settings_.session),
-      server_(marker_names::kServerTopicNamespace, "", false) {
-  feedback_sub_ = nh_.subscribe(std::string(marker_names::kServerTopicNamespace) + marker_names::kFeedbackTopicSuffix,
-                                100, &MarkerServer::onFeedback, this);
+      server_(marker_names::kServerTopicNamespace, "", false),
+      intake_(nh_, std::string(marker_names::kServerTopicNamespace) + marker_names::kFeedbackTopicSuffix) {
+  drain_timer_ = nh_.createTimer(ros::Duration(0.01), &MarkerServer::onDrainTimer, this);
   scene_pub_ = private_nh_.advertise<visualization_msgs::MarkerArray>(marker_names::kSceneMarkersTopic, 1, true);
   held_object_pub_ = private_nh_.advertise<visualization_msgs::Marker>(marker_names::kHeldObjectTopic, 10);
   state_pub_ = private_nh_.advertise<coactive_msgs::DisplayState>(marker_names::kDisplayStateTopic, 1, true);
@@ -36,12 +36,19 @@ MarkerServer::MarkerServer(ros::NodeHandle nh, ros::NodeHandle private_nh, Marke
         nh_.createTimer(ros::Duration(1.0 / settings_.animation_rate), &MarkerServer::onAnimationTimer, this);
   }
   if (!settings_.robot_namespace.empty()) {
-    const std::string& ns = settings_.robot_namespace;
-    execute_client_ = nh_.serviceClient<coactive_msgs::ExecuteTrajectory>(ns + "/" + robot_names::kExecuteService);
-    robot_state_sub_ = nh_.subscribe(ns + "/" + robot_names::kStateTopic, 50, &MarkerServer::onRobotState, this);
-    robot_trajectory_sub_ =
-        nh_.subscribe(ns + "/" + robot_names::kTrajectoryTopic, 5, &MarkerServer::onRobotTrajectory, this);
-    state_.robot_namespace = nh_.resolveName(ns);
+    RobotLink::Callbacks callbacks;
+    callbacks.on_correction = [this](const Trajectory& corrected) { onRobotCorrection(corrected); };
+    callbacks.on_tool_pose = [this](const std::string& frame, const Eigen::Isometry3d& tool) {
+      onRobotToolPose(frame, tool);
+    };
+    callbacks.on_finished = [this] {
+      const Status executed = executeTop(false);
+      if (!executed.ok()) ROS_WARN_NAMED(kLogger, "%s", executed.toString().c_str());
+      publishDisplayState();
+    };
+    robot_ = std::make_unique<RobotLink>(nh_, settings_.robot_namespace, settings_.session.profile,
+                                         settings_.robot_speed, std::move(callbacks));
+    state_.robot_namespace = robot_->resolvedNamespace();
   }
   state_.task_count = static_cast<std::uint32_t>(settings_.task_files.size());
   state_.profile = settings_.session.profile;
@@ -81,9 +88,8 @@ Status MarkerServer::loadTask(std::size_t index) {
   state_.last_status = conversions::toMsg(status);
   scene_pub_.publish(sceneMarkers(session_.scene(), settings_.display));
   redraw();
-  executed_id_.clear();
-  robot_correction_id_.clear();
-  if (execute_client_) {
+  if (robot_) {
+    robot_->reset();
     const Status executed = executeTop(false);
     if (!executed.ok()) state_.last_status = conversions::toMsg(executed);
   }
@@ -91,20 +97,43 @@ Status MarkerServer::loadTask(std::size_t index) {
   return status;
 }
 
-void MarkerServer::onFeedback(const visualization_msgs::InteractiveMarkerFeedbackConstPtr& feedback) {
-  handleFeedback(*feedback);
+Status MarkerServer::loadTaskFrom(std::size_t index) {
+  std::string skipped;
+  Status status = Status::error(StatusCode::kIndexOutOfRange, "no task " + std::to_string(index + 1));
+  for (std::size_t i = index; i < settings_.task_files.size(); ++i) {
+    status = loadTask(i);
+    if (status.ok()) break;
+    skipped += (skipped.empty() ? "" : "; ") + settings_.task_files[i] + ": " + status.message;
+  }
+  if (skipped.empty()) return status;
+  const Status result =
+      status.ok()
+          ? Status::success(status.message + " (skipped " + skipped + ")")
+          : Status::error(status.code, "no task from " + std::to_string(index + 1) + " on loads (" + skipped + ")");
+  state_.last_status = conversions::toMsg(result);
+  publishDisplayState();
+  return result;
+}
+
+void MarkerServer::onDrainTimer(const ros::TimerEvent&) {
+  const std::uint32_t rejected = intake_.rejected();
+  for (const visualization_msgs::InteractiveMarkerFeedback& feedback : intake_.drain()) handleFeedback(feedback);
+  showPendingPreview();
+  if (intake_.rejected() != rejected || intake_.rejected() != state_.rejected_messages ||
+      intake_.received() != state_.feedback_messages) {
+    publishDisplayState();
+  }
 }
 
 void MarkerServer::handleFeedback(const visualization_msgs::InteractiveMarkerFeedback& feedback) {
-  ++state_.feedback_messages;
   const FeedbackCommand command =
       session_.hasTask()
           ? parseFeedback(feedback, display_.registry, session_.scene().frame_id)
           : FeedbackCommand{Rejected{"feedback on marker '" + feedback.marker_name + "': no task loaded"}};
   if (const auto* rejected = std::get_if<Rejected>(&command)) {
+    // Screened on arrival, but the markers changed since: it no longer fits.
     ROS_WARN_NAMED(kLogger, "ignored %s", rejected->reason.c_str());
-    ++state_.rejected_messages;
-    state_.last_rejection = rejected->reason;
+    intake_.countRejection(rejected->reason);
     publishDisplayState();
     return;
   }
@@ -112,6 +141,11 @@ void MarkerServer::handleFeedback(const visualization_msgs::InteractiveMarkerFee
     ROS_DEBUG_NAMED(kLogger, "%s on %s", noop->what.c_str(), feedback.marker_name.c_str());
     return;
   }
+  if (const auto* preview = std::get_if<PreviewWaypointCommand>(&command)) {
+    pending_preview_ = *preview;
+    return;
+  }
+  pending_preview_.reset();
   const Status status = execute(command);
   if (status.ok()) {
     ROS_INFO_NAMED(kLogger, "%s on %s: %s", commandName(command), feedback.marker_name.c_str(), status.message.c_str());
@@ -122,10 +156,24 @@ void MarkerServer::handleFeedback(const visualization_msgs::InteractiveMarkerFee
   state_.last_status = conversions::toMsg(status);
   // A failed drag leaves the marker where Rviz dropped it; redrawing puts it back on the path.
   if (std::holds_alternative<CorrectWaypointCommand>(command) || session_.revision() != drawn_revision_) redraw();
-  if (execute_client_ && status.ok() && !std::holds_alternative<ExecuteCommand>(command)) {
+  if (robot_ && status.ok() && !std::holds_alternative<ExecuteCommand>(command)) {
     const Status executed = executeTop(false);
     if (!executed.ok()) state_.last_status = conversions::toMsg(executed);
   }
+  publishDisplayState();
+}
+
+void MarkerServer::showPendingPreview() {
+  if (!pending_preview_ || (ros::WallTime::now() - last_preview_).toSec() < settings_.preview_interval) return;
+  const PreviewWaypointCommand preview = *pending_preview_;
+  pending_preview_.reset();
+  last_preview_ = ros::WallTime::now();
+  const Status status = session_.previewWaypoint(preview.waypoint, preview.object_pose);
+  if (!status.ok()) {
+    ROS_DEBUG_NAMED(kLogger, "no preview of waypoint %zu: %s", preview.waypoint, status.toString().c_str());
+    return;
+  }
+  redraw();
   publishDisplayState();
 }
 
@@ -140,14 +188,14 @@ Status MarkerServer::execute(const FeedbackCommand& command) {
                                         : Status::error(StatusCode::kInvalidArgument, "no correction pending");
   }
   if (std::holds_alternative<ExecuteCommand>(command)) {
-    if (!execute_client_) return Status::error(StatusCode::kInvalidArgument, "no robot is configured");
+    if (!robot_) return Status::error(StatusCode::kInvalidArgument, "no robot is configured");
     return executeTop(true);
   }
   if (std::holds_alternative<NextTaskCommand>(command)) {
     if (task_index_ + 1 >= settings_.task_files.size()) {
       return Status::error(StatusCode::kIndexOutOfRange, "already at the last task");
     }
-    return loadTask(task_index_ + 1);
+    return loadTaskFrom(task_index_ + 1);
   }
   return Status::error(StatusCode::kInternalError, "unhandled command");
 }
@@ -155,80 +203,40 @@ Status MarkerServer::execute(const FeedbackCommand& command) {
 Status MarkerServer::executeTop(bool force) {
   const Trajectory* top = session_.hasTask() ? session_.topTrajectory() : nullptr;
   if (!top) return Status::error(StatusCode::kInvalidArgument, "no top trajectory");
-  if (!force && top->id == executed_id_) return Status::success("the robot already played " + top->id);
-  if (robot_phase_ == coactive_msgs::ExecutionState::HELD ||
-      robot_phase_ == coactive_msgs::ExecutionState::VALIDATING) {
-    return Status::success("the wrist is held; " + top->id + " plays once it is released");
-  }
-  coactive_msgs::ExecuteTrajectory srv;
-  srv.request.profile = settings_.session.profile;
-  srv.request.scene = conversions::toMsg(session_.scene());
-  srv.request.trajectory = conversions::toMsg(*top);
-  srv.request.speed = settings_.robot_speed;
-  if (!execute_client_.call(srv)) {
-    return Status::error(StatusCode::kInternalError,
-                         "service " + execute_client_.getService() + " could not be called");
-  }
-  const Status status = conversions::fromMsg(srv.response.status);
-  if (!status.ok()) return status;
-  executed_id_ = top->id;
-  robot_execution_id_ = srv.response.execution_id;
-  robot_corrections_seen_ = 0;
-  robot_phase_ = coactive_msgs::ExecutionState::EXECUTING;
-  state_.robot_execution_id = robot_execution_id_;
-  state_.executed_trajectory_id = executed_id_;
-  ROS_INFO_NAMED(kLogger, "robot executes %s (execution %u)", executed_id_.c_str(), robot_execution_id_);
-  return Status::success("the robot executes " + executed_id_);
-}
-
-void MarkerServer::onRobotState(const coactive_msgs::ExecutionStateConstPtr& state) {
-  if (session_.hasTask() && state->header.frame_id == session_.scene().frame_id) {
-    // The held object rides on the robot's tool; draw it where the robot has it now.
-    const Eigen::Isometry3d object = conversions::fromMsg(state->tool_pose) * session_.scene().held.grasp;
-    held_object_pub_.publish(heldObjectMarker(session_.scene(), object));
-  }
-  if (state->execution_id != robot_execution_id_ || robot_execution_id_ == 0) return;
-  const std::uint8_t previous = robot_phase_;
-  robot_phase_ = state->state;
-  if (state->corrections > robot_corrections_seen_ && state->weight_version > robot_weight_version_) {
-    robot_corrections_seen_ = state->corrections;
-    robot_weight_version_ = state->weight_version;
-    robot_correction_id_ = state->trajectory_id;
-    executed_id_ = state->trajectory_id;
-    incorporateRobotCorrection();
-  }
-  if (state->state == coactive_msgs::ExecutionState::FINISHED && previous != robot_phase_) {
-    const Status executed = executeTop(false);
-    if (!executed.ok()) ROS_WARN_NAMED(kLogger, "%s", executed.toString().c_str());
-    publishDisplayState();
-  }
-}
-
-void MarkerServer::onRobotTrajectory(const coactive_msgs::TrajectoryConstPtr& trajectory) {
-  robot_trajectory_ = trajectory;
-  incorporateRobotCorrection();
-}
-
-void MarkerServer::incorporateRobotCorrection() {
-  if (robot_correction_id_.empty() || !robot_trajectory_ || robot_trajectory_->id != robot_correction_id_) return;
-  robot_correction_id_.clear();
-  Result<Trajectory> corrected = conversions::trajectoryFromMsg(*robot_trajectory_);
-  Status status = corrected.status();
-  if (corrected.ok()) status = session_.addExternalCorrection(std::move(corrected).value());
+  const Status status = robot_->play(session_.scene(), *top, force);
   if (status.ok()) {
-    ROS_INFO_NAMED(kLogger, "zero-G correction %s from the robot re-ranked: %s", robot_trajectory_->id.c_str(),
+    state_.robot_execution_id = robot_->executionId();
+    state_.executed_trajectory_id = robot_->executedId();
+  }
+  return status;
+}
+
+void MarkerServer::onRobotToolPose(const std::string& frame_id, const Eigen::Isometry3d& tool) {
+  // The held object rides on the robot's tool; draw it where the robot has it now.
+  if (session_.hasTask() && frame_id == session_.scene().frame_id) {
+    held_object_pub_.publish(heldObjectMarker(session_.scene(), tool * session_.scene().held.grasp));
+  }
+}
+
+void MarkerServer::onRobotCorrection(const Trajectory& corrected) {
+  const Status status = session_.addExternalCorrection(corrected);
+  if (status.ok()) {
+    ROS_INFO_NAMED(kLogger, "zero-G correction %s from the robot re-ranked: %s", corrected.id.c_str(),
                    status.message.c_str());
   } else {
-    ROS_WARN_NAMED(kLogger, "zero-G correction %s from the robot not added: %s", robot_trajectory_->id.c_str(),
+    ROS_WARN_NAMED(kLogger, "zero-G correction %s from the robot not added: %s", corrected.id.c_str(),
                    status.toString().c_str());
   }
+  state_.executed_trajectory_id = robot_->executedId();
   state_.last_status = conversions::toMsg(status);
   redraw();
   publishDisplayState();
 }
 
 void MarkerServer::redraw() {
-  display_ = buildDisplay(session_.scene(), session_.top(3), session_.correction(), settings_.display);
+  display_ =
+      buildDisplay(session_.scene(), session_.top(3), session_.correction(), settings_.display, session_.preview());
+  intake_.show(display_.registry, session_.scene().frame_id);
   server_.clear();
   for (const auto& marker : display_.markers) server_.insert(marker);
   server_.applyChanges();
@@ -238,12 +246,16 @@ void MarkerServer::redraw() {
 
 void MarkerServer::publishDisplayState() {
   state_.header.stamp = ros::Time::now();
+  state_.feedback_messages = intake_.received();
+  state_.rejected_messages = intake_.rejected();
+  state_.last_rejection = intake_.lastRejection();
   state_.revision = static_cast<std::uint32_t>(drawn_revision_);
   state_.top.clear();
   state_.top_scores.clear();
   state_.waypoint_markers.clear();
   state_.waypoint_indices.clear();
   state_.corrected = coactive_msgs::Trajectory();
+  state_.preview = coactive_msgs::Trajectory();
   state_.corrected_waypoints.clear();
   state_.correction_pending = false;
   if (session_.hasTask()) {
@@ -278,7 +290,9 @@ void MarkerServer::publishDisplayState() {
       for (std::size_t j : session_.correction()->moved)
         state_.corrected_waypoints.push_back(static_cast<std::uint32_t>(j));
     }
+    if (session_.preview()) state_.preview = conversions::toMsg(session_.preview()->corrected);
   }
+  state_.preview_shown = session_.hasTask() && session_.preview().has_value();
   state_pub_.publish(state_);
 }
 

@@ -66,6 +66,7 @@ Result<MarkerServerSettings> loadMarkerServerSettings(const ros::NodeHandle& nh)
            readDouble(nh, n::kServiceTimeoutParam, 0.0, 3600.0, &s.service_timeout),
            readString(nh, n::kRobotNamespaceParam, &s.robot_namespace),
            readDouble(nh, n::kRobotSpeedParam, 0.01, 10.0, &s.robot_speed),
+           readDouble(nh, n::kPreviewIntervalParam, 0.0, 10.0, &s.preview_interval),
        }) {
     if (!status.ok()) return status;
   }

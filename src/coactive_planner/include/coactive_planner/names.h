@@ -20,6 +20,7 @@ constexpr char kMaxTimeBudgetParam[] = "max_time_budget";          ///< double >
 constexpr char kThreadsParam[] = "threads";                        ///< int 1..64: sampler worker threads (2)
 constexpr char kServiceThreadsParam[] = "service_threads";  ///< int 1..64: threads serving calls concurrently (4)
 constexpr char kCorrectTimeBudgetParam[] = "correct_time_budget";  ///< double > 0, s: deadline of a correction (5)
+constexpr char kMaxRequestBytesParam[] = "max_request_bytes";      ///< int >= 1024: bytes of a request before decoding
 constexpr char kNumWaypointsParam[] = "num_waypoints";             ///< int >= 2: default waypoints per trajectory (30)
 /// dict {joint name: position}: joints outside the chain (e.g. Baxter's left arm), which fix the static obstacles.
 constexpr char kOtherJointPositionsParam[] = "other_joint_positions";

@@ -29,6 +29,8 @@ struct PlannerNodeConfig {
   RobotModelOptions model_options;
   PlannerSettings planner;
   int service_threads = 4;  ///< AsyncSpinner threads: one slow call never blocks the others
+  /// Requests above this many bytes are refused before they are decoded (bounded_service.h).
+  std::size_t max_request_bytes = 64u << 20;
 };
 
 /// Reads `robot_description` (resolved in `nh`) and the private parameters of names.h from `private_nh`.
@@ -53,10 +55,11 @@ class PlannerServer {
   const Planner& planner() const { return planner_; }
 
  private:
-  PlannerServer(ros::NodeHandle private_nh, Planner planner);
+  PlannerServer(ros::NodeHandle private_nh, Planner planner, std::size_t max_request_bytes);
 
   ros::NodeHandle nh_;
   Planner planner_;
+  std::size_t max_request_bytes_;
   std::vector<ros::ServiceServer> servers_;
 };
 

@@ -7,6 +7,7 @@
 
 #include "coactive_planner/names.h"
 #include "coactive_planner/ompl_logging.h"
+#include "coactive_ros/bounded_service.h"
 #include "coactive_ros/conversions.h"
 #include "coactive_ros/ros_params.h"
 
@@ -55,6 +56,7 @@ Result<Trajectory> correctionInput(const coactive_msgs::Trajectory& msg) {
 }  // namespace
 
 Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh) {
+  int max_request_bytes = static_cast<int>(PlannerNodeConfig().max_request_bytes);
   PlannerNodeConfig config;
   PlannerLimits& limits = config.planner.limits;
   SamplerSettings& sampler = config.planner.sampler;
@@ -70,6 +72,7 @@ Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const
       readInt(private_nh, names::kThreadsParam, 1, 64, &sampler.threads),
       readInt(private_nh, names::kServiceThreadsParam, 1, 64, &config.service_threads),
       readPositiveDouble(private_nh, names::kCorrectTimeBudgetParam, &config.planner.correct_time_budget),
+      readInt(private_nh, names::kMaxRequestBytesParam, 1024, 1 << 30, &max_request_bytes),
       readInt(private_nh, names::kNumWaypointsParam, 2, 1000000, &sampler.num_waypoints),
       ros_params::readNumberMap(private_nh, names::kOtherJointPositionsParam,
                                 &config.model_options.other_joint_positions),
@@ -77,6 +80,7 @@ Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const
   for (const Status& status : checks) {
     if (!status.ok()) return status;
   }
+  config.max_request_bytes = static_cast<std::size_t>(max_request_bytes);
   if (sampler.num_waypoints > limits.max_waypoints) {
     return badParam(private_nh, names::kNumWaypointsParam,
                     "(" + std::to_string(sampler.num_waypoints) + ") exceeds ~" + names::kMaxWaypointsParam + " (" +
@@ -119,14 +123,19 @@ Result<std::unique_ptr<PlannerServer>> PlannerServer::create(ros::NodeHandle pri
                                                  << config.tip_link << " (" << model->dof() << " joints, "
                                                  << model->movingGeometry().size() << " moving and "
                                                  << model->staticGeometry().size() << " static collision primitives)");
-  return std::unique_ptr<PlannerServer>(new PlannerServer(std::move(private_nh), planner.value()));
+  return std::unique_ptr<PlannerServer>(
+      new PlannerServer(std::move(private_nh), planner.value(), config.max_request_bytes));
 }
 
-PlannerServer::PlannerServer(ros::NodeHandle private_nh, Planner planner)
-    : nh_(std::move(private_nh)), planner_(std::move(planner)) {
-  servers_.push_back(nh_.advertiseService(names::kSampleTrajectoriesService, &PlannerServer::sampleTrajectories, this));
-  servers_.push_back(nh_.advertiseService(names::kCompleteTrajectoryService, &PlannerServer::completeTrajectory, this));
-  servers_.push_back(nh_.advertiseService(names::kCorrectWaypointService, &PlannerServer::correctWaypoint, this));
+PlannerServer::PlannerServer(ros::NodeHandle private_nh, Planner planner, std::size_t max_request_bytes)
+    : nh_(std::move(private_nh)), planner_(std::move(planner)), max_request_bytes_(max_request_bytes) {
+  const std::size_t cap = max_request_bytes_;
+  servers_.push_back(advertiseBoundedService<coactive_msgs::SampleTrajectories>(
+      nh_, names::kSampleTrajectoriesService, cap, &PlannerServer::sampleTrajectories, this));
+  servers_.push_back(advertiseBoundedService<coactive_msgs::CompleteTrajectory>(
+      nh_, names::kCompleteTrajectoryService, cap, &PlannerServer::completeTrajectory, this));
+  servers_.push_back(advertiseBoundedService<coactive_msgs::CorrectWaypoint>(nh_, names::kCorrectWaypointService, cap,
+                                                                             &PlannerServer::correctWaypoint, this));
 }
 
 bool PlannerServer::sampleTrajectories(coactive_msgs::SampleTrajectories::Request& req,

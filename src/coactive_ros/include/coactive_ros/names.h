@@ -36,7 +36,7 @@ constexpr char kHeldObjectTopic[] = "held_object";      ///< private, visualizat
 namespace robot_names {
 constexpr char kExecuteService[] = "execute_trajectory";  ///< coactive_msgs/ExecuteTrajectory
 constexpr char kStateTopic[] = "state";                   ///< latched coactive_msgs/ExecutionState
-constexpr char kTrajectoryTopic[] = "trajectory";         ///< latched coactive_msgs/Trajectory being played
+constexpr char kTrajectoryTopic[] = "trajectory";         ///< latched coactive_msgs/Trajectory being played (for Rviz)
 }  // namespace robot_names
 
 }  // namespace coactive

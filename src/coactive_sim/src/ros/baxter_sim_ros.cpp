@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "coactive_ros/bounded_service.h"
 #include "coactive_ros/conversions.h"
 #include "coactive_ros/ros_params.h"
 #include "coactive_sim/baxter_sim_names.h"
@@ -14,6 +15,7 @@ namespace sim {
 namespace {
 
 constexpr char kLogger[] = "baxter_sim";
+constexpr std::size_t kMaxRequestBytes = 16u << 20;  ///< an ExecuteTrajectory request: one scene and trajectory
 constexpr char kCuffMarker[] = "cuff";
 constexpr std::uint32_t kHoldEntry = 1;
 constexpr std::uint32_t kLetGoEntry = 2;
@@ -108,7 +110,8 @@ BaxterSimRos::BaxterSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   joint_pub_ = nh_.advertise<sensor_msgs::JointState>(n::kJointStatesTopic, 10);
   state_pub_ = private_nh_.advertise<coactive_msgs::ExecutionState>(robot_names::kStateTopic, 10, true);
   trajectory_pub_ = private_nh_.advertise<coactive_msgs::Trajectory>(robot_names::kTrajectoryTopic, 1, true);
-  execute_srv_ = private_nh_.advertiseService(robot_names::kExecuteService, &BaxterSimRos::onExecute, this);
+  execute_srv_ = advertiseBoundedService<coactive_msgs::ExecuteTrajectory>(
+      private_nh_, robot_names::kExecuteService, kMaxRequestBytes, &BaxterSimRos::onExecute, this);
   grasp_sub_ = private_nh_.subscribe(n::kGraspTopic, 10, &BaxterSimRos::onGrasp, this);
   wrench_sub_ = private_nh_.subscribe(n::kWrenchTopic, 10, &BaxterSimRos::onWrench, this);
   target_sub_ = private_nh_.subscribe(n::kWristTargetTopic, 10, &BaxterSimRos::onWristTarget, this);
@@ -336,6 +339,7 @@ void BaxterSimRos::publishState() {
   state.tool_pose = conversions::toMsg(sim_->toolPose());
   state.in_collision = sim_->inCollision();
   state.corrections = static_cast<std::uint32_t>(sim_->corrections());
+  if (sim_->corrections() > 0) state.corrected = conversions::toMsg(sim_->trajectory());
   state.weight_version = weight_version_;
   state.last_status = last_status_;
   state_pub_.publish(state);
