@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 # Simulated Baxter zero-G through its ROS interface: while it plays the top trajectory, the wrist is grasped, a
-# wrench is applied for one second (the wrist moves along it, within the joint limits, collision-free), then
-# released: the planner validates the correction, the learner accepts it as ZERO_G feedback, and playback resumes
-# and finishes; the marker server takes the correction up. Then the same through the Rviz cuff marker (press, drag,
-# let go).
+# wrench is applied for one second (the wrist moves along it, within the joint limits, collision-free, and the rest
+# of the motion is deformed with it, shown on ~trajectory), then released: the planner validates the deformation,
+# the learner accepts it as ZERO_G feedback, and the robot finishes along that trajectory, which differs from the
+# shown one on many waypoints and moves the pushed one the way it was pushed; the marker server takes the
+# correction up. Then the same through the Rviz cuff marker (press, drag, let go).
 import copy
 import math
 import sys
@@ -12,7 +13,7 @@ import unittest
 
 import rospy
 import rostest
-from coactive_msgs.msg import DisplayState, ExecutionState
+from coactive_msgs.msg import DisplayState, ExecutionState, Trajectory
 from geometry_msgs.msg import WrenchStamped
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool
@@ -21,6 +22,24 @@ from visualization_msgs.msg import InteractiveMarkerFeedback
 import markers_util as mu
 
 S = ExecutionState
+
+
+def changed_waypoints(a, b):
+    """Waypoints at which two trajectories' joint positions differ."""
+    return sum(1 for p, q in zip(a.joint_trajectory.points, b.joint_trajectory.points)
+               if max(abs(x - y) for x, y in zip(p.positions, q.positions)) > 1e-4)
+
+
+def distance_to_path(q, trajectory):
+    """Largest-joint distance from configuration q to the nearest straight segment of the trajectory's path."""
+    points = [p.positions for p in trajectory.joint_trajectory.points]
+    best = float('inf')
+    for a, b in zip(points, points[1:]):
+        d = [y - x for x, y in zip(a, b)]
+        length = sum(v * v for v in d)
+        t = 0.0 if length == 0 else max(0.0, min(1.0, sum((qi - ai) * di for qi, ai, di in zip(q, a, d)) / length))
+        best = min(best, max(abs(qi - (ai + t * di)) for qi, ai, di in zip(q, a, d)))
+    return best
 
 
 class ZeroGTest(unittest.TestCase):
@@ -34,8 +53,11 @@ class ZeroGTest(unittest.TestCase):
         grasp = rospy.Publisher('/baxter_sim/grasp', Bool, queue_size=10, latch=True)
         wrench_pub = rospy.Publisher('/baxter_sim/wrist_wrench', WrenchStamped, queue_size=10)
 
+        live = mu.Latest('/baxter_sim/trajectory', Trajectory, keep_history=True)
         shown = display.wait(lambda d: d.robot_execution_id > 0, 300.0, 'the top trajectory sent to the robot')
         execution = shown.robot_execution_id
+        self.assertEqual(shown.top[0].id, shown.executed_trajectory_id)
+        played = shown.top[0]
         version = mu.latest_weight_version(profile)
         playing = robot.wait(lambda s: s.execution_id == execution and s.state == S.EXECUTING and s.progress > 0.3,
                              120.0, 'playback past 30 %')
@@ -72,6 +94,9 @@ class ZeroGTest(unittest.TestCase):
         self.assertGreater(moved[2], 0.03, 'the wrist should rise along the wrench, moved %s' % moved)
         self.assertGreater(moved[2] / length, 0.8, 'the wrist should move along the wrench, moved %s' % moved)
 
+        deformed_live = live.wait_any(lambda t: t.id == played.id + '_held', 10.0, 'the deformed rest of the motion')
+        self.assertGreater(changed_waypoints(deformed_live, played), 5)
+
         grasp.publish(Bool(data=False))
         resumed = robot.wait_any(
             lambda s: s.execution_id == execution and s.state in (S.EXECUTING, S.FINISHED) and s.corrections == 1,
@@ -83,6 +108,21 @@ class ZeroGTest(unittest.TestCase):
         finished = robot.wait_any(lambda s: s.state == S.FINISHED and s.execution_id == execution, 120.0,
                                   'playback finished')
         self.assertAlmostEqual(finished.progress, 1.0, places=6)
+        # The correction: the whole rest of the motion, not one waypoint; the pushed waypoint went up like the push.
+        corrected = resumed.corrected
+        self.assertEqual(corrected.id, resumed.trajectory_id)
+        self.assertGreater(changed_waypoints(corrected, played), 5)
+        k = min(range(len(corrected.tool_poses)),
+                key=lambda i: mu.distance(corrected.tool_poses[i].position, pushed.tool_pose.position))
+        self.assertLess(mu.distance(corrected.tool_poses[k].position, pushed.tool_pose.position), 0.01)
+        self.assertGreater(corrected.tool_poses[k].position.z - played.tool_poses[k].position.z, 0.02)
+        # ... and the robot finished along it: every state after the release lies on the corrected joint path.
+        after_release = [s for s in robot.history() if s.execution_id == execution and s.trajectory_id == corrected.id]
+        self.assertTrue(after_release)
+        for s in after_release:
+            self.assertLess(distance_to_path(s.positions, corrected), 1e-3, 'off the corrected trajectory')
+        self.assertLess(max(abs(a - b) for a, b in zip(finished.positions,
+                                                        corrected.joint_trajectory.points[-1].positions)), 1e-6)
         taken = display.wait(lambda d: d.feedback_count == 1, 60.0, 'the marker server took the correction up')
         self.assertIn(resumed.trajectory_id, [t.id for t in taken.ranked])
 

@@ -44,6 +44,11 @@ class Latest(object):
             time.sleep(0.02)
         raise AssertionError('timed out after %.0f s waiting for %s (last: %s)' % (timeout, what, _short(self.get())))
 
+    def history(self):
+        """Every message received so far, oldest first (needs keep_history)."""
+        with self._lock:
+            return list(self._history)
+
     def wait_any(self, predicate, timeout, what):
         """Like wait(), but over every message received so far (needs keep_history)."""
         deadline = time.time() + timeout

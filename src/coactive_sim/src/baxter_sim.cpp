@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "coactive_planner/deformation.h"
+
 namespace coactive {
 namespace sim {
 namespace {
@@ -233,6 +235,7 @@ Status BaxterSim::grasp() {
                                                            (retrace_.empty() ? "" : " (retracing)"));
   }
   held_path_ = {q_};
+  grasped_before_ = nextWaypoint();
   force_.setZero();
   torque_.setZero();
   target_.reset();
@@ -240,28 +243,49 @@ Status BaxterSim::grasp() {
   return Status::success("wrist held: zero-G");
 }
 
-std::optional<WaypointReplacement> BaxterSim::release() {
-  if (phase_ != ExecutionPhase::kHeld) return std::nullopt;
-  force_.setZero();
-  torque_.setZero();
-  target_.reset();
-  const Eigen::VectorXd& grasped = held_path_.front();
-  if ((q_ - grasped).cwiseAbs().maxCoeff() < settings_.min_correction || trajectory_.size() < 3) {
-    q_ = grasped;
-    held_path_.clear();
-    phase_ = ExecutionPhase::kExecuting;
-    return std::nullopt;
-  }
+std::optional<WaypointReplacement> BaxterSim::currentReplacement() const {
+  if (phase_ != ExecutionPhase::kHeld || held_path_.empty() || trajectory_.size() < 3) return std::nullopt;
+  if ((q_ - held_path_.front()).cwiseAbs().maxCoeff() < settings_.min_correction) return std::nullopt;
+  // The part already played stays as it was: the target is the waypoint ahead nearest the arm (never the goal),
+  // and the deformation starts at the last waypoint passed.
   WaypointReplacement replacement;
+  replacement.span_begin = grasped_before_ > 0 ? grasped_before_ - 1 : 0;
+  const std::size_t first = std::max<std::size_t>(replacement.span_begin + 1, 1);
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 1; i + 1 < trajectory_.size(); ++i) {
+  for (std::size_t i = first; i + 1 < trajectory_.size(); ++i) {
     const double d = (trajectory_.waypoints[i].positions - q_).norm();
     if (d < best) {
       best = d;
       replacement.waypoint = i;
     }
   }
+  if (!std::isfinite(best)) return std::nullopt;
   replacement.positions = q_;
+  return replacement;
+}
+
+std::optional<JointPath> BaxterSim::deformedRemainder() const {
+  const std::optional<WaypointReplacement> replacement = currentReplacement();
+  if (!replacement) return std::nullopt;
+  const JointPath path = jointPath(trajectory_);
+  Result<JointPath> h = minimumJerkDeformation(path, {{replacement->waypoint, replacement->positions}},
+                                               replacement->span_begin, path.size() - 1);
+  if (!h.ok()) return std::nullopt;
+  return addDeformation(path, h.value());
+}
+
+std::optional<WaypointReplacement> BaxterSim::release() {
+  if (phase_ != ExecutionPhase::kHeld) return std::nullopt;
+  const std::optional<WaypointReplacement> replacement = currentReplacement();
+  force_.setZero();
+  torque_.setZero();
+  target_.reset();
+  if (!replacement) {
+    q_ = held_path_.front();
+    held_path_.clear();
+    phase_ = ExecutionPhase::kExecuting;
+    return std::nullopt;
+  }
   pending_ = replacement;
   phase_ = ExecutionPhase::kValidating;
   return replacement;

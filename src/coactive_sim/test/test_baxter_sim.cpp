@@ -203,14 +203,17 @@ TEST(BaxterSim, ReleaseReplacesTheNearestWaypointAndPlaybackContinuesOnTheCorrec
   const std::optional<WaypointReplacement> replacement = sim.release();
   ASSERT_TRUE(replacement.has_value());
   EXPECT_EQ(sim.phase(), ExecutionPhase::kValidating);
-  EXPECT_EQ(replacement->waypoint, 3u);  // paused at t = 1.3 s, between waypoints 3 (1.2 s) and 4
+  // Paused at t = 1.3 s, between waypoints 3 (1.2 s) and 4: the part played stays, the correction moves the
+  // waypoint ahead and deforms the motion from waypoint 3 on.
+  EXPECT_EQ(replacement->waypoint, 4u);
+  EXPECT_EQ(replacement->span_begin, 3u);
   EXPECT_TRUE(replacement->positions.isApprox(sim.positions()));
   run(sim, 1.0);  // validating: nothing moves
   EXPECT_TRUE(replacement->positions.isApprox(sim.positions()));
 
   Trajectory corrected = sim.trajectory();
   corrected.id = "straight_zero_g";
-  corrected.waypoints[3].positions = replacement->positions;
+  corrected.waypoints[4].positions = replacement->positions;
   ASSERT_TRUE(sim.acceptCorrection(corrected).ok());
   EXPECT_EQ(sim.phase(), ExecutionPhase::kExecuting);
   EXPECT_TRUE(sim.positions().isApprox(replacement->positions));
@@ -219,6 +222,27 @@ TEST(BaxterSim, ReleaseReplacesTheNearestWaypointAndPlaybackContinuesOnTheCorrec
   run(sim, 5.0);
   EXPECT_EQ(sim.phase(), ExecutionPhase::kFinished);
   EXPECT_TRUE(sim.positions().isApprox(kGoal));
+}
+
+TEST(BaxterSim, WhileHeldTheRestOfTheMotionIsDeformedWithTheWrist) {
+  BaxterSim sim = makeSim();
+  startAndGrasp(sim, makeScene());
+  EXPECT_FALSE(sim.deformedRemainder().has_value()) << "not moved yet";
+  sim.setWrench(Eigen::Vector3d(0.0, 0.0, 8.0), Eigen::Vector3d::Zero());
+  run(sim, 0.5);
+  const std::optional<WaypointReplacement> replacement = sim.currentReplacement();
+  const std::optional<JointPath> remainder = sim.deformedRemainder();
+  ASSERT_TRUE(replacement && remainder);
+  const JointPath shown = jointPath(sim.trajectory());
+  ASSERT_EQ(remainder->size(), shown.size());
+  for (std::size_t i = 0; i <= replacement->span_begin; ++i) EXPECT_EQ((*remainder)[i], shown[i]) << "played " << i;
+  EXPECT_TRUE((*remainder)[replacement->waypoint].isApprox(sim.positions()));
+  EXPECT_EQ(remainder->back(), shown.back());
+  int changed = 0;
+  for (std::size_t i = replacement->waypoint + 1; i + 1 < shown.size(); ++i) {
+    changed += ((*remainder)[i] - shown[i]).norm() > 1e-6 ? 1 : 0;
+  }
+  EXPECT_GT(changed, 0) << "the waypoints after the pushed one follow";
 }
 
 TEST(BaxterSim, RejectedCorrectionRetracesThenFinishesTheOldTrajectory) {

@@ -1,10 +1,12 @@
 #pragma once
 // Simulated Baxter arm: plays back a trajectory and emulates zero-G. While the wrist is held, playback pauses and
 // the arm follows a wrench (or a target pose) applied at the wrist through an admittance law and a damped
-// Jacobian pseudo-inverse, within the joint limits and collision-checked in the planner core's CollisionWorld. On
-// release the configuration reached replaces the nearest waypoint; the caller validates the corrected trajectory
-// (the planner's CorrectWaypoint) and either accepts it (playback continues on it from that waypoint) or rejects
-// it (the arm retraces its hand-guided path and playback continues on the old trajectory).
+// Jacobian pseudo-inverse, within the joint limits and collision-checked in the planner core's CollisionWorld, and
+// the rest of the motion is deformed with it (the minimum-jerk deformation of deformation.h, from the last waypoint
+// passed to the goal, through the configuration the arm is held at, for the nearest waypoint still ahead). On
+// release that becomes the correction: the caller validates it (the planner's CorrectWaypoint with the same target
+// and span) and either accepts it (playback continues on it from the corrected waypoint) or rejects it (the arm
+// retraces its hand-guided path and playback continues on the old trajectory).
 // ROS-free: settings are plain structs, time advances only through step(dt).
 // Threading: not thread-safe; one owner thread calls every method.
 
@@ -19,6 +21,7 @@
 #include "coactive_core/status.h"
 #include "coactive_core/trajectory.h"
 #include "coactive_planner/collision_world.h"
+#include "coactive_planner/path_tools.h"
 #include "coactive_planner/robot_model.h"
 
 namespace coactive {
@@ -43,10 +46,12 @@ struct ZeroGSettings {
 enum class ExecutionPhase : std::uint8_t { kIdle = 0, kExecuting, kHeld, kValidating, kFinished, kAborted };
 const char* executionPhaseName(ExecutionPhase phase);
 
-/// The correction a release produces: `positions` should replace waypoint `waypoint`.
+/// The correction a release produces: waypoint `waypoint` moves to `positions`, and the trajectory is deformed
+/// between `span_begin` (the last waypoint already passed, kept) and its last waypoint.
 struct WaypointReplacement {
   std::size_t waypoint = 0;
   Eigen::VectorXd positions;
+  std::size_t span_begin = 0;
 };
 
 class BaxterSim {
@@ -89,6 +94,11 @@ class BaxterSim {
   double progress() const;
   /// Index of the waypoint the arm moves towards.
   std::size_t nextWaypoint() const;
+  /// While held: the replacement a release now would give (nullopt while the arm has barely moved).
+  std::optional<WaypointReplacement> currentReplacement() const;
+  /// While held: the joint path of the trajectory deformed through currentReplacement() (the motion the arm would
+  /// finish along), else nullopt.
+  std::optional<JointPath> deformedRemainder() const;
   bool inCollision() const { return in_collision_; }
   /// The last admittance step was cut short by a collision or a joint limit.
   bool blocked() const { return blocked_; }
@@ -117,6 +127,7 @@ class BaxterSim {
   Eigen::Vector3d torque_ = Eigen::Vector3d::Zero();
   std::optional<Eigen::Isometry3d> target_;
   std::vector<Eigen::VectorXd> held_path_;  ///< configurations passed while held, from the grasp on
+  std::size_t grasped_before_ = 0;          ///< the waypoint the arm was moving towards when it was taken
   std::vector<Eigen::VectorXd> retrace_;    ///< still to visit (back to the grasp configuration)
   std::optional<WaypointReplacement> pending_;
   bool in_collision_ = false;

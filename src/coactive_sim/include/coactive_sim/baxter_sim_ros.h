@@ -65,6 +65,7 @@ class BaxterSimRos {
   void handleRelease();
   void publishState();
   void publishJointStates();
+  void publishDeformedRemainder();
   void updateCuffMarker(bool full);
 
   ros::NodeHandle nh_;
@@ -91,6 +92,7 @@ class BaxterSimRos {
   ros::WallTime wrench_time_;
   ExecutionPhase published_phase_ = ExecutionPhase::kIdle;
   int cuff_ticks_ = 0;
+  int preview_ticks_ = 0;
   int idle_ticks_ = 0;
 };
 

@@ -16,6 +16,7 @@ namespace {
 
 constexpr char kLogger[] = "baxter_sim";
 constexpr std::size_t kMaxRequestBytes = 16u << 20;  ///< an ExecuteTrajectory request: one scene and trajectory
+constexpr double kDisplayVelocityScaling = 0.5;      ///< timing of the deformed remainder shown while held
 constexpr char kCuffMarker[] = "cuff";
 constexpr std::uint32_t kHoldEntry = 1;
 constexpr std::uint32_t kLetGoEntry = 2;
@@ -258,6 +259,8 @@ void BaxterSimRos::handleRelease() {
   publishState();
   CorrectionRequest request;
   request.targets = {WaypointTarget::jointPositions(replacement->waypoint, replacement->positions)};
+  request.span_begin = replacement->span_begin;
+  request.span_end = shown.size() - 1;
   Result<CorrectionResult> correction = services_.correctWaypoints(scene_, shown, request);
   Result<Trajectory> corrected =
       correction.ok() ? Result<Trajectory>(std::move(correction->trajectory)) : Result<Trajectory>(correction.status());
@@ -308,6 +311,20 @@ void BaxterSimRos::onTimer(const ros::TimerEvent& event) {
     cuff_ticks_ = 0;
     updateCuffMarker(false);
   }
+  if (sim_->phase() == ExecutionPhase::kHeld && ++preview_ticks_ >= static_cast<int>(settings_.rate / 5.0)) {
+    preview_ticks_ = 0;
+    publishDeformedRemainder();
+  }
+}
+
+void BaxterSimRos::publishDeformedRemainder() {
+  // While the wrist is held, the rest of the motion follows it: what the arm would finish along on release.
+  const std::optional<JointPath> path = sim_->deformedRemainder();
+  if (!path) return;
+  Trajectory deformed = makeTrajectory(model_, scene_, *path, kDisplayVelocityScaling);
+  deformed.id = sim_->trajectory().id + "_held";
+  deformed.generator = sim_->trajectory().generator;
+  trajectory_pub_.publish(conversions::toMsg(deformed));
 }
 
 void BaxterSimRos::publishJointStates() {
