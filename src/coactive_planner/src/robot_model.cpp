@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -59,6 +60,137 @@ Eigen::Isometry3d jointTransform(const urdf::Joint& joint, double q) {
 
 constexpr double kContinuousRange = 2.0 * M_PI;
 
+/// Parses the URDF and checks that both chain ends exist.
+Result<urdf::ModelInterfaceSharedPtr> parseUrdf(const std::string& urdf_xml, const std::string& base_link,
+                                                const std::string& tip_link) {
+  if (urdf_xml.find_first_not_of(" \t\r\n") == std::string::npos) {
+    return Status::error(StatusCode::kInvalidArgument, "robot description is empty");
+  }
+  urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(urdf_xml);
+  if (!urdf_model) return Status::error(StatusCode::kInvalidArgument, "robot description is not a valid URDF");
+  if (!urdf_model->getLink(base_link)) {
+    return Status::error(StatusCode::kUnknownLink,
+                         "base link '" + base_link + "' is not in robot '" + urdf_model->getName() + "'");
+  }
+  if (!urdf_model->getLink(tip_link)) {
+    return Status::error(StatusCode::kUnknownLink,
+                         "tip link '" + tip_link + "' is not in robot '" + urdf_model->getName() + "'");
+  }
+  return urdf_model;
+}
+
+/// Every joint from the base down to the tip, in that order (fixed ones included).
+Result<std::vector<urdf::JointConstSharedPtr>> chainJoints(const urdf::ModelInterface& urdf_model,
+                                                           const std::string& base_link, const std::string& tip_link) {
+  std::vector<urdf::JointConstSharedPtr> chain;
+  for (urdf::LinkConstSharedPtr link = urdf_model.getLink(tip_link); link->name != base_link;) {
+    urdf::JointConstSharedPtr parent_joint = link->parent_joint;
+    if (!parent_joint) {
+      return Status::error(StatusCode::kUnknownLink,
+                           "tip link '" + tip_link + "' is not below base link '" + base_link + "'");
+    }
+    chain.push_back(parent_joint);
+    link = urdf_model.getLink(parent_joint->parent_link_name);
+  }
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+/// Planning limits of a movable chain joint; a missing velocity limit becomes 1.0 with a warning.
+Result<JointLimits> chainJointLimits(const urdf::Joint& joint, std::vector<std::string>* warnings) {
+  JointLimits limits;
+  if (joint.type == urdf::Joint::CONTINUOUS) {
+    // Two full turns either way: paths through +-pi stay continuous (no wrap jumps between waypoints).
+    limits.continuous = true;
+    limits.lower = -kContinuousRange;
+    limits.upper = kContinuousRange;
+  } else if (joint.limits) {
+    limits.lower = joint.limits->lower;
+    limits.upper = joint.limits->upper;
+  }
+  if (joint.limits && joint.limits->velocity > 0.0) {
+    limits.velocity = joint.limits->velocity;
+  } else {
+    warnings->push_back("joint '" + joint.name + "' has no positive velocity limit; using 1.0");
+  }
+  if (!(limits.lower < limits.upper)) {
+    return Status::error(StatusCode::kInvalidArgument, "joint '" + joint.name + "' has an empty position range [" +
+                                                           std::to_string(limits.lower) + ", " +
+                                                           std::to_string(limits.upper) + "]");
+  }
+  return limits;
+}
+
+/// The primitive of one URDF collision element; meshes, unknown types and non-positive sizes are left out
+/// with a warning.
+std::optional<Shape> collisionShape(const urdf::Link& link, const urdf::Geometry& urdf_geometry,
+                                    std::vector<std::string>* warnings) {
+  Shape shape;
+  switch (urdf_geometry.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(urdf_geometry);
+      shape = Shape::box(box.dim.x, box.dim.y, box.dim.z);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(urdf_geometry);
+      shape = Shape::cylinder(cylinder.radius, cylinder.length);
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& sphere = static_cast<const urdf::Sphere&>(urdf_geometry);
+      shape = Shape::sphere(sphere.radius);
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(urdf_geometry);
+      warnings->push_back("link '" + link.name + "': collision mesh '" + mesh.filename +
+                          "' cannot be loaded (only primitives are supported); that geometry is left out");
+      return std::nullopt;
+    }
+    default:
+      warnings->push_back("link '" + link.name + "': unsupported collision geometry left out");
+      return std::nullopt;
+  }
+  if (!shape.validate("link '" + link.name + "'").ok()) {
+    warnings->push_back("link '" + link.name + "': collision primitive with a non-positive size left out");
+    return std::nullopt;
+  }
+  return shape;
+}
+
+/// Pose of every link relative to the URDF root with the chain at zero, and which chain joint moves it.
+struct LinkPlacement {
+  std::unordered_map<std::string, Eigen::Isometry3d> root_pose;
+  std::unordered_map<std::string, int> moved_by;  ///< index of the deepest chain joint above the link, -1 none
+};
+
+LinkPlacement placeLinks(const urdf::ModelInterface& urdf_model, const std::vector<std::string>& chain_joint_names,
+                         const std::map<std::string, double>& other_positions) {
+  LinkPlacement placement;
+  std::unordered_map<std::string, int> chain_index;
+  for (int i = 0; i < static_cast<int>(chain_joint_names.size()); ++i) chain_index[chain_joint_names[i]] = i;
+  std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&, int)> visit =
+      [&](const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& pose, int mover) {
+        placement.root_pose[link->name] = pose;
+        placement.moved_by[link->name] = mover;
+        for (const urdf::JointSharedPtr& joint : link->child_joints) {
+          urdf::LinkConstSharedPtr child = urdf_model.getLink(joint->child_link_name);
+          if (!child) continue;
+          auto chain_it = chain_index.find(joint->name);
+          const bool in_chain = chain_it != chain_index.end();
+          double q = 0.0;
+          if (!in_chain) {
+            auto other = other_positions.find(joint->name);
+            if (other != other_positions.end()) q = other->second;
+          }
+          visit(child, pose * jointTransform(*joint, q), in_chain ? chain_it->second : mover);
+        }
+      };
+  visit(urdf_model.getRoot(), Eigen::Isometry3d::Identity(), -1);
+  return placement;
+}
+
 }  // namespace
 
 struct RobotModel::Data {
@@ -79,52 +211,18 @@ struct RobotModel::Data {
   std::unordered_map<std::string, int> body_of_link;  ///< links joined by fixed joints share a body
   std::set<std::pair<int, int>> adjacent_bodies;
   std::vector<std::string> warnings;
+
+  /// Movable joints of `chain` (base to tip) with their limits, and the tip offset; fails without any.
+  Status setChain(const std::vector<urdf::JointConstSharedPtr>& chain);
+  void setArmPoints(const ArmPointSettings& settings);
+  /// Checks the requested positions of joints outside the chain and fixes every such joint's position.
+  Status setOtherPositions(const urdf::ModelInterface& urdf_model, const std::map<std::string, double>& requested);
+  /// Sorts the collision primitives of every link into moving (with a chain joint) and static (base frame).
+  void addCollisionGeometry(const urdf::ModelInterface& urdf_model);
+  void assignBodies(const urdf::ModelInterface& urdf_model);
 };
 
-Result<RobotModel> RobotModel::fromUrdfFile(const std::string& path, const std::string& base_link,
-                                            const std::string& tip_link, const RobotModelOptions& options) {
-  std::ifstream file(path);
-  if (!file) return Status::error(StatusCode::kInvalidArgument, "cannot open URDF file '" + path + "'");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return fromUrdf(buffer.str(), base_link, tip_link, options);
-}
-
-Result<RobotModel> RobotModel::fromUrdf(const std::string& urdf_xml, const std::string& base_link,
-                                        const std::string& tip_link, const RobotModelOptions& options) {
-  if (urdf_xml.find_first_not_of(" \t\r\n") == std::string::npos) {
-    return Status::error(StatusCode::kInvalidArgument, "robot description is empty");
-  }
-  urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(urdf_xml);
-  if (!urdf_model) return Status::error(StatusCode::kInvalidArgument, "robot description is not a valid URDF");
-  if (!urdf_model->getLink(base_link)) {
-    return Status::error(StatusCode::kUnknownLink, "base link '" + base_link + "' is not in robot '" +
-                                                       urdf_model->getName() + "'");
-  }
-  if (!urdf_model->getLink(tip_link)) {
-    return Status::error(StatusCode::kUnknownLink, "tip link '" + tip_link + "' is not in robot '" +
-                                                       urdf_model->getName() + "'");
-  }
-
-  // Walk up from the tip to the base; every joint on the way is part of the chain.
-  std::vector<urdf::JointConstSharedPtr> chain;
-  for (urdf::LinkConstSharedPtr link = urdf_model->getLink(tip_link); link->name != base_link;) {
-    urdf::JointConstSharedPtr parent_joint = link->parent_joint;
-    if (!parent_joint) {
-      return Status::error(StatusCode::kUnknownLink,
-                           "tip link '" + tip_link + "' is not below base link '" + base_link + "'");
-    }
-    chain.push_back(parent_joint);
-    link = urdf_model->getLink(parent_joint->parent_link_name);
-  }
-  std::reverse(chain.begin(), chain.end());
-
-  auto data = std::make_shared<Data>();
-  data->name = urdf_model->getName();
-  data->base_link = base_link;
-  data->tip_link = tip_link;
-
-  std::set<std::string> chain_joint_names;
+Status RobotModel::Data::setChain(const std::vector<urdf::JointConstSharedPtr>& chain) {
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
   for (const urdf::JointConstSharedPtr& joint : chain) {
     pending = pending * toEigen(joint->parent_to_joint_origin_transform);
@@ -140,50 +238,36 @@ Result<RobotModel> RobotModel::fromUrdf(const std::string& urdf_xml, const std::
     chain_joint.axis = axis.normalized();
     pending = Eigen::Isometry3d::Identity();
 
-    JointLimits limits;
-    if (joint->type == urdf::Joint::CONTINUOUS) {
-      // Two full turns either way: paths through +-pi stay continuous (no wrap jumps between waypoints).
-      limits.continuous = true;
-      limits.lower = -kContinuousRange;
-      limits.upper = kContinuousRange;
-    } else if (joint->limits) {
-      limits.lower = joint->limits->lower;
-      limits.upper = joint->limits->upper;
-    }
-    if (joint->limits && joint->limits->velocity > 0.0) {
-      limits.velocity = joint->limits->velocity;
-    } else {
-      data->warnings.push_back("joint '" + joint->name + "' has no positive velocity limit; using 1.0");
-    }
-    if (!(limits.lower < limits.upper)) {
-      return Status::error(StatusCode::kInvalidArgument, "joint '" + joint->name + "' has an empty position range [" +
-                                                             std::to_string(limits.lower) + ", " +
-                                                             std::to_string(limits.upper) + "]");
-    }
-    data->joints.push_back(chain_joint);
-    data->joint_names.push_back(joint->name);
-    data->limits.push_back(limits);
-    chain_joint_names.insert(joint->name);
+    Result<JointLimits> joint_limits = chainJointLimits(*joint, &warnings);
+    if (!joint_limits.ok()) return joint_limits.status();
+    joints.push_back(chain_joint);
+    joint_names.push_back(joint->name);
+    limits.push_back(joint_limits.value());
   }
-  data->tip_offset = pending;
-  const int dof = static_cast<int>(data->joints.size());
-  if (dof == 0) {
+  tip_offset = pending;
+  if (joints.empty()) {
     return Status::error(StatusCode::kInvalidArgument,
                          "chain '" + base_link + "' -> '" + tip_link + "' has no movable joint");
   }
+  return Status::success();
+}
 
-  const int n = dof - 1;
+void RobotModel::Data::setArmPoints(const ArmPointSettings& settings) {
+  const int n = static_cast<int>(joints.size()) - 1;
   auto pick = [&](int requested, int fraction_of_six) {
     if (requested >= 0) return std::min(requested, n);
     return static_cast<int>(std::lround(fraction_of_six * n / 6.0));
   };
-  data->shoulder = pick(options.arm_points.shoulder_joint, 1);
-  data->elbow = pick(options.arm_points.elbow_joint, 3);
-  data->wrist = pick(options.arm_points.wrist_joint, 5);
+  shoulder = pick(settings.shoulder_joint, 1);
+  elbow = pick(settings.elbow_joint, 3);
+  wrist = pick(settings.wrist_joint, 5);
+}
 
-  // Positions of joints outside the chain.
-  for (const auto& entry : options.other_joint_positions) {
-    urdf::JointConstSharedPtr joint = urdf_model->getJoint(entry.first);
+Status RobotModel::Data::setOtherPositions(const urdf::ModelInterface& urdf_model,
+                                           const std::map<std::string, double>& requested) {
+  const std::set<std::string> chain_joint_names(joint_names.begin(), joint_names.end());
+  for (const auto& entry : requested) {
+    urdf::JointConstSharedPtr joint = urdf_model.getJoint(entry.first);
     if (!joint) {
       return Status::error(StatusCode::kUnknownJoint, "other joint '" + entry.first + "' is not in the robot");
     }
@@ -195,121 +279,106 @@ Result<RobotModel> RobotModel::fromUrdf(const std::string& urdf_xml, const std::
       return Status::error(StatusCode::kNonFinite, "other joint '" + entry.first + "' position is not finite");
     }
   }
-  for (const auto& entry : urdf_model->joints_) {
+  for (const auto& entry : urdf_model.joints_) {
     const urdf::Joint& joint = *entry.second;
     if (!isMovable(joint) || chain_joint_names.count(joint.name)) continue;
-    auto it = options.other_joint_positions.find(joint.name);
-    double q = it == options.other_joint_positions.end() ? 0.0 : it->second;
+    auto it = requested.find(joint.name);
+    double q = it == requested.end() ? 0.0 : it->second;
     if (joint.type != urdf::Joint::CONTINUOUS && joint.limits) {
       q = std::clamp(q, joint.limits->lower, joint.limits->upper);
     }
-    data->other_positions[joint.name] = q;
+    other_positions[joint.name] = q;
   }
+  return Status::success();
+}
 
-  // Poses of every link relative to the root with the chain at zero, and which chain joint moves each link.
-  std::unordered_map<std::string, Eigen::Isometry3d> root_pose;
-  std::unordered_map<std::string, int> moved_by;  // index of the deepest chain joint above the link, -1 none
-  std::unordered_map<std::string, int> chain_index;
-  for (int i = 0; i < dof; ++i) chain_index[data->joint_names[i]] = i;
-  std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&, int)> visit =
-      [&](const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& pose, int mover) {
-        root_pose[link->name] = pose;
-        moved_by[link->name] = mover;
-        for (const urdf::JointSharedPtr& joint : link->child_joints) {
-          urdf::LinkConstSharedPtr child = urdf_model->getLink(joint->child_link_name);
-          if (!child) continue;
-          auto chain_it = chain_index.find(joint->name);
-          const bool in_chain = chain_it != chain_index.end();
-          double q = 0.0;
-          if (!in_chain) {
-            auto other = data->other_positions.find(joint->name);
-            if (other != data->other_positions.end()) q = other->second;
-          }
-          visit(child, pose * jointTransform(*joint, q), in_chain ? chain_it->second : mover);
-        }
-      };
-  visit(urdf_model->getRoot(), Eigen::Isometry3d::Identity(), -1);
-
-  const Eigen::Isometry3d base_inverse = root_pose.at(base_link).inverse();
+void RobotModel::Data::addCollisionGeometry(const urdf::ModelInterface& urdf_model) {
+  const LinkPlacement placement = placeLinks(urdf_model, joint_names, other_positions);
+  const int dof = static_cast<int>(joints.size());
+  const Eigen::Isometry3d base_inverse = placement.root_pose.at(base_link).inverse();
   std::vector<Eigen::Isometry3d> joint_frames_root(dof);
   for (int i = 0; i < dof; ++i) {
-    const urdf::JointConstSharedPtr joint = urdf_model->getJoint(data->joint_names[i]);
-    joint_frames_root[i] = root_pose.at(joint->child_link_name);
+    const urdf::JointConstSharedPtr joint = urdf_model.getJoint(joint_names[i]);
+    joint_frames_root[i] = placement.root_pose.at(joint->child_link_name);
   }
   // Links above the base move with the base only if the base is in their subtree; a link whose mover is
   // a chain joint moves with it; everything else is static in the base frame.
-  for (const auto& entry : urdf_model->links_) {
+  for (const auto& entry : urdf_model.links_) {
     const urdf::Link& link = *entry.second;
-    const int mover = moved_by.count(link.name) ? moved_by.at(link.name) : -1;
-    const Eigen::Isometry3d link_root = root_pose.count(link.name) ? root_pose.at(link.name)
-                                                                   : Eigen::Isometry3d::Identity();
+    const int mover = placement.moved_by.count(link.name) ? placement.moved_by.at(link.name) : -1;
+    const Eigen::Isometry3d link_root =
+        placement.root_pose.count(link.name) ? placement.root_pose.at(link.name) : Eigen::Isometry3d::Identity();
     const Eigen::Isometry3d attach =
         mover >= 0 ? joint_frames_root[mover].inverse() * link_root : base_inverse * link_root;
     for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
       if (!collision || !collision->geometry) continue;
+      std::optional<Shape> shape = collisionShape(link, *collision->geometry, &warnings);
+      if (!shape) continue;
       RobotCollisionGeometry geometry;
       geometry.link = link.name;
       geometry.origin = attach * toEigen(collision->origin);
-      switch (collision->geometry->type) {
-        case urdf::Geometry::BOX: {
-          const auto& box = static_cast<const urdf::Box&>(*collision->geometry);
-          geometry.shape = Shape::box(box.dim.x, box.dim.y, box.dim.z);
-          break;
-        }
-        case urdf::Geometry::CYLINDER: {
-          const auto& cylinder = static_cast<const urdf::Cylinder&>(*collision->geometry);
-          geometry.shape = Shape::cylinder(cylinder.radius, cylinder.length);
-          break;
-        }
-        case urdf::Geometry::SPHERE: {
-          const auto& sphere = static_cast<const urdf::Sphere&>(*collision->geometry);
-          geometry.shape = Shape::sphere(sphere.radius);
-          break;
-        }
-        case urdf::Geometry::MESH: {
-          const auto& mesh = static_cast<const urdf::Mesh&>(*collision->geometry);
-          data->warnings.push_back("link '" + link.name + "': collision mesh '" + mesh.filename +
-                                   "' cannot be loaded (only primitives are supported); that geometry is left out");
-          continue;
-        }
-        default:
-          data->warnings.push_back("link '" + link.name + "': unsupported collision geometry left out");
-          continue;
-      }
-      if (!geometry.shape.validate("link '" + link.name + "'").ok()) {
-        data->warnings.push_back("link '" + link.name + "': collision primitive with a non-positive size left out");
-        continue;
-      }
+      geometry.shape = *shape;
       if (mover >= 0) {
-        data->moving.push_back(geometry);
-        data->moving_joint.push_back(mover);
+        moving.push_back(geometry);
+        moving_joint.push_back(mover);
       } else {
-        data->static_geometry.push_back(geometry);
+        static_geometry.push_back(geometry);
       }
     }
   }
+}
 
+void RobotModel::Data::assignBodies(const urdf::ModelInterface& urdf_model) {
   // Rigid bodies: links joined through fixed joints (or held joints outside the chain are still separate
   // bodies, so that neighbours across any non-fixed joint count as adjacent).
-  std::unordered_map<std::string, std::string> parent_of;
-  for (const auto& entry : urdf_model->links_) data->body_of_link[entry.first] = -1;
+  for (const auto& entry : urdf_model.links_) body_of_link[entry.first] = -1;
   int next_body = 0;
   std::function<void(const urdf::LinkConstSharedPtr&, int)> assign = [&](const urdf::LinkConstSharedPtr& link,
                                                                          int body) {
-    data->body_of_link[link->name] = body;
+    body_of_link[link->name] = body;
     for (const urdf::JointSharedPtr& joint : link->child_joints) {
-      urdf::LinkConstSharedPtr child = urdf_model->getLink(joint->child_link_name);
+      urdf::LinkConstSharedPtr child = urdf_model.getLink(joint->child_link_name);
       if (!child) continue;
       if (joint->type == urdf::Joint::FIXED) {
         assign(child, body);
       } else {
         const int child_body = next_body++;
-        data->adjacent_bodies.insert({std::min(body, child_body), std::max(body, child_body)});
+        adjacent_bodies.insert({std::min(body, child_body), std::max(body, child_body)});
         assign(child, child_body);
       }
     }
   };
-  assign(urdf_model->getRoot(), next_body++);
+  assign(urdf_model.getRoot(), next_body++);
+}
+
+Result<RobotModel> RobotModel::fromUrdfFile(const std::string& path, const std::string& base_link,
+                                            const std::string& tip_link, const RobotModelOptions& options) {
+  std::ifstream file(path);
+  if (!file) return Status::error(StatusCode::kInvalidArgument, "cannot open URDF file '" + path + "'");
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  return fromUrdf(buffer.str(), base_link, tip_link, options);
+}
+
+Result<RobotModel> RobotModel::fromUrdf(const std::string& urdf_xml, const std::string& base_link,
+                                        const std::string& tip_link, const RobotModelOptions& options) {
+  const Result<urdf::ModelInterfaceSharedPtr> parsed = parseUrdf(urdf_xml, base_link, tip_link);
+  if (!parsed.ok()) return parsed.status();
+  const urdf::ModelInterface& urdf_model = *parsed.value();
+  const Result<std::vector<urdf::JointConstSharedPtr>> chain = chainJoints(urdf_model, base_link, tip_link);
+  if (!chain.ok()) return chain.status();
+
+  auto data = std::make_shared<Data>();
+  data->name = urdf_model.getName();
+  data->base_link = base_link;
+  data->tip_link = tip_link;
+  Status status = data->setChain(chain.value());
+  if (!status.ok()) return status;
+  data->setArmPoints(options.arm_points);
+  status = data->setOtherPositions(urdf_model, options.other_joint_positions);
+  if (!status.ok()) return status;
+  data->addCollisionGeometry(urdf_model);
+  data->assignBodies(urdf_model);
 
   RobotModel model;
   model.data_ = data;
@@ -378,7 +447,8 @@ Eigen::MatrixXd RobotModel::jacobian(const Eigen::VectorXd& q) const {
 bool RobotModel::withinLimits(const Eigen::VectorXd& q, double tolerance) const {
   if (q.size() != dof()) return false;
   for (int i = 0; i < dof(); ++i) {
-    if (!std::isfinite(q[i]) || q[i] < data_->limits[i].lower - tolerance || q[i] > data_->limits[i].upper + tolerance) {
+    if (!std::isfinite(q[i]) || q[i] < data_->limits[i].lower - tolerance ||
+        q[i] > data_->limits[i].upper + tolerance) {
       return false;
     }
   }
@@ -406,8 +476,8 @@ Eigen::VectorXd RobotModel::clampToLimits(const Eigen::VectorXd& q) const {
 Result<Eigen::VectorXd> RobotModel::inverseKinematics(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
                                                       std::mt19937& rng, const IkSettings& settings) const {
   if (seed.size() != dof()) {
-    return Status::error(StatusCode::kWrongJointCount, "IK seed has " + std::to_string(seed.size()) +
-                                                           " values for " + std::to_string(dof()) + " joints");
+    return Status::error(StatusCode::kWrongJointCount, "IK seed has " + std::to_string(seed.size()) + " values for " +
+                                                           std::to_string(dof()) + " joints");
   }
   if (!isFinite(target) || !seed.allFinite()) {
     return Status::error(StatusCode::kNonFinite, "IK target or seed contains NaN or infinity");
@@ -427,8 +497,7 @@ Result<Eigen::VectorXd> RobotModel::inverseKinematics(const Eigen::Isometry3d& t
       if (position_ok && orientation_ok) return q;
 
       const Eigen::MatrixXd jacobian = this->jacobian(q).topRows(rows);
-      const Eigen::MatrixXd jjt = jacobian * jacobian.transpose() +
-                                  lambda2 * Eigen::MatrixXd::Identity(rows, rows);
+      const Eigen::MatrixXd jjt = jacobian * jacobian.transpose() + lambda2 * Eigen::MatrixXd::Identity(rows, rows);
       Eigen::VectorXd step = jacobian.transpose() * jjt.ldlt().solve(error.head(rows));
       // Limit the step so that linearisation stays valid far from the target.
       const double max_step = 0.5;

@@ -70,6 +70,141 @@ std::string formatId(const std::string& generator, std::uint32_t seed, std::size
   return generator + "_s" + std::to_string(seed) + "_" + digits;
 }
 
+/// The task every generator of a request reads; goals are filled in once the goal search succeeded.
+PlanningTask planningTask(const RobotModel& model, const Scene& scene, const SamplerSettings& settings,
+                          std::chrono::steady_clock::time_point deadline) {
+  PlanningTask task;
+  task.model = &model;
+  task.scene = &scene;
+  task.start = scene.start;
+  task.start_object = model.toolPose(scene.start) * scene.held.grasp;
+  task.goal_tool = scene.goal * scene.held.grasp.inverse();
+  task.resolution = settings.resolution;
+  task.path_ik = settings.path_ik;
+  task.goal_ik = settings.goal_ik;
+  task.max_checks_per_plan = settings.max_checks_per_plan;
+  task.deadline = deadline;
+  return task;
+}
+
+/// What every slot of one request shares.
+struct SlotContext {
+  const RobotModel* model = nullptr;
+  const SamplerSettings* settings = nullptr;
+  const PlanningTask* task = nullptr;
+  std::vector<const TrajectoryGenerator*> own;  ///< by slot: the generator the schedule assigns
+  const TrajectoryGenerator* fallback = nullptr;
+  std::uint32_t seed = 0;
+  int waypoints = 0;
+  int total_attempts = 0;  ///< own plus fallback attempts
+};
+
+/// Attempts of one slot from `first_attempt` on, until a candidate passes the dense check, the attempts run out
+/// or the deadline has passed.
+SlotOutcome runSlot(const SlotContext& context, int slot, int first_attempt, GeneratorWorkspace& workspace) {
+  const PlanningTask& task = *context.task;
+  SlotOutcome outcome;
+  int attempt = first_attempt;
+  for (; attempt < context.total_attempts; ++attempt) {
+    if (std::chrono::steady_clock::now() > task.deadline) break;
+    const TrajectoryGenerator* generator =
+        attempt < context.settings->attempts_per_slot ? context.own[slot] : context.fallback;
+    std::mt19937 rng(derivedSeed(context.seed, slot, attempt));
+    ++outcome.attempts;
+    std::optional<JointPath> path = generator->generate(task, workspace, rng);
+    if (!path || path->empty() || !reachesPose(*context.model, path->back(), task.goal_tool)) {
+      ++outcome.generator_failures;
+      continue;
+    }
+    JointPath resampled = resamplePath(*path, context.waypoints);
+    resampled.front() = task.start;
+    if (!checkPath(workspace.world, resampled, context.settings->resolution).ok()) {
+      ++outcome.invalid;
+      continue;
+    }
+    outcome.candidate = Candidate{std::move(resampled), generator, attempt};
+    break;
+  }
+  outcome.next_attempt = attempt + 1;
+  return outcome;
+}
+
+/// The slots still looking for a trajectory and what earlier rounds accepted.
+struct RoundState {
+  RoundState(int count, int threads) : workspaces(threads), accepted(count), next_attempt(count, 0), pending(count) {
+    for (int i = 0; i < count; ++i) pending[i] = i;
+  }
+
+  std::vector<std::unique_ptr<GeneratorWorkspace>> workspaces;  ///< by worker thread, made on first use
+  std::vector<std::optional<Candidate>> accepted;               ///< by slot
+  std::vector<int> next_attempt;                                ///< by slot
+  std::vector<int> pending;                                     ///< slots of the next round, ascending
+};
+
+std::vector<SlotOutcome> runRound(const SlotContext& context, const CollisionWorld& base, int threads,
+                                  RoundState* state) {
+  std::vector<SlotOutcome> outcomes(state->pending.size());
+  parallelFor(state->pending.size(), threads, [&](std::size_t t, int w) {
+    if (!state->workspaces[w]) {
+      state->workspaces[w] = std::make_unique<GeneratorWorkspace>(base, context.settings->resolution);
+    }
+    const int slot = state->pending[t];
+    outcomes[t] = runSlot(context, slot, state->next_attempt[slot], *state->workspaces[w]);
+  });
+  return outcomes;
+}
+
+/// Accepts a round's candidates in slot order (so the result does not depend on thread timing) unless they are
+/// near-duplicates of an accepted one; a rejected slot with attempts left is pending for the next round.
+void acceptRound(const SlotContext& context, std::vector<SlotOutcome>* outcomes, RoundState* state,
+                 SampleStats* stats) {
+  std::vector<int> retry;
+  for (std::size_t t = 0; t < state->pending.size(); ++t) {
+    const int slot = state->pending[t];
+    SlotOutcome& outcome = (*outcomes)[t];
+    stats->attempts += outcome.attempts;
+    stats->generator_failures += outcome.generator_failures;
+    stats->invalid_resampled += outcome.invalid;
+    state->next_attempt[slot] = outcome.next_attempt;
+    if (!outcome.candidate) continue;
+    const bool duplicate =
+        std::any_of(state->accepted.begin(), state->accepted.end(), [&](const std::optional<Candidate>& other) {
+          return other && meanJointDistance(other->path, outcome.candidate->path) < context.settings->min_distance;
+        });
+    if (!duplicate) {
+      state->accepted[slot] = std::move(outcome.candidate);
+    } else {
+      ++stats->duplicates;
+      if (state->next_attempt[slot] < context.total_attempts) retry.push_back(slot);
+    }
+  }
+  state->pending = std::move(retry);
+}
+
+/// Annotated trajectories of the accepted candidates, in slot order, numbered in their ids.
+void addTrajectories(const SlotContext& context, const Scene& scene, const RoundState& state, SampleResult* result) {
+  for (const std::optional<Candidate>& candidate : state.accepted) {
+    if (!candidate) continue;
+    Trajectory trajectory = makeTrajectory(*context.model, scene, candidate->path, context.settings->velocity_scaling);
+    trajectory.generator = candidate->generator->name();
+    trajectory.id = formatId(trajectory.generator, context.seed, result->trajectories.size());
+    ++result->stats.per_generator[trajectory.generator];
+    result->trajectories.push_back(std::move(trajectory));
+  }
+}
+
+Status finalStatus(const SampleResult& result, int count, const PlanningTask& task, double time_budget) {
+  if (static_cast<int>(result.trajectories.size()) >= count) return Status::success();
+  const bool timed_out = std::chrono::steady_clock::now() > task.deadline;
+  return Status::error(StatusCode::kPlanningFailed,
+                       "found " + std::to_string(result.trajectories.size()) + " of " + std::to_string(count) +
+                           " trajectories" +
+                           (timed_out ? " within the time budget of " + std::to_string(time_budget) + " s" : "") +
+                           " (" + std::to_string(result.stats.generator_failures) + " generator failures, " +
+                           std::to_string(result.stats.invalid_resampled) + " invalid after resampling, " +
+                           std::to_string(result.stats.duplicates) + " near-duplicates)");
+}
+
 }  // namespace
 
 TrajectorySampler::TrajectorySampler(const RobotModel& model, std::shared_ptr<const DisabledPairs> disabled,
@@ -154,22 +289,10 @@ SampleResult TrajectorySampler::sample(const Scene& scene, const SampleRequest& 
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                              std::chrono::duration<double>(request.time_budget));
-  const int waypoints = request.num_waypoints > 0 ? request.num_waypoints : settings_.num_waypoints;
   const int count = std::max(0, request.count);
 
   CollisionWorld base(*model_, disabled_, scene, collision_);
-  PlanningTask task;
-  task.model = model_;
-  task.scene = &scene;
-  task.start = scene.start;
-  task.start_object = model_->toolPose(scene.start) * scene.held.grasp;
-  task.goal_tool = scene.goal * scene.held.grasp.inverse();
-  task.resolution = settings_.resolution;
-  task.path_ik = settings_.path_ik;
-  task.goal_ik = settings_.goal_ik;
-  task.max_checks_per_plan = settings_.max_checks_per_plan;
-  task.deadline = deadline;
-
+  PlanningTask task = planningTask(*model_, scene, settings_, deadline);
   Result<std::vector<Eigen::VectorXd>> goals =
       goalConfigurations(base, task.goal_tool, task.start, derivedSeed(request.seed, -1, 0));
   if (!goals.ok()) {
@@ -180,102 +303,30 @@ SampleResult TrajectorySampler::sample(const Scene& scene, const SampleRequest& 
   task.goals = goals.value();
   result.stats.goal_solutions = static_cast<int>(task.goals.size());
 
-  const std::vector<int> schedule = scheduleSlots(weights_, count);
-  const TrajectoryGenerator* fallback = generators_.at(settings_.fallback_generator).get();
-  const int total_attempts = settings_.attempts_per_slot + settings_.fallback_attempts;
-
-  auto runSlot = [&](int slot, int first_attempt, GeneratorWorkspace& workspace) {
-    SlotOutcome outcome;
-    const TrajectoryGenerator* own = generators_.at(weighted_names_[schedule[slot]]).get();
-    int attempt = first_attempt;
-    for (; attempt < total_attempts; ++attempt) {
-      if (std::chrono::steady_clock::now() > deadline) break;
-      const TrajectoryGenerator* generator = attempt < settings_.attempts_per_slot ? own : fallback;
-      std::mt19937 rng(derivedSeed(request.seed, slot, attempt));
-      ++outcome.attempts;
-      std::optional<JointPath> path = generator->generate(task, workspace, rng);
-      if (!path || path->empty() || !reachesPose(*model_, path->back(), task.goal_tool)) {
-        ++outcome.generator_failures;
-        continue;
-      }
-      JointPath resampled = resamplePath(*path, waypoints);
-      resampled.front() = task.start;
-      if (!checkPath(workspace.world, resampled, settings_.resolution).ok()) {
-        ++outcome.invalid;
-        continue;
-      }
-      outcome.candidate = Candidate{std::move(resampled), generator, attempt};
-      break;
-    }
-    outcome.next_attempt = attempt + 1;
-    return outcome;
-  };
+  SlotContext context;
+  context.model = model_;
+  context.settings = &settings_;
+  context.task = &task;
+  for (int share : scheduleSlots(weights_, count)) context.own.push_back(generators_.at(weighted_names_[share]).get());
+  context.fallback = generators_.at(settings_.fallback_generator).get();
+  context.seed = request.seed;
+  context.waypoints = request.num_waypoints > 0 ? request.num_waypoints : settings_.num_waypoints;
+  context.total_attempts = settings_.attempts_per_slot + settings_.fallback_attempts;
 
   const int threads = std::max(1, settings_.threads);
-  std::vector<std::unique_ptr<GeneratorWorkspace>> workspaces(threads);
-  std::vector<std::optional<Candidate>> accepted(count);
-  std::vector<int> next_attempt(count, 0);
-  std::vector<int> pending(count);
-  for (int i = 0; i < count; ++i) pending[i] = i;
-
-  while (!pending.empty()) {
-    std::vector<SlotOutcome> outcomes(pending.size());
-    parallelFor(pending.size(), threads, [&](std::size_t t, int w) {
-      if (!workspaces[w]) workspaces[w] = std::make_unique<GeneratorWorkspace>(base, settings_.resolution);
-      outcomes[t] = runSlot(pending[t], next_attempt[pending[t]], *workspaces[w]);
-    });
-
-    std::vector<int> retry;
-    for (std::size_t t = 0; t < pending.size(); ++t) {
-      const int slot = pending[t];
-      SlotOutcome& outcome = outcomes[t];
-      result.stats.attempts += outcome.attempts;
-      result.stats.generator_failures += outcome.generator_failures;
-      result.stats.invalid_resampled += outcome.invalid;
-      next_attempt[slot] = outcome.next_attempt;
-      if (!outcome.candidate) continue;
-      bool duplicate = false;
-      for (const std::optional<Candidate>& other : accepted) {
-        if (other && meanJointDistance(other->path, outcome.candidate->path) < settings_.min_distance) {
-          duplicate = true;
-          break;
-        }
-      }
-      if (!duplicate) {
-        accepted[slot] = std::move(outcome.candidate);
-      } else {
-        ++result.stats.duplicates;
-        if (next_attempt[slot] < total_attempts) retry.push_back(slot);
-      }
-    }
-    pending = std::move(retry);
+  RoundState state(count, threads);
+  while (!state.pending.empty()) {
+    std::vector<SlotOutcome> outcomes = runRound(context, base, threads, &state);
+    acceptRound(context, &outcomes, &state, &result.stats);
     if (std::chrono::steady_clock::now() > deadline) break;
   }
 
   result.stats.collision_checks = base.checkCount();
-  for (const auto& workspace : workspaces) {
+  for (const auto& workspace : state.workspaces) {
     if (workspace) result.stats.collision_checks += workspace->world.checkCount();
   }
-  for (const std::optional<Candidate>& candidate : accepted) {
-    if (!candidate) continue;
-    Trajectory trajectory = makeTrajectory(*model_, scene, candidate->path, settings_.velocity_scaling);
-    trajectory.generator = candidate->generator->name();
-    trajectory.id = formatId(trajectory.generator, request.seed, result.trajectories.size());
-    ++result.stats.per_generator[trajectory.generator];
-    result.trajectories.push_back(std::move(trajectory));
-  }
-  if (static_cast<int>(result.trajectories.size()) < count) {
-    const bool timed_out = std::chrono::steady_clock::now() > deadline;
-    result.status = Status::error(
-        StatusCode::kPlanningFailed,
-        "found " + std::to_string(result.trajectories.size()) + " of " + std::to_string(count) + " trajectories" +
-            (timed_out ? " within the time budget of " + std::to_string(request.time_budget) + " s" : "") + " (" +
-            std::to_string(result.stats.generator_failures) + " generator failures, " +
-            std::to_string(result.stats.invalid_resampled) + " invalid after resampling, " +
-            std::to_string(result.stats.duplicates) + " near-duplicates)");
-  } else {
-    result.status = Status::success();
-  }
+  addTrajectories(context, scene, state, &result);
+  result.status = finalStatus(result, count, task, request.time_budget);
   return result;
 }
 

@@ -381,243 +381,330 @@ Eigen::Isometry3d onTable(const Scene& scene, const YAML::Node& placement, const
   return pose;
 }
 
-int run(int argc, char** argv) {
+/// Goal candidates of a pour: the container tilted by `tilt_deg` about the horizontal axis across its approach
+/// direction (from the start, or `from`), its mouth `pour_clearance` above the middle of the target vessel.
+std::vector<Eigen::Isometry3d> pourGoals(const Suite& suite, const Scene& scene, const YAML::Node& goal_spec,
+                                         double half_height, const Eigen::Isometry3d& start_object,
+                                         const std::string& where) {
+  const SceneObject& target = objectById(scene, goal_spec["pour_into"].as<std::string>(), where);
+  const double tilt = need(goal_spec, "tilt_deg", where).as<double>() * M_PI / 180.0;
+  Eigen::Vector3d towards = target.pose.translation() - start_object.translation();
+  if (goal_spec["from"]) {
+    const std::vector<double> from = numbers(goal_spec["from"], 2, where + ".goal.from");
+    towards = -Eigen::Vector3d(from[0], from[1], 0.0);
+  }
+  towards.z() = 0.0;
+  if (towards.norm() < 1e-6) fail(where + ": pour direction undefined");
+  towards.normalize();
+  const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ().cross(towards).normalized();
+  Eigen::Vector3d mouth = target.pose.translation();
+  mouth.z() = topOf(target) + suite.pour_clearance;
+  std::vector<Eigen::Isometry3d> candidates;
+  for (double yaw : yawCandidates(goal_spec)) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(tilt, axis).toRotationMatrix() *
+                    Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pose.translation() = mouth - pose.linear() * Eigen::Vector3d(0, 0, half_height);
+    candidates.push_back(pose);
+  }
+  return candidates;
+}
+
+/// Goal poses of the held object by activity: on a table, above a receptacle's opening, or pouring.
+std::vector<Eigen::Isometry3d> goalCandidates(const Suite& suite, const Scene& scene, const YAML::Node& goal_spec,
+                                              const Shape& held_shape, const Eigen::Isometry3d& start_object,
+                                              const std::string& where) {
+  const double half_height = held_shape.verticalHalfExtent(Eigen::Matrix3d::Identity());
+  std::vector<Eigen::Isometry3d> candidates;
+  if (goal_spec["on"]) {
+    for (double yaw : yawCandidates(goal_spec)) {
+      candidates.push_back(onTable(scene, goal_spec, held_shape, suite.lift, yaw, where + ".goal"));
+    }
+  } else if (goal_spec["insert_into"]) {
+    const SceneObject& target = objectById(scene, goal_spec["insert_into"].as<std::string>(), where);
+    for (double yaw : yawCandidates(goal_spec)) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      pose.translation() = target.pose.translation();
+      pose.translation().z() = topOf(target) + suite.insert_clearance + half_height;
+      candidates.push_back(pose);
+    }
+  } else if (goal_spec["pour_into"]) {
+    candidates = pourGoals(suite, scene, goal_spec, half_height, start_object, where);
+  } else {
+    fail(where + ": goal needs 'on', 'insert_into' or 'pour_into'");
+  }
+  return candidates;
+}
+
+/// A goal pose and how many distinct collision-free configurations the sampler's goal search found for it.
+struct GoalOption {
+  int score = 0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+/// The candidates the goal search reaches for some seed, best score first (a goal reachable in only one way
+/// starves the sampler); `failure` keeps the last search failure.
+std::vector<GoalOption> scoreGoals(const TrajectorySampler& sampler, CollisionWorld& world,
+                                   const std::vector<Eigen::Isometry3d>& candidates, const Eigen::Isometry3d& grasp,
+                                   const Eigen::VectorXd& start, std::string* failure) {
+  const Eigen::Isometry3d grasp_inverse = grasp.inverse();
+  std::vector<GoalOption> scored;
+  for (const Eigen::Isometry3d& candidate : candidates) {
+    GoalOption option{0, candidate};
+    for (std::uint32_t seed : kGoalSeeds) {
+      Result<std::vector<Eigen::VectorXd>> found =
+          sampler.goalConfigurations(world, candidate * grasp_inverse, start, seed);
+      if (found.ok())
+        option.score += static_cast<int>(found->size());
+      else
+        *failure = found.status().toString();
+    }
+    if (option.score > 0) scored.push_back(option);
+  }
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const GoalOption& a, const GoalOption& b) { return a.score > b.score; });
+  return scored;
+}
+
+struct StartAndGoal {
+  const StartOption* start = nullptr;
+  Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
+  bool corridor = false;  ///< joined by a feasible corridor
+};
+
+/// The cheapest start and a well-scored goal (at least half the top score) joined by a feasible corridor,
+/// trying first the goals whose orientation is closest to the start's (a box need not turn half a circle);
+/// without a corridor, the cheapest start and the best-scored goal.
+StartAndGoal chooseStartAndGoal(const RobotModel& model, CollisionWorld& world, const std::vector<StartOption>& starts,
+                                std::vector<GoalOption> goals, const Eigen::Isometry3d& grasp, std::mt19937& rng) {
+  const int top_score = goals.front().score;
+  goals.erase(std::remove_if(goals.begin(), goals.end(), [&](const GoalOption& o) { return 2 * o.score < top_score; }),
+              goals.end());
+  StartAndGoal chosen{&starts.front(), goals.front().pose, false};
+  for (std::size_t i = 0; i < starts.size() && i < 12 && !chosen.corridor; ++i) {
+    auto turn = [&](const GoalOption& o) {
+      return Eigen::AngleAxisd(o.pose.linear() * starts[i].object.linear().transpose()).angle();
+    };
+    std::vector<GoalOption> by_turn = goals;
+    std::stable_sort(by_turn.begin(), by_turn.end(),
+                     [&](const GoalOption& a, const GoalOption& b) { return turn(a) < turn(b) - 1e-9; });
+    for (const GoalOption& option : by_turn) {
+      if (corridorFeasible(model, world, starts[i].q, starts[i].object, option.pose, grasp, rng)) {
+        chosen = {&starts[i], option.pose, true};
+        break;
+      }
+    }
+  }
+  return chosen;
+}
+
+/// Command line of the tool.
+struct Options {
+  std::string spec_path;
+  std::string repo;
+  std::string out_dir;  ///< empty: <repo>/tasks/<setting>
+  std::string only;     ///< empty: every task
+  int sample_count = 0;
+};
+
+/// False, with the usage printed, when the two positional arguments are missing.
+bool parseArguments(int argc, char** argv, Options* options) {
   if (argc < 3) {
     std::cerr << "usage: coactive_make_tasks <suite spec> <repository root> [--out <dir>] [--only <task id>] "
                  "[--sample <n>]\n";
-    return 2;
+    return false;
   }
-  const std::string spec_path = argv[1];
-  const std::string repo = argv[2];
-  std::string out_dir, only;
-  int sample_count = 0;
+  options->spec_path = argv[1];
+  options->repo = argv[2];
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--out")
-      out_dir = argv[i + 1];
+      options->out_dir = argv[i + 1];
     else if (flag == "--only")
-      only = argv[i + 1];
+      options->only = argv[i + 1];
     else if (flag == "--sample")
-      sample_count = std::stoi(argv[i + 1]);
+      options->sample_count = std::stoi(argv[i + 1]);
     else
       fail("unknown option " + flag);
   }
-  const Suite suite = loadSuite(spec_path);
-  if (out_dir.empty()) out_dir = repo + "/tasks/" + suite.setting;
-  const std::string spec_name = spec_path.substr(spec_path.find_last_of('/') + 1);
+  return true;
+}
 
-  Result<RobotModel> model_result = RobotModel::fromUrdfFile(repo + "/" + suite.urdf, suite.base, suite.tip);
-  if (!model_result.ok()) fail(model_result.status().toString());
-  const RobotModel& model = model_result.value();
-  if (suite.home.size() != model.dof()) fail("robot.home has the wrong number of joints");
-  const CollisionSettings collision;
-  auto disabled = std::make_shared<const DisabledPairs>(DisabledPairs::compute(model, collision));
+/// What every task of one suite shares.
+struct SuiteContext {
+  const Suite* suite = nullptr;
+  const RobotModel* model = nullptr;
+  CollisionSettings collision;
+  std::shared_ptr<const DisabledPairs> disabled;
+  std::shared_ptr<const TrajectorySampler> sampler;
+  std::string spec_name;
+  std::string out_dir;
+  int sample_count = 0;
+};
+
+/// The task's file name, id, tags, held object, grasp and scene objects from its spec.
+TaskText taskText(const Suite& suite, const YAML::Node& spec, const std::string& name, const std::string& where) {
+  TaskText task;
+  task.file = name + ".yaml";
+  task.id = suite.setting + "/" + name;
+  task.environment = need(spec, "environment", where).as<std::string>();
+  task.category = need(spec, "category", where).as<std::string>();
+  task.activity = need(spec, "activity", where).as<std::string>();
+  task.description = need(spec, "description", where).as<std::string>();
+  const std::string held_name = need(spec, "object", where).as<std::string>();
+  if (!suite.held.count(held_name)) fail(where + ": unknown held object '" + held_name + "'");
+  task.held = &suite.held.at(held_name);
+  if (!suite.environments.count(task.environment)) fail(where + ": unknown environment " + task.environment);
+  std::vector<std::string> removed;
+  if (spec["remove"]) removed = spec["remove"].as<std::vector<std::string>>();
+  for (const YAML::Node& object : need(suite.environments.at(task.environment), "objects", task.environment)) {
+    const std::string id = need(object, "id", task.environment).as<std::string>();
+    if (std::find(removed.begin(), removed.end(), id) == removed.end()) task.objects.push_back(object);
+  }
+  if (spec["add"]) {
+    for (const YAML::Node& object : spec["add"]) task.objects.push_back(object);
+  }
+  const double half_height = task.held->shape.verticalHalfExtent(Eigen::Matrix3d::Identity());
+  Grasp grasp = task.held->grasp;
+  if (spec["grasp"]) {
+    const std::string grasp_name = spec["grasp"].as<std::string>();
+    if (!suite.grasps.count(grasp_name)) fail(where + ": unknown grasp '" + grasp_name + "'");
+    grasp = suite.grasps.at(grasp_name);
+  }
+  task.grasp.linear() = grasp.rotation;
+  task.grasp.translation() = grasp.position + half_height * grasp.half_height_along;
+  return task;
+}
+
+/// Collision-free start options over the yaw candidates of the spec's start placement, cheapest first; empty,
+/// with the failure printed, when there is none.
+std::vector<StartOption> startOptions(const SuiteContext& context, const Scene& scene, CollisionWorld& world,
+                                      const TaskText& task, const YAML::Node& start_spec, const std::string& where,
+                                      std::mt19937& rng) {
+  const Suite& suite = *context.suite;
+  std::vector<StartOption> starts;
+  SearchLog log;
+  for (double yaw : yawCandidates(start_spec)) {
+    const Eigen::Isometry3d object = onTable(scene, start_spec, task.held->shape, suite.lift, yaw, where + ".start");
+    collectSolutions(*context.model, world, object, task.grasp, suite.home, rng, &starts, &log);
+  }
+  if (starts.empty()) {
+    std::cerr << where << ": FAILED, no collision-free start configuration (" << log.reached << " IK solutions, e.g. "
+              << log.contact.body_a << " / " << log.contact.body_b << ")\n";
+    return starts;
+  }
+  std::sort(starts.begin(), starts.end(), [](const StartOption& a, const StartOption& b) { return a.cost < b.cost; });
+  return starts;
+}
+
+/// Writes the task file, reads it back and checks its start and, with the planner's own goal search, its goal;
+/// prints the task's summary line (and, with --sample, what the sampler makes of it). False on a failed check.
+bool writeAndCheck(const SuiteContext& context, const TaskText& task, const StartAndGoal& chosen,
+                   const std::string& where) {
+  const RobotModel& model = *context.model;
+  const std::string text =
+      render(*context.suite, task, model.jointNames(), chosen.start->q, chosen.goal, context.spec_name);
+  const std::string path = context.out_dir + "/" + task.file;
+  std::ofstream(path) << text;
+  Result<Scene> loaded = loadSceneFile(path);
+  if (!loaded.ok()) fail(loaded.status().toString());
+  CollisionWorld check(model, context.disabled, loaded.value(), context.collision);
+  Contact contact;
+  if (!model.withinLimits(loaded->start) || check.inCollision(loaded->start, &contact)) {
+    std::cerr << where << ": FAILED, written start invalid (" << contact.body_a << " / " << contact.body_b << ")\n";
+    return false;
+  }
+  int solutions = 0;
+  std::string goal_problem;
+  for (std::uint32_t seed : kGoalSeeds) {
+    Result<std::vector<Eigen::VectorXd>> goals =
+        context.sampler->goalConfigurations(check, loaded->goal * loaded->held.grasp.inverse(), loaded->start, seed);
+    if (goals.ok())
+      solutions += static_cast<int>(goals->size());
+    else
+      goal_problem = goals.status().toString();
+  }
+  if (!goal_problem.empty()) {
+    std::cerr << where << ": FAILED, the goal search fails for some seeds: " << goal_problem << "\n";
+    return false;
+  }
+  std::cout << task.file << ": start cost " << num(chosen.start->cost)
+            << (chosen.corridor ? "" : " (no straight corridor)") << ", goal " << list(chosen.goal.translation())
+            << ", goal solutions " << solutions << " over " << kGoalSeeds.size() << " seeds";
+  if (context.sample_count > 0) {
+    SampleRequest request;
+    request.count = context.sample_count;
+    request.seed = 7;
+    request.time_budget = 30.0;
+    SampleResult result = context.sampler->sample(loaded.value(), request);
+    std::cout << ", sampled " << result.trajectories.size() << "/" << context.sample_count << " ("
+              << statusCodeName(result.status.code) << ")";
+    for (const auto& entry : result.stats.per_generator) std::cout << " " << entry.first << "=" << entry.second;
+  }
+  std::cout << "\n";
+  return true;
+}
+
+/// Solves, writes and checks task `index` of the suite; false (the reason printed) when it fails.
+bool makeTask(const SuiteContext& context, const YAML::Node& spec, std::size_t index, const std::string& name) {
+  const Suite& suite = *context.suite;
+  const RobotModel& model = *context.model;
+  const std::string where = "task " + name;
+  const TaskText task = taskText(suite, spec, name, where);
+
+  // A first parse gives the scene objects (tables, targets) the placements refer to.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.dof());
+  Result<Scene> parsed = parseSceneYaml(
+      render(suite, task, model.jointNames(), zero, Eigen::Isometry3d::Identity(), context.spec_name), task.file);
+  if (!parsed.ok()) fail(parsed.status().toString());
+  Scene scene = parsed.value();
+  CollisionWorld world(model, context.disabled, scene, context.collision);
+  std::mt19937 rng(1000 + static_cast<unsigned>(index));
+
+  const std::vector<StartOption> starts =
+      startOptions(context, scene, world, task, need(spec, "start", where), where, rng);
+  if (starts.empty()) return false;
+  const Eigen::Isometry3d start_object = starts.front().object;  // for the pour direction
+  const std::vector<Eigen::Isometry3d> candidates =
+      goalCandidates(suite, scene, need(spec, "goal", where), task.held->shape, start_object, where);
+  std::string goal_failure;
+  std::vector<GoalOption> goals =
+      scoreGoals(*context.sampler, world, candidates, task.grasp, starts.front().q, &goal_failure);
+  if (goals.empty()) {
+    std::cerr << where << ": FAILED, no collision-free goal configuration (" << goal_failure << ")\n";
+    return false;
+  }
+  const StartAndGoal chosen = chooseStartAndGoal(model, world, starts, std::move(goals), task.grasp, rng);
+  return writeAndCheck(context, task, chosen, where);
+}
+
+int run(int argc, char** argv) {
+  Options options;
+  if (!parseArguments(argc, argv, &options)) return 2;
+  const Suite suite = loadSuite(options.spec_path);
+  SuiteContext context;
+  context.suite = &suite;
+  context.out_dir = options.out_dir.empty() ? options.repo + "/tasks/" + suite.setting : options.out_dir;
+  context.spec_name = options.spec_path.substr(options.spec_path.find_last_of('/') + 1);
+  context.sample_count = options.sample_count;
+
+  Result<RobotModel> model = RobotModel::fromUrdfFile(options.repo + "/" + suite.urdf, suite.base, suite.tip);
+  if (!model.ok()) fail(model.status().toString());
+  context.model = &model.value();
+  if (suite.home.size() != model->dof()) fail("robot.home has the wrong number of joints");
+  context.disabled = std::make_shared<const DisabledPairs>(DisabledPairs::compute(model.value(), context.collision));
   Result<std::shared_ptr<const TrajectorySampler>> sampler =
-      TrajectorySampler::create(model, disabled, SamplerSettings{}, collision);
+      TrajectorySampler::create(model.value(), context.disabled, SamplerSettings{}, context.collision);
   if (!sampler.ok()) fail(sampler.status().toString());
+  context.sampler = sampler.value();
 
   int failures = 0;
   for (std::size_t t = 0; t < suite.tasks.size(); ++t) {
     const YAML::Node& spec = suite.tasks[t];
-    TaskText task;
     const std::string name = need(spec, "name", "tasks[" + std::to_string(t) + "]").as<std::string>();
-    if (!only.empty() && only != name) continue;
-    const std::string where = "task " + name;
-    task.file = name + ".yaml";
-    task.id = suite.setting + "/" + name;
-    task.environment = need(spec, "environment", where).as<std::string>();
-    task.category = need(spec, "category", where).as<std::string>();
-    task.activity = need(spec, "activity", where).as<std::string>();
-    task.description = need(spec, "description", where).as<std::string>();
-    const std::string held_name = need(spec, "object", where).as<std::string>();
-    if (!suite.held.count(held_name)) fail(where + ": unknown held object '" + held_name + "'");
-    task.held = &suite.held.at(held_name);
-    if (!suite.environments.count(task.environment)) fail(where + ": unknown environment " + task.environment);
-    std::vector<std::string> removed;
-    if (spec["remove"]) removed = spec["remove"].as<std::vector<std::string>>();
-    for (const YAML::Node& object : need(suite.environments.at(task.environment), "objects", task.environment)) {
-      const std::string id = need(object, "id", task.environment).as<std::string>();
-      if (std::find(removed.begin(), removed.end(), id) == removed.end()) task.objects.push_back(object);
-    }
-    if (spec["add"]) {
-      for (const YAML::Node& object : spec["add"]) task.objects.push_back(object);
-    }
-    const double half_height = task.held->shape.verticalHalfExtent(Eigen::Matrix3d::Identity());
-    Grasp grasp = task.held->grasp;
-    if (spec["grasp"]) {
-      const std::string grasp_name = spec["grasp"].as<std::string>();
-      if (!suite.grasps.count(grasp_name)) fail(where + ": unknown grasp '" + grasp_name + "'");
-      grasp = suite.grasps.at(grasp_name);
-    }
-    task.grasp.linear() = grasp.rotation;
-    task.grasp.translation() = grasp.position + half_height * grasp.half_height_along;
-
-    // A first parse gives the scene objects (tables, targets) the placements refer to.
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.dof());
-    Result<Scene> parsed = parseSceneYaml(
-        render(suite, task, model.jointNames(), zero, Eigen::Isometry3d::Identity(), spec_name), task.file);
-    if (!parsed.ok()) fail(parsed.status().toString());
-    Scene scene = parsed.value();
-    CollisionWorld world(model, disabled, scene, collision);
-    std::mt19937 rng(1000 + static_cast<unsigned>(t));
-
-    // Start: upright on a table; all collision-free IK solutions over the yaw candidates, cheapest first.
-    const YAML::Node start_spec = need(spec, "start", where);
-    std::vector<StartOption> starts;
-    SearchLog start_log;
-    for (double yaw : yawCandidates(start_spec)) {
-      const Eigen::Isometry3d object = onTable(scene, start_spec, task.held->shape, suite.lift, yaw, where + ".start");
-      collectSolutions(model, world, object, task.grasp, suite.home, rng, &starts, &start_log);
-    }
-    if (starts.empty()) {
-      std::cerr << where << ": FAILED, no collision-free start configuration (" << start_log.reached
-                << " IK solutions, e.g. " << start_log.contact.body_a << " / " << start_log.contact.body_b << ")\n";
-      ++failures;
-      continue;
-    }
-    std::sort(starts.begin(), starts.end(), [](const StartOption& a, const StartOption& b) { return a.cost < b.cost; });
-    const Eigen::Isometry3d start_object = starts.front().object;  // for the pour direction
-
-    // Goal by activity.
-    const YAML::Node goal_spec = need(spec, "goal", where);
-    std::vector<Eigen::Isometry3d> goal_candidates;
-    if (goal_spec["on"]) {
-      for (double yaw : yawCandidates(goal_spec)) {
-        goal_candidates.push_back(onTable(scene, goal_spec, task.held->shape, suite.lift, yaw, where + ".goal"));
-      }
-    } else if (goal_spec["insert_into"]) {
-      const SceneObject& target = objectById(scene, goal_spec["insert_into"].as<std::string>(), where);
-      for (double yaw : yawCandidates(goal_spec)) {
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        pose.translation() = target.pose.translation();
-        pose.translation().z() = topOf(target) + suite.insert_clearance + half_height;
-        goal_candidates.push_back(pose);
-      }
-    } else if (goal_spec["pour_into"]) {
-      const SceneObject& target = objectById(scene, goal_spec["pour_into"].as<std::string>(), where);
-      const double tilt = need(goal_spec, "tilt_deg", where).as<double>() * M_PI / 180.0;
-      Eigen::Vector3d towards = target.pose.translation() - start_object.translation();
-      if (goal_spec["from"]) {
-        const std::vector<double> from = numbers(goal_spec["from"], 2, where + ".goal.from");
-        towards = -Eigen::Vector3d(from[0], from[1], 0.0);
-      }
-      towards.z() = 0.0;
-      if (towards.norm() < 1e-6) fail(where + ": pour direction undefined");
-      towards.normalize();
-      const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ().cross(towards).normalized();
-      Eigen::Vector3d mouth = target.pose.translation();
-      mouth.z() = topOf(target) + suite.pour_clearance;
-      for (double yaw : yawCandidates(goal_spec)) {
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        pose.linear() = Eigen::AngleAxisd(tilt, axis).toRotationMatrix() *
-                        Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        pose.translation() = mouth - pose.linear() * Eigen::Vector3d(0, 0, half_height);
-        goal_candidates.push_back(pose);
-      }
-    } else {
-      fail(where + ": goal needs 'on', 'insert_into' or 'pour_into'");
-    }
-    // Goal candidates scored by the sampler's own goal search over several seeds: distinct collision-free
-    // configurations found (a goal reachable in only one way starves the sampler).
-    const Eigen::Isometry3d grasp_inverse = task.grasp.inverse();
-    struct GoalOption {
-      int score = 0;
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    };
-    std::vector<GoalOption> goals_scored;
-    std::string goal_failure;
-    for (const Eigen::Isometry3d& candidate : goal_candidates) {
-      GoalOption option{0, candidate};
-      for (std::uint32_t seed : kGoalSeeds) {
-        Result<std::vector<Eigen::VectorXd>> found =
-            sampler.value()->goalConfigurations(world, candidate * grasp_inverse, starts.front().q, seed);
-        if (found.ok())
-          option.score += static_cast<int>(found->size());
-        else
-          goal_failure = found.status().toString();
-      }
-      if (option.score > 0) goals_scored.push_back(option);
-    }
-    if (goals_scored.empty()) {
-      std::cerr << where << ": FAILED, no collision-free goal configuration (" << goal_failure << ")\n";
-      ++failures;
-      continue;
-    }
-    std::stable_sort(goals_scored.begin(), goals_scored.end(),
-                     [](const GoalOption& a, const GoalOption& b) { return a.score > b.score; });
-
-    // The cheapest start and a well-scored goal (at least half the top score) joined by a feasible corridor,
-    // trying first the goals whose orientation is closest to the start's (a box need not turn half a circle);
-    // without a corridor, the cheapest start and the best-scored goal.
-    const int top_score = goals_scored.front().score;
-    goals_scored.erase(std::remove_if(goals_scored.begin(), goals_scored.end(),
-                                      [&](const GoalOption& o) { return 2 * o.score < top_score; }),
-                       goals_scored.end());
-    const StartOption* chosen_start = &starts.front();
-    Eigen::Isometry3d goal = goals_scored.front().pose;
-    bool corridor = false;
-    for (std::size_t i = 0; i < starts.size() && i < 12 && !corridor; ++i) {
-      auto turn = [&](const GoalOption& o) {
-        return Eigen::AngleAxisd(o.pose.linear() * starts[i].object.linear().transpose()).angle();
-      };
-      std::vector<GoalOption> by_turn = goals_scored;
-      std::stable_sort(by_turn.begin(), by_turn.end(),
-                       [&](const GoalOption& a, const GoalOption& b) { return turn(a) < turn(b) - 1e-9; });
-      for (const GoalOption& option : by_turn) {
-        if (corridorFeasible(model, world, starts[i].q, starts[i].object, option.pose, task.grasp, rng)) {
-          chosen_start = &starts[i];
-          goal = option.pose;
-          corridor = true;
-          break;
-        }
-      }
-    }
-    const Eigen::VectorXd start = chosen_start->q;
-    const double best_cost = chosen_start->cost;
-
-    // Write, read back, and check with the planner's own goal search.
-    const std::string text = render(suite, task, model.jointNames(), start, goal, spec_name);
-    const std::string path = out_dir + "/" + task.file;
-    std::ofstream(path) << text;
-    Result<Scene> loaded = loadSceneFile(path);
-    if (!loaded.ok()) fail(loaded.status().toString());
-    CollisionWorld check(model, disabled, loaded.value(), collision);
-    Contact contact;
-    if (!model.withinLimits(loaded->start) || check.inCollision(loaded->start, &contact)) {
-      std::cerr << where << ": FAILED, written start invalid (" << contact.body_a << " / " << contact.body_b << ")\n";
-      ++failures;
-      continue;
-    }
-    int solutions = 0;
-    std::string goal_problem;
-    for (std::uint32_t seed : kGoalSeeds) {
-      Result<std::vector<Eigen::VectorXd>> goals =
-          sampler.value()->goalConfigurations(check, loaded->goal * loaded->held.grasp.inverse(), loaded->start, seed);
-      if (goals.ok())
-        solutions += static_cast<int>(goals->size());
-      else
-        goal_problem = goals.status().toString();
-    }
-    if (!goal_problem.empty()) {
-      std::cerr << where << ": FAILED, the goal search fails for some seeds: " << goal_problem << "\n";
-      ++failures;
-      continue;
-    }
-    std::cout << task.file << ": start cost " << num(best_cost) << (corridor ? "" : " (no straight corridor)")
-              << ", goal " << list(goal.translation()) << ", goal solutions " << solutions << " over "
-              << kGoalSeeds.size() << " seeds";
-    if (sample_count > 0) {
-      SampleRequest request;
-      request.count = sample_count;
-      request.seed = 7;
-      request.time_budget = 30.0;
-      SampleResult result = sampler.value()->sample(loaded.value(), request);
-      std::cout << ", sampled " << result.trajectories.size() << "/" << sample_count << " ("
-                << statusCodeName(result.status.code) << ")";
-      for (const auto& entry : result.stats.per_generator) std::cout << " " << entry.first << "=" << entry.second;
-    }
-    std::cout << "\n";
+    if (!options.only.empty() && options.only != name) continue;
+    if (!makeTask(context, spec, t, name)) ++failures;
   }
   return failures == 0 ? 0 : 1;
 }
