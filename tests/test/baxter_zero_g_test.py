@@ -111,7 +111,7 @@ class ZeroGTest(unittest.TestCase):
         # The correction: the whole rest of the motion, not one waypoint; the pushed waypoint went up like the push.
         corrected = resumed.corrected
         self.assertEqual(corrected.id, resumed.trajectory_id)
-        self.assertGreater(changed_waypoints(corrected, played), 5)
+        self.assertGreater(changed_waypoints(corrected, played), 5, resumed.last_status.message)
         k = min(range(len(corrected.tool_poses)),
                 key=lambda i: mu.distance(corrected.tool_poses[i].position, pushed.tool_pose.position))
         self.assertLess(mu.distance(corrected.tool_poses[k].position, pushed.tool_pose.position), 0.01)

@@ -225,10 +225,83 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
   return correct(scene, trajectory, request);
 }
 
+namespace {
+
+/// The request's span with 0..0 read as the whole trajectory, and its targets checked against it.
+struct CheckedRequest {
+  std::size_t first = 0;
+  std::size_t last = 0;
+  double budget = 0.0;
+};
+
+Result<CheckedRequest> checkRequest(const CorrectionRequest& request, std::size_t n, const PlannerSettings& settings) {
+  if (!std::isfinite(request.time_budget) || request.time_budget < 0.0) {
+    return Status::error(StatusCode::kInvalidArgument, "time_budget must be finite and not negative");
+  }
+  CheckedRequest checked;
+  checked.budget = request.time_budget > 0.0 ? std::min(request.time_budget, settings.limits.max_time_budget)
+                                             : settings.correct_time_budget;
+  checked.first = request.span_begin;
+  checked.last = request.span_begin == 0 && request.span_end == 0 ? n - 1 : request.span_end;
+  if (checked.last >= n || checked.first + 2 > checked.last) {
+    return Status::error(StatusCode::kIndexOutOfRange, "span " + std::to_string(checked.first) + ".." +
+                                                           std::to_string(checked.last) + " does not fit the " +
+                                                           std::to_string(n) + " waypoints");
+  }
+  if (request.targets.empty()) return Status::error(StatusCode::kInvalidArgument, "no waypoint to correct");
+  std::set<std::size_t> indices;
+  for (const WaypointTarget& target : request.targets) {
+    if (target.waypoint <= checked.first || target.waypoint >= checked.last) {
+      const std::string shown =
+          target.waypoint == std::numeric_limits<std::size_t>::max() ? "-1" : std::to_string(target.waypoint);
+      return Status::error(StatusCode::kIndexOutOfRange,
+                           "waypoint_index " + shown + " is outside " + std::to_string(checked.first + 1) + ".." +
+                               std::to_string(checked.last - 1) + " (the first and last waypoints are fixed)");
+    }
+    if (!indices.insert(target.waypoint).second) {
+      return Status::error(StatusCode::kInvalidArgument,
+                           "waypoint " + std::to_string(target.waypoint) + " has two targets");
+    }
+  }
+  return checked;
+}
+
+/// The deformation over the span with the waypoints where it is not valid held at the shown path (targets with
+/// no displacement), added one invalid segment at a time: the deformation gives way around an obstacle instead of
+/// shrinking everywhere. nullopt when a segment that cannot be held (a target's own) stays invalid.
+std::optional<std::pair<JointPath, std::string>> deformedWithHolds(CollisionWorld& world, double resolution,
+                                                                   const JointPath& path,
+                                                                   std::vector<DeformationTarget> targets,
+                                                                   std::size_t first, std::size_t last,
+                                                                   Clock::time_point deadline) {
+  std::set<std::size_t> fixed;
+  for (const DeformationTarget& t : targets) fixed.insert(t.index);
+  std::string held;
+  for (std::size_t round = 0; round < path.size() && Clock::now() < deadline; ++round) {
+    std::sort(targets.begin(), targets.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+    const std::optional<JointPath> candidate = deformed(path, targets, first, last);
+    if (!candidate) return std::nullopt;
+    const PathCheck check = checkPath(world, *candidate, resolution);
+    if (check.ok()) return std::make_pair(*candidate, held);
+    bool added = false;
+    for (int offset : {0, 1}) {
+      const std::size_t k = static_cast<std::size_t>(std::max(check.first_invalid, 0)) + offset;
+      if (k <= first || k >= last || fixed.count(k)) continue;
+      targets.push_back({k, path[k]});
+      fixed.insert(k);
+      held += (held.empty() ? "" : ", ") + std::to_string(k);
+      added = true;
+    }
+    if (!added) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
                                const CorrectionRequest& request) const {
   const Impl& impl = *impl_;
-  const PlannerLimits& limits = impl.settings.limits;
   CorrectResult result;
   auto fail = [&](Status status) {
     result.status = std::move(status);
@@ -236,52 +309,11 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
   };
   Result<Scene> prepared = prepareScene(scene, false);
   if (!prepared.ok()) return fail(prepared.status());
-  const std::size_t n = trajectory.waypoints.size();
-  if (n > static_cast<std::size_t>(limits.max_waypoints)) {
-    return fail(Status::error(
-        StatusCode::kRequestTooLarge,
-        "trajectory has " + std::to_string(n) + " waypoints, the cap is " + std::to_string(limits.max_waypoints)));
-  }
-  if (n < 3) {
-    return fail(Status::error(StatusCode::kInvalidArgument,
-                              "trajectory has " + std::to_string(n) + " waypoints; correcting one needs at least 3"));
-  }
-  const Status id_length = checkIdLength("trajectory id", trajectory.id);
-  if (!id_length.ok()) return fail(id_length);
-  if (!trajectory.scene_id.empty() && trajectory.scene_id != scene.id) {
-    return fail(Status::error(StatusCode::kSceneMismatch, "trajectory '" + trajectory.id + "' is for scene '" +
-                                                              trajectory.scene_id + "', not '" + scene.id + "'"));
-  }
-  Result<JointPath> joints = impl.chainPath(trajectory, "trajectory");
+  Result<JointPath> joints = impl.correctionInput(scene, trajectory);
   if (!joints.ok()) return fail(joints.status());
   const JointPath& path = joints.value();
-  if (!std::isfinite(request.time_budget) || request.time_budget < 0.0) {
-    return fail(Status::error(StatusCode::kInvalidArgument, "time_budget must be finite and not negative"));
-  }
-  const double budget = request.time_budget > 0.0 ? std::min(request.time_budget, limits.max_time_budget)
-                                                  : impl.settings.correct_time_budget;
-  const std::size_t first = request.span_begin;
-  const std::size_t last = request.span_begin == 0 && request.span_end == 0 ? n - 1 : request.span_end;
-  if (last >= n || first + 2 > last) {
-    return fail(Status::error(StatusCode::kIndexOutOfRange, "span " + std::to_string(first) + ".." +
-                                                                std::to_string(last) + " does not fit the " +
-                                                                std::to_string(n) + " waypoints"));
-  }
-  if (request.targets.empty()) return fail(Status::error(StatusCode::kInvalidArgument, "no waypoint to correct"));
-  std::set<std::size_t> indices;
-  for (const WaypointTarget& target : request.targets) {
-    if (target.waypoint <= first || target.waypoint >= last) {
-      const std::string shown =
-          target.waypoint == std::numeric_limits<std::size_t>::max() ? "-1" : std::to_string(target.waypoint);
-      return fail(Status::error(StatusCode::kIndexOutOfRange,
-                                "waypoint_index " + shown + " is outside " + std::to_string(first + 1) + ".." +
-                                    std::to_string(last - 1) + " (the first and last waypoints are fixed)"));
-    }
-    if (!indices.insert(target.waypoint).second) {
-      return fail(Status::error(StatusCode::kInvalidArgument,
-                                "waypoint " + std::to_string(target.waypoint) + " has two targets"));
-    }
-  }
+  Result<CheckedRequest> checked = checkRequest(request, path.size(), impl.settings);
+  if (!checked.ok()) return fail(checked.status());
 
   CollisionWorld world(impl.model, impl.disabled, prepared.value(), impl.settings.collision);
   const Status given = impl.checkGiven(world, path, "trajectory '" + trajectory.id + "'");
@@ -292,69 +324,115 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
     if (!q.ok()) return fail(q.status());
     targets.push_back({target.waypoint, q.value()});
   }
+  Result<CorrectionResult> found =
+      impl.searchCorrection(world, path, targets, checked->first, checked->last, checked->budget);
+  if (!found.ok()) return fail(found.status());
+  CorrectionResult& correction = result.correction;
+  correction = std::move(found).value();
+  const JointPath corrected = jointPath(correction.trajectory);
+  correction.trajectory =
+      makeTrajectory(impl.model, prepared.value(), corrected, impl.settings.sampler.velocity_scaling);
+  correction.trajectory.generator = trajectory.generator.empty() ? "corrected" : trajectory.generator;
   std::vector<DeformationTarget> sorted = targets;
   std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+  correction.trajectory.id = (trajectory.id.empty() ? "trajectory" : trajectory.id) + "_c" + indexList(sorted, "+");
+  for (const DeformationTarget& target : targets) correction.positions.push_back(target.positions);
+  result.status = Status::success(correction.message);
+  return result;
+}
 
+Result<JointPath> Planner::Impl::correctionInput(const Scene& scene, const Trajectory& trajectory) const {
+  const std::size_t n = trajectory.waypoints.size();
+  if (n > static_cast<std::size_t>(settings.limits.max_waypoints)) {
+    return Status::error(StatusCode::kRequestTooLarge, "trajectory has " + std::to_string(n) +
+                                                           " waypoints, the cap is " +
+                                                           std::to_string(settings.limits.max_waypoints));
+  }
+  if (n < 3) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "trajectory has " + std::to_string(n) + " waypoints; correcting one needs at least 3");
+  }
+  const Status id_length = checkIdLength("trajectory id", trajectory.id);
+  if (!id_length.ok()) return id_length;
+  if (!trajectory.scene_id.empty() && trajectory.scene_id != scene.id) {
+    return Status::error(StatusCode::kSceneMismatch, "trajectory '" + trajectory.id + "' is for scene '" +
+                                                         trajectory.scene_id + "', not '" + scene.id + "'");
+  }
+  return chainPath(trajectory, "trajectory");
+}
+
+Result<CorrectionResult> Planner::Impl::searchCorrection(CollisionWorld& world, const JointPath& path,
+                                                         std::vector<DeformationTarget> targets, std::size_t first,
+                                                         std::size_t last, double budget) const {
+  std::sort(targets.begin(), targets.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
   const Clock::time_point deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
-  Result<JointPath> h = minimumJerkDeformation(path, sorted, first, last);
-  if (!h.ok()) return fail(h.status());
+  Result<JointPath> h = minimumJerkDeformation(path, targets, first, last);
+  if (!h.ok()) return h.status();
   // The bound on every candidate: the shown path's jerk norm plus what the targets alone require (the pure
   // deformation's); the triangle inequality makes the deformed path meet it.
   const double shown = jerkNorm(path);
   const double needed = jerkNorm(h.value());
-  const double bound = (shown + needed) * (1.0 + 1e-9) + 1e-12;
-  CandidateFilter filter(&world, impl.settings.sampler.resolution, bound, deadline);
-  const std::string span_text = std::to_string(first) + ".." + std::to_string(last);
-  filter.offer(addDeformation(path, h.value()), CorrectionMethod::kDeformed,
-               "deformed waypoints " + span_text + " through waypoint(s) " + indexList(sorted, ", "));
-  for (const auto& [a, b] : narrowerSpans(first, last, sorted.front().index, sorted.back().index)) {
-    if (filter.done()) break;
-    const std::optional<JointPath> narrow = deformed(path, sorted, a, b);
-    if (narrow) {
-      filter.offer(*narrow, CorrectionMethod::kNarrowed,
-                   "fell back: the deformation over " + span_text + " was not valid, deformed " + std::to_string(a) +
-                       ".." + std::to_string(b) + " instead");
+  const double resolution = settings.sampler.resolution;
+  CandidateFilter filter(&world, resolution, (shown + needed) * (1.0 + 1e-9) + 1e-12, deadline);
+  const std::string span = std::to_string(first) + ".." + std::to_string(last);
+  const std::string through = " through waypoint(s) " + indexList(targets, ", ");
+  filter.offer(addDeformation(path, h.value()), CorrectionMethod::kDeformed, "deformed waypoints " + span + through);
+  const std::string why = filter.accepted() ? "" : " (" + filter.problem().message + ")";
+  if (!filter.done()) {
+    const auto holding = deformedWithHolds(world, resolution, path, targets, first, last, deadline);
+    if (holding) {
+      filter.offer(holding->first, CorrectionMethod::kNarrowed,
+                   "fell back: the deformation over " + span + " was not valid" + why + "; deformed it" + through +
+                       " holding waypoint(s) " + holding->second + " at the shown path");
     }
   }
-  std::mt19937 rng(static_cast<std::uint32_t>(sorted.front().index) * 2654435761u + 17u);
+  for (const auto& [a, b] : narrowerSpans(first, last, targets.front().index, targets.back().index)) {
+    if (filter.done()) break;
+    const std::optional<JointPath> narrow = deformed(path, targets, a, b);
+    if (narrow) {
+      filter.offer(*narrow, CorrectionMethod::kNarrowed,
+                   "fell back: the deformation over " + span + " was not valid" + why + "; deformed " +
+                       std::to_string(a) + ".." + std::to_string(b) + " instead");
+    }
+  }
+  std::mt19937 rng(static_cast<std::uint32_t>(targets.front().index) * 2654435761u + 17u);
+  const std::size_t n = path.size();
   for (std::size_t margin : {n / 4, n / 2, n}) {
     if (filter.done()) break;
-    const std::size_t a = sorted.front().index > first + margin ? sorted.front().index - margin : first;
-    const std::size_t b = std::min(last, sorted.back().index + std::max<std::size_t>(margin, 1));
+    const std::size_t a = targets.front().index > first + margin ? targets.front().index - margin : first;
+    const std::size_t b = std::min(last, targets.back().index + std::max<std::size_t>(margin, 1));
     std::optional<JointPath> replanned =
-        replanThroughTargets(world, impl.settings, path, sorted, a, b, shown + needed, deadline, rng);
+        replanThroughTargets(world, settings, path, targets, a, b, shown + needed, deadline, rng);
     if (replanned) {
       filter.offer(*replanned, CorrectionMethod::kReplanned,
-                   "fell back: every deformation was not valid, replanned waypoints " + std::to_string(a) + ".." +
-                       std::to_string(b) + " through the targets and smoothed them");
+                   "fell back: every deformation was not valid" + why + "; replanned waypoints " + std::to_string(a) +
+                       ".." + std::to_string(b) + through + " and smoothed them");
     }
   }
   if (!filter.accepted()) {
+    const std::string what = "no valid correction of waypoint(s) " + indexList(targets, ", ");
     if (filter.expired()) {
-      return fail(Status::error(StatusCode::kDeadlineExceeded,
-                                "no valid correction of waypoint(s) " + indexList(sorted, ", ") + " within " +
-                                    std::to_string(budget) + " s; last problem: " + filter.problem().message));
+      return Status::error(StatusCode::kDeadlineExceeded, what + " within " + std::to_string(budget) +
+                                                              " s; last problem: " + filter.problem().message);
     }
-    return fail(Status::error(
-        filter.problem().code == StatusCode::kOk ? StatusCode::kInCollision : filter.problem().code,
-        "no valid correction of waypoint(s) " + indexList(sorted, ", ") + ": " + filter.problem().message));
+    return Status::error(filter.problem().code == StatusCode::kOk ? StatusCode::kInCollision : filter.problem().code,
+                         what + ": " + filter.problem().message);
   }
-
   const CandidateFilter::Accepted& accepted = *filter.accepted();
-  CorrectionResult& correction = result.correction;
-  correction.trajectory =
-      makeTrajectory(impl.model, prepared.value(), accepted.path, impl.settings.sampler.velocity_scaling);
-  correction.trajectory.generator = trajectory.generator.empty() ? "corrected" : trajectory.generator;
-  correction.trajectory.id = (trajectory.id.empty() ? "trajectory" : trajectory.id) + "_c" + indexList(sorted, "+");
-  for (const DeformationTarget& target : targets) correction.positions.push_back(target.positions);
+  CorrectionResult correction;
+  correction.trajectory.joint_names = model.jointNames();
+  for (const Eigen::VectorXd& q : accepted.path) {
+    Waypoint waypoint;
+    waypoint.positions = q;
+    correction.trajectory.waypoints.push_back(waypoint);
+  }
   correction.method = accepted.method;
   correction.message = accepted.note;
   correction.smoothness_shown = shown;
   correction.smoothness_corrected = accepted.jerk;
   correction.smoothness_required = needed;
-  result.status = Status::success(accepted.note);
-  return result;
+  return correction;
 }
 
 }  // namespace coactive

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "coactive_planner/deformation.h"
 #include "coactive_planner/path_tools.h"
 #include "coactive_planner/planner.h"
 
@@ -29,6 +30,13 @@ struct Planner::Impl {
   /// kInvalidTrajectory when `path` leaves the limits or collides in `world` (the message says where).
   Status checkGiven(CollisionWorld& world, const JointPath& path, const std::string& what) const;
 
+  /// The chain path of a trajectory to correct, after its size, id and scene checks.
+  Result<JointPath> correctionInput(const Scene& scene, const Trajectory& trajectory) const;
+  /// The first valid candidate within the smoothness bound, in the order of correct()'s contract (the trajectory
+  /// holds the joint path only; the caller times and annotates it).
+  Result<CorrectionResult> searchCorrection(CollisionWorld& world, const JointPath& path,
+                                            std::vector<DeformationTarget> targets, std::size_t first, std::size_t last,
+                                            double budget) const;
   /// The chain configuration of one correction target: given joint positions (checked) or IK of a tool pose
   /// seeded with waypoint `target.waypoint` of `path`.
   Result<Eigen::VectorXd> targetConfiguration(CollisionWorld& world, const JointPath& path,

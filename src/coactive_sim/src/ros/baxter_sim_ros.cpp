@@ -262,6 +262,7 @@ void BaxterSimRos::handleRelease() {
   request.span_begin = replacement->span_begin;
   request.span_end = shown.size() - 1;
   Result<CorrectionResult> correction = services_.correctWaypoints(scene_, shown, request);
+  const std::string how = correction.ok() ? correction->message : "";
   Result<Trajectory> corrected =
       correction.ok() ? Result<Trajectory>(std::move(correction->trajectory)) : Result<Trajectory>(correction.status());
   if (!corrected.ok()) {
@@ -283,7 +284,9 @@ void BaxterSimRos::handleRelease() {
   trajectory_pub_.publish(conversions::toMsg(corrected.value()));
   const Result<std::uint64_t> version =
       services_.submitFeedback(profile_, scene_, shown, corrected.value(), FeedbackType::kZeroG);
-  last_status_ = conversions::toMsg(version.status());
+  last_status_ = conversions::toMsg(
+      version.ok() ? Status::success(how + "; learned as weight version " + std::to_string(version.value()))
+                   : version.status());
   if (version.ok()) {
     weight_version_ = version.value();
     ROS_INFO_NAMED(kLogger, "zero-G correction of waypoint %zu learned: weight version %lu; resuming",
