@@ -117,7 +117,19 @@ Decision DemoUser::decide(const Scene& scene, const std::vector<Trajectory>& ran
     targets += correction.targets;
     failures += correction.corrector_failures;
     if (correction.outcome != sim::FeedbackResponse::Outcome::kBetter || correction.waypoint <= 0) break;
-    const std::size_t j = static_cast<std::size_t>(correction.waypoint);
+    // A hand shows one place: of the waypoints the correction moved, the one it moved most.
+    std::size_t j = static_cast<std::size_t>(correction.waypoint);
+    double farthest = -1.0;
+    for (std::size_t k : correction.moved) {
+      if (k >= correction.corrected.size() || k >= ranked.front().size()) continue;
+      const double d =
+          (correction.corrected.waypoints[k].tool.translation() - ranked.front().waypoints[k].tool.translation())
+              .norm();
+      if (d > farthest) {
+        farthest = d;
+        j = k;
+      }
+    }
     if (j >= correction.corrected.size() || j >= ranked.front().size()) break;
     // A person can only show a correction that moves the wrist visibly; a "better" look at an unchanged pose is
     // judgement noise, so they look again.

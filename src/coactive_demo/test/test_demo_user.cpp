@@ -30,7 +30,7 @@ DemoUser makeUser() {
   return user.value();
 }
 
-const sim::WaypointCorrector kUnreachable = [](const Trajectory&, int, const Eigen::Isometry3d&) {
+const sim::WaypointCorrector kUnreachable = [](const Trajectory&, const CorrectionRequest&) {
   return Result<Trajectory>(Status::error(StatusCode::kTargetUnreachable, "test"));
 };
 
@@ -72,7 +72,7 @@ TEST(DemoUser, NeverClicksAHiddenRank) {
 TEST(DemoUser, CorrectsTheTopWhenNoShownPathIsBetter) {
   DemoUser user = makeUser();
   int calls = 0;
-  const sim::WaypointCorrector straighten = [&](const Trajectory& t, int, const Eigen::Isometry3d&) {
+  const sim::WaypointCorrector straighten = [&](const Trajectory& t, const CorrectionRequest&) {
     ++calls;
     Trajectory fixed = carry(t.id + "_fixed", 0.0);
     return Result<Trajectory>(fixed);
@@ -90,7 +90,7 @@ TEST(DemoUser, AnInvisibleCorrectionIsNoCorrection) {
   DemoUser user = makeUser();
   int calls = 0;
   // The planner "corrects" by returning the top itself with a new id: nothing a person could show.
-  const sim::WaypointCorrector same = [&](const Trajectory& t, int, const Eigen::Isometry3d&) {
+  const sim::WaypointCorrector same = [&](const Trajectory& t, const CorrectionRequest&) {
     ++calls;
     Trajectory copy = t;
     copy.id = t.id + "_same";

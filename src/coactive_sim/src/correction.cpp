@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "coactive_sim/expert_geometry.h"
+
 namespace coactive {
 namespace sim {
 namespace {
@@ -32,11 +34,229 @@ Status CorrectionSettings::validate() const {
   if (random_targets < 0) return error("random_targets", "must be >= 0");
   if (!std::isfinite(min_improvement) || min_improvement < 0.0) return error("min_improvement", "must be >= 0");
   if (!std::isfinite(satisfied_score)) return error("satisfied_score", "must be finite");
+  if (max_segment_targets < 1) return error("max_segment_targets", "must be >= 1");
   return Status::success();
 }
 
 CorrectionSimulator::CorrectionSimulator(SimulatedExpert expert, CorrectionSettings settings)
     : expert_(std::move(expert)), settings_(settings) {}
+
+namespace {
+
+/// The closest point of the straight start-goal line of the object's path, minus p.
+Eigen::Vector3d lineOffset(const Trajectory& top, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d first = top.waypoints.front().object.translation();
+  const Eigen::Vector3d d = top.waypoints.back().object.translation() - first;
+  const double len2 = d.squaredNorm();
+  const double u = len2 > 1e-12 ? std::clamp((p - first).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return first + u * d - p;
+}
+
+const SceneObject* nearestHuman(const Scene& scene, const Eigen::Vector3d& p, double* distance) {
+  const SceneObject* nearest = nullptr;
+  *distance = std::numeric_limits<double>::infinity();
+  for (const SceneObject& o : scene.objects) {
+    if (!(o.is_human || has(o.attributes, Attribute::kHuman)) || !isFinite(o.pose)) continue;
+    const double d = (o.pose.translation() - p).head<2>().norm();
+    if (d < *distance) {
+      *distance = d;
+      nearest = &o;
+    }
+  }
+  return nearest;
+}
+
+Eigen::Vector3d capped(const Eigen::Vector3d& v, double cap) {
+  const double n = v.norm();
+  return n > cap && n > 0.0 ? Eigen::Vector3d(v * (cap / n)) : v;
+}
+
+/// The shortest horizontal move that takes the held object's footprint at `object` (grown by kAboveMargin) off
+/// every scene object it must not be above or below (the above_hazard pairs), or zero when there is none.
+Eigen::Vector3d offHazard(const Scene& scene, const Eigen::Isometry3d& object) {
+  const AttributeSet& held = scene.held.attributes;
+  const Aabb box = worldAabb(scene.held.shape, object);
+  Eigen::Vector3d move = Eigen::Vector3d::Zero();
+  for (const SceneObject& o : scene.objects) {
+    if (!isFinite(o.pose)) continue;
+    const AttributeSet& a = o.attributes;
+    const bool pair = (has(held, Attribute::kLiquid) && has(a, Attribute::kElectronic)) ||
+                      (has(held, Attribute::kHeavy) && has(a, Attribute::kFragile)) ||
+                      (has(held, Attribute::kElectronic) && has(a, Attribute::kLiquid)) ||
+                      (has(held, Attribute::kFragile) && has(a, Attribute::kHeavy));
+    const Aabb hazard = worldAabb(o.shape, o.pose);
+    if (!pair || !footprintsOverlap(box, hazard, kAboveMargin)) continue;
+    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    double best_length = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 2; ++axis) {
+      for (double sign : {-1.0, 1.0}) {
+        // Move along +-axis until the grown footprints no longer overlap (1 cm beyond).
+        const double length = sign > 0 ? hazard.max[axis] - box.min[axis] + kAboveMargin + 0.01
+                                       : box.max[axis] - hazard.min[axis] + kAboveMargin + 0.01;
+        if (length < best_length) {
+          best_length = length;
+          best = Eigen::Vector3d::Zero();
+          best[axis] = sign * length;
+        }
+      }
+    }
+    if (best.norm() > move.norm()) move = best;
+  }
+  return move;
+}
+
+/// Penalties a hand can fix by moving the object, in Penalty order.
+bool fixable(Penalty penalty) {
+  return penalty == Penalty::kTilt || penalty == Penalty::kHumanClearance || penalty == Penalty::kAboveHazard ||
+         penalty == Penalty::kLiftHeight || penalty == Penalty::kDetour;
+}
+
+/// The object pose that fixes `penalty` at waypoint j (cost = that penalty's weighted per-waypoint cost there).
+Eigen::Isometry3d fixedPose(const Scene& scene, const Trajectory& top, std::size_t j, Penalty penalty, double cost,
+                            double weight, const UserProfile& profile, double cap) {
+  const Eigen::Isometry3d& object = top.waypoints[j].object;
+  switch (penalty) {
+    case Penalty::kTilt:
+      return uprightPose(object);
+    case Penalty::kHumanClearance: {
+      double distance = 0.0;
+      const SceneObject* human = nearestHuman(scene, object.translation(), &distance);
+      if (!human || distance < 1e-6) return object;
+      Eigen::Vector3d away = object.translation() - human->pose.translation();
+      away.z() = 0.0;
+      const double missing = std::min(1.0, cost / weight) * profile.human_safe_distance + 0.03;
+      return moved(object, capped(away.normalized() * missing, cap));
+    }
+    case Penalty::kAboveHazard:
+      return moved(object, capped(offHazard(scene, object), cap));
+    case Penalty::kLiftHeight: {
+      const double excess = std::min(1.0, cost / weight) * kLiftSaturation + 0.01;
+      return moved(object, Eigen::Vector3d(0.0, 0.0, -std::min(cap, excess)));
+    }
+    case Penalty::kDetour:
+      return moved(object, capped(lineOffset(top, object.translation()), cap));
+    default:
+      return object;
+  }
+}
+
+}  // namespace
+
+const char* correctionStyleName(CorrectionStyle style) {
+  return style == CorrectionStyle::kSegment ? "segment" : "worst_waypoint";
+}
+
+CorrectionSimulator::Attempts CorrectionSimulator::attempts(const Scene& scene, const Trajectory& top,
+                                                            const PenaltyBreakdown& breakdown,
+                                                            std::mt19937& rng) const {
+  const UserJudgement judgement(settings_.judgement_noise);
+  const int n = static_cast<int>(top.size());
+  Attempts out;
+  // The worst waypoint (both styles report it).
+  double worst_cost = 0.0;
+  for (int j = 1; j + 1 < n; ++j) {
+    const double cost = breakdown.waypoint_cost[j] > 0.0 ? judgement.perceive(breakdown.waypoint_cost[j], rng) : 0.0;
+    if (cost > worst_cost) {
+      worst_cost = cost;
+      out.waypoint = j;
+    }
+  }
+  if (out.waypoint < 0) {
+    double farthest = -1.0;
+    for (int j = 1; j + 1 < n; ++j) {
+      const double d = lineOffset(top, top.waypoints[j].object.translation()).norm();
+      if (d > farthest) {
+        farthest = d;
+        out.waypoint = j;
+      }
+    }
+  }
+  const Waypoint& wp = top.waypoints[out.waypoint];
+  const Eigen::Isometry3d grasp_inverse = (wp.tool.inverse() * wp.object).inverse();
+  auto request = [&](const std::vector<std::pair<std::size_t, Eigen::Isometry3d>>& objects) {
+    CorrectionRequest r;
+    for (const auto& [j, object] : objects) r.targets.push_back(WaypointTarget::toolPose(j, object * grasp_inverse));
+    return r;
+  };
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double step = settings_.max_translation;
+  auto randomOffset = [&](double radius) {
+    Eigen::Vector3d direction(gauss(rng), gauss(rng), gauss(rng));
+    if (direction.norm() < 1e-9) direction = Eigen::Vector3d::UnitZ();
+    const double length = radius * std::cbrt(unit(rng));
+    return Eigen::Vector3d(direction.normalized() * length);
+  };
+
+  if (settings_.style == CorrectionStyle::kSegment) {
+    // The penalty the user perceives as costing most, among those a hand can fix.
+    double most = 0.0;
+    for (int i = 0; i < kNumPenalties; ++i) {
+      const double cost = breakdown.weight[i] * breakdown.penalty[i];
+      if (!fixable(static_cast<Penalty>(i)) || cost <= 0.0) continue;
+      const double perceived = judgement.perceive(cost, rng);
+      if (perceived > most) {
+        most = perceived;
+        out.penalty = i;
+      }
+    }
+  }
+  if (out.penalty >= 0) {
+    const std::array<std::vector<double>, kNumPenalties> costs = expert_.waypointCosts(scene, top);
+    const std::vector<double>& cost = costs[out.penalty];
+    std::vector<std::size_t> stretch;
+    for (int j = 1; j + 1 < n; ++j) {
+      if (!cost.empty() && cost[j] > 0.0) stretch.push_back(static_cast<std::size_t>(j));
+    }
+    const std::size_t k =
+        std::min<std::size_t>(stretch.size(), static_cast<std::size_t>(settings_.max_segment_targets));
+    std::vector<std::pair<std::size_t, Eigen::Isometry3d>> fixes;
+    for (std::size_t t = 0; t < k; ++t) {
+      const std::size_t j = stretch[(2 * t + 1) * stretch.size() / (2 * k)];
+      fixes.emplace_back(j, fixedPose(scene, top, j, static_cast<Penalty>(out.penalty), cost[j],
+                                      breakdown.weight[out.penalty], expert_.profile(), 2.0 * step));
+    }
+    if (!fixes.empty()) {
+      out.requests.push_back(request(fixes));
+      for (double scale : {0.6, 1.4}) {
+        std::vector<std::pair<std::size_t, Eigen::Isometry3d>> scaled = fixes;
+        for (auto& [j, object] : scaled) {
+          const Eigen::Isometry3d& old = top.waypoints[j].object;
+          object.translation() = old.translation() + scale * (object.translation() - old.translation());
+        }
+        out.requests.push_back(request(scaled));
+      }
+      for (int r = 0; r < settings_.random_targets; ++r) {
+        std::vector<std::pair<std::size_t, Eigen::Isometry3d>> jittered = fixes;
+        for (auto& [j, object] : jittered) object = moved(object, randomOffset(0.3 * step));
+        out.requests.push_back(request(jittered));
+      }
+      return out;
+    }
+    out.penalty = -1;
+  }
+
+  // One target at the worst waypoint (the first protocol, and the fallback of the segment style).
+  const std::size_t w = static_cast<std::size_t>(out.waypoint);
+  std::vector<Eigen::Isometry3d> objects = {uprightPose(wp.object), moved(wp.object, Eigen::Vector3d(0.0, 0.0, step)),
+                                            moved(wp.object, Eigen::Vector3d(0.0, 0.0, -step))};
+  const Eigen::Vector3d to_line = lineOffset(top, wp.object.translation());
+  if (to_line.norm() > 1e-6) objects.push_back(moved(wp.object, to_line.normalized() * std::min(step, to_line.norm())));
+  double human_distance = 0.0;
+  const SceneObject* human = nearestHuman(scene, wp.object.translation(), &human_distance);
+  if (human != nullptr && human_distance > 1e-6) {
+    Eigen::Vector3d away = wp.object.translation() - human->pose.translation();
+    away.z() = 0.0;
+    objects.push_back(moved(wp.object, away.normalized() * step));
+  }
+  for (int k = 0; k < settings_.random_targets; ++k) {
+    Eigen::Isometry3d target = moved(wp.object, randomOffset(step));
+    if (unit(rng) < 0.5) target = uprightPose(target);
+    objects.push_back(target);
+  }
+  for (const Eigen::Isometry3d& object : objects) out.requests.push_back(request({{w, object}}));
+  return out;
+}
 
 CorrectionResponse CorrectionSimulator::respond(const Scene& scene, const Trajectory& top,
                                                 const WaypointCorrector& corrector, std::mt19937& rng) const {
@@ -48,80 +268,14 @@ CorrectionResponse CorrectionSimulator::respond(const Scene& scene, const Trajec
     response.outcome = FeedbackResponse::Outcome::kSatisfied;
     return response;
   }
-  const int n = static_cast<int>(top.size());
-  if (n < 3) return response;
-
-  const Eigen::Vector3d first = top.waypoints.front().object.translation();
-  const Eigen::Vector3d last = top.waypoints.back().object.translation();
-  auto lineOffset = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
-    const Eigen::Vector3d d = last - first;
-    const double len2 = d.squaredNorm();
-    const double u = len2 > 1e-12 ? std::clamp((p - first).dot(d) / len2, 0.0, 1.0) : 0.0;
-    return first + u * d - p;
-  };
-
-  int worst = -1;
-  double worst_cost = 0.0;
-  for (int j = 1; j + 1 < n; ++j) {
-    const double cost = breakdown.waypoint_cost[j] > 0.0 ? judgement.perceive(breakdown.waypoint_cost[j], rng) : 0.0;
-    if (cost > worst_cost) {
-      worst_cost = cost;
-      worst = j;
-    }
-  }
-  if (worst < 0) {
-    double farthest = -1.0;
-    for (int j = 1; j + 1 < n; ++j) {
-      const double d = lineOffset(top.waypoints[j].object.translation()).norm();
-      if (d > farthest) {
-        farthest = d;
-        worst = j;
-      }
-    }
-  }
-  response.waypoint = worst;
-
-  const Waypoint& wp = top.waypoints[worst];
-  const Eigen::Isometry3d grasp_inverse = (wp.tool.inverse() * wp.object).inverse();
-  const double step = settings_.max_translation;
-  std::vector<Eigen::Isometry3d> objects;
-  objects.push_back(uprightPose(wp.object));
-  objects.push_back(moved(wp.object, Eigen::Vector3d(0.0, 0.0, step)));
-  objects.push_back(moved(wp.object, Eigen::Vector3d(0.0, 0.0, -step)));
-  const Eigen::Vector3d to_line = lineOffset(wp.object.translation());
-  if (to_line.norm() > 1e-6) {
-    objects.push_back(moved(wp.object, to_line.normalized() * std::min(step, to_line.norm())));
-  }
-  const SceneObject* nearest_human = nullptr;
-  double human_distance = std::numeric_limits<double>::infinity();
-  for (const SceneObject& o : scene.objects) {
-    if (!(o.is_human || has(o.attributes, Attribute::kHuman)) || !isFinite(o.pose)) continue;
-    const double d = (o.pose.translation() - wp.object.translation()).head<2>().norm();
-    if (d < human_distance) {
-      human_distance = d;
-      nearest_human = &o;
-    }
-  }
-  if (nearest_human != nullptr && human_distance > 1e-6) {
-    Eigen::Vector3d away = wp.object.translation() - nearest_human->pose.translation();
-    away.z() = 0.0;
-    objects.push_back(moved(wp.object, away.normalized() * step));
-  }
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int k = 0; k < settings_.random_targets; ++k) {
-    Eigen::Vector3d direction(gauss(rng), gauss(rng), gauss(rng));
-    if (direction.norm() < 1e-9) direction = Eigen::Vector3d::UnitZ();
-    const double radius = step * std::cbrt(unit(rng));
-    Eigen::Isometry3d target = moved(wp.object, direction.normalized() * radius);
-    if (unit(rng) < 0.5) target = uprightPose(target);
-    objects.push_back(target);
-  }
-
+  if (top.size() < 3) return response;
+  const Attempts tries = attempts(scene, top, breakdown, rng);
+  response.waypoint = tries.waypoint;
+  response.penalty = tries.penalty;
   double best_score = top_score + settings_.min_improvement;
-  for (const Eigen::Isometry3d& object : objects) {
+  for (const CorrectionRequest& request : tries.requests) {
     ++response.targets;
-    Result<Trajectory> corrected = corrector(top, worst, object * grasp_inverse);
+    Result<Trajectory> corrected = corrector(top, request);
     if (!corrected.ok()) {
       ++response.corrector_failures;
       continue;
@@ -131,6 +285,8 @@ CorrectionResponse CorrectionSimulator::respond(const Scene& scene, const Trajec
       best_score = s;
       response.outcome = FeedbackResponse::Outcome::kBetter;
       response.corrected = std::move(corrected).value();
+      response.moved.clear();
+      for (const WaypointTarget& t : request.targets) response.moved.push_back(t.waypoint);
     }
   }
   return response;

@@ -376,6 +376,21 @@ PenaltyBreakdown SimulatedExpert::evaluate(const Scene& scene, const Trajectory&
   return out;
 }
 
+std::array<std::vector<double>, kNumPenalties> SimulatedExpert::waypointCosts(const Scene& scene,
+                                                                              const Trajectory& trajectory) const {
+  std::array<std::vector<double>, kNumPenalties> costs;
+  if (!judgeable(scene, trajectory)) return costs;
+  const std::array<double, kNumPenalties> g = gates(scene);
+  const TermInput in = termInput(scene, trajectory, profile_, limits_);
+  for (int i = 0; i < kNumPenalties; ++i) {
+    const double w = profile_.weights[i] * g[i];
+    if (w <= 0.0) continue;
+    costs[i].assign(trajectory.size(), 0.0);
+    kTerms[i](in, w, &costs[i]);
+  }
+  return costs;
+}
+
 int likertLabel(double score) {
   int label = 1;
   for (double t : kLikertThresholds) {

@@ -11,11 +11,8 @@ namespace sim {
 WaypointCorrector plannerCorrector(const Planner& planner, const Scene& scene) {
   const Planner* p = &planner;
   const Scene* s = &scene;
-  return [p, s](const Trajectory& trajectory, int index, const Eigen::Isometry3d& tool) -> Result<Trajectory> {
-    WaypointTarget target;
-    target.mode = WaypointTarget::Mode::kToolPose;
-    target.tool_pose = tool;
-    CorrectResult result = p->correct(*s, trajectory, index, target);
+  return [p, s](const Trajectory& trajectory, const CorrectionRequest& request) -> Result<Trajectory> {
+    CorrectResult result = p->correct(*s, trajectory, request);
     if (!result.status.ok()) return result.status;
     return std::move(result.correction.trajectory);
   };

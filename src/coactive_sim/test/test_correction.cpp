@@ -53,13 +53,26 @@ Trajectory carry(int tilted) {
   return t;
 }
 
-/// A stand-in planner: puts the tool where asked and carries the object along (no blending, no collisions).
-Result<Trajectory> moveWaypoint(const Trajectory& t, int index, const Eigen::Isometry3d& tool) {
+/// A stand-in planner: puts the tool where asked and carries the object along (no deformation, no collisions).
+Result<Trajectory> moveWaypoint(const Trajectory& t, const CorrectionRequest& request) {
   Trajectory out = t;
   out.id = t.id + "_corrected";
-  out.waypoints[index].tool = tool;
-  out.waypoints[index].object = tool * kGrasp;
+  for (const WaypointTarget& target : request.targets) {
+    out.waypoints[target.waypoint].tool = target.tool_pose;
+    out.waypoints[target.waypoint].object = target.tool_pose * kGrasp;
+  }
   return out;
+}
+
+/// A straight carry whose waypoints `from`..`to` are turned 80 degrees over.
+Trajectory tiltedStretch(int from, int to) {
+  Trajectory t = carry(-1);
+  for (int j = from; j <= to; ++j) {
+    Waypoint& w = t.waypoints[j];
+    w.object.linear() = Eigen::AngleAxisd(80.0 * kPi / 180.0, Eigen::Vector3d::UnitX()).matrix();
+    w.tool = w.object * kGrasp.inverse();
+  }
+  return t;
 }
 
 SimulatedExpert careful() { return SimulatedExpert(userProfileByName("careful").value()); }
@@ -81,12 +94,83 @@ TEST(Correction, FixesTheTiltedWaypoint) {
   EXPECT_LT(std::acos(r.corrected.waypoints[7].object.linear()(2, 2)), 10.0 * kPi / 180.0);
 }
 
+TEST(Correction, SegmentStyleFixesTheWholeTiltedStretchAtOnce) {
+  CorrectionSettings settings;
+  settings.judgement_noise = 0.0;
+  const Scene scene = cupScene();
+  const Trajectory top = tiltedStretch(5, 10);
+  std::mt19937 rng(4);
+  const CorrectionResponse r = CorrectionSimulator(careful(), settings).respond(scene, top, moveWaypoint, rng);
+  ASSERT_EQ(r.outcome, FeedbackResponse::Outcome::kBetter);
+  EXPECT_EQ(r.penalty, static_cast<int>(Penalty::kTilt));
+  EXPECT_EQ(r.moved.size(), 6u) << "the whole stretch together";
+  for (std::size_t j : r.moved) {
+    EXPECT_GE(j, 5u);
+    EXPECT_LE(j, 10u);
+    EXPECT_LT(std::acos(r.corrected.waypoints[j].object.linear()(2, 2)), 1e-6) << "waypoint " << j << " upright";
+  }
+  // The first protocol moves one waypoint per attempt.
+  settings.style = CorrectionStyle::kWorstWaypoint;
+  std::mt19937 rng2(4);
+  const CorrectionResponse one = CorrectionSimulator(careful(), settings).respond(scene, top, moveWaypoint, rng2);
+  EXPECT_EQ(one.penalty, -1);
+  EXPECT_LE(one.moved.size(), 1u);
+  EXPECT_STREQ(correctionStyleName(CorrectionStyle::kSegment), "segment");
+}
+
+TEST(Correction, SegmentStyleMovesAwayFromTheHumanAndOffTheHazard) {
+  CorrectionSettings settings;
+  settings.judgement_noise = 0.0;
+  const Trajectory top = carry(-1);  // along y at x = 0.6, z = 0.1
+  // A knife passing 10 cm from a cashier standing beside the path's middle.
+  Scene knife = cupScene();
+  knife.held.attributes = attrs({Attribute::kSharp});
+  SceneObject cashier;
+  cashier.id = "cashier";
+  cashier.shape = Shape::cylinder(0.2, 1.7);
+  cashier.pose.translation() = Eigen::Vector3d(0.9, 0.0, 0.85);
+  cashier.attributes = attrs({Attribute::kHuman});
+  cashier.is_human = true;
+  knife.objects.push_back(cashier);
+  std::mt19937 rng(4);
+  CorrectionSimulator::Attempts tries =
+      CorrectionSimulator(careful(), settings).attempts(knife, top, careful().evaluate(knife, top), rng);
+  ASSERT_EQ(tries.penalty, static_cast<int>(Penalty::kHumanClearance));
+  ASSERT_FALSE(tries.requests.empty());
+  for (const WaypointTarget& t : tries.requests.front().targets) {
+    const Eigen::Vector3d move = (t.tool_pose * kGrasp).translation() - top.waypoints[t.waypoint].object.translation();
+    EXPECT_LT(move.x(), -0.05) << "away from the cashier (at larger x), waypoint " << t.waypoint;
+    EXPECT_NEAR(move.z(), 0.0, 1e-9);
+  }
+  // A cup of water carried over a laptop: moved sideways until it is off the laptop's footprint.
+  Scene cup = cupScene();
+  SceneObject laptop;
+  laptop.id = "laptop";
+  laptop.shape = Shape::box(0.3, 0.3, 0.02);
+  laptop.pose.translation() = Eigen::Vector3d(0.6, 0.0, 0.01);
+  laptop.attributes = attrs({Attribute::kElectronic});
+  cup.objects.push_back(laptop);
+  std::mt19937 rng2(4);
+  tries = CorrectionSimulator(careful(), settings).attempts(cup, top, careful().evaluate(cup, top), rng2);
+  ASSERT_EQ(tries.penalty, static_cast<int>(Penalty::kAboveHazard));
+  const CorrectionRequest& fix = tries.requests.front();
+  ASSERT_GT(fix.targets.size(), 1u);
+  const Trajectory fixed = moveWaypoint(top, fix).value();
+  const std::array<std::vector<double>, kNumPenalties> before = careful().waypointCosts(cup, top);
+  const std::array<std::vector<double>, kNumPenalties> after = careful().waypointCosts(cup, fixed);
+  const int above = static_cast<int>(Penalty::kAboveHazard);
+  for (const WaypointTarget& t : fix.targets) {
+    EXPECT_GT(before[above][t.waypoint], 0.0);
+    EXPECT_EQ(after[above][t.waypoint], 0.0) << "waypoint " << t.waypoint << " still over the laptop";
+  }
+}
+
 TEST(Correction, NothingWhenThePlannerCannotRealiseAnyTarget) {
   CorrectionSettings settings;
   settings.judgement_noise = 0.0;
   const CorrectionSimulator sim(careful(), settings);
   std::mt19937 rng(4);
-  const WaypointCorrector refuse = [](const Trajectory&, int, const Eigen::Isometry3d&) -> Result<Trajectory> {
+  const WaypointCorrector refuse = [](const Trajectory&, const CorrectionRequest&) -> Result<Trajectory> {
     return Status::error(StatusCode::kTargetUnreachable, "no IK");
   };
   const CorrectionResponse r = sim.respond(cupScene(), carry(7), refuse, rng);

@@ -233,7 +233,8 @@ Status DemoUserRos::correctZeroG(const Decision& decision) {
   const auto before = display();
   const std::size_t j = decision.waypoint;
   const Eigen::Isometry3d target = decision.corrected.waypoints[j].tool;
-  // Play the top on the robot and take the wrist as it passes waypoint j.
+  // Play the top on the robot and take the wrist as it approaches waypoint j (the simulated Baxter corrects the
+  // waypoint ahead of the arm).
   bool grasped = false;
   for (int attempt = 0; attempt < 2 && !grasped; ++attempt) {
     const auto d = display();
@@ -246,7 +247,7 @@ Status DemoUserRos::correctZeroG(const Decision& decision) {
         [&] {
           const auto r = robot();
           return r && r->execution_id == id &&
-                 (r->next_waypoint > j || r->state == State::FINISHED || r->state == State::ABORTED);
+                 (r->next_waypoint >= j || r->state == State::FINISHED || r->state == State::ABORTED);
         },
         settings_.step_timeout);
     const auto r = robot();
@@ -360,9 +361,7 @@ Status DemoUserRos::run() {
     TaskSummary& task = tasks.back();
     task.last = user_.judge(scene.value(), ranked);
     const int feedbacks = static_cast<int>(d->feedback_count);
-    const sim::WaypointCorrector corrector = [&](const Trajectory& t, int index, const Eigen::Isometry3d& pose) {
-      CorrectionRequest request;
-      request.targets = {WaypointTarget::toolPose(static_cast<std::size_t>(index), pose)};
+    const sim::WaypointCorrector corrector = [&](const Trajectory& t, const CorrectionRequest& request) {
       Result<CorrectionResult> corrected = services_.correctWaypoints(scene.value(), t, request);
       return corrected.ok() ? Result<Trajectory>(std::move(corrected->trajectory))
                             : Result<Trajectory>(corrected.status());

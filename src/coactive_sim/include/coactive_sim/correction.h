@@ -1,26 +1,36 @@
 #pragma once
-// Simulated zero-G (Baxter) / interactive (PR2) feedback: the user takes the worst waypoint of the top trajectory
-// and moves the tool to a better nearby pose; the planner turns that into a valid trajectory (IK + its waypoint
-// correction). The user judges the results with their own noisy s* and keeps the best one if it beats the top.
+// Simulated zero-G (Baxter) / interactive (PR2) feedback: the user fixes what they dislike about the top trajectory
+// and the planner turns that into a valid trajectory (its smooth deformation through the moved waypoints). The user
+// judges the results with their own noisy s* and keeps the best one if it beats the top.
 //
-// One round:
-// 1. Perceived local badness of interior waypoint j: PenaltyBreakdown::waypoint_cost[j] + eps_j (eps as in
-//    feedback.h, judgement_noise); the worst is the argmax. When every cost is zero the user picks the waypoint
-//    farthest from the straight line between the first and last object positions.
-// 2. Target tool poses for that waypoint (tool = object * grasp^-1, grasp = tool_j^-1 * object_j as annotated):
-//    the object turned upright in place; moved max_translation up, down, towards the straight start-goal line
-//    (at most the distance to it) and horizontally away from the nearest human (when there is one), keeping its
-//    orientation; and random_targets random moves within max_translation, each upright with probability 1/2.
-// 3. Each target goes through the WaypointCorrector (the planner); failures are skipped. Every corrected trajectory
-//    is perceived once (s* + eps); the best one is the feedback if it beats the perceived top by min_improvement.
+// Two styles (CorrectionSettings::style):
+// - kSegment (default; how people correct): the user perceives which of their penalties costs the top most
+//   (weight * penalty + eps, among the penalties a hand can fix: tilt, human clearance, above a hazard, lift
+//   height, detour), finds the stretch of the motion where it happens (the waypoints where that penalty's
+//   per-waypoint cost is positive, SimulatedExpert::waypointCosts) and moves up to max_segment_targets waypoints of
+//   that stretch together, each by what fixes it there: the object turned upright; moved horizontally away from the
+//   nearest human by the missing clearance; moved horizontally out of the hazard's footprint; lowered onto the
+//   surface below by the excess height; moved towards the straight start-goal line. Each displacement is capped at
+//   max_translation. Variants: that correction scaled by 0.6 and 1.4, and random_targets ones with random offsets
+//   added. One CorrectionRequest per variant (all its waypoints at once). When no fixable penalty is perceived, the
+//   worst-waypoint style below is used.
+// - kWorstWaypoint (the first protocol, kept reproducible): the worst interior waypoint by perceived
+//   PenaltyBreakdown::waypoint_cost (or, when every cost is zero, the one farthest from the straight start-goal
+//   line) gets one target per variant: the object turned upright in place; moved max_translation up, down, towards
+//   the straight start-goal line and horizontally away from the nearest human; and random_targets random moves
+//   within max_translation, each upright with probability 1/2.
+// Every variant goes through the WaypointCorrector (the planner); failures are skipped. Every corrected trajectory
+// is perceived once (s* + eps); the best one is the feedback if it beats the perceived top by min_improvement.
 //
 // Thread safety: respond() is const; the corrector is called from the calling thread only.
 
 #include <Eigen/Geometry>
 #include <functional>
 #include <random>
+#include <vector>
 
 #include "coactive_core/scene.h"
+#include "coactive_core/services.h"
 #include "coactive_core/status.h"
 #include "coactive_core/trajectory.h"
 #include "coactive_sim/expert.h"
@@ -29,12 +39,18 @@
 namespace coactive {
 namespace sim {
 
-/// Moves waypoint `index` of `trajectory` so that the tool reaches `tool_pose` (scene frame) and returns the
-/// corrected, validated, annotated trajectory with the same waypoint count, or the reason it could not.
+/// Deforms `trajectory` through the request's targets (tool poses, scene frame) and returns the corrected,
+/// validated, annotated trajectory with the same waypoint count, or the reason it could not.
 using WaypointCorrector =
-    std::function<Result<Trajectory>(const Trajectory& trajectory, int index, const Eigen::Isometry3d& tool_pose)>;
+    std::function<Result<Trajectory>(const Trajectory& trajectory, const CorrectionRequest& request)>;
+
+enum class CorrectionStyle { kSegment, kWorstWaypoint };
+/// "segment" or "worst_waypoint".
+const char* correctionStyleName(CorrectionStyle style);
 
 struct CorrectionSettings {
+  CorrectionStyle style = CorrectionStyle::kSegment;
+  int max_segment_targets = 8;    ///< kSegment: waypoints of the stretch moved together (evenly spread), >= 1
   double judgement_noise = 0.05;  ///< as FeedbackSettings::judgement_noise, >= 0
   double max_translation = 0.15;  ///< m the user moves the tool at most, > 0
   int random_targets = 3;         ///< random targets besides the directed ones, >= 0
@@ -48,10 +64,12 @@ struct CorrectionSettings {
 
 struct CorrectionResponse {
   FeedbackResponse::Outcome outcome = FeedbackResponse::Outcome::kNoBetter;
-  Trajectory corrected;        ///< the feedback trajectory (kBetter only)
-  int waypoint = -1;           ///< the waypoint the user moved
-  int targets = 0;             ///< tool poses sent to the corrector
-  int corrector_failures = 0;  ///< of those, how many the planner could not realise
+  Trajectory corrected;            ///< the feedback trajectory (kBetter only)
+  int waypoint = -1;               ///< the (worst) waypoint the user moved
+  std::vector<std::size_t> moved;  ///< every waypoint the kept correction moved
+  int penalty = -1;                ///< kSegment: the Penalty the user fixed; -1 for the worst-waypoint style
+  int targets = 0;                 ///< tool poses sent to the corrector
+  int corrector_failures = 0;      ///< of those, how many the planner could not realise
 };
 
 class CorrectionSimulator {
@@ -61,6 +79,16 @@ class CorrectionSimulator {
 
   CorrectionResponse respond(const Scene& scene, const Trajectory& top, const WaypointCorrector& corrector,
                              std::mt19937& rng) const;
+
+  /// The variants a user would try (each a request of tool-pose targets), with the worst waypoint and the penalty
+  /// fixed; public for the tests.
+  struct Attempts {
+    std::vector<CorrectionRequest> requests;
+    int waypoint = -1;
+    int penalty = -1;
+  };
+  Attempts attempts(const Scene& scene, const Trajectory& top, const PenaltyBreakdown& breakdown,
+                    std::mt19937& rng) const;
 
   const SimulatedExpert& expert() const { return expert_; }
   const CorrectionSettings& settings() const { return settings_; }

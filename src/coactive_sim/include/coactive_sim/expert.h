@@ -173,6 +173,10 @@ class SimulatedExpert {
   explicit SimulatedExpert(UserProfile profile, JointLimitTable limits = {});
 
   PenaltyBreakdown evaluate(const Scene& scene, const Trajectory& trajectory) const;
+  /// Where each penalty happens: per penalty (indexed by Penalty) its weighted per-waypoint form, the terms that sum
+  /// to PenaltyBreakdown::waypoint_cost. Empty vectors for penalties with no weight or an unjudgeable trajectory.
+  /// (What a person sees: which stretch of the motion they dislike, and why.) evaluate() is unaffected.
+  std::array<std::vector<double>, kNumPenalties> waypointCosts(const Scene& scene, const Trajectory& trajectory) const;
   double score(const Scene& scene, const Trajectory& trajectory) const { return evaluate(scene, trajectory).score; }
   /// The attribute and activity gates g_i for this scene (weights before the profile).
   static std::array<double, kNumPenalties> gates(const Scene& scene);

@@ -17,7 +17,7 @@
 namespace coactive {
 namespace sim {
 
-/// A corrector that asks `planner` to move waypoint `index` to a tool pose (Planner::correct, mode kToolPose) in
+/// A corrector that asks `planner` to deform the trajectory through the request's targets (Planner::correct) in
 /// `scene`. Both must outlive the corrector.
 WaypointCorrector plannerCorrector(const Planner& planner, const Scene& scene);
 
