@@ -26,6 +26,12 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${name} coactive_tests_support GTest::gtest)
   endforeach()
 
+  # learner_node on damaged stores (started, killed and restarted by the test itself) and coactive_store_tool.
+  add_rostest_gtest(test_learner_store_damage test/learner_store_damage.test test/learner_store_damage.cpp)
+  target_link_libraries(test_learner_store_damage coactive_tests_support GTest::gtest)
+  target_compile_definitions(test_learner_store_damage
+    PRIVATE COACTIVE_LEARNER_BIN_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_LIB_DESTINATION}/coactive_learner")
+
   # planner_node and learner_node together: sample -> rank -> feedback -> rank.
   add_rostest_gtest(test_planner_learner_loop test/planner_learner_loop.test test/planner_learner_loop.cpp)
   target_link_libraries(test_planner_learner_loop coactive_tests_support GTest::gtest)

@@ -66,9 +66,20 @@ endif()
 
 # ---------------------------------------------------------------------------------------------------------------
 # Weight store (ROS-free core): versioned weights per profile, journal, snapshots, recovery (weight_store.h).
-add_library(coactive_weight_store src/store_format.cpp src/store_io.cpp src/weight_store.cpp)
+add_library(coactive_weight_store
+  src/store_format.cpp
+  src/store_io.cpp
+  src/store_state.cpp
+  src/store_recovery.cpp
+  src/weight_store.cpp
+  src/store_tool.cpp
+)
 target_include_directories(coactive_weight_store PUBLIC include)
 target_link_libraries(coactive_weight_store PUBLIC coactive_core)
+# coactive_store_tool check|repair DIR: the operator's way out of a damaged store (store_tool.h).
+add_executable(coactive_store_tool src/nodes/store_tool_main.cpp)
+target_link_libraries(coactive_store_tool coactive_weight_store coactive_learner)
+install(TARGETS coactive_store_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_weight_store test/test_weight_store.cpp)
   target_link_libraries(test_weight_store coactive_weight_store GTest::gtest_main)

@@ -1,8 +1,8 @@
-// One durable feedback (SPEC 7, target <= 5 ms): WeightStore::applyFeedback (journal append + fdatasync, a
-// snapshot every 100 records) beside a straightforward reference that rewrites a JSON file of every weight
-// version atomically (write .tmp, fsync, rename, fsync directory) on each feedback, and beside the floor: a
-// bare pwrite + fdatasync of the same size. All with w_O/w_E of 196/75 and a 16 KiB payload (about the
-// serialized scene, shown and better trajectories), at a history of 10 and of 200 versions.
+// One durable feedback (SPEC 7, target <= 5 ms): WeightStore::applyFeedback (journal append, watermark update in
+// the journal header, one fdatasync; a rotation and snapshot every 100 records) beside a straightforward reference
+// that rewrites a JSON file of every weight version atomically (write .tmp, fsync, rename, fsync directory) on each
+// feedback, and beside the floor: a bare pwrite + fdatasync of the same size. All with w_O/w_E of 196/75 and a 16 KiB
+// payload (about the serialized scene, shown and better trajectories), at a history of 10 and of 200 versions.
 //
 // Files go to a fresh directory under $COACTIVE_BENCH_DIR, else /tmp; the context lines say which
 // directory, its file system, and whether it is the file system of the working directory (fsync costs

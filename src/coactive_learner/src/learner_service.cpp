@@ -205,7 +205,8 @@ Result<RankResult> LearnerService::rank(const std::string& profile, const Scene&
 
 Result<WeightStore::VersionPtr> LearnerService::feedback(const std::string& profile, const Scene& scene,
                                                          const Trajectory& shown, const Trajectory& better,
-                                                         std::uint8_t type, const std::string& payload) {
+                                                         std::uint8_t type, const std::string& payload,
+                                                         const std::string& request_id) {
   const std::optional<FeedbackType> kind = feedbackTypeFromCode(type);
   if (!kind) {
     return Status::error(StatusCode::kInvalidFeedbackType,
@@ -241,7 +242,7 @@ Result<WeightStore::VersionPtr> LearnerService::feedback(const std::string& prof
   const Eigen::VectorXd delta = TppRanker().step(preference);
   const std::vector<double> delta_object(delta.data(), delta.data() + kObjectObjectDim);
   const std::vector<double> delta_environment(delta.data() + kObjectObjectDim, delta.data() + kFeatureDim);
-  return store_->applyFeedback(profile, change, delta_object, delta_environment, payload);
+  return store_->applyFeedback(profile, change, delta_object, delta_environment, payload, request_id);
 }
 
 Result<WeightStore::VersionPtr> LearnerService::weights(const std::string& profile, std::uint64_t version,

@@ -38,6 +38,48 @@ Status readFile(const std::string& path, std::string* out) {
   return Status::success();
 }
 
+Status readFilePrefix(const std::string& path, std::size_t max_bytes, std::string* out) {
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return ioError("cannot open", path, errno);
+  out->assign(max_bytes, '\0');
+  std::size_t got = 0;
+  while (got < max_bytes) {
+    ssize_t n = ::pread(fd, &(*out)[got], max_bytes - got, static_cast<off_t>(got));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      int err = errno;
+      ::close(fd);
+      return ioError("cannot read", path, err);
+    }
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  out->resize(got);
+  return Status::success();
+}
+
+std::uint64_t fileSize(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 ? static_cast<std::uint64_t>(st.st_size) : 0;
+}
+
+Status truncateFile(const std::string& path, std::uint64_t size, const FaultHook& hook) {
+  int err = injected(hook, StoreIo::kJournalTruncate);
+  if (err == 0) {
+    int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0 || ::ftruncate(fd, static_cast<off_t>(size)) != 0 || ::fsync(fd) != 0) err = errno;
+    if (fd >= 0) ::close(fd);
+  }
+  return err == 0 ? Status::success() : ioError("cannot truncate", path, err);
+}
+
+Status removeFile(const std::string& path, const FaultHook& hook) {
+  int err = injected(hook, StoreIo::kRemove);
+  if (err == 0 && ::unlink(path.c_str()) != 0) err = errno;
+  return err == 0 ? Status::success() : ioError("cannot remove", path, err);
+}
+
 int pwriteAll(int fd, const char* data, std::size_t size, std::uint64_t offset) {
   while (size > 0) {
     ssize_t n = ::pwrite(fd, data, size, static_cast<off_t>(offset));

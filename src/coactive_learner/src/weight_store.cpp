@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "coactive_learner/store_io.h"
+#include "store_recovery.h"
 
 namespace coactive {
 namespace {
@@ -24,10 +25,6 @@ using store::io::ioError;
 constexpr char kLockFile[] = "LOCK";
 constexpr char kArchiveDir[] = "archive";
 constexpr std::size_t kMaxPayloadLimit = 1u << 30;
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 Status checkVector(const std::string& name, const std::vector<double>& values, std::size_t expected) {
   if (values.size() != expected) {
@@ -42,14 +39,58 @@ Status checkVector(const std::string& name, const std::vector<double>& values, s
   return Status::success();
 }
 
-std::shared_ptr<WeightVersion> zeros(std::size_t dim_object, std::size_t dim_environment) {
-  auto v = std::make_shared<WeightVersion>();
-  v->object.assign(dim_object, 0.0);
-  v->environment.assign(dim_environment, 0.0);
-  return v;
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+Status validateSettings(const std::string& directory, const WeightStoreSettings& settings) {
+  auto invalid = [](const std::string& m) { return Status::error(StatusCode::kInvalidArgument, m); };
+  if (directory.empty()) return invalid("store directory is empty");
+  if (settings.dim_object == 0 || settings.dim_environment == 0) {
+    return invalid("dim_object and dim_environment must be positive");
+  }
+  if (settings.dim_object > UINT32_MAX || settings.dim_environment > UINT32_MAX) return invalid("dimension too large");
+  if (settings.keep_snapshots == 0) return invalid("keep_snapshots must be at least 1");
+  if (settings.max_profile_length == 0 || settings.max_profile_length > UINT16_MAX) {
+    return invalid("max_profile_length must be in 1..65535");
+  }
+  if (settings.max_request_id_length > UINT16_MAX) return invalid("max_request_id_length must be at most 65535");
+  if (settings.max_payload_bytes > kMaxPayloadLimit) return invalid("max_payload_bytes must be at most 1 GiB");
+  if (settings.seq_reserve == 0) return invalid("seq_reserve must be at least 1");
+  return Status::success();
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+/// flock()s directory/LOCK exclusively; `create` makes the file (and records the pid), else a missing file is fine
+/// and *fd stays -1.
+Status lockStore(const std::string& directory, bool create, int* fd_out) {
+  const std::string lock_path = directory + "/" + kLockFile;
+  int fd = ::open(lock_path.c_str(), O_RDWR | O_CLOEXEC | (create ? O_CREAT : 0), 0644);
+  if (fd < 0 && !create && errno == ENOENT) return Status::success();
+  if (fd < 0) return ioError("cannot open lock file", lock_path, errno);
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    int err = errno;
+    char holder[32] = {0};
+    ssize_t n = ::pread(fd, holder, sizeof holder - 1, 0);
+    ::close(fd);
+    if (err == EWOULDBLOCK) {
+      std::string pid = n > 0 ? std::string(holder, static_cast<std::size_t>(n)) : std::string("unknown");
+      pid.erase(std::remove(pid.begin(), pid.end(), '\n'), pid.end());
+      return Status::error(StatusCode::kStoreError, "store directory " + directory +
+                                                        " is already open in another weight store (LOCK held by "
+                                                        "process " +
+                                                        pid + "); only one process may use it");
+    }
+    return ioError("cannot lock", lock_path, err);
+  }
+  if (create) {
+    std::string pid = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(fd, 0) != 0 || store::io::pwriteAll(fd, pid.data(), pid.size(), 0) != 0) {
+      int err = errno;
+      ::close(fd);
+      return ioError("cannot write lock file", lock_path, err);
+    }
+  }
+  *fd_out = fd;
+  return Status::success();
+}
 
 }  // namespace
 
@@ -79,19 +120,32 @@ const char* recoveryIssueKindName(RecoveryIssue::Kind kind) {
   switch (kind) {
     case RecoveryIssue::Kind::kTornTail:
       return "torn journal tail";
-    case RecoveryIssue::Kind::kMidJournalCorruption:
-      return "mid-journal corruption";
+    case RecoveryIssue::Kind::kJournalDamage:
+      return "journal damage";
+    case RecoveryIssue::Kind::kMissingRecords:
+      return "missing records";
+    case RecoveryIssue::Kind::kManifestDamage:
+      return "MANIFEST damage";
     case RecoveryIssue::Kind::kCorruptSnapshot:
       return "corrupt snapshot";
+    case RecoveryIssue::Kind::kRecordsFromArchive:
+      return "records read from the archive";
     case RecoveryIssue::Kind::kLeftoverTempFile:
       return "leftover temporary file";
+    case RecoveryIssue::Kind::kLegacyUpgrade:
+      return "format 1 store upgraded";
   }
   return "unknown";
 }
 
 bool RecoveryReport::clean() const {
-  return std::all_of(issues.begin(), issues.end(),
-                     [](const RecoveryIssue& i) { return i.kind == RecoveryIssue::Kind::kLeftoverTempFile; });
+  return std::all_of(issues.begin(), issues.end(), [](const RecoveryIssue& i) {
+    return i.kind == RecoveryIssue::Kind::kLeftoverTempFile || i.kind == RecoveryIssue::Kind::kLegacyUpgrade;
+  });
+}
+
+bool RecoveryReport::damaged() const {
+  return std::any_of(issues.begin(), issues.end(), [](const RecoveryIssue& i) { return i.damage; });
 }
 
 bool RecoveryReport::hasIssue(RecoveryIssue::Kind kind) const {
@@ -103,13 +157,17 @@ std::string RecoveryReport::summary() const {
   out << "restored seq " << last_seq << " from " << (snapshot_file.empty() ? std::string("no snapshot") : snapshot_file)
       << " + " << records_replayed << " journal records (" << journals_read << " journals, " << records_skipped
       << " records already in the snapshot)";
-  if (bytes_discarded > 0) out << "; " << bytes_discarded << " damaged bytes cut from journals";
+  if (bytes_discarded > 0) out << "; " << bytes_discarded << " bytes of torn appends cut from journals";
+  if (repaired) {
+    out << "; REPAIRED: continuing after seq " << bound_seq << ", every profile skipped " << versions_skipped
+        << " version numbers (lost in recovery)";
+  }
   for (const RecoveryIssue& issue : issues) {
-    out << "; " << recoveryIssueKindName(issue.kind) << " in " << issue.file << " at offset " << issue.offset << " ("
-        << issue.bytes << " bytes";
-    if (!issue.reason.empty()) out << ", " << issue.reason;
-    if (issue.good_records_after > 0) out << ", " << issue.good_records_after << " valid records after it";
-    out << ")";
+    out << "; " << (issue.damage ? "DAMAGE: " : "") << recoveryIssueKindName(issue.kind) << " in " << issue.file;
+    if (issue.offset > 0) out << " at offset " << issue.offset;
+    out << " (";
+    if (issue.bytes > 0) out << issue.bytes << " bytes, ";
+    out << issue.reason << ")";
     if (!issue.moved_to.empty()) out << " kept in " << issue.moved_to;
   }
   return out.str();
@@ -141,23 +199,18 @@ WeightStore::WeightStore(std::string directory, WeightStoreSettings settings)
     : directory_(std::move(directory)), settings_(std::move(settings)) {}
 
 WeightStore::~WeightStore() {
+  // A clean close vouches for every record present (I1), so a later loss of the last one is damage, not a tear.
+  if (journal_fd_ >= 0 && broken_.empty() &&
+      (watermark_.acked_seq != state_.seq || watermark_.written_seq != state_.seq)) {
+    writeWatermark(state_.seq, state_.seq);
+  }
   if (journal_fd_ >= 0) ::close(journal_fd_);
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
 Result<std::unique_ptr<WeightStore>> WeightStore::open(const std::string& directory, WeightStoreSettings settings) {
-  auto invalid = [](const std::string& m) { return Status::error(StatusCode::kInvalidArgument, m); };
-  if (directory.empty()) return invalid("store directory is empty");
-  if (settings.dim_object == 0 || settings.dim_environment == 0) {
-    return invalid("dim_object and dim_environment must be positive");
-  }
-  if (settings.dim_object > UINT32_MAX || settings.dim_environment > UINT32_MAX) return invalid("dimension too large");
-  if (settings.keep_snapshots == 0) return invalid("keep_snapshots must be at least 1");
-  if (settings.max_profile_length == 0 || settings.max_profile_length > UINT16_MAX) {
-    return invalid("max_profile_length must be in 1..65535");
-  }
-  if (settings.max_payload_bytes > kMaxPayloadLimit) return invalid("max_payload_bytes must be at most 1 GiB");
-
+  Status status = validateSettings(directory, settings);
+  if (!status.ok()) return status;
   std::error_code ec;
   bool created = std::filesystem::create_directories(directory, ec);
   if (ec)
@@ -168,14 +221,31 @@ Result<std::unique_ptr<WeightStore>> WeightStore::open(const std::string& direct
   std::unique_ptr<WeightStore> store(new WeightStore(directory, std::move(settings)));
   if (created) {
     std::filesystem::path parent = std::filesystem::absolute(directory, ec).parent_path();
-    Status status = store::io::syncDirectory(parent.string(), store->settings_.fault_hook);
+    status = store::io::syncDirectory(parent.string(), store->settings_.fault_hook);
     if (!status.ok()) return status;
   }
-  Status status = store->lockDirectory();
+  status = store->lockDirectory();
   if (!status.ok()) return status;
   status = store->recover();
   if (!status.ok()) return status;
   return Result<std::unique_ptr<WeightStore>>(std::move(store));
+}
+
+Result<RecoveryReport> WeightStore::check(const std::string& directory, WeightStoreSettings settings) {
+  Status status = validateSettings(directory, settings);
+  if (!status.ok()) return status;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(directory, ec)) {
+    return Status::error(StatusCode::kStoreError, "no store directory " + directory);
+  }
+  int lock_fd = -1;
+  status = lockStore(directory, false, &lock_fd);
+  if (!status.ok()) return status;
+  settings.repair_damage = false;
+  Result<store::RecoveryPlan> plan = store::planRecovery(directory, settings);
+  if (lock_fd >= 0) ::close(lock_fd);
+  if (!plan.ok()) return plan.status();
+  return std::move(plan.value().report);
 }
 
 std::string WeightStore::path(const std::string& name) const { return directory_ + "/" + name; }
@@ -188,297 +258,143 @@ std::int64_t WeightStore::now() const {
       .count();
 }
 
-Status WeightStore::lockDirectory() {
-  const std::string lock_path = path(kLockFile);
-  int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) return ioError("cannot open lock file", lock_path, errno);
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    int err = errno;
-    char holder[32] = {0};
-    ssize_t n = ::pread(fd, holder, sizeof holder - 1, 0);
-    ::close(fd);
-    if (err == EWOULDBLOCK) {
-      std::string pid = n > 0 ? std::string(holder, static_cast<std::size_t>(n)) : std::string("unknown");
-      pid.erase(std::remove(pid.begin(), pid.end(), '\n'), pid.end());
-      return Status::error(StatusCode::kStoreError, "store directory " + directory_ +
-                                                        " is already open in another weight store (LOCK held by "
-                                                        "process " +
-                                                        pid + "); only one process may use it");
-    }
-    return ioError("cannot lock", lock_path, err);
+Status WeightStore::lockDirectory() { return lockStore(directory_, true, &lock_fd_); }
+
+Status WeightStore::recover() {
+  Result<store::RecoveryPlan> planned = store::planRecovery(directory_, settings_);
+  if (!planned.ok()) return planned.status();
+  store::RecoveryPlan& plan = planned.value();
+  const bool repair = plan.report.damaged();
+  if (repair && !settings_.repair_damage) return Status::error(StatusCode::kStoreError, plan.report.damage_summary);
+  report_ = plan.report;
+  reserved_seq_ = plan.have_manifest ? plan.manifest.reserved_seq : 0;
+  Status status = Status::success();
+  // R6: the bound goes to disk before any evidence of it is moved aside.
+  if (repair) {
+    status = writeManifest(plan.have_manifest ? plan.manifest.active_first_seq : plan.bound_seq + 1, plan.bound_seq);
   }
-  std::string pid = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd, 0) != 0 || store::io::pwriteAll(fd, pid.data(), pid.size(), 0) != 0) {
-    int err = errno;
-    ::close(fd);
-    return ioError("cannot write lock file", lock_path, err);
+  if (status.ok()) status = removeTempFiles(plan.temp_files);
+  if (status.ok()) status = quarantine(plan);
+  if (!status.ok()) return status;
+  {
+    std::unique_lock<std::shared_mutex> lock(state_mutex_);
+    state_ = std::move(plan.state);
   }
-  lock_fd_ = fd;
+  snapshot_seq_ = plan.snapshot_seq;
+  status = repair ? persistRepair(plan) : openJournalAfterRecovery(plan);
+  if (!status.ok()) return status;
+  report_.reserved_seq = reserved_seq_;
+  records_since_snapshot_ = static_cast<std::size_t>(state_.seq - snapshot_seq_);
   return Status::success();
 }
 
-Status WeightStore::recover() {
-  std::vector<std::string> names;
-  Status status = store::io::listDirectory(directory_, &names);
-  if (!status.ok()) return status;
-  std::sort(names.begin(), names.end());
-
-  bool removed_temp = false;
-  std::vector<std::uint64_t> snapshots;
-  std::vector<std::uint64_t> journals;
+Status WeightStore::removeTempFiles(const std::vector<std::string>& names) {
   for (const std::string& name : names) {
-    std::uint64_t number = 0;
-    if (endsWith(name, ".tmp")) {
-      struct stat st {};
-      ::lstat(path(name).c_str(), &st);
-      if (int err = fault(StoreIo::kRemove)) return ioError("cannot remove", path(name), err);
-      if (::unlink(path(name).c_str()) != 0) return ioError("cannot remove", path(name), errno);
-      RecoveryIssue issue;
-      issue.kind = RecoveryIssue::Kind::kLeftoverTempFile;
-      issue.file = name;
-      issue.bytes = static_cast<std::uint64_t>(st.st_size);
-      issue.reason = "interrupted write, deleted";
-      report_.issues.push_back(issue);
-      removed_temp = true;
-    } else if (store::parseSnapshotFileName(name, &number)) {
-      snapshots.push_back(number);
-    } else if (store::parseJournalFileName(name, &number)) {
-      journals.push_back(number);
-    }
-  }
-  if (removed_temp) {
-    status = store::io::syncDirectory(directory_, settings_.fault_hook);
+    Status status = store::io::removeFile(path(name), settings_.fault_hook);
     if (!status.ok()) return status;
   }
-  std::sort(snapshots.rbegin(), snapshots.rend());
-  std::sort(journals.begin(), journals.end());
+  return names.empty() ? Status::success() : store::io::syncDirectory(directory_, settings_.fault_hook);
+}
 
-  // I5: the newest snapshot that decodes.
-  for (std::uint64_t seq : snapshots) {
-    const std::string name = store::snapshotFileName(seq);
-    std::string bytes;
-    status = store::io::readFile(path(name), &bytes);
+Status WeightStore::quarantine(store::RecoveryPlan& plan) {
+  auto moveAside = [this](const std::string& name, std::size_t issue) {
+    const std::string moved_to = store::io::quarantineName(directory_, name);
+    Status status = store::io::renameDurably(directory_, name, directory_, moved_to, settings_.fault_hook);
+    if (status.ok()) report_.issues[issue].moved_to = moved_to;
+    return status;
+  };
+  for (const store::AsideFile& snapshot : plan.corrupt_snapshots) {
+    Status status = moveAside(snapshot.name, snapshot.issue);
     if (!status.ok()) return status;
-    Result<store::Snapshot> snapshot = store::decodeSnapshot(bytes);
-    if (!snapshot.ok() && snapshot.status().code == StatusCode::kInvalidArgument) {
-      return Status::error(StatusCode::kStoreError, name + ": " + snapshot.status().message);
-    }
-    std::string damage = snapshot.ok() ? "" : snapshot.status().message;
-    if (snapshot.ok() && snapshot->last_seq != seq) {
-      damage = "header says last seq " + std::to_string(snapshot->last_seq);
-    }
-    if (damage.empty()) {
-      if (snapshot->dim_object != settings_.dim_object || snapshot->dim_environment != settings_.dim_environment) {
-        return Status::error(StatusCode::kDimensionMismatch,
-                             name + " holds weights of dimensions " + std::to_string(snapshot->dim_object) + "/" +
-                                 std::to_string(snapshot->dim_environment) + ", the store is configured for " +
-                                 std::to_string(settings_.dim_object) + "/" +
-                                 std::to_string(settings_.dim_environment));
-      }
-      profiles_ = std::move(snapshot.value().profiles);
-      seq_ = snapshot_seq_ = seq;
-      report_.snapshot_file = name;
-      report_.snapshot_seq = seq;
-      break;
-    }
-    RecoveryIssue issue;
-    issue.kind = RecoveryIssue::Kind::kCorruptSnapshot;
-    issue.file = name;
-    issue.bytes = bytes.size();
-    issue.reason = damage;
-    issue.moved_to = store::io::quarantineName(directory_, name);
-    status = store::io::renameDurably(directory_, name, directory_, issue.moved_to, settings_.fault_hook);
-    if (!status.ok()) return status;
-    report_.issues.push_back(issue);
   }
-
-  const std::uint64_t base = seq_;
-  std::vector<std::uint64_t> to_read;
-  for (std::size_t i = 0; i < journals.size(); ++i) {
-    if (i + 1 == journals.size() || journals[i + 1] > base + 1) to_read.push_back(journals[i]);
-  }
-  if (!to_read.empty() && to_read.front() > base + 1) {
-    return Status::error(
-        StatusCode::kStoreError,
-        "records " + std::to_string(base + 1) + ".." + std::to_string(to_read.front() - 1) + " are missing: " +
-            (report_.snapshot_file.empty() ? std::string("no readable snapshot") : report_.snapshot_file) +
-            " is followed by " + store::journalFileName(to_read.front()) + " in " + directory_);
-  }
-
-  bool have_active = false;
-  std::uint64_t active_first = 0;
-  std::uint64_t active_size = 0;
-  for (std::size_t k = 0; k < to_read.size(); ++k) {
-    const std::uint64_t first = to_read[k];
-    const std::string name = store::journalFileName(first);
-    const bool last = k + 1 == to_read.size();
-    std::string bytes;
-    status = store::io::readFile(path(name), &bytes);
-    if (!status.ok()) return status;
-
-    std::size_t bad_offset = std::string::npos;
-    std::string bad_reason;
-    std::size_t good_after = 0;
-    bool torn = false;
-    Result<store::JournalScan> scan = store::scanJournal(bytes);
-    if (!scan.ok()) {
-      if (scan.status().code == StatusCode::kInvalidArgument) {
-        return Status::error(StatusCode::kStoreError, name + ": " + scan.status().message);
-      }
-      bad_offset = 0;
-      bad_reason = scan.status().message;
-    } else if (scan->header.dim_object != settings_.dim_object ||
-               scan->header.dim_environment != settings_.dim_environment) {
-      return Status::error(StatusCode::kDimensionMismatch,
-                           name + " holds weights of dimensions " + std::to_string(scan->header.dim_object) + "/" +
-                               std::to_string(scan->header.dim_environment) + ", the store is configured for " +
-                               std::to_string(settings_.dim_object) + "/" + std::to_string(settings_.dim_environment));
-    } else if (scan->header.first_seq != first) {
-      bad_offset = 0;
-      bad_reason = "header says first seq " + std::to_string(scan->header.first_seq);
+  if (!plan.cut_file.empty()) {
+    // I3/R4: the cut bytes are durable in their side file before the journal loses them.
+    Status status = Status::success();
+    if (plan.cut_offset < store::kJournalHeaderSizeV1) {
+      status = moveAside(plan.cut_file, plan.cut_issue);
     } else {
-      ++report_.journals_read;
-      const store::JournalScan& s = scan.value();
-      for (std::size_t i = 0; i < s.records.size(); ++i) {
-        const store::Record& record = s.records[i];
-        if (record.seq <= base && seq_ == base && record.seq >= first) {
-          ++report_.records_skipped;
-          continue;
-        }
-        std::string problem;
-        if (record.seq != seq_ + 1) {
-          problem = "record seq " + std::to_string(record.seq) + " where " + std::to_string(seq_ + 1) + " was expected";
-        } else if (!validateProfile(record.profile, UINT16_MAX).ok()) {
-          problem = "invalid profile name in record seq " + std::to_string(record.seq);
-        } else if (!checkVector("w_O", record.weights.object, settings_.dim_object).ok() ||
-                   !checkVector("w_E", record.weights.environment, settings_.dim_environment).ok()) {
-          problem = "weights of wrong length or not finite in record seq " + std::to_string(record.seq);
-        } else {
-          auto it = profiles_.find(record.profile);
-          std::uint64_t expected = it == profiles_.end() ? 1 : it->second.size();
-          if (record.weights.version != expected) {
-            problem = "record seq " + std::to_string(record.seq) + " is version " +
-                      std::to_string(record.weights.version) + " of profile " + quoted(record.profile) +
-                      ", expected version " + std::to_string(expected);
-          } else if (record.weights.change == WeightChange::kRollback &&
-                     record.weights.source_version >= record.weights.version) {
-            problem = "record seq " + std::to_string(record.seq) + " rolls back to a later version";
-          }
-        }
-        if (!problem.empty()) {
-          bad_offset = s.offsets[i];
-          bad_reason = problem;
-          good_after = s.records.size() - i - 1 + (s.damaged ? s.damage.records_after : 0);
-          break;
-        }
-        auto& versions = profiles_[record.profile];
-        if (versions.empty()) versions.push_back(zeros(settings_.dim_object, settings_.dim_environment));
-        versions.push_back(std::make_shared<WeightVersion>(record.weights));
-        seq_ = record.seq;
-        ++report_.records_replayed;
+      std::string bytes;
+      status = store::io::readFile(path(plan.cut_file), &bytes);
+      const std::string moved_to = store::io::quarantineName(directory_, plan.cut_file);
+      if (status.ok()) {
+        status =
+            store::io::writeFileAtomically(directory_, moved_to, bytes.substr(plan.cut_offset), settings_.fault_hook)
+                .status;
       }
-      if (bad_offset == std::string::npos && s.damaged) {
-        if (s.damage.error == store::FrameError::kUnsupportedFormat) {
-          return Status::error(StatusCode::kStoreError, name + ": the record at offset " +
-                                                            std::to_string(s.damage.offset) +
-                                                            " has an unsupported format version");
-        }
-        bad_offset = s.damage.offset;
-        bad_reason = store::frameErrorName(s.damage.error);
-        good_after = s.damage.records_after;
-        torn = last && !s.damage.good_record_follows;
-      }
+      if (status.ok()) status = store::io::truncateFile(path(plan.cut_file), plan.cut_offset, settings_.fault_hook);
+      if (status.ok()) report_.issues[plan.cut_issue].moved_to = moved_to;
     }
-
-    if (bad_offset == std::string::npos) {
-      if (last) {
-        have_active = true;
-        active_first = first;
-        active_size = bytes.size();
-      }
-      continue;
-    }
-
-    RecoveryIssue issue;
-    issue.kind = torn ? RecoveryIssue::Kind::kTornTail : RecoveryIssue::Kind::kMidJournalCorruption;
-    issue.file = name;
-    issue.offset = bad_offset;
-    issue.bytes = bytes.size() - bad_offset;
-    issue.reason = bad_reason;
-    issue.good_records_after = good_after;
-    if (!torn && !settings_.salvage_mid_journal_corruption) {
-      std::string later = last ? "" : " (" + std::to_string(to_read.size() - k - 1) + " later journal files follow)";
-      return Status::error(StatusCode::kStoreError,
-                           "mid-journal corruption in " + path(name) + " at offset " + std::to_string(bad_offset) +
-                               ": " + bad_reason + "; " + std::to_string(good_after) +
-                               " valid records follow in that file" + later +
-                               ". Nothing was changed; inspect the files or reopen with "
-                               "salvage_mid_journal_corruption to move everything from there on aside");
-    }
-
-    // Move the damaged bytes aside, then cut the journal back to its last good record (I6).
-    issue.moved_to = store::io::quarantineName(directory_, name);
-    store::io::AtomicWrite copy =
-        store::io::writeFileAtomically(directory_, issue.moved_to, bytes.substr(bad_offset), settings_.fault_hook);
-    if (!copy.status.ok()) return copy.status;
-    int err = fault(StoreIo::kJournalTruncate);
-    if (err == 0) {
-      int fd = ::open(path(name).c_str(), O_WRONLY | O_CLOEXEC);
-      if (fd < 0 || ::ftruncate(fd, static_cast<off_t>(bad_offset)) != 0 || ::fsync(fd) != 0) err = errno;
-      if (fd >= 0) ::close(fd);
-    }
-    if (err != 0) return ioError("cannot truncate damaged journal", path(name), err);
-    report_.bytes_discarded += issue.bytes;
-    report_.issues.push_back(issue);
-
-    if (bad_offset < store::kJournalHeaderSize) {
-      // Not even the header survived: the file is empty now and is dropped; appends go elsewhere.
-      if (int rerr = fault(StoreIo::kRemove)) return ioError("cannot remove", path(name), rerr);
-      if (::unlink(path(name).c_str()) != 0) return ioError("cannot remove", path(name), errno);
-      status = store::io::syncDirectory(directory_, settings_.fault_hook);
-      if (!status.ok()) return status;
-    } else {
-      have_active = true;
-      active_first = first;
-      active_size = bad_offset;
-    }
-    if (!torn) {
-      for (std::size_t j = k + 1; j < to_read.size(); ++j) {
-        RecoveryIssue moved;
-        moved.kind = RecoveryIssue::Kind::kMidJournalCorruption;
-        moved.file = store::journalFileName(to_read[j]);
-        struct stat st {};
-        ::lstat(path(moved.file).c_str(), &st);
-        moved.bytes = static_cast<std::uint64_t>(st.st_size);
-        moved.reason = "follows the corruption in " + name;
-        moved.moved_to = store::io::quarantineName(directory_, moved.file);
-        status = store::io::renameDurably(directory_, moved.file, directory_, moved.moved_to, settings_.fault_hook);
-        if (!status.ok()) return status;
-        report_.issues.push_back(moved);
-      }
-      break;
-    }
+    if (!status.ok()) return status;
   }
-
-  if (have_active && active_first > seq_ + 1) {
-    return Status::error(StatusCode::kStoreError, "journal " + store::journalFileName(active_first) +
-                                                      " starts after the restored seq " + std::to_string(seq_));
+  for (const store::AsideFile& journal : plan.journals_aside) {
+    Status status = moveAside(journal.name, journal.issue);
+    if (!status.ok()) return status;
   }
-  if (have_active) {
-    status = openActiveJournal(active_first, active_size);
-  } else {
-    status = createJournal(seq_ + 1);
-    if (status.ok() && journal_fd_ < 0) status = Status::error(StatusCode::kStoreError, "no active journal");
-  }
-  if (!status.ok()) return status;
-  if (directory_sync_pending_) return Status::error(StatusCode::kStoreError, "cannot make the new journal durable");
-  report_.last_seq = seq_;
-  records_since_snapshot_ = static_cast<std::size_t>(seq_ - snapshot_seq_);
   return Status::success();
+}
+
+// R6: no version number given out before the damage can be given out again.
+Status WeightStore::persistRepair(const store::RecoveryPlan& plan) {
+  const std::uint64_t bound = plan.bound_seq;
+  report_.versions_skipped = bound > state_.seq ? bound - state_.seq : 0;
+  report_.repaired = true;
+  {
+    std::unique_lock<std::shared_mutex> lock(state_mutex_);
+    state_.skipTo(bound);
+  }
+  Status status = createJournal(bound + 1);
+  if (!status.ok()) return status;
+  const store::Snapshot snapshot = state_.toSnapshot(static_cast<std::uint32_t>(settings_.dim_object),
+                                                     static_cast<std::uint32_t>(settings_.dim_environment));
+  status = store::io::writeFileAtomically(directory_, store::snapshotFileName(bound), store::encodeSnapshot(snapshot),
+                                          settings_.fault_hook)
+               .status;
+  if (!status.ok()) return status;
+  snapshot_seq_ = bound;
+  status = writeManifest(bound + 1, bound + settings_.seq_reserve);
+  if (!status.ok()) return status;
+  maintenance_status_ = removeObsoleteFiles();
+  return Status::success();
+}
+
+Status WeightStore::openJournalAfterRecovery(const store::RecoveryPlan& plan) {
+  const std::uint64_t last = state_.seq;
+  if (plan.newest_journal != 0 && plan.newest_format == store::kFormatVersion) {
+    Status status = openActiveJournal(plan.newest_journal, plan.newest_size);
+    if (status.ok() && !plan.have_manifest) {
+      status = writeManifest(plan.newest_journal, last + settings_.seq_reserve);
+    } else if (status.ok() && plan.newest_journal != plan.manifest.active_first_seq) {
+      status = writeManifest(plan.newest_journal, reserved_seq_);  // R4: a rotation that crashed before MANIFEST
+    }
+    if (status.ok() && (watermark_.acked_seq != last || watermark_.written_seq != last)) {
+      status = writeWatermark(last, last);
+    }
+    return status;
+  }
+  // R5: no journal yet, or a format 1 one: a format 2 journal, then a MANIFEST naming it.
+  Status status = createJournal(last + 1);
+  if (status.ok()) {
+    status = writeManifest(last + 1, plan.have_manifest ? std::max(reserved_seq_, last) : last + settings_.seq_reserve);
+  }
+  if (status.ok() && plan.newest_journal != 0) {
+    RecoveryIssue issue;
+    issue.kind = RecoveryIssue::Kind::kLegacyUpgrade;
+    issue.file = store::journalFileName(last + 1);
+    issue.reason = "format 1 journals kept for reading; appends go to this format 2 journal";
+    report_.issues.push_back(issue);
+  }
+  return status;
 }
 
 Status WeightStore::openActiveJournal(std::uint64_t first_seq, std::uint64_t size) {
   const std::string file = path(store::journalFileName(first_seq));
+  std::string head;
+  Status status = store::io::readFilePrefix(file, store::kJournalHeaderSize, &head);
+  if (!status.ok()) return status;
+  Result<store::JournalHeader> header = store::decodeJournalHeader(head);
+  if (!header.ok() || header->format != store::kFormatVersion) {
+    return Status::error(StatusCode::kStoreError, "journal " + file + " has no format 2 header to append after");
+  }
   int fd = ::open(file.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd < 0) return ioError("cannot open journal", file, errno);
   struct stat st {};
@@ -490,6 +406,8 @@ Status WeightStore::openActiveJournal(std::uint64_t first_seq, std::uint64_t siz
   journal_fd_ = fd;
   journal_first_seq_ = first_seq;
   journal_size_ = size;
+  watermark_slots_ = head.substr(store::kJournalHeaderSizeV1);
+  watermark_ = header->watermark;
   return Status::success();
 }
 
@@ -498,6 +416,7 @@ Status WeightStore::createJournal(std::uint64_t first_seq) {
   header.dim_object = static_cast<std::uint32_t>(settings_.dim_object);
   header.dim_environment = static_cast<std::uint32_t>(settings_.dim_environment);
   header.first_seq = first_seq;
+  header.watermark = {first_seq - 1, first_seq - 1};
   store::io::AtomicWrite write = store::io::writeFileAtomically(
       directory_, store::journalFileName(first_seq), store::encodeJournalHeader(header), settings_.fault_hook);
   if (!write.renamed) return write.status;
@@ -512,14 +431,70 @@ Status WeightStore::createJournal(std::uint64_t first_seq) {
   return write.status;
 }
 
-Status WeightStore::appendFrame(const std::string& frame) {
+Status WeightStore::writeManifest(std::uint64_t active_first_seq, std::uint64_t reserved_seq) {
+  store::Manifest manifest;
+  manifest.dim_object = static_cast<std::uint32_t>(settings_.dim_object);
+  manifest.dim_environment = static_cast<std::uint32_t>(settings_.dim_environment);
+  manifest.active_first_seq = active_first_seq;
+  manifest.reserved_seq = reserved_seq;
+  Status status = store::io::writeFileAtomically(directory_, store::kManifestFileName, store::encodeManifest(manifest),
+                                                 settings_.fault_hook)
+                      .status;
+  if (!status.ok()) return status;
+  // The directory sync that made MANIFEST durable made every earlier entry (a new journal) durable too.
+  reserved_seq_ = reserved_seq;
+  directory_sync_pending_ = false;
+  if (active_first_seq == journal_first_seq_) manifest_pending_ = false;
+  return Status::success();
+}
+
+Status WeightStore::writeWatermark(std::uint64_t acked_seq, std::uint64_t written_seq) {
   const std::string file = path(store::journalFileName(journal_first_seq_));
+  const std::string slot = store::encodeWatermarkSlot({acked_seq, written_seq});
+  const std::size_t at = store::watermarkSlotOffset(written_seq);
+  int err = store::io::pwriteAll(journal_fd_, slot.data(), slot.size(), at);
+  if (err == 0 && ::fdatasync(journal_fd_) != 0) err = errno;
+  if (err != 0) return ioError("cannot write the watermark of", file, err);
+  watermark_slots_.replace(at - store::kJournalHeaderSizeV1, slot.size(), slot);
+  watermark_ = {acked_seq, written_seq};
+  return Status::success();
+}
+
+Status WeightStore::settlePendingWrites() {
+  if (directory_sync_pending_) {
+    Status synced = store::io::syncDirectory(directory_, settings_.fault_hook);
+    if (!synced.ok()) {
+      return Status::error(StatusCode::kStoreError, synced.message + " (the active journal is not yet durable)");
+    }
+    directory_sync_pending_ = false;
+  }
+  if (manifest_pending_) {
+    Status named = writeManifest(journal_first_seq_, std::max(reserved_seq_, state_.seq));
+    if (!named.ok()) {
+      return Status::error(
+          StatusCode::kStoreError,
+          named.message + " (MANIFEST does not yet name the active journal, which is not yet durable)");
+    }
+  }
+  return Status::success();
+}
+
+Status WeightStore::appendFrame(const std::string& frame, std::uint64_t seq) {
+  const std::string file = path(store::journalFileName(journal_first_seq_));
+  const std::size_t slot_at = store::watermarkSlotOffset(seq);
+  const std::size_t slot_index = slot_at - store::kJournalHeaderSizeV1;
+  const std::string slot = store::encodeWatermarkSlot({seq - 1, seq});
   std::string what = "cannot append to";
+  bool slot_written = false;
   int err = fault(StoreIo::kJournalWrite);
   if (err != 0) {
     store::io::pwriteAll(journal_fd_, frame.data(), frame.size() / 2, journal_size_);
   } else {
     err = store::io::pwriteAll(journal_fd_, frame.data(), frame.size(), journal_size_);
+  }
+  if (err == 0) {
+    slot_written = true;
+    err = store::io::pwriteAll(journal_fd_, slot.data(), slot.size(), slot_at);
   }
   if (err == 0) {
     what = "cannot fdatasync";
@@ -528,10 +503,15 @@ Status WeightStore::appendFrame(const std::string& frame) {
   }
   if (err == 0) {
     journal_size_ += frame.size();
+    watermark_slots_.replace(slot_index, slot.size(), slot);
+    watermark_ = {seq - 1, seq};
     return Status::success();
   }
-  // Cut the partial record off so the next append follows a valid record.
+  // Undo: the old watermark back and the partial record cut off, so the next append follows a valid record.
   int cut = fault(StoreIo::kJournalTruncate);
+  if (cut == 0 && slot_written) {
+    cut = store::io::pwriteAll(journal_fd_, watermark_slots_.data() + slot_index, slot.size(), slot_at);
+  }
   if (cut == 0 && ::ftruncate(journal_fd_, static_cast<off_t>(journal_size_)) != 0) cut = errno;
   if (cut == 0 && ::fdatasync(journal_fd_) != 0) cut = errno;
   Status status = ioError(what, file, err);
@@ -545,62 +525,59 @@ Status WeightStore::appendFrame(const std::string& frame) {
 }
 
 Result<WeightStore::VersionPtr> WeightStore::commit(const std::string& profile, std::shared_ptr<WeightVersion> next,
-                                                    const std::string& payload) {
+                                                    const std::string& payload, const std::string& request_id) {
   if (!broken_.empty()) return Status::error(StatusCode::kStoreError, broken_);
-  if (directory_sync_pending_) {
-    Status synced = store::io::syncDirectory(directory_, settings_.fault_hook);
-    if (!synced.ok()) {
-      return Status::error(StatusCode::kStoreError, synced.message +
-                                                        " (the active journal is not yet durable); "
-                                                        "nothing was changed");
-    }
-    directory_sync_pending_ = false;
-  }
-  auto it = profiles_.find(profile);
-  next->version = it == profiles_.end() ? 1 : it->second.size();
-  next->seq = seq_ + 1;
-  next->time_ns = now();
+  Status status = settlePendingWrites();
+  const std::uint64_t seq = state_.seq + 1;
+  if (status.ok() && seq > reserved_seq_) status = writeManifest(journal_first_seq_, seq - 1 + settings_.seq_reserve);
+  if (!status.ok()) return Status::error(StatusCode::kStoreError, status.message + "; nothing was changed");
   store::Record record;
-  record.seq = next->seq;
+  record.seq = seq;
   record.profile = profile;
-  record.weights = *next;
+  record.request_id = request_id;
+  record.weights = std::move(*next);
+  record.weights.version = state_.nextVersion(profile);
+  record.weights.seq = seq;
+  record.weights.time_ns = now();
   record.payload = payload;
-  Status status = appendFrame(store::encodeRecord(record));
+  status = appendFrame(store::encodeRecord(record), seq);
   if (!status.ok()) return status;
+  VersionPtr applied;
   {
     std::unique_lock<std::shared_mutex> lock(state_mutex_);
-    auto& versions = profiles_[profile];
-    if (versions.empty()) versions.push_back(zeros(settings_.dim_object, settings_.dim_environment));
-    versions.push_back(next);
-    seq_ = next->seq;
+    state_.apply(record);
+    applied = state_.profiles[profile].versions.back();
   }
   ++records_since_snapshot_;
   if (settings_.snapshot_every > 0 && records_since_snapshot_ >= settings_.snapshot_every) {
     maintenance_status_ = rotateAndSnapshot();
+    if (!maintenance_status_.ok()) ++maintenance_failures_;
   }
-  return VersionPtr(std::move(next));
+  return applied;
 }
 
 Status WeightStore::rotateAndSnapshot() {
   if (!broken_.empty()) return Status::error(StatusCode::kStoreError, broken_);
-  const std::uint64_t seq = seq_;
+  Status status = settlePendingWrites();
+  if (!status.ok()) return status;
+  const std::uint64_t seq = state_.seq;
+  if (journal_first_seq_ <= seq) {
+    // I4: journal-(seq+1), then MANIFEST naming it, then the snapshot.
+    status = createJournal(seq + 1);
+    if (journal_first_seq_ != seq + 1) return status;
+    manifest_pending_ = true;
+    if (!status.ok()) return status;
+    status = writeManifest(seq + 1, reserved_seq_);
+    if (!status.ok()) return status;
+  }
   if (seq > snapshot_seq_) {
-    std::string bytes = store::encodeSnapshot(static_cast<std::uint32_t>(settings_.dim_object),
-                                              static_cast<std::uint32_t>(settings_.dim_environment), seq, profiles_);
-    store::io::AtomicWrite write =
-        store::io::writeFileAtomically(directory_, store::snapshotFileName(seq), bytes, settings_.fault_hook);
+    const store::Snapshot snapshot = state_.toSnapshot(static_cast<std::uint32_t>(settings_.dim_object),
+                                                       static_cast<std::uint32_t>(settings_.dim_environment));
+    store::io::AtomicWrite write = store::io::writeFileAtomically(
+        directory_, store::snapshotFileName(seq), store::encodeSnapshot(snapshot), settings_.fault_hook);
     if (!write.status.ok()) return write.status;
     snapshot_seq_ = seq;
     records_since_snapshot_ = 0;
-  }
-  if (journal_first_seq_ <= seq) {
-    if (directory_sync_pending_) {
-      Status synced = store::io::syncDirectory(directory_, settings_.fault_hook);
-      if (!synced.ok()) return synced;
-      directory_sync_pending_ = false;
-    }
-    Status created = createJournal(seq + 1);
-    if (!created.ok()) return created;
   }
   return removeObsoleteFiles();
 }
@@ -624,10 +601,8 @@ Status WeightStore::removeObsoleteFiles() {
 
   bool removed = false;
   for (std::size_t i = keep; i < snapshots.size(); ++i) {
-    const std::string file = path(store::snapshotFileName(snapshots[i]));
-    int err = fault(StoreIo::kRemove);
-    if (err == 0 && ::unlink(file.c_str()) != 0) err = errno;
-    if (err != 0) return ioError("cannot remove", file, err);
+    status = store::io::removeFile(path(store::snapshotFileName(snapshots[i])), settings_.fault_hook);
+    if (!status.ok()) return status;
     removed = true;
   }
   const std::string archive = path(kArchiveDir);
@@ -642,57 +617,93 @@ Status WeightStore::removeObsoleteFiles() {
       }
       if (ec) return Status::error(StatusCode::kStoreError, "cannot create " + archive + ": " + ec.message());
       status = store::io::renameDurably(directory_, name, archive, name, settings_.fault_hook);
-      if (!status.ok()) return status;
     } else {
-      int err = fault(StoreIo::kRemove);
-      if (err == 0 && ::unlink(path(name).c_str()) != 0) err = errno;
-      if (err != 0) return ioError("cannot remove", path(name), err);
+      status = store::io::removeFile(path(name), settings_.fault_hook);
       removed = true;
     }
+    if (!status.ok()) return status;
   }
-  return removed ? store::io::syncDirectory(directory_, settings_.fault_hook) : Status::success();
+  if (removed) status = store::io::syncDirectory(directory_, settings_.fault_hook);
+  return status.ok() ? pruneArchive() : status;
+}
+
+Status WeightStore::pruneArchive() {
+  const std::string archive = path(kArchiveDir);
+  std::error_code ec;
+  if ((settings_.archive_max_journals == 0 && settings_.archive_max_bytes == 0) ||
+      !std::filesystem::is_directory(archive, ec)) {
+    return Status::success();
+  }
+  std::vector<std::string> names;
+  Status status = store::io::listDirectory(archive, &names);
+  if (!status.ok()) return status;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> journals;  // first seq, bytes
+  std::uint64_t total = 0;
+  for (const std::string& name : names) {
+    std::uint64_t first = 0;
+    if (!store::parseJournalFileName(name, &first)) continue;
+    journals.emplace_back(first, store::io::fileSize(archive + "/" + name));
+    total += journals.back().second;
+  }
+  std::sort(journals.begin(), journals.end());
+  std::size_t count = journals.size();
+  std::size_t removed = 0;
+  while (removed < journals.size() && ((settings_.archive_max_journals > 0 && count > settings_.archive_max_journals) ||
+                                       (settings_.archive_max_bytes > 0 && total > settings_.archive_max_bytes))) {
+    status =
+        store::io::removeFile(archive + "/" + store::journalFileName(journals[removed].first), settings_.fault_hook);
+    if (!status.ok()) return status;
+    total -= journals[removed].second;
+    --count;
+    ++removed;
+  }
+  return removed > 0 ? store::io::syncDirectory(archive, settings_.fault_hook) : Status::success();
 }
 
 Result<WeightStore::VersionPtr> WeightStore::latest(const std::string& profile) const {
   std::shared_lock<std::shared_mutex> lock(state_mutex_);
-  auto it = profiles_.find(profile);
-  if (it == profiles_.end()) {
+  auto it = state_.profiles.find(profile);
+  if (it == state_.profiles.end()) {
     return Status::error(StatusCode::kUnknownProfile, "no weights stored for profile " + quoted(profile));
   }
-  return it->second.back();
+  return it->second.versions.back();
 }
 
 Result<WeightStore::VersionPtr> WeightStore::version(const std::string& profile, std::uint64_t version) const {
   std::shared_lock<std::shared_mutex> lock(state_mutex_);
-  auto it = profiles_.find(profile);
-  if (it == profiles_.end()) {
+  auto it = state_.profiles.find(profile);
+  if (it == state_.profiles.end()) {
     return Status::error(StatusCode::kUnknownProfile, "no weights stored for profile " + quoted(profile));
   }
-  if (version >= it->second.size()) {
-    return Status::error(StatusCode::kUnknownVersion, "profile " + quoted(profile) + " has no version " +
-                                                          std::to_string(version) + " (latest is " +
-                                                          std::to_string(it->second.size() - 1) + ")");
+  VersionPtr found = state_.find(profile, version);
+  if (found) return found;
+  const std::string latest = std::to_string(it->second.versions.back()->version);
+  if (version < it->second.next_version) {
+    return Status::error(StatusCode::kUnknownVersion, "version " + std::to_string(version) + " of profile " +
+                                                          quoted(profile) + " was lost in recovery (latest is " +
+                                                          latest + ")");
   }
-  return it->second[version];
+  return Status::error(StatusCode::kUnknownVersion, "profile " + quoted(profile) + " has no version " +
+                                                        std::to_string(version) + " (latest is " + latest + ")");
 }
 
 std::vector<std::string> WeightStore::profiles() const {
   std::shared_lock<std::shared_mutex> lock(state_mutex_);
   std::vector<std::string> names;
-  names.reserve(profiles_.size());
-  for (const auto& entry : profiles_) names.push_back(entry.first);
+  names.reserve(state_.profiles.size());
+  for (const auto& entry : state_.profiles) names.push_back(entry.first);
   return names;
 }
 
 std::uint64_t WeightStore::lastSeq() const {
   std::shared_lock<std::shared_mutex> lock(state_mutex_);
-  return seq_;
+  return state_.seq;
 }
 
 Result<WeightStore::VersionPtr> WeightStore::applyFeedback(const std::string& profile, WeightChange change,
                                                            const std::vector<double>& delta_object,
                                                            const std::vector<double>& delta_environment,
-                                                           const std::string& payload) {
+                                                           const std::string& payload, const std::string& request_id) {
   if (!isFeedbackChange(change)) {
     return Status::error(StatusCode::kInvalidFeedbackType, std::string("feedback type ") + weightChangeName(change) +
                                                                " (" + std::to_string(static_cast<int>(change)) +
@@ -707,15 +718,27 @@ Result<WeightStore::VersionPtr> WeightStore::applyFeedback(const std::string& pr
                                                            " bytes exceeds the cap of " +
                                                            std::to_string(settings_.max_payload_bytes));
   }
+  if (request_id.size() > settings_.max_request_id_length) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "request_id is " + std::to_string(request_id.size()) + " bytes long, at most " +
+                             std::to_string(settings_.max_request_id_length) + " allowed");
+  }
   std::lock_guard<std::mutex> lock(write_mutex_);
+  if (!request_id.empty()) {
+    const store::RequestIdEntry* done = state_.request_ids.find(profile, request_id);
+    if (done) {
+      VersionPtr then = state_.find(profile, done->version);
+      if (then) return then;
+    }
+  }
   auto next = std::make_shared<WeightVersion>();
   next->change = change;
-  auto it = profiles_.find(profile);
-  if (it == profiles_.end()) {
+  auto it = state_.profiles.find(profile);
+  if (it == state_.profiles.end()) {
     next->object = delta_object;
     next->environment = delta_environment;
   } else {
-    const WeightVersion& current = *it->second.back();
+    const WeightVersion& current = *it->second.versions.back();
     next->object = current.object;
     next->environment = current.environment;
     for (std::size_t i = 0; i < delta_object.size(); ++i) next->object[i] += delta_object[i];
@@ -725,7 +748,7 @@ Result<WeightStore::VersionPtr> WeightStore::applyFeedback(const std::string& pr
   if (status.ok())
     status = checkVector("environment weights after the update", next->environment, settings_.dim_environment);
   if (!status.ok()) return status;
-  return commit(profile, std::move(next), payload);
+  return commit(profile, std::move(next), payload, request_id);
 }
 
 Result<WeightStore::VersionPtr> WeightStore::setWeights(const std::string& profile, const std::vector<double>& object,
@@ -739,40 +762,36 @@ Result<WeightStore::VersionPtr> WeightStore::setWeights(const std::string& profi
   next->object = object;
   next->environment = environment;
   std::lock_guard<std::mutex> lock(write_mutex_);
-  return commit(profile, std::move(next), "");
+  return commit(profile, std::move(next), "", "");
 }
 
 Result<WeightStore::VersionPtr> WeightStore::resetWeights(const std::string& profile) {
   std::lock_guard<std::mutex> lock(write_mutex_);
-  if (profiles_.find(profile) == profiles_.end()) {
+  if (state_.profiles.find(profile) == state_.profiles.end()) {
     return Status::error(StatusCode::kUnknownProfile, "no weights stored for profile " + quoted(profile));
   }
-  auto next = zeros(settings_.dim_object, settings_.dim_environment);
+  auto next = std::make_shared<WeightVersion>();
   next->change = WeightChange::kReset;
-  return commit(profile, std::move(next), "");
+  next->object.assign(settings_.dim_object, 0.0);
+  next->environment.assign(settings_.dim_environment, 0.0);
+  return commit(profile, std::move(next), "", "");
 }
 
 Result<WeightStore::VersionPtr> WeightStore::rollback(const std::string& profile, std::uint64_t version) {
   std::lock_guard<std::mutex> lock(write_mutex_);
-  auto it = profiles_.find(profile);
-  if (it == profiles_.end()) {
-    return Status::error(StatusCode::kUnknownProfile, "no weights stored for profile " + quoted(profile));
-  }
-  if (version >= it->second.size()) {
-    return Status::error(StatusCode::kUnknownVersion, "profile " + quoted(profile) + " has no version " +
-                                                          std::to_string(version) + " (latest is " +
-                                                          std::to_string(it->second.size() - 1) + ")");
-  }
-  auto next = std::make_shared<WeightVersion>(*it->second[version]);
+  Result<VersionPtr> source = this->version(profile, version);
+  if (!source.ok()) return source.status();
+  auto next = std::make_shared<WeightVersion>(*source.value());
   next->change = WeightChange::kRollback;
   next->source_version = version;
-  return commit(profile, std::move(next), "");
+  return commit(profile, std::move(next), "", "");
 }
 
 Status WeightStore::snapshotNow() {
   std::lock_guard<std::mutex> lock(write_mutex_);
   Status status = rotateAndSnapshot();
   maintenance_status_ = status;
+  if (!status.ok()) ++maintenance_failures_;
   return status;
 }
 
@@ -780,5 +799,7 @@ Status WeightStore::lastMaintenanceStatus() const {
   std::lock_guard<std::mutex> lock(write_mutex_);
   return maintenance_status_;
 }
+
+std::uint64_t WeightStore::maintenanceFailures() const { return maintenance_failures_.load(); }
 
 }  // namespace coactive

@@ -110,6 +110,19 @@ TEST_F(LearnerServiceTest, FeedbackPayloadIsJournaled) {
   EXPECT_EQ(scan->records[0].weights.change, WeightChange::kInteractive);
 }
 
+TEST_F(LearnerServiceTest, RetriedFeedbackWithItsRequestIdLearnsOnce) {
+  auto first = service_->feedback("alice", scene_, candidates_[0], candidates_[1], 0, "payload", "client-42");
+  ASSERT_TRUE(first.ok()) << first.status().toString();
+  const auto after_first = current("alice");
+  auto retry = service_->feedback("alice", scene_, candidates_[0], candidates_[1], 0, "payload", "client-42");
+  ASSERT_TRUE(retry.ok()) << retry.status().toString();
+  EXPECT_EQ(retry.value()->version, first.value()->version);
+  EXPECT_EQ(current("alice"), after_first) << "the retry learned nothing";
+  auto other = service_->feedback("alice", scene_, candidates_[0], candidates_[1], 0, "payload", "client-43");
+  ASSERT_TRUE(other.ok());
+  EXPECT_EQ(other.value()->version, first.value()->version + 1);
+}
+
 TEST_F(LearnerServiceTest, BadFeedbackGetsItsOwnStatusAndChangesNothing) {
   ASSERT_TRUE(service_->feedback("alice", scene_, candidates_[0], candidates_[1], 0, "").ok());
   const auto before = current("alice");

@@ -1,5 +1,6 @@
-// Weight store: format, versions and rollback, exact restart, torn tails, mid-journal corruption, crash windows
-// of snapshot and rotation, failed writes, the directory lock, concurrency and SIGKILL at random points.
+// Weight store: formats, versions and rollback, idempotent request ids, exact restart, torn tails versus damage
+// (loud, never papered over), repair without version reuse, legacy stores, archive use and retention, crash windows
+// of rotation and repair, failed writes, the directory lock, concurrency and SIGKILL at random points.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -12,12 +13,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "coactive_learner/store_io.h"
+#include "coactive_learner/store_tool.h"
 #include "coactive_learner/weight_store.h"
 
 namespace coactive {
@@ -166,6 +170,86 @@ std::string onlyJournal(const TempDir& dir) {
   return found;
 }
 
+std::string journalPath(const TempDir& dir) { return dir.file(onlyJournal(dir)); }
+
+/// Rewrites the watermark of a cleanly closed journal to what a SIGKILL right after its last append leaves: the
+/// slot of the last record N says {acked N-1, written N} (the close had made it {N, N}).
+void simulateKillAfterLastAppend(const std::string& journal) {
+  std::string bytes = readBytes(journal);
+  Result<store::JournalScan> scan = store::scanJournal(bytes);
+  ASSERT_TRUE(scan.ok());
+  ASSERT_FALSE(scan->records.empty());
+  const std::uint64_t n = scan->records.back().seq;
+  const std::string slot = store::encodeWatermarkSlot({n - 1, n});
+  bytes.replace(store::watermarkSlotOffset(n), slot.size(), slot);
+  writeBytes(journal, bytes);
+}
+
+/// The highest version of each profile in a dump: every version number the store acknowledged so far.
+std::map<std::string, std::uint64_t> highestVersions(const Dump& dump) {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& [profile, versions] : dump) out[profile] = versions.back().version;
+  return out;
+}
+
+/// Repairs `dir` and checks that no version number is given out again: a feedback for every profile that ever had
+/// versions gets a version above all of them, and the repaired store then opens normally.
+void expectRepairWithoutReuse(const std::string& dir, const WeightStoreSettings& settings,
+                              const std::map<std::string, std::uint64_t>& acknowledged, std::uint64_t max_acked_seq) {
+  WeightStoreSettings repair = settings;
+  repair.repair_damage = true;
+  auto store = openOk(dir, repair);
+  ASSERT_TRUE(store);
+  const RecoveryReport& report = store->recoveryReport();
+  EXPECT_TRUE(report.repaired) << report.summary();
+  EXPECT_GT(store->lastSeq(), max_acked_seq) << report.summary();
+  const std::vector<double> zero_o(settings.dim_object, 0.0);
+  const std::vector<double> zero_e(settings.dim_environment, 0.0);
+  std::map<std::string, std::uint64_t> after;
+  for (const auto& [profile, highest] : acknowledged) {
+    auto v = store->applyFeedback(profile, WeightChange::kRerank, zero_o, zero_e);
+    ASSERT_TRUE(v.ok()) << v.status().toString();
+    EXPECT_GT(v.value()->version, highest) << profile << " reuses a version number";
+    EXPECT_GT(v.value()->seq, max_acked_seq) << "seq reused";
+    after[profile] = v.value()->version;
+    if (highest > 1) {
+      auto lost = store->version(profile, highest);
+      if (!lost.ok()) {
+        EXPECT_EQ(lost.status().code, StatusCode::kUnknownVersion);
+        EXPECT_NE(lost.status().message.find("lost in recovery"), std::string::npos) << lost.status().message;
+      }
+    }
+  }
+  auto fresh = store->applyFeedback("newcomer", WeightChange::kRerank, zero_o, zero_e);
+  ASSERT_TRUE(fresh.ok());
+  EXPECT_GT(fresh.value()->version, report.versions_skipped) << "a new profile starts above the version floor";
+  store.reset();
+  store = openOk(dir, settings);
+  ASSERT_TRUE(store) << "a repaired store opens without repair";
+  EXPECT_TRUE(store->recoveryReport().clean()) << store->recoveryReport().summary();
+  for (const auto& [profile, version] : after) EXPECT_EQ(store->latest(profile).value()->version, version);
+}
+
+/// Opens a damaged store: open() fails naming each of `must_name`, check() reports the same damage, and neither
+/// changes a byte.
+void expectLoudDamage(const std::string& dir, const WeightStoreSettings& settings,
+                      const std::vector<std::string>& must_name) {
+  const auto files = snapshotFiles(dir);
+  auto failed = WeightStore::open(dir, settings);
+  ASSERT_FALSE(failed.ok()) << "damage must not be papered over: "
+                            << (failed.ok() ? failed.value()->recoveryReport().summary() : "");
+  EXPECT_EQ(failed.status().code, StatusCode::kStoreError);
+  const std::string& message = failed.status().message;
+  for (const std::string& part : must_name) EXPECT_NE(message.find(part), std::string::npos) << part << "\n" << message;
+  EXPECT_NE(message.find("coactive_store_tool repair"), std::string::npos) << message;
+  EXPECT_EQ(snapshotFiles(dir), files) << "a refused open changes no file";
+  Result<RecoveryReport> checked = WeightStore::check(dir, settings);
+  ASSERT_TRUE(checked.ok()) << checked.status().toString();
+  EXPECT_TRUE(checked->damaged());
+  EXPECT_EQ(checked->damage_summary, message);
+  EXPECT_EQ(snapshotFiles(dir), files) << "check changes no file";
+}
+
 // ---------------------------------------------------------------- format
 
 TEST(StoreFormat, Crc32MatchesTheStandardCheckValue) {
@@ -211,26 +295,43 @@ TEST(StoreFormat, RecordRoundTripIsBitExact) {
 }
 
 TEST(StoreFormat, SnapshotRoundTripAndDamage) {
-  store::SnapshotProfiles profiles;
+  store::Snapshot snapshot;
+  snapshot.dim_object = 3;
+  snapshot.dim_environment = 2;
+  snapshot.last_seq = 9;
+  snapshot.version_floor = 4;
   for (int p = 0; p < 2; ++p) {
-    for (int v = 0; v < 3; ++v) {
+    store::ProfileHistory& history = snapshot.profiles["p" + std::to_string(p)];
+    for (int v : {0, 1, 2, 6}) {  // versions 3..5 were lost in a repair
       auto w = std::make_shared<WeightVersion>();
       w->version = v;
       w->change = v == 0 ? WeightChange::kInitial : WeightChange::kSet;
-      w->seq = v == 0 ? 0 : 2 * v + p;
+      w->seq = v == 0 ? 0 : v + p;
       w->time_ns = 100 + v;
       w->object = {1.0 * v, 2.0, 3.0};
       w->environment = {p * 0.5, -1.0};
-      profiles["p" + std::to_string(p)].push_back(w);
+      history.versions.push_back(w);
     }
+    history.next_version = 9;
   }
-  std::string bytes = store::encodeSnapshot(3, 2, 9, profiles);
+  snapshot.request_ids.push_back({"p1", "req-a", 2, 3});
+  snapshot.request_ids.push_back({"p0", "req-b", 6, 6});
+  std::string bytes = store::encodeSnapshot(snapshot);
   Result<store::Snapshot> back = store::decodeSnapshot(bytes);
   ASSERT_TRUE(back.ok()) << back.status().toString();
+  EXPECT_EQ(back->format, store::kFormatVersion);
   EXPECT_EQ(back->last_seq, 9u);
+  EXPECT_EQ(back->version_floor, 4u);
   ASSERT_EQ(back->profiles.size(), 2u);
-  EXPECT_TRUE(sameBits(back->profiles.at("p1")[2]->environment, profiles.at("p1")[2]->environment));
-  EXPECT_EQ(back->profiles.at("p1")[2]->seq, 5u);
+  const store::ProfileHistory& p1 = back->profiles.at("p1");
+  ASSERT_EQ(p1.versions.size(), 4u);
+  EXPECT_EQ(p1.versions[3]->version, 6u);
+  EXPECT_EQ(p1.next_version, 9u);
+  EXPECT_TRUE(sameBits(p1.versions[2]->environment, snapshot.profiles.at("p1").versions[2]->environment));
+  EXPECT_EQ(p1.versions[2]->seq, 3u);
+  ASSERT_EQ(back->request_ids.size(), 2u);
+  EXPECT_EQ(back->request_ids[1].request_id, "req-b");
+  EXPECT_EQ(back->request_ids[1].version, 6u);
 
   for (std::size_t i = 0; i < bytes.size(); i += 7) {
     std::string damaged = bytes;
@@ -238,6 +339,105 @@ TEST(StoreFormat, SnapshotRoundTripAndDamage) {
     EXPECT_FALSE(store::decodeSnapshot(damaged).ok()) << "flip at byte " << i;
   }
   EXPECT_FALSE(store::decodeSnapshot(bytes.substr(0, bytes.size() - 1)).ok());
+
+  // Format 1 (written before format 2 existed) is still read: versions 0..n-1, no gaps, no request ids.
+  store::Snapshot legacy = snapshot;
+  legacy.format = store::kLegacyFormatVersion;
+  for (auto& entry : legacy.profiles) {
+    entry.second.versions.pop_back();
+    entry.second.next_version = 3;
+  }
+  Result<store::Snapshot> old = store::decodeSnapshot(store::encodeSnapshot(legacy));
+  ASSERT_TRUE(old.ok()) << old.status().toString();
+  EXPECT_EQ(old->format, store::kLegacyFormatVersion);
+  EXPECT_EQ(old->profiles.at("p0").next_version, 3u);
+  EXPECT_EQ(old->profiles.at("p0").versions[2]->version, 2u);
+  EXPECT_TRUE(old->request_ids.empty());
+  EXPECT_EQ(old->version_floor, 0u);
+}
+
+TEST(StoreFormat, ManifestAndWatermarkRoundTrip) {
+  store::Manifest manifest;
+  manifest.dim_object = 196;
+  manifest.dim_environment = 75;
+  manifest.active_first_seq = 101;
+  manifest.reserved_seq = 1100;
+  const std::string bytes = store::encodeManifest(manifest);
+  ASSERT_EQ(bytes.size(), store::kManifestSize);
+  Result<store::Manifest> back = store::decodeManifest(bytes);
+  ASSERT_TRUE(back.ok()) << back.status().toString();
+  EXPECT_EQ(back->active_first_seq, 101u);
+  EXPECT_EQ(back->reserved_seq, 1100u);
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::string damaged = bytes;
+    damaged[i] ^= 0x04;
+    EXPECT_FALSE(store::decodeManifest(damaged).ok()) << "flip at byte " << i;
+  }
+
+  store::JournalHeader header;
+  header.dim_object = 3;
+  header.dim_environment = 2;
+  header.first_seq = 11;
+  header.watermark = {10, 10};
+  std::string journal = store::encodeJournalHeader(header);
+  ASSERT_EQ(journal.size(), store::kJournalHeaderSize);
+  // Appends of 11 and 12 write slots 1 and 0; the newer slot counts, and a damaged slot falls back to the other.
+  const std::string s11 = store::encodeWatermarkSlot({10, 11});
+  journal.replace(store::watermarkSlotOffset(11), s11.size(), s11);
+  const std::string s12 = store::encodeWatermarkSlot({11, 12});
+  journal.replace(store::watermarkSlotOffset(12), s12.size(), s12);
+  Result<store::JournalHeader> decoded = store::decodeJournalHeader(journal);
+  ASSERT_TRUE(decoded.ok());
+  EXPECT_EQ(decoded->watermark.acked_seq, 11u);
+  EXPECT_EQ(decoded->watermark.written_seq, 12u);
+  EXPECT_FALSE(decoded->watermark_slot_damaged);
+  journal[store::watermarkSlotOffset(12) + 3] ^= 0x01;
+  decoded = store::decodeJournalHeader(journal);
+  ASSERT_TRUE(decoded.ok());
+  EXPECT_TRUE(decoded->watermark_slot_damaged);
+  EXPECT_EQ(decoded->watermark.written_seq, 11u) << "the other slot, one append older";
+  journal[store::watermarkSlotOffset(11) + 3] ^= 0x01;
+  EXPECT_EQ(store::decodeJournalHeader(journal).status().code, StatusCode::kStoreError) << "both slots damaged";
+}
+
+TEST(StoreFormat, OnlyATruncatedFrameIsAFramePrefix) {
+  store::Record record;
+  record.seq = 7;
+  record.profile = "alice";
+  record.request_id = "retry-1";
+  record.weights.version = 3;
+  record.weights.change = WeightChange::kZeroG;
+  record.weights.object = {1, 2, 3};
+  record.weights.environment = {4, 5};
+  record.payload = std::string(100, 'p');
+  const std::string frame = store::encodeRecord(record);
+  store::Record back;
+  std::size_t size = 0;
+  ASSERT_EQ(store::decodeRecordAt(frame, 0, &back, &size), store::FrameError::kNone);
+  EXPECT_EQ(back.request_id, "retry-1");
+  for (std::size_t cut = 1; cut < frame.size(); ++cut) {
+    EXPECT_TRUE(store::isFramePrefix(frame.substr(0, cut), 0, store::kFormatVersion, 7)) << "cut at " << cut;
+  }
+  EXPECT_FALSE(store::isFramePrefix(frame, 0, store::kFormatVersion, 7)) << "a complete frame";
+  EXPECT_FALSE(store::isFramePrefix(frame.substr(0, 40), 0, store::kFormatVersion, 8)) << "another record's seq";
+  std::string flipped = frame;
+  flipped[30] ^= 0x01;
+  EXPECT_FALSE(store::isFramePrefix(flipped, 0, store::kFormatVersion, 7)) << "complete frame, bad CRC";
+  std::string longer = frame.substr(0, 60);
+  longer[9] ^= 0x01;  // the body length: the frame header's CRC catches it
+  EXPECT_FALSE(store::isFramePrefix(longer, 0, store::kFormatVersion, 7));
+  EXPECT_EQ(store::decodeRecordAt(longer, 0, &back, &size), store::FrameError::kBadHeaderCrc);
+  EXPECT_FALSE(store::isFramePrefix(std::string(50, '\0'), 0, store::kFormatVersion, 7)) << "zeros";
+  EXPECT_FALSE(store::isFramePrefix(std::string("CARC\x01\x00\x00\x00garbage", 15), 0, store::kFormatVersion, 7));
+  EXPECT_FALSE(store::isFramePrefix("garbage", 0, store::kFormatVersion, 7));
+
+  // Format 1 frames (no request id, no header CRC) still decode.
+  record.request_id.clear();
+  const std::string old = store::encodeRecord(record, store::kLegacyFormatVersion);
+  ASSERT_EQ(store::decodeRecordAt(old, 0, &back, &size, store::kLegacyFormatVersion), store::FrameError::kNone);
+  EXPECT_EQ(size, old.size());
+  EXPECT_EQ(back.payload, record.payload);
+  EXPECT_NE(store::decodeRecordAt(old, 0, &back, &size), store::FrameError::kNone) << "not a format 2 frame";
 }
 
 TEST(StoreFormat, FileNamesSortNumerically) {
@@ -432,17 +632,21 @@ TEST(WeightStore, FullDimensionsRoundTrip) {
   EXPECT_EQ(reopened.status().code, StatusCode::kDimensionMismatch) << reopened.status().toString();
 }
 
-// ---------------------------------------------------------------- damage
+// ---------------------------------------------------------------- torn tails and damage
 
 struct SmallStore {
   Dump state;              ///< after all records
   Dump state_before_last;  ///< after all but the last record
   std::string journal;     ///< file name
-  std::string bytes;       ///< journal bytes
+  std::string bytes;       ///< journal bytes (with the watermark of a kill after the last append, if asked)
+  std::string manifest;    ///< MANIFEST bytes
   std::vector<std::size_t> offsets;
 };
 
-SmallStore makeSmallStore(const TempDir& dir, int records) {
+/// `records` feedbacks alternating over p0 and p1, each with `payload(i)` (20 x's by default). With `killed`, the
+/// journal's watermark is what a SIGKILL right after the last append leaves, so that record may still tear.
+SmallStore makeSmallStore(const TempDir& dir, int records, bool killed = false,
+                          const std::function<std::string(int)>& payload = nullptr) {
   SmallStore s;
   auto store = openOk(dir.path(), smallSettings());
   std::mt19937_64 rng(99);
@@ -450,13 +654,15 @@ SmallStore makeSmallStore(const TempDir& dir, int records) {
     if (i + 1 == records) s.state_before_last = dumpState(*store);
     EXPECT_TRUE(store
                     ->applyFeedback("p" + std::to_string(i % 2), WeightChange::kRerank, randomVector(rng, 3),
-                                    randomVector(rng, 2), std::string(20, 'x'))
+                                    randomVector(rng, 2), payload ? payload(i) : std::string(20, 'x'))
                     .ok());
   }
   s.state = dumpState(*store);
   store.reset();
   s.journal = onlyJournal(dir);
+  if (killed) simulateKillAfterLastAppend(dir.file(s.journal));
   s.bytes = readBytes(dir.file(s.journal));
+  s.manifest = readBytes(dir.file(store::kManifestFileName));
   Result<store::JournalScan> scan = store::scanJournal(s.bytes);
   EXPECT_TRUE(scan.ok());
   EXPECT_FALSE(scan->damaged);
@@ -464,30 +670,41 @@ SmallStore makeSmallStore(const TempDir& dir, int records) {
   return s;
 }
 
+/// The store of `s` in another directory, with the journal replaced by `journal_bytes`.
+void writeStore(const TempDir& dir, const SmallStore& s, const std::string& journal_bytes) {
+  writeBytes(dir.file(store::kManifestFileName), s.manifest);
+  writeBytes(dir.file(s.journal), journal_bytes);
+}
+
 TEST(WeightStoreRecovery, TornTailAtEveryByteOfTheLastRecord) {
   TempDir original;
-  const SmallStore s = makeSmallStore(original, 5);
+  const SmallStore s = makeSmallStore(original, 5, true);
   const std::size_t last = s.offsets.back();
   for (std::size_t cut = last + 1; cut < s.bytes.size(); ++cut) {
     SCOPED_TRACE("journal cut at byte " + std::to_string(cut));
     TempDir dir;
-    writeBytes(dir.file(s.journal), s.bytes.substr(0, cut));
+    writeStore(dir, s, s.bytes.substr(0, cut));
     auto store = openOk(dir.path(), smallSettings());
     ASSERT_TRUE(store);
     const RecoveryReport& report = store->recoveryReport();
     ASSERT_EQ(report.issues.size(), 1u) << report.summary();
     const RecoveryIssue& issue = report.issues[0];
     EXPECT_EQ(issue.kind, RecoveryIssue::Kind::kTornTail);
+    EXPECT_FALSE(issue.damage);
     EXPECT_EQ(issue.file, s.journal);
     EXPECT_EQ(issue.offset, last);
     EXPECT_EQ(issue.bytes, cut - last);
     EXPECT_EQ(report.bytes_discarded, cut - last);
     EXPECT_EQ(report.records_replayed, 4u);
     EXPECT_FALSE(report.clean());
+    EXPECT_FALSE(report.damaged());
     EXPECT_NE(report.summary().find("torn journal tail"), std::string::npos);
     expectSameState(s.state_before_last, dumpState(*store));
     EXPECT_EQ(readBytes(dir.file(issue.moved_to)), s.bytes.substr(last, cut - last)) << "damaged bytes are kept";
-    EXPECT_EQ(readBytes(dir.file(s.journal)), s.bytes.substr(0, last)) << "journal cut to the last good record";
+    const std::string journal = readBytes(dir.file(s.journal));
+    ASSERT_EQ(journal.size(), last) << "journal cut to the last good record";
+    EXPECT_EQ(journal.substr(store::kJournalHeaderSize),
+              s.bytes.substr(store::kJournalHeaderSize, last - store::kJournalHeaderSize));
 
     ASSERT_TRUE(store->setWeights("p0", {1, 2, 3}, {4, 5}).ok()) << "appends work after recovery";
     Dump after = dumpState(*store);
@@ -498,94 +715,264 @@ TEST(WeightStoreRecovery, TornTailAtEveryByteOfTheLastRecord) {
   }
 }
 
-TEST(WeightStoreRecovery, GarbageAndZerosAfterTheLastRecordAreATornTail) {
-  for (const std::string& tail : {std::string(100, '\0'), std::string("CARC\x01\x00\x00\x00garbage", 15)}) {
+TEST(WeightStoreRecovery, TornLastRecordAfterACleanCloseIsDamage) {
+  // The clean close recorded the last record's acknowledgement in the watermark: losing it is not a torn append.
+  TempDir original;
+  const SmallStore s = makeSmallStore(original, 5);
+  for (std::size_t cut : {s.offsets.back() + 3, s.offsets.back() + 40, s.bytes.size() - 1}) {
+    SCOPED_TRACE("journal cut at byte " + std::to_string(cut));
     TempDir dir;
-    const SmallStore s = makeSmallStore(dir, 3);
-    writeBytes(dir.file(s.journal), s.bytes + tail);
-    auto store = openOk(dir.path(), smallSettings());
-    ASSERT_TRUE(store);
-    ASSERT_TRUE(store->recoveryReport().hasIssue(RecoveryIssue::Kind::kTornTail));
-    EXPECT_EQ(store->recoveryReport().bytes_discarded, tail.size());
-    expectSameState(s.state, dumpState(*store));
+    writeStore(dir, s, s.bytes.substr(0, cut));
+    expectLoudDamage(dir.path(), smallSettings(), {s.journal, "acknowledged record seq 5 is lost"});
   }
 }
 
-TEST(WeightStoreRecovery, FlippedByteMidJournalIsReportedAsCorruption) {
+/// (A): a feedback whose payload holds a valid encoded record, torn mid-append, must restart cleanly with every
+/// acknowledged record; framing never resynchronises on the embedded frame.
+TEST(WeightStoreRecovery, EmbeddedRecordInATornAppendIsNotTrusted) {
+  store::Record forged;
+  forged.seq = 5;
+  forged.profile = "p0";
+  forged.weights.version = 3;
+  forged.weights.change = WeightChange::kSet;
+  forged.weights.object = {9, 9, 9};
+  forged.weights.environment = {9, 9};
+  // In the current format and in format 1, so that neither decoder could be fooled.
+  const std::string forged_frame =
+      store::encodeRecord(forged) + store::encodeRecord(forged, store::kLegacyFormatVersion);
+  TempDir original;
+  const SmallStore s =
+      makeSmallStore(original, 5, true, [&](int i) { return i == 4 ? "xx" + forged_frame + "yy" : ""; });
+  const std::size_t embedded = s.bytes.find(forged_frame, s.offsets.back());
+  ASSERT_NE(embedded, std::string::npos);
+  for (std::size_t cut : {embedded + forged_frame.size(), embedded + forged_frame.size() + 1, s.bytes.size() - 1}) {
+    SCOPED_TRACE("journal cut at byte " + std::to_string(cut));
+    TempDir dir;
+    writeStore(dir, s, s.bytes.substr(0, cut));
+    auto store = openOk(dir.path(), smallSettings());
+    ASSERT_TRUE(store);
+    const RecoveryReport& report = store->recoveryReport();
+    EXPECT_FALSE(report.damaged()) << report.summary();
+    ASSERT_TRUE(report.hasIssue(RecoveryIssue::Kind::kTornTail)) << report.summary();
+    EXPECT_EQ(report.records_replayed, 4u);
+    expectSameState(s.state_before_last, dumpState(*store));
+    EXPECT_EQ(store->latest("p0").value()->object, s.state_before_last.at("p0").back().object) << "not the forgery";
+    store.reset();
+    store = openOk(dir.path(), smallSettings());
+    EXPECT_TRUE(store->recoveryReport().clean()) << "restarts every time: " << store->recoveryReport().summary();
+  }
+}
+
+TEST(WeightStoreRecovery, GarbageAndZerosAfterTheLastRecordAreDamage) {
+  store::Record bogus;
+  bogus.seq = 4;
+  bogus.profile = "p0";
+  bogus.weights.version = 3;
+  bogus.weights.change = WeightChange::kSet;
+  bogus.weights.object = {1, 1, 1};
+  bogus.weights.environment = {1, 1};
+  std::string bad_crc = store::encodeRecord(bogus);
+  bad_crc[bad_crc.size() - 1] ^= 0x01;
+  const std::vector<std::string> tails = {std::string(100, '\0'), std::string("CARC\x01\x00\x00\x00garbage", 15),
+                                          std::string(7, 'g'), bad_crc};
+  for (bool killed : {false, true}) {
+    for (const std::string& tail : tails) {
+      SCOPED_TRACE(std::string(killed ? "killed, " : "closed, ") + "tail of " + std::to_string(tail.size()));
+      TempDir dir;
+      const SmallStore s = makeSmallStore(dir, 3, killed);
+      writeBytes(dir.file(s.journal), s.bytes + tail);
+      expectLoudDamage(dir.path(), smallSettings(),
+                       {s.journal + " at offset " + std::to_string(s.bytes.size()), "after seq 3"});
+    }
+  }
+}
+
+TEST(WeightStoreRecovery, FlippedBitInTheLastRecordIsDamage) {
+  for (bool killed : {false, true}) {
+    SCOPED_TRACE(killed ? "killed after the last append" : "closed cleanly");
+    TempDir dir;
+    const SmallStore s = makeSmallStore(dir, 4, killed);
+    std::string damaged = s.bytes;
+    damaged[s.offsets.back() + 40] ^= 0x01;
+    writeBytes(dir.file(s.journal), damaged);
+    expectLoudDamage(dir.path(), smallSettings(),
+                     {"CRC mismatch after seq 3", "surviving records end at seq 3",
+                      killed ? "bounds every acknowledged seq by 1000" : "acknowledged record seq 4 is lost"});
+    expectRepairWithoutReuse(dir.path(), smallSettings(), highestVersions(s.state), 4);
+  }
+}
+
+TEST(WeightStoreRecovery, FlippedByteMidJournalIsDamage) {
   TempDir original;
   const SmallStore s = makeSmallStore(original, 5);
-  // A byte in record 2's weights, then one in its length field (the frame then seems to run past record 3).
+  // A byte in record 2's weights, then one in its length field (the frame header's own CRC catches it).
   for (std::size_t at : {s.offsets[1] + 60, s.offsets[1] + 9}) {
     SCOPED_TRACE("flip at byte " + std::to_string(at));
     TempDir dir;
     std::string damaged = s.bytes;
     damaged[at] ^= 0x40;
-    writeBytes(dir.file(s.journal), damaged);
-    const auto files = snapshotFiles(dir.path());
-    auto failed = WeightStore::open(dir.path(), smallSettings());
-    ASSERT_FALSE(failed.ok());
-    EXPECT_EQ(failed.status().code, StatusCode::kStoreError);
-    const std::string& message = failed.status().message;
-    EXPECT_NE(message.find("mid-journal corruption"), std::string::npos) << message;
-    EXPECT_NE(message.find("offset " + std::to_string(s.offsets[1])), std::string::npos) << message;
-    EXPECT_NE(message.find("3 valid records follow"), std::string::npos) << message;
-    EXPECT_EQ(snapshotFiles(dir.path()), files) << "a refused open changes no file";
+    writeStore(dir, s, damaged);
+    expectLoudDamage(dir.path(), smallSettings(),
+                     {s.journal + " at offset " + std::to_string(s.offsets[1]),
+                      "acknowledged records seqs 2..5 are lost", "'p0' at version 1"});
 
-    WeightStoreSettings salvage = smallSettings();
-    salvage.salvage_mid_journal_corruption = true;
-    auto store = openOk(dir.path(), salvage);
+    WeightStoreSettings repair = smallSettings();
+    repair.repair_damage = true;
+    auto store = openOk(dir.path(), repair);
     ASSERT_TRUE(store);
     const RecoveryReport& report = store->recoveryReport();
-    ASSERT_TRUE(report.hasIssue(RecoveryIssue::Kind::kMidJournalCorruption)) << report.summary();
+    ASSERT_TRUE(report.hasIssue(RecoveryIssue::Kind::kJournalDamage)) << report.summary();
     EXPECT_FALSE(report.hasIssue(RecoveryIssue::Kind::kTornTail));
-    EXPECT_EQ(report.issues[0].good_records_after, 3u);
     EXPECT_EQ(report.records_replayed, 1u);
+    EXPECT_TRUE(report.repaired);
+    EXPECT_EQ(report.bound_seq, 1000u) << "MANIFEST's reserved seq";
+    EXPECT_EQ(report.versions_skipped, 999u);
     EXPECT_EQ(readBytes(dir.file(report.issues[0].moved_to)), damaged.substr(s.offsets[1]));
-    EXPECT_EQ(store->lastSeq(), 1u);
-    ASSERT_TRUE(store->setWeights("p0", {1, 2, 3}, {4, 5}).ok());
+    EXPECT_EQ(store->lastSeq(), 1000u);
+    EXPECT_EQ(store->version("p0", 2).status().code, StatusCode::kUnknownVersion);
+    auto next = store->setWeights("p0", {1, 2, 3}, {4, 5});
+    ASSERT_TRUE(next.ok());
+    EXPECT_EQ(next.value()->version, 1001u) << "p0 had version 1 restored and 999 versions skipped";
+    EXPECT_EQ(next.value()->seq, 1001u);
     store.reset();
-    EXPECT_TRUE(WeightStore::open(dir.path(), smallSettings()).ok()) << "salvaged store opens normally";
+    auto reopened = openOk(dir.path(), smallSettings());
+    ASSERT_TRUE(reopened) << "repaired store opens normally";
+    EXPECT_TRUE(reopened->recoveryReport().clean()) << reopened->recoveryReport().summary();
+    EXPECT_EQ(reopened->latest("p0").value()->version, 1001u);
   }
 }
 
-TEST(WeightStoreRecovery, FlippedByteInTheLastRecordIsATornTail) {
-  TempDir dir;
-  const SmallStore s = makeSmallStore(dir, 4);
-  std::string damaged = s.bytes;
-  damaged[s.offsets.back() + 40] ^= 0x01;
-  writeBytes(dir.file(s.journal), damaged);
-  auto store = openOk(dir.path(), smallSettings());
-  ASSERT_TRUE(store);
-  ASSERT_EQ(store->recoveryReport().issues.size(), 1u);
-  EXPECT_EQ(store->recoveryReport().issues[0].kind, RecoveryIssue::Kind::kTornTail);
-  EXPECT_EQ(store->recoveryReport().issues[0].reason, "CRC mismatch");
-  expectSameState(s.state_before_last, dumpState(*store));
+TEST(WeightStoreRecovery, TruncationMidFileIsDamageAndRepairReusesNoVersion) {
+  TempDir original;
+  const SmallStore s = makeSmallStore(original, 6, true);
+  // At a record boundary (every remaining frame is intact) and inside record 3.
+  for (std::size_t cut : {s.offsets[2], s.offsets[2] + 30}) {
+    SCOPED_TRACE("journal truncated at byte " + std::to_string(cut));
+    TempDir dir;
+    writeStore(dir, s, s.bytes.substr(0, cut));
+    expectLoudDamage(dir.path(), smallSettings(),
+                     {s.journal, "surviving records end at seq 2", "acknowledged records seqs 3..5 are lost",
+                      "watermark says records up to seq 5 were acknowledged"});
+    expectRepairWithoutReuse(dir.path(), smallSettings(), highestVersions(s.state), 6);
+  }
 }
 
-TEST(WeightStoreRecovery, SequenceGapIsCorruptionNotATornTail) {
+TEST(WeightStoreRecovery, DeletedJournalsAndManifestAreDamage) {
+  enum Case { kActiveJournal, kAllJournals, kManifest };
+  for (Case c : {kActiveJournal, kAllJournals, kManifest}) {
+    SCOPED_TRACE("case " + std::to_string(c));
+    TempDir dir;
+    Dump acknowledged;
+    {
+      auto store = openOk(dir.path(), smallSettings());
+      std::mt19937_64 rng(12);
+      randomOps(*store, rng, 8);
+      ASSERT_TRUE(store->snapshotNow().ok());
+      randomOps(*store, rng, 4);
+      acknowledged = dumpState(*store);
+    }
+    std::vector<std::string> must_name;
+    if (c == kActiveJournal || c == kAllJournals) {
+      ASSERT_TRUE(fs::remove(dir.file(store::journalFileName(9))));
+      must_name = {store::journalFileName(9) + ": the active journal MANIFEST names is missing",
+                   "surviving records end at seq 8"};
+    }
+    if (c == kAllJournals) fs::remove_all(dir.file("archive"));
+    if (c == kManifest) {
+      ASSERT_TRUE(fs::remove(dir.file(store::kManifestFileName)));
+      must_name = {"MANIFEST is missing", "surviving records end at seq 12", "none beyond seq 1012"};
+    }
+    expectLoudDamage(dir.path(), smallSettings(), must_name);
+    expectRepairWithoutReuse(dir.path(), smallSettings(), highestVersions(acknowledged), 12);
+  }
+}
+
+TEST(WeightStoreRecovery, SequenceGapIsDamageNotATornTail) {
   TempDir dir;
   const SmallStore s = makeSmallStore(dir, 4);
   // Drop record 2 completely: every remaining frame is valid, but seq 3 follows seq 1.
   std::string gap = s.bytes.substr(0, s.offsets[1]) + s.bytes.substr(s.offsets[2]);
   writeBytes(dir.file(s.journal), gap);
-  auto failed = WeightStore::open(dir.path(), smallSettings());
-  ASSERT_FALSE(failed.ok());
-  EXPECT_NE(failed.status().message.find("record seq 3 where 2 was expected"), std::string::npos)
-      << failed.status().message;
+  expectLoudDamage(dir.path(), smallSettings(), {"record seq 3 where 2 was expected"});
 }
 
 TEST(WeightStoreRecovery, UnsupportedFormatIsNotTreatedAsDamage) {
   TempDir dir;
   const SmallStore s = makeSmallStore(dir, 2);
   std::string newer = s.bytes;
-  newer[4] = 2;  // format version 2, header CRC recomputed: a valid file of a newer release
+  newer[4] = 3;  // format version 3, header CRC recomputed: a valid file of a newer release
   std::uint32_t crc = store::crc32(newer.data(), 28);
   for (int i = 0; i < 4; ++i) newer[28 + i] = static_cast<char>((crc >> (8 * i)) & 0xFF);
   writeBytes(dir.file(s.journal), newer);
   auto failed = WeightStore::open(dir.path(), smallSettings());
   ASSERT_FALSE(failed.ok());
-  EXPECT_NE(failed.status().message.find("format 2 is not supported"), std::string::npos) << failed.status().message;
+  EXPECT_NE(failed.status().message.find("format 3 is not supported"), std::string::npos) << failed.status().message;
   EXPECT_EQ(readBytes(dir.file(s.journal)), newer) << "left untouched";
+}
+
+TEST(WeightStoreRecovery, StoreToolChecksAndRepairs) {
+  TempDir dir;
+  const SmallStore s = makeSmallStore(dir, 5);
+  writeBytes(dir.file(s.journal), s.bytes.substr(0, s.offsets[3]));
+  const auto files = snapshotFiles(dir.path());
+  const std::pair<std::size_t, std::size_t> dims{3, 2};
+  std::ostringstream out;
+  std::ostringstream err;
+  EXPECT_EQ(runStoreTool({"check", dir.path()}, dims, out, err), 1) << out.str() << err.str();
+  EXPECT_NE(out.str().find("DAMAGED"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("acknowledged records seqs 4..5 are lost"), std::string::npos) << out.str();
+  EXPECT_EQ(snapshotFiles(dir.path()), files) << "check changes nothing";
+  EXPECT_EQ(runStoreTool({"check", dir.path(), "--dims", "3", "3"}, dims, out, err), 2) << "other dimensions";
+  EXPECT_EQ(runStoreTool({"repair"}, dims, out, err), 2) << "usage";
+  EXPECT_EQ(runStoreTool({"repair", dir.file("typo")}, dims, out, err), 2) << "no store there";
+  EXPECT_FALSE(fs::exists(dir.file("typo"))) << "repair creates no store";
+  EXPECT_NE(err.str().find("usage"), std::string::npos);
+  out.str("");
+  EXPECT_EQ(runStoreTool({"repair", dir.path(), "--dims", "3", "2"}, {196, 75}, out, err), 0) << err.str();
+  EXPECT_NE(out.str().find("REPAIRED"), std::string::npos) << out.str();
+  out.str("");
+  EXPECT_EQ(runStoreTool({"check", dir.path()}, dims, out, err), 0) << out.str();
+  EXPECT_NE(out.str().find("OK (clean)"), std::string::npos) << out.str();
+  out.str("");
+  EXPECT_EQ(runStoreTool({"repair", dir.path()}, dims, out, err), 0);
+  EXPECT_NE(out.str().find("nothing to repair"), std::string::npos) << out.str();
+  auto store = openOk(dir.path(), smallSettings());
+  ASSERT_TRUE(store);
+  EXPECT_GT(store->applyFeedback("p1", WeightChange::kRerank, {0, 0, 0}, {0, 0}).value()->version, 2u);
+}
+
+/// Repair interrupted at each of its file operations (the n-th fails): the store stays refused until a repair
+/// completes, and the completed repair still reuses no version.
+TEST(WeightStoreRecovery, InterruptedRepairCanBeRerun) {
+  TempDir original;
+  const SmallStore s = makeSmallStore(original, 6, true);
+  for (int fail_at = 0;; ++fail_at) {
+    SCOPED_TRACE("file operation " + std::to_string(fail_at) + " fails");
+    TempDir dir;
+    writeStore(dir, s, s.bytes.substr(0, s.offsets[2] + 30));
+    auto ops = std::make_shared<int>(0);
+    WeightStoreSettings repair = smallSettings();
+    repair.repair_damage = true;
+    repair.fault_hook = [ops, fail_at](StoreIo) { return (*ops)++ == fail_at ? EIO : 0; };
+    auto interrupted = WeightStore::open(dir.path(), repair);
+    if (interrupted.ok()) {
+      EXPECT_GT(fail_at, 3) << "a repair does several durable steps";
+      break;
+    }
+    bool opens = false;
+    {
+      // Only a repair whose last MANIFEST rename happened (its directory sync failed) may open normally.
+      auto normal = WeightStore::open(dir.path(), smallSettings());
+      opens = normal.ok();
+      if (opens) {
+        EXPECT_GT(normal.value()->lastSeq(), 6u);
+        for (const auto& [profile, highest] : highestVersions(s.state)) {
+          EXPECT_GT(normal.value()->setWeights(profile, {0, 0, 0}, {0, 0}).value()->version, highest);
+        }
+      }
+    }
+    if (!opens) expectRepairWithoutReuse(dir.path(), smallSettings(), highestVersions(s.state), 6);
+  }
 }
 
 // ---------------------------------------------------------------- crash windows of snapshot and rotation
@@ -612,25 +999,64 @@ TEST(WeightStoreCrashWindows, LeftoverTemporaryFilesAreRemoved) {
   expectSameState(expected, dumpState(*store));
 }
 
-TEST(WeightStoreCrashWindows, SnapshotWrittenButJournalNotRotated) {
+/// A MANIFEST naming journal `first` (dimensions of smallSettings, reserved seq 1000).
+void writeManifest(const TempDir& dir, std::uint64_t first) {
+  store::Manifest manifest;
+  manifest.dim_object = 3;
+  manifest.dim_environment = 2;
+  manifest.active_first_seq = first;
+  manifest.reserved_seq = 1000;
+  writeBytes(dir.file(store::kManifestFileName), store::encodeManifest(manifest));
+}
+
+TEST(WeightStoreCrashWindows, NewJournalCreatedButManifestNotUpdated) {
+  // I4's first step done: journal-11 exists (empty); MANIFEST still names journal-1; no snapshot-10 yet.
   TempDir dir;
   Dump expected = writeAndSnapshot(dir, smallSettings(), 10, 2);
-  // The crash came after snapshot-10 was renamed into place, before journal-11 existed.
-  ASSERT_TRUE(fs::remove(dir.file(store::journalFileName(11))));
-  ASSERT_TRUE(fs::exists(dir.file("archive/" + store::journalFileName(1))));
+  ASSERT_TRUE(fs::remove(dir.file(store::snapshotFileName(10))));
   fs::rename(dir.file("archive/" + store::journalFileName(1)), dir.file(store::journalFileName(1)));
+  writeManifest(dir, 1);
   auto store = openOk(dir.path(), smallSettings());
   ASSERT_TRUE(store);
   EXPECT_TRUE(store->recoveryReport().issues.empty()) << store->recoveryReport().summary();
-  EXPECT_EQ(store->recoveryReport().records_skipped, 10u);
-  EXPECT_EQ(store->recoveryReport().records_replayed, 0u);
+  EXPECT_EQ(store->recoveryReport().records_replayed, 10u);
   expectSameState(expected, dumpState(*store));
   ASSERT_TRUE(store->setWeights("late", {1, 2, 3}, {4, 5}).ok());
   expected = dumpState(*store);
   store.reset();
+  Result<store::Manifest> manifest = store::decodeManifest(readBytes(dir.file(store::kManifestFileName)));
+  ASSERT_TRUE(manifest.ok());
+  EXPECT_EQ(manifest->active_first_seq, 11u) << "open finished the rotation";
+  EXPECT_GT(fs::file_size(dir.file(store::journalFileName(11))), store::kJournalHeaderSize) << "seq 11 went there";
   store = openOk(dir.path(), smallSettings());
-  EXPECT_EQ(store->recoveryReport().records_replayed, 1u) << "seq 11 went into journal-1 after its snapshot";
+  EXPECT_TRUE(store->recoveryReport().clean()) << store->recoveryReport().summary();
   expectSameState(expected, dumpState(*store));
+}
+
+TEST(WeightStoreCrashWindows, ManifestUpdatedButSnapshotNotWritten) {
+  TempDir dir;
+  Dump expected = writeAndSnapshot(dir, smallSettings(), 10, 2);
+  ASSERT_TRUE(fs::remove(dir.file(store::snapshotFileName(10))));
+  fs::rename(dir.file("archive/" + store::journalFileName(1)), dir.file(store::journalFileName(1)));
+  auto store = openOk(dir.path(), smallSettings());
+  ASSERT_TRUE(store);
+  EXPECT_TRUE(store->recoveryReport().issues.empty()) << store->recoveryReport().summary();
+  EXPECT_EQ(store->recoveryReport().records_replayed, 10u);
+  expectSameState(expected, dumpState(*store));
+}
+
+TEST(WeightStoreCrashWindows, JournalNewerThanManifestWithRecordsIsDamage) {
+  // Nothing is appended to a journal before MANIFEST names it, so records there mean MANIFEST is stale.
+  TempDir dir;
+  writeAndSnapshot(dir, smallSettings(), 10, 2);
+  {
+    auto store = openOk(dir.path(), smallSettings());
+    ASSERT_TRUE(store->setWeights("late", {1, 2, 3}, {4, 5}).ok());
+  }
+  ASSERT_TRUE(fs::remove(dir.file(store::snapshotFileName(10))));
+  fs::rename(dir.file("archive/" + store::journalFileName(1)), dir.file(store::journalFileName(1)));
+  writeManifest(dir, 1);
+  expectLoudDamage(dir.path(), smallSettings(), {store::journalFileName(11) + ": holds 1 records but is newer"});
 }
 
 TEST(WeightStoreCrashWindows, NewJournalCreatedButOldOneNotYetRemoved) {
@@ -697,14 +1123,242 @@ TEST(WeightStoreCrashWindows, MissingRecordsAreAnErrorNotAnEmptyStore) {
   TempDir dir;
   WeightStoreSettings settings = smallSettings();
   settings.keep_snapshots = 1;
+  settings.archive_journals = false;
   writeAndSnapshot(dir, settings, 10, 6);
   std::string snap = readBytes(dir.file(store::snapshotFileName(10)));
   snap[50] ^= 0x01;
   writeBytes(dir.file(store::snapshotFileName(10)), snap);
-  auto failed = WeightStore::open(dir.path(), settings);
-  ASSERT_FALSE(failed.ok());
-  EXPECT_EQ(failed.status().code, StatusCode::kStoreError);
-  EXPECT_NE(failed.status().message.find("records 1..10 are missing"), std::string::npos) << failed.status().message;
+  expectLoudDamage(dir.path(), settings, {"records seqs 1..10 are missing"});
+}
+
+// ---------------------------------------------------------------- archive and retention
+
+TEST(WeightStoreArchive, ArchivedJournalsRebuildWhatTheDirectoryLacks) {
+  for (bool corrupt_snapshot : {true, false}) {
+    SCOPED_TRACE(corrupt_snapshot ? "the only snapshot is corrupt" : "a needed journal was deleted");
+    TempDir dir;
+    WeightStoreSettings settings = smallSettings();
+    settings.keep_snapshots = 1;
+    Dump expected;
+    {
+      auto store = openOk(dir.path(), settings);
+      std::mt19937_64 rng(21);
+      randomOps(*store, rng, 10);
+      ASSERT_TRUE(store->snapshotNow().ok());
+      randomOps(*store, rng, 3);
+      expected = dumpState(*store);
+    }
+    ASSERT_TRUE(fs::exists(dir.file("archive/" + store::journalFileName(1))));
+    if (corrupt_snapshot) {
+      std::string snap = readBytes(dir.file(store::snapshotFileName(10)));
+      snap[50] ^= 0x01;
+      writeBytes(dir.file(store::snapshotFileName(10)), snap);
+    } else {
+      ASSERT_TRUE(fs::remove(dir.file(store::snapshotFileName(10))));
+    }
+    auto store = openOk(dir.path(), settings);
+    ASSERT_TRUE(store);
+    const RecoveryReport& report = store->recoveryReport();
+    EXPECT_FALSE(report.damaged()) << report.summary();
+    ASSERT_TRUE(report.hasIssue(RecoveryIssue::Kind::kRecordsFromArchive)) << report.summary();
+    EXPECT_NE(report.summary().find("archive/" + store::journalFileName(1)), std::string::npos) << report.summary();
+    EXPECT_NE(report.summary().find("records seqs 1..10 were missing"), std::string::npos) << report.summary();
+    EXPECT_EQ(report.records_replayed, 13u);
+    expectSameState(expected, dumpState(*store));
+  }
+}
+
+TEST(WeightStoreArchive, DamagedArchivedJournalIsNotUsed) {
+  TempDir dir;
+  WeightStoreSettings settings = smallSettings();
+  settings.keep_snapshots = 1;
+  writeAndSnapshot(dir, settings, 10, 6);
+  ASSERT_TRUE(fs::remove(dir.file(store::snapshotFileName(10))));
+  const std::string archived = dir.file("archive/" + store::journalFileName(1));
+  std::string bytes = readBytes(archived);
+  bytes[bytes.size() - 5] ^= 0x01;
+  writeBytes(archived, bytes);
+  expectLoudDamage(dir.path(), settings, {"archive/" + store::journalFileName(1), "CRC mismatch after seq 9"});
+}
+
+TEST(WeightStoreArchive, ArchiveIsPrunedToItsLimits) {
+  TempDir dir;
+  WeightStoreSettings settings = smallSettings(2);
+  settings.archive_max_journals = 3;
+  Dump expected;
+  {
+    auto store = openOk(dir.path(), settings);
+    std::mt19937_64 rng(22);
+    randomOps(*store, rng, 30);
+    EXPECT_TRUE(store->lastMaintenanceStatus().ok()) << store->lastMaintenanceStatus().toString();
+    expected = dumpState(*store);
+  }
+  auto archived = namesIn(dir.file("archive"));
+  ASSERT_EQ(archived.size(), 3u) << "at most archive_max_journals";
+  EXPECT_EQ(archived.back(), store::journalFileName(27)) << "the newest are kept";
+  auto store = openOk(dir.path(), settings);
+  expectSameState(expected, dumpState(*store));
+  store.reset();
+
+  settings.archive_max_journals = 0;
+  settings.archive_max_bytes = fs::file_size(dir.file("archive/" + archived.back())) + 1;
+  store = openOk(dir.path(), settings);
+  std::mt19937_64 rng(23);
+  randomOps(*store, rng, 4);
+  archived = namesIn(dir.file("archive"));
+  std::uint64_t bytes = 0;
+  for (const std::string& name : archived) bytes += fs::file_size(dir.file("archive/" + name));
+  EXPECT_LE(bytes, settings.archive_max_bytes);
+}
+
+// ---------------------------------------------------------------- idempotency, reservation, legacy stores
+
+TEST(WeightStore, RequestIdsMakeFeedbackIdempotentAcrossRestartsAndRotations) {
+  TempDir dir;
+  WeightStoreSettings settings = smallSettings();
+  settings.request_id_window = 3;
+  auto store = openOk(dir.path(), settings);
+  auto first = store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}, "p", "req-1");
+  ASSERT_TRUE(first.ok());
+  EXPECT_EQ(first.value()->version, 1u);
+  auto retry = store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}, "p", "req-1");
+  ASSERT_TRUE(retry.ok());
+  EXPECT_EQ(retry.value()->version, 1u) << "the retry gets the version of the first attempt";
+  EXPECT_EQ(store->lastSeq(), 1u) << "and is not applied again";
+  EXPECT_EQ(store->applyFeedback("bob", WeightChange::kRerank, {1, 0, 0}, {0, 0}, "p", "req-1").value()->version, 1u)
+      << "ids are per profile";
+  EXPECT_EQ(store->lastSeq(), 2u);
+  EXPECT_EQ(store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}).value()->version, 2u);
+  EXPECT_EQ(store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}).value()->version, 3u)
+      << "no id, no idempotency";
+  EXPECT_EQ(
+      store->applyFeedback("alice", WeightChange::kRerank, {0, 0, 0}, {0, 0}, "", std::string(129, 'r')).status().code,
+      StatusCode::kInvalidArgument);
+
+  store.reset();
+  store = openOk(dir.path(), settings);
+  EXPECT_EQ(store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}, "p", "req-1").value()->version, 1u)
+      << "survives a restart (journal records)";
+  ASSERT_TRUE(store->snapshotNow().ok());
+  store.reset();
+  store = openOk(dir.path(), settings);
+  EXPECT_FALSE(store->recoveryReport().snapshot_file.empty());
+  EXPECT_EQ(store->recoveryReport().records_replayed, 0u);
+  EXPECT_EQ(store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}, "p", "req-1").value()->version, 1u)
+      << "survives a rotation (snapshot)";
+  EXPECT_EQ(store->lastSeq(), 4u);
+
+  // The window holds 3 ids: two newer ones push req-1 out, so a very late retry is applied again.
+  EXPECT_EQ(store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}, "p", "req-2").value()->version, 4u);
+  EXPECT_EQ(store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}, "p", "req-3").value()->version, 5u);
+  EXPECT_EQ(store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}, "p", "req-1").value()->version, 6u);
+  store.reset();
+  store = openOk(dir.path(), settings);
+  EXPECT_EQ(store->applyFeedback("alice", WeightChange::kRerank, {1, 0, 0}, {0, 0}, "p", "req-3").value()->version, 5u);
+  EXPECT_EQ(store->lastSeq(), 7u);
+}
+
+TEST(WeightStore, ManifestReservesSeqsAheadOfTheJournal) {
+  TempDir dir;
+  WeightStoreSettings settings = smallSettings();
+  settings.seq_reserve = 4;
+  auto store = openOk(dir.path(), settings);
+  for (int i = 0; i < 10; ++i) {
+    ASSERT_TRUE(store->setWeights("alice", {1, 2, 3}, {4, 5}).ok());
+    Result<store::Manifest> manifest = store::decodeManifest(readBytes(dir.file(store::kManifestFileName)));
+    ASSERT_TRUE(manifest.ok());
+    EXPECT_GE(manifest->reserved_seq, store->lastSeq()) << "every acknowledged seq is reserved first";
+    EXPECT_LE(manifest->reserved_seq, store->lastSeq() + 4);
+  }
+  store.reset();
+  const std::string journal = journalPath(dir);
+  writeBytes(journal, readBytes(journal).substr(0, store::kJournalHeaderSize));
+  Result<RecoveryReport> checked = WeightStore::check(dir.path(), settings);
+  ASSERT_TRUE(checked.ok());
+  EXPECT_TRUE(checked->damaged());
+  EXPECT_EQ(checked->bound_seq, 12u) << "reserved up to 8 + 4 when seq 9 was written";
+  expectRepairWithoutReuse(dir.path(), settings, {{"alice", 10}}, 10);
+}
+
+/// A format 1 store (before MANIFEST and watermarks): journal-1 with records 1..4 and a torn fifth append.
+void writeLegacyStore(const TempDir& dir, const std::string& torn_payload, Dump* expected) {
+  store::JournalHeader header;
+  header.format = store::kLegacyFormatVersion;
+  header.dim_object = 3;
+  header.dim_environment = 2;
+  std::string bytes = store::encodeJournalHeader(header);
+  std::map<std::string, std::vector<double>> latest;
+  for (int seq = 1; seq <= 5; ++seq) {
+    store::Record record;
+    record.seq = seq;
+    record.profile = seq % 2 ? "old" : "older";
+    record.weights.version = (seq + 1) / 2;
+    record.weights.change = WeightChange::kSet;
+    record.weights.seq = seq;
+    record.weights.time_ns = seq;
+    record.weights.object = {1.0 * seq, 2, 3};
+    record.weights.environment = {4, 5};
+    record.payload = seq == 5 ? torn_payload : "";
+    const std::string frame = store::encodeRecord(record, store::kLegacyFormatVersion);
+    bytes += seq == 5 ? frame.substr(0, frame.size() - 3) : frame;
+    if (seq == 5) break;
+    auto& versions = (*expected)[record.profile];
+    if (versions.empty()) {
+      WeightVersion zero;
+      zero.object = {0, 0, 0};
+      zero.environment = {0, 0};
+      versions.push_back(zero);
+    }
+    versions.push_back(record.weights);
+  }
+  writeBytes(dir.file(store::journalFileName(1)), bytes);
+}
+
+TEST(WeightStoreLegacy, Format1StoreIsRecoveredAndUpgraded) {
+  TempDir dir;
+  // The torn fifth record's payload holds a valid format 1 record: the old forward search would resync onto it.
+  store::Record forged;
+  forged.seq = 5;
+  forged.profile = "old";
+  forged.weights.version = 3;
+  forged.weights.change = WeightChange::kSet;
+  forged.weights.object = {7, 7, 7};
+  forged.weights.environment = {7, 7};
+  Dump expected;
+  writeLegacyStore(dir, "x" + store::encodeRecord(forged, store::kLegacyFormatVersion) + "y", &expected);
+  auto store = openOk(dir.path(), smallSettings());
+  ASSERT_TRUE(store);
+  const RecoveryReport& report = store->recoveryReport();
+  EXPECT_FALSE(report.damaged()) << report.summary();
+  EXPECT_TRUE(report.hasIssue(RecoveryIssue::Kind::kTornTail)) << report.summary();
+  EXPECT_TRUE(report.hasIssue(RecoveryIssue::Kind::kLegacyUpgrade)) << report.summary();
+  expectSameState(expected, dumpState(*store));
+  ASSERT_TRUE(fs::exists(dir.file(store::kManifestFileName)));
+  ASSERT_TRUE(fs::exists(dir.file(store::journalFileName(5))));
+  EXPECT_EQ(store::fileFormat(readBytes(dir.file(store::journalFileName(5)))), store::kFormatVersion);
+  ASSERT_TRUE(store->setWeights("old", {1, 1, 1}, {1, 1}).ok());
+  expected = dumpState(*store);
+  store.reset();
+  store = openOk(dir.path(), smallSettings());
+  EXPECT_TRUE(store->recoveryReport().clean()) << store->recoveryReport().summary();
+  expectSameState(expected, dumpState(*store));
+
+  // From now on it is a format 2 store: losing MANIFEST is damage, not another legacy upgrade.
+  store.reset();
+  ASSERT_TRUE(fs::remove(dir.file(store::kManifestFileName)));
+  expectLoudDamage(dir.path(), smallSettings(), {"MANIFEST is missing"});
+}
+
+TEST(WeightStoreLegacy, InterruptedCreationIsANewStore) {
+  TempDir dir;
+  { auto store = openOk(dir.path(), smallSettings()); }
+  // A crash between creating journal-1 and writing MANIFEST.
+  ASSERT_TRUE(fs::remove(dir.file(store::kManifestFileName)));
+  auto store = openOk(dir.path(), smallSettings());
+  ASSERT_TRUE(store);
+  EXPECT_TRUE(store->recoveryReport().clean()) << store->recoveryReport().summary();
+  ASSERT_TRUE(store->setWeights("a", {1, 2, 3}, {4, 5}).ok());
+  EXPECT_TRUE(fs::exists(dir.file(store::kManifestFileName)));
 }
 
 // ---------------------------------------------------------------- failed writes
@@ -836,7 +1490,7 @@ TEST(WeightStoreFailures, NewJournalNotKnownDurableIsNotWrittenTo) {
   std::mt19937_64 rng(9);
   randomOps(*store, rng, 5);
   const Dump before = dumpState(*store);
-  *syncs_to_pass = 1;  // the snapshot's directory sync passes, the new journal's fails
+  *syncs_to_pass = 1;  // the new journal's directory sync passes, MANIFEST's (naming it) fails
   EXPECT_EQ(store->snapshotNow().code, StatusCode::kStoreError);
   ASSERT_TRUE(fs::exists(dir.file(store::journalFileName(6))));
   auto r = store->setWeights("alice", {1, 2, 3}, {4, 5});
@@ -990,7 +1644,7 @@ TEST(WeightStoreCrash, SigkillAtRandomPointsLosesNoAcknowledgedRecord) {
     auto store = openOk(dir.path(), crashSettings());
     ASSERT_TRUE(store);
     const RecoveryReport& report = store->recoveryReport();
-    EXPECT_FALSE(report.hasIssue(RecoveryIssue::Kind::kMidJournalCorruption)) << report.summary();
+    EXPECT_FALSE(report.damaged()) << report.summary();
     EXPECT_FALSE(report.hasIssue(RecoveryIssue::Kind::kCorruptSnapshot)) << report.summary();
     torn_tails += report.hasIssue(RecoveryIssue::Kind::kTornTail);
     const std::uint64_t last = store->lastSeq();

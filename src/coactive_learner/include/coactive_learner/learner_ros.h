@@ -12,6 +12,8 @@
 #include <coactive_msgs/SubmitFeedback.h>
 #include <ros/ros.h>
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,9 +24,13 @@ namespace coactive {
 
 /// Everything learner_node reads at start.
 struct LearnerNodeSettings {
-  std::string store_dir;             ///< empty = defaultStoreDirectory()
-  int threads = 4;                   ///< AsyncSpinner threads
-  std::size_t snapshot_every = 100;  ///< WeightStoreSettings::snapshot_every
+  std::string store_dir;                         ///< empty = defaultStoreDirectory()
+  int threads = 4;                               ///< AsyncSpinner threads
+  std::size_t snapshot_every = 100;              ///< WeightStoreSettings::snapshot_every
+  std::size_t max_feedback_bytes = 4u << 20;     ///< WeightStoreSettings::max_payload_bytes
+  std::size_t archive_max_journals = 100;        ///< WeightStoreSettings::archive_max_journals
+  std::uint64_t archive_max_bytes = 1ull << 30;  ///< WeightStoreSettings::archive_max_bytes
+  std::size_t request_id_window = 1000;          ///< WeightStoreSettings::request_id_window
   LearnerServiceSettings service;
 };
 
@@ -35,7 +41,8 @@ std::string defaultStoreDirectory();
 /// kInvalidArgument naming the resolved key.
 Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& private_nh);
 
-/// Advertises the services on `private_nh` for as long as it lives.
+/// Advertises the services on `private_nh` for as long as it lives. The feedback callback logs (ROS_WARN) every
+/// failed automatic journal rotation or snapshot of the store once.
 class LearnerRos {
  public:
   /// Requests above `max_request_bytes` are refused before they are decoded (coactive_ros/bounded_service.h).
@@ -60,6 +67,8 @@ class LearnerRos {
   ros::NodeHandle nh_;
   std::shared_ptr<LearnerService> service_;
   std::vector<ros::ServiceServer> servers_;
+  /// WeightStore::maintenanceFailures() already logged, so each failed rotation/snapshot is logged once.
+  std::atomic<std::uint64_t> logged_maintenance_failures_{0};
 };
 
 }  // namespace coactive

@@ -63,9 +63,12 @@ class LearnerService {
 
   /// TPP step w += phi(better) - phi(shown), journaled durably with `payload` before it returns. `type` is the
   /// SubmitFeedback constant (0 RERANK, 1 ZERO_G, 2 INTERACTIVE). Both trajectories must be for `scene` (scene id,
-  /// joint names and start configuration), have the same waypoint count, and differ.
+  /// joint names and start configuration), have the same waypoint count, and differ. A non-empty `request_id`
+  /// already applied for `profile` returns the version it created then, learning nothing
+  /// (WeightStore::applyFeedback).
   Result<WeightStore::VersionPtr> feedback(const std::string& profile, const Scene& scene, const Trajectory& shown,
-                                           const Trajectory& better, std::uint8_t type, const std::string& payload);
+                                           const Trajectory& better, std::uint8_t type, const std::string& payload,
+                                           const std::string& request_id = "");
 
   /// A version of a profile's weights (`latest` ignores `version`); kUnknownProfile / kUnknownVersion.
   Result<WeightStore::VersionPtr> weights(const std::string& profile, std::uint64_t version, bool latest) const;

@@ -21,6 +21,15 @@ constexpr char kFeatureWaypointsParam[] = "feature_waypoints";  ///< int, N of t
 constexpr char kTauParam[] = "tau";                             ///< double > 0, m: phi_O proximity threshold
 /// bool; true = the straightforward reference feature code (for benchmarks only; same features, slower).
 constexpr char kReferenceFeaturesParam[] = "reference_features";
+// The weight store (weight_store.h):
+/// int 1024..1073741824: largest serialized SubmitFeedback request (the journal keeps it whole); default 4 MiB.
+constexpr char kMaxFeedbackBytesParam[] = "max_feedback_bytes";
+/// int >= 0: archived journals (archive/ of the store) kept, oldest pruned first; 0 = no limit (default 100).
+constexpr char kArchiveMaxJournalsParam[] = "archive_max_journals";
+/// int >= 0: MiB of archived journals kept, oldest pruned first; 0 = no limit (default 1024).
+constexpr char kArchiveMaxMegabytesParam[] = "archive_max_megabytes";
+/// int 0..1000000: feedback request ids remembered for idempotency (default 1000; 0 = none).
+constexpr char kRequestIdWindowParam[] = "request_id_window";
 
 }  // namespace learner_names
 }  // namespace coactive

@@ -23,6 +23,14 @@ int injected(const FaultHook& hook, StoreIo op);
 Status ioError(const std::string& what, const std::string& path, int err);
 
 Status readFile(const std::string& path, std::string* out);
+/// The first `max_bytes` bytes of a file (all of it if it is shorter).
+Status readFilePrefix(const std::string& path, std::size_t max_bytes, std::string* out);
+/// Size of a file in bytes; 0 if it cannot be stat()ed.
+std::uint64_t fileSize(const std::string& path);
+/// Cuts a file to `size` bytes and fsyncs it (the hook's kJournalTruncate can fail it).
+Status truncateFile(const std::string& path, std::uint64_t size, const FaultHook& hook);
+/// Unlinks a file (the hook's kRemove can fail it); the caller syncs the directory.
+Status removeFile(const std::string& path, const FaultHook& hook);
 /// Writes all bytes at `offset` (retrying short writes and EINTR); returns 0 or errno.
 int pwriteAll(int fd, const char* data, std::size_t size, std::uint64_t offset);
 Status syncDirectory(const std::string& directory, const FaultHook& hook);

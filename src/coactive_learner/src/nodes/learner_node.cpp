@@ -3,6 +3,7 @@
 
 #include "coactive_learner/learner_ros.h"
 #include "coactive_learner/names.h"
+#include "coactive_learner/store_tool.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, coactive::learner_names::kNodeName);
@@ -16,9 +17,20 @@ int main(int argc, char** argv) {
   store_settings.dim_object = coactive::kObjectObjectDim;
   store_settings.dim_environment = coactive::kEnvironmentDim;
   store_settings.snapshot_every = settings->snapshot_every;
+  store_settings.max_payload_bytes = settings->max_feedback_bytes;
+  store_settings.archive_max_journals = settings->archive_max_journals;
+  store_settings.archive_max_bytes = settings->archive_max_bytes;
+  store_settings.request_id_window = settings->request_id_window;
   auto store = coactive::WeightStore::open(settings->store_dir, store_settings);
   if (!store.ok()) {
-    ROS_FATAL("weight store %s: %s", settings->store_dir.c_str(), store.status().toString().c_str());
+    auto checked = coactive::WeightStore::check(settings->store_dir, store_settings);
+    if (checked.ok() && checked->damaged()) {
+      ROS_FATAL(
+          "%s",
+          coactive::damagedStoreMessage(settings->store_dir, checked.value(), coactive::storeToolCommand()).c_str());
+    } else {
+      ROS_FATAL("weight store %s: %s", settings->store_dir.c_str(), store.status().toString().c_str());
+    }
     return 1;
   }
   const coactive::RecoveryReport& report = store.value()->recoveryReport();

@@ -62,9 +62,17 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   int max_joints = static_cast<int>(service.max_joints);
   int tie_seed = static_cast<int>(service.tie_seed);
   int feature_waypoints = service.features.num_waypoints;
+  int max_feedback_bytes = static_cast<int>(s.max_feedback_bytes);
+  int archive_max_journals = static_cast<int>(s.archive_max_journals);
+  int archive_max_megabytes = static_cast<int>(s.archive_max_bytes >> 20);
+  int request_id_window = static_cast<int>(s.request_id_window);
   Status status = readString(nh, n::kStoreDirParam, &s.store_dir);
   if (status.ok()) status = readInt(nh, n::kThreadsParam, 1, 64, &threads);
   if (status.ok()) status = readInt(nh, n::kSnapshotEveryParam, 0, 1000000, &snapshot_every);
+  if (status.ok()) status = readInt(nh, n::kMaxFeedbackBytesParam, 1024, 1 << 30, &max_feedback_bytes);
+  if (status.ok()) status = readInt(nh, n::kArchiveMaxJournalsParam, 0, 1000000, &archive_max_journals);
+  if (status.ok()) status = readInt(nh, n::kArchiveMaxMegabytesParam, 0, 1 << 24, &archive_max_megabytes);
+  if (status.ok()) status = readInt(nh, n::kRequestIdWindowParam, 0, 1000000, &request_id_window);
   if (status.ok()) status = readInt(nh, n::kMaxTrajectoriesParam, 1, 100000, &max_trajectories);
   if (status.ok()) status = readInt(nh, n::kMaxWaypointsParam, 2, 100000, &max_waypoints);
   if (status.ok()) status = readInt(nh, n::kMaxObjectsParam, 0, 100000, &max_objects);
@@ -77,6 +85,10 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   if (!status.ok()) return status;
   s.threads = threads;
   s.snapshot_every = static_cast<std::size_t>(snapshot_every);
+  s.max_feedback_bytes = static_cast<std::size_t>(max_feedback_bytes);
+  s.archive_max_journals = static_cast<std::size_t>(archive_max_journals);
+  s.archive_max_bytes = static_cast<std::uint64_t>(archive_max_megabytes) << 20;
+  s.request_id_window = static_cast<std::size_t>(request_id_window);
   service.max_trajectories = static_cast<std::size_t>(max_trajectories);
   service.max_waypoints = static_cast<std::size_t>(max_waypoints);
   service.max_objects = static_cast<std::size_t>(max_objects);
@@ -200,14 +212,31 @@ bool LearnerRos::feedback(coactive_msgs::SubmitFeedback::Request& req, coactive_
     Result<Trajectory> better = conversions::trajectoryFromMsg(req.better);
     if (!better.ok()) return reply(res, Status::error(better.status().code, "better: " + better.status().message));
 
-    // The journal keeps the whole request (profile, scene, shown, better, type) as its serialized message.
-    std::string payload(ros::serialization::serializationLength(req), '\0');
-    ros::serialization::OStream stream(reinterpret_cast<std::uint8_t*>(&payload[0]),
-                                       static_cast<std::uint32_t>(payload.size()));
+    // The journal keeps the whole request (profile, scene, shown, better, type, request id) as its serialized
+    // message, so the store's payload cap is the cap on feedback requests.
+    const std::uint32_t length = ros::serialization::serializationLength(req);
+    const std::size_t cap = service_->store().settings().max_payload_bytes;
+    if (length > cap) {
+      return reply(res, Status::error(StatusCode::kRequestTooLarge,
+                                      "the feedback request is " + std::to_string(length) +
+                                          " bytes serialized, the journal takes at most " + std::to_string(cap) +
+                                          " (parameter " + learner_names::kMaxFeedbackBytesParam + ")"));
+    }
+    std::string payload(length, '\0');
+    ros::serialization::OStream stream(reinterpret_cast<std::uint8_t*>(&payload[0]), length);
     ros::serialization::serialize(stream, req);
 
-    Result<WeightStore::VersionPtr> version =
-        service_->feedback(req.profile, scene.value(), shown.value(), better.value(), req.type, payload);
+    Result<WeightStore::VersionPtr> version = service_->feedback(req.profile, scene.value(), shown.value(),
+                                                                 better.value(), req.type, payload, req.request_id);
+    const std::uint64_t failures = service_->store().maintenanceFailures();
+    std::uint64_t logged = logged_maintenance_failures_.load();
+    if (failures > logged && logged_maintenance_failures_.compare_exchange_strong(logged, failures)) {
+      ROS_WARN_NAMED(kLogger,
+                     "weight store %s: journal rotation / snapshot failed (%lu so far): %s; acknowledged feedback "
+                     "stays durable in the journal, the rotation is retried after the next write",
+                     service_->store().directory().c_str(), static_cast<unsigned long>(failures),
+                     service_->store().lastMaintenanceStatus().toString().c_str());
+    }
     if (!version.ok()) {
       if (version.status().code == StatusCode::kStoreError) {
         ROS_ERROR_NAMED(kLogger, "feedback for %s not stored: %s", req.profile.c_str(),
