@@ -8,9 +8,22 @@
   <arg name="threads" default="4" doc="service threads"/>
   <arg name="respawn" default="false" doc="restart the node if it dies; it restores the last acknowledged weights"/>
   <arg name="output" default="screen"/>
+  <!-- Store upkeep and request limits (coactive_learner/names.h has every parameter and its range). -->
+  <arg name="snapshot_every" default="100" doc="journal records between automatic snapshots"/>
+  <arg name="max_feedback_bytes" default="4194304" doc="largest SubmitFeedback request; the journal keeps it whole"/>
+  <arg name="max_request_bytes" default="134217728" doc="any bigger request is refused before it is decoded"/>
+  <arg name="archive_max_journals" default="100" doc="archived journals kept (0: no limit)"/>
+  <arg name="archive_max_megabytes" default="1024" doc="MiB of archived journals kept (0: no limit)"/>
+  <arg name="request_id_window" default="1000" doc="feedback request ids remembered, so a retry learns once"/>
   <node pkg="coactive_learner" type="learner_node" name="coactive_learner" output="$(arg output)"
         respawn="$(arg respawn)">
     <param name="store_dir" type="str" value="$(arg store_dir)"/>
     <param name="threads" type="int" value="$(arg threads)"/>
+    <param name="snapshot_every" type="int" value="$(arg snapshot_every)"/>
+    <param name="max_feedback_bytes" type="int" value="$(arg max_feedback_bytes)"/>
+    <param name="max_request_bytes" type="int" value="$(arg max_request_bytes)"/>
+    <param name="archive_max_journals" type="int" value="$(arg archive_max_journals)"/>
+    <param name="archive_max_megabytes" type="int" value="$(arg archive_max_megabytes)"/>
+    <param name="request_id_window" type="int" value="$(arg request_id_window)"/>
   </node>
 </launch>

@@ -210,6 +210,18 @@ TEST_F(LearnerBadInput, EachBadRequestHasItsOwnStatusAndChangesNothing) {
   expectRejected(n::kFeedbackService, fb, S::NON_FINITE, "better: trajectory 'synthetic_11_1' waypoint 9",
                  "NaN in better");
   fb = feedbackRequest();
+  fb.request.better.tool_poses[4].orientation.w = 3.0;
+  expectRejected(n::kFeedbackService, fb, S::INVALID_ARGUMENT, "waypoint 4: tool pose orientation has norm",
+                 "non-unit quaternion");
+  fb = feedbackRequest();
+  fb.request.better.joint_trajectory.points[6].time_from_start =
+      fb.request.better.joint_trajectory.points[4].time_from_start;
+  expectRejected(n::kFeedbackService, fb, S::INVALID_ARGUMENT, "time_from_start goes back", "time running backwards");
+  fb = feedbackRequest();
+  fb.request.better.object_poses[8].position.y = -1500.0;
+  expectRejected(n::kFeedbackService, fb, S::INVALID_ARGUMENT, "waypoint 8: an annotated position is 1500",
+                 "object pose in millimetres");
+  fb = feedbackRequest();
   fb.request.profile = "";
   expectRejected(n::kFeedbackService, fb, S::INVALID_ARGUMENT, "profile is empty", "empty profile");
   fb = feedbackRequest();

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest: a ~1 KB request whose float64[] length field claims 2^28 values is refused with REQUEST_TOO_LARGE by
 learner_node and planner_node without either node's resident memory growing by more than 50 MB; a request above
-planner_node's ~max_request_bytes is refused before it is decoded; both nodes serve normally afterwards. The requests
+each node's ~max_request_bytes is refused before it is decoded; both nodes serve normally afterwards. The requests
 are sent over raw TCPROS, because a ROS client library would never write a length field that lies."""
 import io
 import socket
@@ -111,6 +111,11 @@ class OversizedRequests(unittest.TestCase):
         response = self.check_refused_without_growth('/coactive_learner', '/coactive_learner/set_weights', SetWeights,
                                                      body)
         self.assertIn(b'268435456', response)
+        # 1.6 MB of weights: above ~max_request_bytes (1 MB), refused before decoding.
+        big = SetWeightsRequest(profile='oversized', object_object=[0.0] * 100000, environment=[0.0] * 100000)
+        body = serialized(big)
+        self.assertGreater(len(body), 1000000)
+        self.check_refused_without_growth('/coactive_learner', '/coactive_learner/set_weights', SetWeights, body)
         # Nothing was learned, and the node serves on.
         weights = rospy.ServiceProxy('/coactive_learner/get_weights', GetWeights)(profile='oversized', latest=True)
         self.assertEqual(weights.status.code, Status.UNKNOWN_PROFILE)

@@ -1,5 +1,6 @@
 #include "coactive_learner/learner_service.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -8,6 +9,9 @@
 
 namespace coactive {
 namespace {
+
+// Annotations farther than this from the scene origin are not an arm's poses: a unit mix-up (mm for m) or garbage.
+constexpr double kMaxWorkspaceRadius = 20.0;
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
@@ -130,6 +134,14 @@ Status LearnerService::validateTrajectory(const Scene& scene, const Trajectory& 
     if (!isFinite(w.object) || !isFinite(w.tool) || !w.shoulder.allFinite() || !w.elbow.allFinite() ||
         !w.wrist.allFinite()) {
       return Status::error(StatusCode::kNonFinite, where + ": an annotation contains NaN or infinity");
+    }
+    const double reach = std::max({w.object.translation().norm(), w.tool.translation().norm(), w.shoulder.norm(),
+                                   w.elbow.norm(), w.wrist.norm()});
+    if (reach > kMaxWorkspaceRadius) {
+      return Status::error(StatusCode::kInvalidArgument,
+                           where + ": an annotated position is " + std::to_string(reach) +
+                               " m from the scene origin (no arm reaches beyond " +
+                               std::to_string(kMaxWorkspaceRadius) + " m)");
     }
   }
   const Eigen::VectorXd offset = (trajectory.waypoints[0].positions - scene.start).cwiseAbs();

@@ -135,6 +135,8 @@ TEST_F(LearnerServiceTest, BadFeedbackGetsItsOwnStatusAndChangesNothing) {
   shorter.waypoints.pop_back();
   Trajectory nan = candidates_[1];
   nan.waypoints[4].object.translation().x() = std::nan("");
+  Trajectory far = candidates_[1];
+  far.waypoints[7].tool.translation().z() = 850.0;  // millimetres where metres belong
   Trajectory renamed = candidates_[1];
   renamed.joint_names[2] = "elbow";
   Scene broken = scene_;
@@ -160,6 +162,8 @@ TEST_F(LearnerServiceTest, BadFeedbackGetsItsOwnStatusAndChangesNothing) {
       {"same", service_->feedback("alice", scene_, candidates_[0], candidates_[0], 0, ""), StatusCode::kSameTrajectory,
        "identical"},
       {"NaN", service_->feedback("alice", scene_, candidates_[0], nan, 0, ""), StatusCode::kNonFinite, "waypoint 4"},
+      {"far away", service_->feedback("alice", scene_, candidates_[0], far, 0, ""), StatusCode::kInvalidArgument,
+       "waypoint 7: an annotated position is 850"},
       {"joint names", service_->feedback("alice", scene_, candidates_[0], renamed, 0, ""), StatusCode::kUnknownJoint,
        "joint_names[2] 'elbow'"},
       {"profile", service_->feedback("al/ice", scene_, candidates_[0], candidates_[1], 0, ""),

@@ -290,6 +290,20 @@ Result<Trajectory> trajectoryFromMsg(const coactive_msgs::Trajectory& msg) {
         !finite(msg.elbow_positions[i]) || !finite(msg.wrist_positions[i])) {
       return Status::error(StatusCode::kNonFinite, where + ": an annotation contains NaN or infinity");
     }
+    for (const geometry_msgs::Pose* pose : {&msg.object_poses[i], &msg.tool_poses[i]}) {
+      const auto& q = pose->orientation;
+      const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+      if (std::abs(norm - 1.0) > 0.1) {
+        return Status::error(StatusCode::kInvalidArgument,
+                             where + ": " + (pose == &msg.object_poses[i] ? "object" : "tool") +
+                                 " pose orientation has norm " + std::to_string(norm) + " (must be a unit quaternion)");
+      }
+    }
+    if (i > 0 && trajectory.waypoints[i].time < trajectory.waypoints[i - 1].time) {
+      return Status::error(StatusCode::kInvalidArgument, where + ": time_from_start goes back from " +
+                                                             std::to_string(trajectory.waypoints[i - 1].time) + " to " +
+                                                             std::to_string(trajectory.waypoints[i].time) + " s");
+    }
     Waypoint& waypoint = trajectory.waypoints[i];
     waypoint.object = fromMsg(msg.object_poses[i]);
     waypoint.tool = fromMsg(msg.tool_poses[i]);

@@ -31,6 +31,7 @@ struct LearnerNodeSettings {
   std::size_t archive_max_journals = 100;        ///< WeightStoreSettings::archive_max_journals
   std::uint64_t archive_max_bytes = 1ull << 30;  ///< WeightStoreSettings::archive_max_bytes
   std::size_t request_id_window = 1000;          ///< WeightStoreSettings::request_id_window
+  std::size_t max_request_bytes = 128u << 20;    ///< LearnerRos: requests above are refused undecoded
   LearnerServiceSettings service;
 };
 

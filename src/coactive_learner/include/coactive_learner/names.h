@@ -30,6 +30,9 @@ constexpr char kArchiveMaxJournalsParam[] = "archive_max_journals";
 constexpr char kArchiveMaxMegabytesParam[] = "archive_max_megabytes";
 /// int 0..1000000: feedback request ids remembered for idempotency (default 1000; 0 = none).
 constexpr char kRequestIdWindowParam[] = "request_id_window";
+/// int 1024..1073741824: largest serialized request of any service, bytes; a bigger one is refused with
+/// REQUEST_TOO_LARGE before it is decoded (default 128 MiB, as planner_node's ~max_request_bytes).
+constexpr char kMaxRequestBytesParam[] = "max_request_bytes";
 
 }  // namespace learner_names
 }  // namespace coactive

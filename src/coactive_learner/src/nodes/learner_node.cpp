@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     ROS_WARN("weight store %s: %s", settings->store_dir.c_str(), report.summary().c_str());
   }
   auto service = std::make_shared<coactive::LearnerService>(std::move(store).value(), settings->service);
-  coactive::LearnerRos ros_glue(nh, service);
+  coactive::LearnerRos ros_glue(nh, service, settings->max_request_bytes);
   ros::AsyncSpinner spinner(settings->threads);
   spinner.start();
   ros::waitForShutdown();

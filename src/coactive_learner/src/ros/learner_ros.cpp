@@ -66,6 +66,7 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   int archive_max_journals = static_cast<int>(s.archive_max_journals);
   int archive_max_megabytes = static_cast<int>(s.archive_max_bytes >> 20);
   int request_id_window = static_cast<int>(s.request_id_window);
+  int max_request_bytes = static_cast<int>(s.max_request_bytes);
   Status status = readString(nh, n::kStoreDirParam, &s.store_dir);
   if (status.ok()) status = readInt(nh, n::kThreadsParam, 1, 64, &threads);
   if (status.ok()) status = readInt(nh, n::kSnapshotEveryParam, 0, 1000000, &snapshot_every);
@@ -73,6 +74,7 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   if (status.ok()) status = readInt(nh, n::kArchiveMaxJournalsParam, 0, 1000000, &archive_max_journals);
   if (status.ok()) status = readInt(nh, n::kArchiveMaxMegabytesParam, 0, 1 << 24, &archive_max_megabytes);
   if (status.ok()) status = readInt(nh, n::kRequestIdWindowParam, 0, 1000000, &request_id_window);
+  if (status.ok()) status = readInt(nh, n::kMaxRequestBytesParam, 1024, 1 << 30, &max_request_bytes);
   if (status.ok()) status = readInt(nh, n::kMaxTrajectoriesParam, 1, 100000, &max_trajectories);
   if (status.ok()) status = readInt(nh, n::kMaxWaypointsParam, 2, 100000, &max_waypoints);
   if (status.ok()) status = readInt(nh, n::kMaxObjectsParam, 0, 100000, &max_objects);
@@ -89,6 +91,7 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   s.archive_max_journals = static_cast<std::size_t>(archive_max_journals);
   s.archive_max_bytes = static_cast<std::uint64_t>(archive_max_megabytes) << 20;
   s.request_id_window = static_cast<std::size_t>(request_id_window);
+  s.max_request_bytes = static_cast<std::size_t>(max_request_bytes);
   service.max_trajectories = static_cast<std::size_t>(max_trajectories);
   service.max_waypoints = static_cast<std::size_t>(max_waypoints);
   service.max_objects = static_cast<std::size_t>(max_objects);
