@@ -85,8 +85,8 @@ class ZeroGTest(unittest.TestCase):
                 lower, upper = limits[name]
                 self.assertTrue(lower - 1e-9 <= q <= upper + 1e-9, '%s = %f outside [%f, %f]' % (name, q, lower, upper))
             rate.sleep()
-        rospy.sleep(0.3)  # the wrench times out; the arm stays where it was pushed
-        pushed = robot.get()
+        # The wrench times out; the arm stays where it was pushed.
+        pushed = robot.wait_settled(lambda s: s.tool_pose.position.z, 1e-5, 10, 30.0, 'the wrist at rest')
         self.assertAlmostEqual(pushed.time_from_start, paused_at, places=9, msg='playback must pause while held')
         moved = [pushed.tool_pose.position.x - start.x, pushed.tool_pose.position.y - start.y,
                  pushed.tool_pose.position.z - start.z]
@@ -130,7 +130,8 @@ class ZeroGTest(unittest.TestCase):
         # go releases (and the correction goes the same way).
         cuff = rospy.Publisher('/baxter_sim/cuff/feedback', InteractiveMarkerFeedback, queue_size=10)
         server = rospy.Publisher('/coactive_markers/feedback', InteractiveMarkerFeedback, queue_size=10)
-        rospy.sleep(1.0)
+        mu.wait_for_subscribers(cuff)
+        mu.wait_for_subscribers(server)
         before = display.get()
         server.publish(mu.feedback('path_rank_1', InteractiveMarkerFeedback.MENU_SELECT, 'base', menu_entry=mu.EXECUTE))
         replay = display.wait(lambda d: d.robot_execution_id != before.robot_execution_id, 60.0, 'a new execution')
@@ -142,8 +143,8 @@ class ZeroGTest(unittest.TestCase):
         target = copy.deepcopy(held.tool_pose)
         target.position.z += 0.05
         cuff.publish(mu.feedback('cuff', InteractiveMarkerFeedback.POSE_UPDATE, 'base', pose=target, control='hold'))
-        rospy.sleep(3.0)  # the wrist servo settles within about a second
-        followed = robot.get()
+        robot.wait(lambda s: s.tool_pose.position.z - held.tool_pose.position.z > 0.01, 30.0, 'the wrist rising')
+        followed = robot.wait_settled(lambda s: s.tool_pose.position.z, 1e-5, 10, 30.0, 'the wrist servo settled')
         self.assertEqual(followed.state, S.HELD)
         self.assertFalse(followed.in_collision)
         self.assertGreater(followed.tool_pose.position.z - held.tool_pose.position.z, 0.025,

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The package layers of the stack (README, "What is here"): each package's manifest and CMakeLists name only the
 packages below it, and the built nodes link only what their layer allows (ldd) — the learner never links OMPL, the
-marker server never links the planner, the learner or the simulation.
+marker server never links the planner, the learner or the simulation — and every log line of the C++ sources goes
+to a named logger of the one scheme coactive.<package>.<component> (so `rosconsole set` reaches a component).
 
 Usage: check_layering.py --repo DIR --devel DIR -o RESULT.xml   (JUnit, one test case per check)
 """
@@ -82,13 +83,50 @@ def check_links(devel):
     return cases
 
 
+LOG_MACRO = re.compile(r'\bROS_(?:DEBUG|INFO|WARN|ERROR|FATAL)\w*\(\s*([^,)]*)')
+LOGGER_CONSTANT = re.compile(r'kLogger\[\]\s*=\s*"([^"]*)"')
+
+
+def check_loggers(repo):
+    """Every ROS_* log macro under src/ is a _NAMED one whose name is kLogger or a literal; every kLogger and literal
+    is coactive.<package without coactive_>.<component>."""
+    cases = []
+    for package in sorted(ALLOWED):
+        short = package[len('coactive_'):]
+        scheme = re.compile(r'^coactive\.%s\.[a-z_]+$' % short)
+        bad = []
+        for root, _, files in os.walk(os.path.join(repo, 'src', package)):
+            for name in sorted(files):
+                if not name.endswith(('.cpp', '.h')):
+                    continue
+                path = os.path.join(root, name)
+                text = open(path, encoding='utf-8').read()
+                where = os.path.relpath(path, repo)
+                for match in LOG_MACRO.finditer(text):
+                    macro = match.group(0)
+                    if '_NAMED' not in macro:
+                        bad.append('%s: %s is not a named logger' % (where, macro.split('(')[0]))
+                        continue
+                    argument = match.group(1).strip()
+                    if argument == 'kLogger':
+                        continue
+                    if not scheme.match(argument.strip('"')):
+                        bad.append('%s: logger %s' % (where, argument))
+                for constant in LOGGER_CONSTANT.findall(text):
+                    if not scheme.match(constant):
+                        bad.append('%s: kLogger "%s"' % (where, constant))
+        cases.append(('loggers_' + package, '; '.join(bad) + ' (scheme: coactive.%s.<component>)' % short
+                      if bad else None))
+    return cases
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--repo', required=True)
     parser.add_argument('--devel', required=True)
     parser.add_argument('-o', '--output', required=True)
     args = parser.parse_args()
-    cases = check_packages(args.repo) + check_links(args.devel)
+    cases = check_packages(args.repo) + check_links(args.devel) + check_loggers(args.repo)
     failures = [(n, e) for n, e in cases if e]
     lines = []
     for name, error in cases:

@@ -31,9 +31,7 @@ class MarkerFeedbackTest(unittest.TestCase):
         cls.rosout = mu.RosoutWatcher('/coactive_markers')
         cls.pub = rospy.Publisher('/coactive_markers/feedback', F, queue_size=100)
         cls.display.wait(lambda d: len(d.top) == 3, 300.0, 'the first task with three shown paths')
-        deadline = rospy.Time.now() + rospy.Duration(10.0)
-        while cls.pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
-            rospy.sleep(0.05)
+        mu.wait_for_subscribers(cls.pub)
 
     def send(self, *feedbacks):
         for f in feedbacks:
@@ -178,9 +176,7 @@ class MarkerFeedbackTest(unittest.TestCase):
         frame = before.scene.frame_id
         version = mu.latest_weight_version(self.profile)
         flood = rospy.Publisher('/coactive_markers/feedback', F, queue_size=5000)
-        deadline = rospy.Time.now() + rospy.Duration(10.0)
-        while flood.get_num_connections() == 0 and rospy.Time.now() < deadline:
-            rospy.sleep(0.05)
+        mu.wait_for_subscribers(flood)
         junk = mu.feedback('no_such_marker', F.MENU_SELECT, frame, menu_entry=mu.PREFER)
         for i in range(3000):
             if i == 1500:

@@ -17,48 +17,79 @@ PREFER, NEXT_TASK, SUBMIT, DISCARD, EXECUTE = 1, 2, 3, 4, 5
 
 
 class Latest(object):
-    """Keeps the latest message of a topic; wait() polls a predicate on it."""
+    """Keeps the latest message of a topic; wait() blocks until a message satisfies a predicate (woken by each
+    message, no polling)."""
 
     def __init__(self, topic, msg_type, keep_history=False):
-        self._lock = threading.Lock()
+        self._changed = threading.Condition()
         self._msg = None
+        self._count = 0
         self._history = [] if keep_history else None
         self._sub = rospy.Subscriber(topic, msg_type, self._callback, queue_size=100)
 
     def _callback(self, msg):
-        with self._lock:
+        with self._changed:
             self._msg = msg
+            self._count += 1
             if self._history is not None:
                 self._history.append(msg)
+            self._changed.notify_all()
 
     def get(self):
-        with self._lock:
+        with self._changed:
             return self._msg
 
-    def wait(self, predicate, timeout, what):
+    def _wait_for(self, find, timeout, what):
         deadline = time.time() + timeout
-        while not rospy.is_shutdown() and time.time() < deadline:
-            msg = self.get()
-            if msg is not None and predicate(msg):
-                return msg
-            time.sleep(0.02)
-        raise AssertionError('timed out after %.0f s waiting for %s (last: %s)' % (timeout, what, _short(self.get())))
+        with self._changed:
+            while not rospy.is_shutdown():
+                found = find()
+                if found is not None:
+                    return found
+                left = deadline - time.time()
+                if left <= 0:
+                    break
+                self._changed.wait(min(left, 1.0))  # wakes on every message; 1 s only to notice a shutdown
+            last = self._msg
+        raise AssertionError('timed out after %.0f s waiting for %s (last: %s)' % (timeout, what, _short(last)))
+
+    def wait(self, predicate, timeout, what):
+        return self._wait_for(lambda: self._msg if self._msg is not None and predicate(self._msg) else None,
+                              timeout, what)
 
     def history(self):
         """Every message received so far, oldest first (needs keep_history)."""
-        with self._lock:
+        with self._changed:
             return list(self._history)
 
     def wait_any(self, predicate, timeout, what):
         """Like wait(), but over every message received so far (needs keep_history)."""
-        deadline = time.time() + timeout
-        while not rospy.is_shutdown() and time.time() < deadline:
-            with self._lock:
-                found = [m for m in self._history if predicate(m)]
-            if found:
-                return found[0]
-            time.sleep(0.02)
-        raise AssertionError('timed out after %.0f s waiting for %s (last: %s)' % (timeout, what, _short(self.get())))
+        return self._wait_for(lambda: next((m for m in self._history if predicate(m)), None), timeout, what)
+
+    def wait_settled(self, value, tolerance, messages, timeout, what):
+        """Waits until the last `messages` messages seen have value(msg) (a number) within `tolerance` of each other,
+        and returns the newest: a quantity that stopped moving, judged on the messages, not on a clock."""
+        window, seen = [], [None]
+
+        def find():
+            if self._count != seen[0]:
+                seen[0] = self._count
+                window.append(value(self._msg))
+            recent = window[-messages:]
+            return self._msg if len(recent) == messages and max(recent) - min(recent) <= tolerance else None
+
+        with self._changed:
+            seen[0] = self._count
+        return self._wait_for(find, timeout, what)
+
+
+def wait_for_subscribers(publisher, timeout=30.0):
+    """Blocks until `publisher` has a subscriber (a message published before that is lost)."""
+    deadline = time.time() + timeout
+    while publisher.get_num_connections() == 0:
+        if time.time() > deadline:
+            raise AssertionError('no subscriber to %s after %.0f s' % (publisher.resolved_name, timeout))
+        time.sleep(0.05)
 
 
 def _short(msg):

@@ -163,12 +163,23 @@ class LaunchedSetup(object):
                 services = set(name for name, _ in state[2]) if code == 1 else set()
                 publishers = set(name for name, _ in state[0]) if code == 1 else set()
                 if all(s in services for s in SERVICES) and '/coactive_markers/display_state' in publishers:
-                    time.sleep(2.0)  # let the nodes finish their first connections
+                    self.wait_listeners_stable(deadline)
                     return
             except (OSError, xmlrpc.client.Error):
                 pass
             time.sleep(0.5)
         raise RuntimeError('the setup did not come up within %.0f s (log %s)' % (timeout, self.log.name))
+
+    def wait_listeners_stable(self, deadline):
+        """Until two looks 0.5 s apart find the same listening sockets (nodes open theirs while they start)."""
+        previous = None
+        while time.time() < deadline:
+            current = sorted(self.listeners())
+            if current == previous:
+                return
+            previous = current
+            time.sleep(0.5)
+        raise RuntimeError('the listening sockets kept changing (log %s)' % self.log.name)
 
     def listeners(self):
         """[(pid, name, local address, port)] for every listening socket of the launch's processes."""

@@ -7,7 +7,6 @@ import io
 import socket
 import struct
 import sys
-import time
 import unittest
 import xmlrpc.client
 
@@ -96,8 +95,7 @@ class OversizedRequests(unittest.TestCase):
     def check_refused_without_growth(self, node, service, service_type, body):
         pid = node_pid(node)
         before = rss_kb(pid)
-        ok, response = raw_call(service, service_type, body)
-        time.sleep(0.5)
+        ok, response = raw_call(service, service_type, body)  # answered after the node refused: nothing is pending
         after = rss_kb(pid)
         self.assertEqual(ok, 1, 'the service must answer, not fail the call')
         self.assertEqual(status_code(response), Status.REQUEST_TOO_LARGE, response[:200])

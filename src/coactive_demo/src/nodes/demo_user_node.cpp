@@ -10,6 +10,6 @@ int main(int argc, char** argv) {
   auto user = settings.ok() ? DemoUser::create(settings->user, jointLimitsFromParams(nh, private_nh))
                             : coactive::Result<DemoUser>(settings.status());
   const coactive::Status status = user.ok() ? DemoUserRos(nh, settings.value(), user.value()).run() : user.status();
-  if (!status.ok()) ROS_FATAL_NAMED("demo_user", "%s", status.toString().c_str());
+  if (!status.ok()) ROS_FATAL_NAMED("coactive.demo.user", "%s", status.toString().c_str());
   return status.ok() ? 0 : 1;
 }

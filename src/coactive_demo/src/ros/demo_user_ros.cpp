@@ -33,7 +33,7 @@ using markers::kTaskMenuMarker;
 using markers::pathMarkerName;
 using markers::waypointMarkerName;
 
-constexpr char kLogger[] = "demo_user";
+constexpr char kLogger[] = "coactive.demo.user";
 using visualization_msgs::InteractiveMarkerFeedback;
 using State = coactive_msgs::ExecutionState;
 

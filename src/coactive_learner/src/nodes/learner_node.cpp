@@ -5,12 +5,16 @@
 #include "coactive_learner/names.h"
 #include "coactive_learner/store_tool.h"
 
+namespace {
+constexpr char kLogger[] = "coactive.learner.node";
+}  // namespace
+
 int main(int argc, char** argv) {
   ros::init(argc, argv, coactive::learner_names::kNodeName);
   ros::NodeHandle nh("~");
   coactive::Result<coactive::LearnerNodeSettings> settings = coactive::loadLearnerNodeSettings(nh);
   if (!settings.ok()) {
-    ROS_FATAL("%s", settings.status().toString().c_str());
+    ROS_FATAL_NAMED(kLogger, "%s", settings.status().toString().c_str());
     return 1;
   }
   coactive::WeightStoreSettings store_settings;
@@ -25,19 +29,19 @@ int main(int argc, char** argv) {
   if (!store.ok()) {
     auto checked = coactive::WeightStore::check(settings->store_dir, store_settings);
     if (checked.ok() && checked->damaged()) {
-      ROS_FATAL(
-          "%s",
+      ROS_FATAL_NAMED(
+          kLogger, "%s",
           coactive::damagedStoreMessage(settings->store_dir, checked.value(), coactive::storeToolCommand()).c_str());
     } else {
-      ROS_FATAL("weight store %s: %s", settings->store_dir.c_str(), store.status().toString().c_str());
+      ROS_FATAL_NAMED(kLogger, "weight store %s: %s", settings->store_dir.c_str(), store.status().toString().c_str());
     }
     return 1;
   }
   const coactive::RecoveryReport& report = store.value()->recoveryReport();
   if (report.clean()) {
-    ROS_INFO("weight store %s: %s", settings->store_dir.c_str(), report.summary().c_str());
+    ROS_INFO_NAMED(kLogger, "weight store %s: %s", settings->store_dir.c_str(), report.summary().c_str());
   } else {
-    ROS_WARN("weight store %s: %s", settings->store_dir.c_str(), report.summary().c_str());
+    ROS_WARN_NAMED(kLogger, "weight store %s: %s", settings->store_dir.c_str(), report.summary().c_str());
   }
   auto service = std::make_shared<coactive::LearnerService>(std::move(store).value(), settings->service);
   coactive::LearnerRos ros_glue(nh, service, settings->max_request_bytes);

@@ -14,7 +14,7 @@
 namespace coactive {
 namespace {
 
-constexpr char kLogger[] = "learner";
+constexpr char kLogger[] = "coactive.learner.service";
 
 static_assert(coactive_msgs::SubmitFeedback::Request::RERANK == static_cast<int>(WeightChange::kRerank), "");
 static_assert(coactive_msgs::SubmitFeedback::Request::ZERO_G == static_cast<int>(WeightChange::kZeroG), "");

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   const coactive::Status ready =
       settings.ok() ? services.waitForServices(settings->service_timeout) : settings.status();
   if (!ready.ok()) {
-    ROS_FATAL_NAMED("markers", "%s", ready.message.c_str());
+    ROS_FATAL_NAMED("coactive.markers.server", "%s", ready.message.c_str());
     return 1;
   }
   MarkerServer server(nh, private_nh, settings.value(), services);

@@ -14,7 +14,7 @@ namespace coactive {
 namespace markers {
 namespace {
 
-constexpr char kLogger[] = "markers";
+constexpr char kLogger[] = "coactive.markers.server";
 
 }  // namespace
 

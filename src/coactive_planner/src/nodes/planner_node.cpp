@@ -12,12 +12,12 @@ int main(int argc, char** argv) {
   coactive::routeOmplLoggingToRosconsole();
   coactive::Result<coactive::PlannerNodeConfig> config = coactive::loadPlannerNodeConfig(nh, private_nh);
   if (!config.ok()) {
-    ROS_FATAL_STREAM("planner_node cannot start: " << config.status().toString());
+    ROS_FATAL_STREAM_NAMED("coactive.planner.server", "planner_node cannot start: " << config.status().toString());
     return 1;
   }
   auto server = coactive::PlannerServer::create(private_nh, config.value());
   if (!server.ok()) {
-    ROS_FATAL_STREAM("planner_node cannot start: " << server.status().toString());
+    ROS_FATAL_STREAM_NAMED("coactive.planner.server", "planner_node cannot start: " << server.status().toString());
     return 1;
   }
   ros::AsyncSpinner spinner(config->service_threads);

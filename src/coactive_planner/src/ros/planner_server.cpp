@@ -20,7 +20,7 @@ using ros_params::readPositiveDouble;
 using ros_params::readRequiredString;
 namespace names = planner_names;
 
-constexpr char kLogger[] = "coactive_planner";
+constexpr char kLogger[] = "coactive.planner.server";
 
 template <typename Response>
 bool fail(Response& res, const Status& status) {
@@ -95,13 +95,13 @@ void routeOmplLoggingToRosconsole() {
         switch (level) {
           case OmplLogLevel::kDebug:
           case OmplLogLevel::kInfo:
-            ROS_DEBUG_STREAM_NAMED("coactive_planner.ompl", message);
+            ROS_DEBUG_STREAM_NAMED("coactive.planner.ompl", message);
             break;
           case OmplLogLevel::kWarn:
-            ROS_WARN_STREAM_NAMED("coactive_planner.ompl", message);
+            ROS_WARN_STREAM_NAMED("coactive.planner.ompl", message);
             break;
           case OmplLogLevel::kError:
-            ROS_ERROR_STREAM_NAMED("coactive_planner.ompl", message);
+            ROS_ERROR_STREAM_NAMED("coactive.planner.ompl", message);
             break;
         }
       },

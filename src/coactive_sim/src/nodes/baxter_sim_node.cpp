@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   auto node = settings.ok() ? BaxterSimRos::create(nh, private_nh, settings.value())
                             : coactive::Result<std::unique_ptr<BaxterSimRos>>(settings.status());
   if (!node.ok()) {
-    ROS_FATAL_NAMED("baxter_sim", "%s", node.status().toString().c_str());
+    ROS_FATAL_NAMED("coactive.sim.baxter", "%s", node.status().toString().c_str());
     return 1;
   }
   ros::spin();

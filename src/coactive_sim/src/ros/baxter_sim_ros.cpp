@@ -14,7 +14,7 @@ namespace coactive {
 namespace sim {
 namespace {
 
-constexpr char kLogger[] = "baxter_sim";
+constexpr char kLogger[] = "coactive.sim.baxter";
 constexpr std::size_t kMaxRequestBytes = 16u << 20;  ///< an ExecuteTrajectory request: one scene and trajectory
 constexpr double kDisplayVelocityScaling = 0.5;      ///< timing of the deformed remainder shown while held
 constexpr char kCuffMarker[] = "cuff";

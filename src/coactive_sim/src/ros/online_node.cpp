@@ -15,7 +15,7 @@ namespace coactive {
 namespace sim {
 namespace {
 
-constexpr char kLogger[] = "eval_online";
+constexpr char kLogger[] = "coactive.sim.eval_online";
 
 bool readInt(ros::NodeHandle& pnh, const std::string& key, int lo, int hi, int* value) {
   if (!pnh.hasParam(key)) return true;
