@@ -11,7 +11,9 @@
   <!-- Default tasks: ones whose sampled candidate sets hold a trajectory the person can accept (many sets of the
        grocery suite do not; see src/coactive_markers/README.md). -->
   <arg name="task" default="$(dirname)/../tasks/grocery/g02_eggs_checkout_a.yaml" doc="the first task file"/>
-  <arg name="more_tasks" default="$(dirname)/../tasks/grocery/g15_metal_box_checkout_d.yaml $(dirname)/../tasks/grocery/g07_coffee_checkout_b.yaml"
+  <!-- The first task comes back at the end, with a fresh sample: the corrections the person made on it were kept by
+       the learner and are offered again. -->
+  <arg name="more_tasks" default="$(dirname)/../tasks/grocery/g15_metal_box_checkout_d.yaml $(dirname)/../tasks/grocery/g07_coffee_checkout_b.yaml $(arg task)"
        doc="space-separated task files that follow"/>
   <arg name="store_dir" default="/tmp/coactive_demo_store" doc="learner store; use a fresh directory per run"/>
   <arg name="results_dir" default="" doc="where progress.csv, summary.md and stills go; empty: nothing written"/>

@@ -2,7 +2,8 @@
   <!-- Loopback by default: nodes advertise 127.0.0.1 and bind every socket to it unless ROS_IP is set (README,
        "Network exposure"; nodes of other packages run through coactive_ros's loopback_only). -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
-  <!-- learner_node: /coactive_learner/rank, feedback, get_weights, set_weights, reset_weights, rollback_weights.
+  <!-- learner_node: /coactive_learner/rank, feedback, get_weights, set_weights, reset_weights, rollback_weights,
+       get_kept_corrections.
        Every accepted feedback is journaled durably in store_dir before it is answered. -->
   <arg name="store_dir" default="" doc="weight store directory; empty: $ROS_HOME/coactive_learner (~/.ros/coactive_learner)"/>
   <arg name="threads" default="4" doc="service threads"/>
@@ -15,6 +16,7 @@
   <arg name="archive_max_journals" default="100" doc="archived journals kept (0: no limit)"/>
   <arg name="archive_max_megabytes" default="1024" doc="MiB of archived journals kept (0: no limit)"/>
   <arg name="request_id_window" default="1000" doc="feedback request ids remembered, so a retry learns once"/>
+  <arg name="max_kept_per_task" default="4" doc="accepted corrections kept per profile and task, offered again (0: none)"/>
   <node pkg="coactive_learner" type="learner_node" name="coactive_learner" output="$(arg output)"
         respawn="$(arg respawn)">
     <param name="store_dir" type="str" value="$(arg store_dir)"/>
@@ -25,5 +27,6 @@
     <param name="archive_max_journals" type="int" value="$(arg archive_max_journals)"/>
     <param name="archive_max_megabytes" type="int" value="$(arg archive_max_megabytes)"/>
     <param name="request_id_window" type="int" value="$(arg request_id_window)"/>
+    <param name="max_kept_per_task" type="int" value="$(arg max_kept_per_task)"/>
   </node>
 </launch>

@@ -73,6 +73,7 @@ add_library(coactive_weight_store
   src/store_recovery.cpp
   src/weight_store.cpp
   src/store_tool.cpp
+  src/kept_corrections.cpp
 )
 target_include_directories(coactive_weight_store PUBLIC include)
 target_link_libraries(coactive_weight_store PUBLIC coactive_core)
@@ -83,6 +84,8 @@ install(TARGETS coactive_store_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DES
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_weight_store test/test_weight_store.cpp)
   target_link_libraries(test_weight_store coactive_weight_store GTest::gtest_main)
+  catkin_add_gtest(test_kept_corrections test/test_kept_corrections.cpp)
+  target_link_libraries(test_kept_corrections coactive_weight_store coactive_learner_synthetic GTest::gtest_main)
 endif()
 if(TARGET benchmark::benchmark)
   add_executable(bench_store bench/bench_store.cpp)

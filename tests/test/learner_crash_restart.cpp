@@ -1,11 +1,14 @@
 // learner_node SIGKILLed at random points while a client streams 200 feedbacks (roslaunch respawns it): afterwards
-// the weights equal, bit for bit, a replay of exactly the feedbacks the store accepted, and no store file is torn.
+// the weights equal, bit for bit, a replay of exactly the feedbacks the store accepted, no store file is torn, and
+// the corrections the learner kept (the last ZERO_G / INTERACTIVE ones per task) survive one more kill.
+#include <coactive_msgs/GetKeptCorrections.h>
 #include <coactive_msgs/GetWeights.h>
 #include <coactive_msgs/SubmitFeedback.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstring>
@@ -217,6 +220,38 @@ TEST(LearnerCrashRestart, WeightsEqualTheReplayOfAcceptedFeedbackAfterKills) {
   EXPECT_EQ(std::memcmp(get.response.weights.object_object.data(), object.data(), object.size() * sizeof(double)), 0);
   EXPECT_EQ(
       std::memcmp(get.response.weights.environment.data(), environment.data(), environment.size() * sizeof(double)), 0);
+
+  // The kept corrections survive a kill: the newest ones are the last four distinct corrected trajectories.
+  const pid_t holder = lockHolder(store_dir);
+  ASSERT_TRUE(alive(holder));
+  ASSERT_EQ(::kill(holder, SIGKILL), 0);
+  for (int i = 0; i < 600 && alive(holder); ++i) ros::WallDuration(0.05).sleep();
+  ASSERT_TRUE(latestVersion(profile, &version));  // waits for the respawned node
+  EXPECT_NE(lockHolder(store_dir), holder);
+  std::vector<std::string> expected;
+  for (auto it = applied.rbegin(); it != applied.rend() && expected.size() < 4; ++it) {
+    if (*it % 3 == 0) continue;  // re-rank picks are not kept
+    const std::string& id = candidate_msgs[plan[*it].second].id;
+    if (std::find(expected.begin(), expected.end(), id) == expected.end()) expected.push_back(id);
+  }
+  coactive_msgs::GetKeptCorrections kept;
+  kept.request.profile = profile;
+  kept.request.scene = scene_msg;
+  ASSERT_TRUE(test_support::waitForService(learnerService(learner_names::kGetKeptCorrectionsService), 60.0));
+  ASSERT_TRUE(ros::service::call(learnerService(learner_names::kGetKeptCorrectionsService), kept));
+  ASSERT_EQ(kept.response.status.code, coactive_msgs::Status::OK) << kept.response.status.message;
+  std::vector<std::string> kept_ids;
+  for (const coactive_msgs::Trajectory& t : kept.response.trajectories) {
+    kept_ids.push_back(t.id);
+    const auto same = std::find_if(candidate_msgs.begin(), candidate_msgs.end(),
+                                   [&](const coactive_msgs::Trajectory& c) { return c.id == t.id; });
+    ASSERT_NE(same, candidate_msgs.end());
+    EXPECT_EQ(same->joint_trajectory.points.size(), t.joint_trajectory.points.size());
+    for (std::size_t i = 0; i < t.joint_trajectory.points.size(); ++i) {
+      EXPECT_EQ(same->joint_trajectory.points[i].positions, t.joint_trajectory.points[i].positions) << t.id;
+    }
+  }
+  EXPECT_EQ(kept_ids, expected);
 
   // No file is torn: every journal (live and archived) decodes to its end, every snapshot decodes, no temp file.
   int journals = 0;

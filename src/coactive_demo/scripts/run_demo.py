@@ -3,11 +3,14 @@
 the stills, shows the demo user's per-task progress, plots the learning curve and checks results/demo/.
 Usage: run_demo.py REPO_ROOT"""
 import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
+
+PROGRESS = re.compile(r'task \d+/\d+ [^/\s]|  (feedback \d+ \(|satisfied after |gave up after )')
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import coactive_record  # noqa: E402
@@ -34,9 +37,11 @@ def main(root):
         try:
             for line in launch.stdout:
                 log.write(line)
-                # The demo user's progress lines (task headers and indented feedback lines) go to the terminal.
-                if line.startswith('task ') or line.startswith('  '):
-                    print(line, end='', flush=True)
+                # The demo user's progress lines (task headers and indented feedback lines) go to the terminal. Each
+                # is one write, but other nodes' log lines are written in pieces and may run into them.
+                match = PROGRESS.search(line)
+                if match:
+                    print(line[match.start():], end='', flush=True)
             launch.wait()
         finally:
             coactive_record.stop(launch, grace=20.0)

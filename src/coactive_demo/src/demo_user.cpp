@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "coactive_learner/metrics.h"
 
@@ -82,7 +83,7 @@ RankingQuality DemoUser::judge(const Scene& scene, const std::vector<Trajectory>
 }
 
 Decision DemoUser::decide(const Scene& scene, const std::vector<Trajectory>& ranked, int feedbacks,
-                          const sim::WaypointCorrector& corrector) {
+                          const sim::WaypointCorrector& corrector, const PushPreview* push) {
   Decision decision;
   if (ranked.empty()) {
     decision.reason = "nothing is shown";
@@ -117,6 +118,10 @@ Decision DemoUser::decide(const Scene& scene, const std::vector<Trajectory>& ran
     targets += correction.targets;
     failures += correction.corrector_failures;
     if (correction.outcome != sim::FeedbackResponse::Outcome::kBetter || correction.waypoint <= 0) break;
+    if (push) {
+      if (choosePush(scene, ranked.front(), correction, *push, &decision)) return decision;
+      continue;
+    }
     // A hand shows one place: of the waypoints the correction moved, the one it moved most.
     std::size_t j = static_cast<std::size_t>(correction.waypoint);
     double farthest = -1.0;
@@ -143,6 +148,39 @@ Decision DemoUser::decide(const Scene& scene, const std::vector<Trajectory>& ran
   decision.reason = "no shown path and no waypoint correction looks better (" + std::to_string(targets) +
                     " targets tried, " + std::to_string(failures) + " unreachable)";
   return decision;
+}
+
+double DemoUser::perceived(const Scene& scene, const Trajectory& trajectory) {
+  std::normal_distribution<double> noise(0.0, settings_.judgement_noise);
+  return expert_.score(scene, trajectory) + (settings_.judgement_noise > 0.0 ? noise(rng_) : 0.0);
+}
+
+bool DemoUser::choosePush(const Scene& scene, const Trajectory& top, const sim::CorrectionResponse& correction,
+                          const PushPreview& push, Decision* decision) {
+  // The waypoints the correction moved, farthest first (tool translation), that a push would visibly move.
+  std::vector<std::pair<double, std::size_t>> by_distance;
+  for (std::size_t k : correction.moved) {
+    if (k == 0 || k + 1 >= top.size() || k >= correction.corrected.size()) continue;
+    if (!visiblyMoved(top.waypoints[k].tool, correction.corrected.waypoints[k].tool)) continue;
+    by_distance.emplace_back(
+        (correction.corrected.waypoints[k].tool.translation() - top.waypoints[k].tool.translation()).norm(), k);
+  }
+  std::sort(by_distance.rbegin(), by_distance.rend());
+  if (by_distance.size() > static_cast<std::size_t>(kPushCandidates)) by_distance.resize(kPushCandidates);
+  const double top_seen = perceived(scene, top);
+  double best_seen = top_seen;
+  for (const auto& [distance, k] : by_distance) {
+    Result<Trajectory> pushed = push(top, k, correction.corrected.waypoints[k].tool);
+    if (!pushed.ok()) continue;
+    const double seen = perceived(scene, pushed.value());
+    if (seen <= best_seen) continue;
+    best_seen = seen;
+    decision->kind = Decision::Kind::kCorrect;
+    decision->waypoint = k;
+    decision->corrected = std::move(pushed).value();
+    decision->reason = "a push at waypoint " + std::to_string(k) + " of the top makes it better";
+  }
+  return decision->kind == Decision::Kind::kCorrect;
 }
 
 std::size_t nearestWaypoint(const std::vector<std::size_t>& candidates, std::size_t waypoint) {

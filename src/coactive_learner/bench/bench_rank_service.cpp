@@ -99,9 +99,24 @@ pid_t spawn(const std::vector<std::string>& argv) {
   return pid;
 }
 
+/// Waits up to `seconds` for `pid` to exit; false if it is still running.
+bool exitedWithin(pid_t pid, double seconds) {
+  for (int i = 0; i < static_cast<int>(seconds * 100); ++i) {
+    if (::waitpid(pid, nullptr, WNOHANG) == pid) return true;
+    ::usleep(10000);
+  }
+  return false;
+}
+
 void stopChildren() {
+  // SIGINT first (a clean ROS shutdown); SIGKILL for a child that ignores it (a shell that ran us in the
+  // background makes its children ignore SIGINT).
   for (auto it = children().rbegin(); it != children().rend(); ++it) ::kill(*it, SIGINT);
-  for (pid_t pid : children()) ::waitpid(pid, nullptr, 0);
+  for (pid_t pid : children()) {
+    if (exitedWithin(pid, 5.0)) continue;
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+  }
   children().clear();
   std::error_code ec;
   for (const std::string& dir : storeDirs()) fs::remove_all(dir, ec);

@@ -50,8 +50,9 @@ Status LearnerServiceSettings::validate() const {
   return features.validate();
 }
 
-LearnerService::LearnerService(std::shared_ptr<WeightStore> store, LearnerServiceSettings settings)
-    : store_(std::move(store)), settings_(std::move(settings)) {
+LearnerService::LearnerService(std::shared_ptr<WeightStore> store, LearnerServiceSettings settings,
+                               std::unique_ptr<KeptCorrections> kept)
+    : store_(std::move(store)), settings_(std::move(settings)), kept_(std::move(kept)) {
   if (!store_) throw std::invalid_argument("LearnerService needs a weight store");
   if (store_->settings().dim_object != static_cast<std::size_t>(kObjectObjectDim) ||
       store_->settings().dim_environment != static_cast<std::size_t>(kEnvironmentDim)) {
@@ -138,10 +139,9 @@ Status LearnerService::validateTrajectory(const Scene& scene, const Trajectory& 
     const double reach = std::max({w.object.translation().norm(), w.tool.translation().norm(), w.shoulder.norm(),
                                    w.elbow.norm(), w.wrist.norm()});
     if (reach > kMaxWorkspaceRadius) {
-      return Status::error(StatusCode::kInvalidArgument,
-                           where + ": an annotated position is " + std::to_string(reach) +
-                               " m from the scene origin (no arm reaches beyond " +
-                               std::to_string(kMaxWorkspaceRadius) + " m)");
+      return Status::error(StatusCode::kInvalidArgument, where + ": an annotated position is " + std::to_string(reach) +
+                                                             " m from the scene origin (no arm reaches beyond " +
+                                                             std::to_string(kMaxWorkspaceRadius) + " m)");
     }
   }
   const Eigen::VectorXd offset = (trajectory.waypoints[0].positions - scene.start).cwiseAbs();
@@ -254,7 +254,41 @@ Result<WeightStore::VersionPtr> LearnerService::feedback(const std::string& prof
   const Eigen::VectorXd delta = TppRanker().step(preference);
   const std::vector<double> delta_object(delta.data(), delta.data() + kObjectObjectDim);
   const std::vector<double> delta_environment(delta.data() + kObjectObjectDim, delta.data() + kFeatureDim);
-  return store_->applyFeedback(profile, change, delta_object, delta_environment, payload, request_id);
+  Result<WeightStore::VersionPtr> version =
+      store_->applyFeedback(profile, change, delta_object, delta_environment, payload, request_id);
+  if (version.ok() && kept_ && *kind != FeedbackType::kRerank) {
+    // A re-rank picks a candidate the task has anyway; a correction is new, and sticks. A retried request (same
+    // request_id) keeps it again, replacing the first copy.
+    const Status kept = kept_->keep(profile, scene, better, version.value()->version);
+    if (!kept.ok()) noteKeptFailure(kept);
+  }
+  return version;
+}
+
+Result<std::vector<KeptCorrection>> LearnerService::keptCorrections(const std::string& profile,
+                                                                    const Scene& scene) const {
+  Status status = WeightStore::validateProfile(profile, store_->settings().max_profile_length);
+  if (status.ok()) status = validateScene(scene);
+  if (!status.ok()) return status;
+  if (!kept_) return std::vector<KeptCorrection>();
+  Result<std::vector<KeptCorrection>> listed = kept_->list(profile, scene);
+  if (!listed.ok()) return listed.status();
+  std::vector<KeptCorrection> fitting;
+  for (KeptCorrection& entry : listed.value()) {
+    if (validateTrajectory(scene, entry.trajectory, "kept").ok()) fitting.push_back(std::move(entry));
+  }
+  return fitting;
+}
+
+void LearnerService::noteKeptFailure(const Status& status) {
+  std::lock_guard<std::mutex> lock(kept_failure_mutex_);
+  last_kept_failure_ = status;
+  ++kept_failures_;
+}
+
+Status LearnerService::lastKeptFailure() const {
+  std::lock_guard<std::mutex> lock(kept_failure_mutex_);
+  return last_kept_failure_;
 }
 
 Result<WeightStore::VersionPtr> LearnerService::weights(const std::string& profile, std::uint64_t version,
@@ -269,11 +303,21 @@ Result<WeightStore::VersionPtr> LearnerService::setWeights(const std::string& pr
 }
 
 Result<WeightStore::VersionPtr> LearnerService::resetWeights(const std::string& profile) {
-  return store_->resetWeights(profile);
+  Result<WeightStore::VersionPtr> reset = store_->resetWeights(profile);
+  if (reset.ok() && kept_) {
+    Result<std::size_t> forgotten = kept_->forgetAfter(profile, 0);
+    if (!forgotten.ok()) noteKeptFailure(forgotten.status());
+  }
+  return reset;
 }
 
 Result<WeightStore::VersionPtr> LearnerService::rollbackWeights(const std::string& profile, std::uint64_t version) {
-  return store_->rollback(profile, version);
+  Result<WeightStore::VersionPtr> rolled = store_->rollback(profile, version);
+  if (rolled.ok() && kept_) {
+    Result<std::size_t> forgotten = kept_->forgetAfter(profile, version);
+    if (!forgotten.ok()) noteKeptFailure(forgotten.status());
+  }
+  return rolled;
 }
 
 }  // namespace coactive

@@ -123,6 +123,42 @@ TEST_F(LearnerServiceTest, RetriedFeedbackWithItsRequestIdLearnsOnce) {
   EXPECT_EQ(other.value()->version, first.value()->version + 1);
 }
 
+TEST_F(LearnerServiceTest, AcceptedCorrectionsAreKeptForTheTaskAndForgottenWithTheWeightsTheyTaught) {
+  WeightStoreSettings store_settings;
+  store_settings.dim_object = kObjectObjectDim;
+  store_settings.dim_environment = kEnvironmentDim;
+  service_.reset();
+  auto store = WeightStore::open(dir_, store_settings);
+  ASSERT_TRUE(store.ok()) << store.status().toString();
+  auto kept = KeptCorrections::open(dir_ + "/kept_corrections", KeptCorrectionSettings());
+  ASSERT_TRUE(kept.ok()) << kept.status().toString();
+  service_ = std::make_unique<LearnerService>(std::move(store).value(), LearnerServiceSettings(),
+                                              std::move(kept).value());
+  auto keptIds = [&](const Scene& scene) {
+    auto listed = service_->keptCorrections("alice", scene);
+    EXPECT_TRUE(listed.ok()) << listed.status().toString();
+    std::vector<std::string> ids;
+    for (const KeptCorrection& e : listed.value()) ids.push_back(e.trajectory.id);
+    return ids;
+  };
+  ASSERT_TRUE(service_->feedback("alice", scene_, candidates_[0], candidates_[1], 0, "").ok());
+  EXPECT_TRUE(keptIds(scene_).empty()) << "a re-rank pick is a candidate already";
+  auto zero_g = service_->feedback("alice", scene_, candidates_[0], candidates_[2], 1, "");
+  ASSERT_TRUE(zero_g.ok());
+  auto interactive = service_->feedback("alice", scene_, candidates_[2], candidates_[3], 2, "");
+  ASSERT_TRUE(interactive.ok());
+  EXPECT_EQ(keptIds(scene_), (std::vector<std::string>{candidates_[3].id, candidates_[2].id}));
+  auto listed = service_->keptCorrections("alice", scene_);
+  EXPECT_EQ(listed->front().weight_version, interactive.value()->version);
+  EXPECT_EQ(service_->keptCorrections("al/ice", scene_).status().code, StatusCode::kInvalidArgument);
+
+  ASSERT_TRUE(service_->rollbackWeights("alice", zero_g.value()->version).ok());
+  EXPECT_EQ(keptIds(scene_), (std::vector<std::string>{candidates_[2].id})) << "the rollback took back the drag";
+  ASSERT_TRUE(service_->resetWeights("alice").ok());
+  EXPECT_TRUE(keptIds(scene_).empty());
+  EXPECT_EQ(service_->keptFailures(), 0u);
+}
+
 TEST_F(LearnerServiceTest, BadFeedbackGetsItsOwnStatusAndChangesNothing) {
   ASSERT_TRUE(service_->feedback("alice", scene_, candidates_[0], candidates_[1], 0, "").ok());
   const auto before = current("alice");

@@ -34,19 +34,47 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   Result<std::vector<Trajectory>> sampled = services_.sampleTrajectories(scene, sampling);
   if (!sampled.ok()) return sampled.status();
   if (sampled->empty()) return Status::error(StatusCode::kPlanningFailed, "the planner returned no trajectories");
-  Result<TrajectoryRanking> ranking = services_.rankTrajectories(settings_.profile, scene, sampled.value());
+  std::vector<Trajectory> candidates = std::move(sampled).value();
+  const std::size_t num_sampled = candidates.size();
+  const std::string kept_note = addKeptCorrections(scene, &candidates);
+  Result<TrajectoryRanking> ranking = services_.rankTrajectories(settings_.profile, scene, candidates);
   if (!ranking.ok()) return ranking.status();
-  Status valid = checkRanking(ranking.value(), sampled->size());
+  Status valid = checkRanking(ranking.value(), candidates.size());
   if (!valid.ok()) return valid;
 
   scene_ = scene;
-  candidates_ = std::move(sampled).value();
+  candidates_ = std::move(candidates);
+  kept_ids_.clear();
+  for (std::size_t i = num_sampled; i < candidates_.size(); ++i) kept_ids_.push_back(candidates_[i].id);
   ranking_ = std::move(ranking).value();
   correction_.reset();
   preview_.reset();
   feedback_count_ = 0;
   ++revision_;
-  return Status::success("task " + scene.id + ": " + std::to_string(candidates_.size()) + " candidates");
+  return Status::success("task " + scene.id + ": " + std::to_string(num_sampled) + " sampled candidates" + kept_note);
+}
+
+std::string InteractionSession::addKeptCorrections(const Scene& scene, std::vector<Trajectory>* candidates) {
+  Result<std::vector<Trajectory>> kept = services_.keptCorrections(settings_.profile, scene);
+  if (!kept.ok()) return " (kept corrections unavailable: " + kept.status().message + ")";
+  std::size_t added = 0;
+  for (Trajectory& t : kept.value()) {
+    if (t.size() != candidates->front().size()) continue;  // made with another waypoint count; cannot be ranked here
+    t.id = uniqueId(*candidates, t.id);
+    candidates->push_back(std::move(t));
+    ++added;
+  }
+  if (added == 0) return "";
+  return " and " + std::to_string(added) + " correction" + (added == 1 ? "" : "s") + " kept from earlier visits";
+}
+
+std::string InteractionSession::uniqueId(const std::vector<Trajectory>& candidates, const std::string& base) {
+  auto taken = [&](const std::string& id) {
+    return std::any_of(candidates.begin(), candidates.end(), [&](const Trajectory& t) { return t.id == id; });
+  };
+  std::string id = base;
+  for (int n = 2; taken(id); ++n) id = base + "_" + std::to_string(n);
+  return id;
 }
 
 std::vector<const Trajectory*> InteractionSession::top(std::size_t k) const {
@@ -161,6 +189,8 @@ Status InteractionSession::previewWaypoint(std::size_t waypoint, const Eigen::Is
 Status InteractionSession::submitCorrection() {
   if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");
   if (!correction_) return Status::error(StatusCode::kInvalidArgument, "no correction pending");
+  // The learner keeps the correction under its id: unique among the candidates, which hold the kept ones too.
+  correction_->corrected.id = uniqueId(candidates_, correction_->corrected.id);
   Result<std::uint64_t> version = services_.submitFeedback(settings_.profile, *scene_, *topTrajectory(),
                                                            correction_->corrected, FeedbackType::kInteractive);
   if (!version.ok()) return version.status();
@@ -187,11 +217,7 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
     return Status::error(StatusCode::kWaypointCountMismatch,
                          "the corrected trajectory has " + std::to_string(better.size()) + " waypoints");
   }
-  const std::string base_id = better.id;
-  auto taken = [&](const std::string& id) {
-    return std::any_of(candidates_.begin(), candidates_.end(), [&](const Trajectory& t) { return t.id == id; });
-  };
-  for (int n = 2; taken(better.id); ++n) better.id = base_id + "_" + std::to_string(n);
+  better.id = uniqueId(candidates_, better.id);
   ++feedback_count_;
   candidates_.push_back(std::move(better));
   correction_.reset();

@@ -50,6 +50,7 @@ class FakeServices : public CoactiveServices {
     if (fail_feedback) return Status::error(StatusCode::kSceneMismatch, "fake rejection");
     last_profile = profile;
     feedback.push_back({shown.id, better.id, type});
+    if (type != FeedbackType::kRerank) kept.push_back(better);
     weight += height(better) - height(shown);
     return ++version;
   }
@@ -75,6 +76,16 @@ class FakeServices : public CoactiveServices {
     return ++version;
   }
 
+  /// Keeps what a learner keeps: every accepted correction (not re-rank picks), per scene id.
+  Result<std::vector<Trajectory>> keptCorrections(const std::string&, const Scene& scene) override {
+    if (fail_kept) return Status::error(StatusCode::kStoreError, "fake damaged file");
+    std::vector<Trajectory> result;
+    for (auto it = kept.rbegin(); it != kept.rend(); ++it) {
+      if (it->scene_id == scene.id) result.push_back(*it);
+    }
+    return result;
+  }
+
   static double height(const Trajectory& t) {
     double sum = 0.0;
     for (const auto& w : t.waypoints) sum += w.object.translation().z();
@@ -90,7 +101,9 @@ class FakeServices : public CoactiveServices {
   std::vector<std::string> correction_bases;
   std::vector<std::size_t> correction_targets;  ///< targets per correction request
   Eigen::Isometry3d last_tool_pose = Eigen::Isometry3d::Identity();
+  std::vector<Trajectory> kept;
   bool fail_sample = false, fail_rank = false, fail_feedback = false, fail_correct = false, broken_order = false;
+  bool fail_kept = false;
 };
 
 class SessionTest : public ::testing::Test {
@@ -255,6 +268,42 @@ TEST_F(SessionTest, ExternalCorrectionJoinsWithAUniqueIdAndReranks) {
   EXPECT_EQ(session_.addExternalCorrection(testing::makeTrajectory("short", 5, 0.1)).code,
             StatusCode::kWaypointCountMismatch);
   EXPECT_EQ(session_.candidates().size(), 7u);
+}
+
+TEST_F(SessionTest, ASubmittedCorrectionIsOfferedAgainOnTheNextVisitAndLeads) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());
+  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
+  object.translation() = Eigen::Vector3d(0.5, 0.0, 3.0);  // far higher than every sampled carry
+  ASSERT_TRUE(session_.correctWaypoint(6, object).ok());
+  const std::string corrected_id = session_.correction()->corrected.id;
+  ASSERT_TRUE(session_.submitCorrection().ok());
+
+  // Another visit of the task: a fresh sample (other seed) plus the kept correction, which the learned (positive)
+  // height weight puts on top.
+  const Status again = session_.startTask(scene_, 2);
+  ASSERT_TRUE(again.ok()) << again.toString();
+  EXPECT_NE(again.message.find("1 correction kept"), std::string::npos) << again.message;
+  EXPECT_EQ(session_.candidates().size(), 7u);
+  EXPECT_EQ(session_.keptIds(), (std::vector<std::string>{corrected_id}));
+  ASSERT_NE(session_.topTrajectory(), nullptr);
+  EXPECT_EQ(session_.topTrajectory()->id, corrected_id);
+
+  // A correction of the kept one gets an id of its own (the learner keeps corrections by id).
+  ASSERT_TRUE(session_.correctWaypoint(5, object).ok());
+  ASSERT_TRUE(session_.submitCorrection().ok());
+  EXPECT_NE(services_.feedback.back().better, corrected_id);
+  EXPECT_EQ(session_.feedbackCount(), 1);
+
+  // Another task sees none of them; an unavailable list is noted, and the task still loads.
+  Scene other = scene_;
+  other.id = "test/other_task";
+  ASSERT_TRUE(session_.startTask(other, 3).ok());
+  EXPECT_TRUE(session_.keptIds().empty());
+  services_.fail_kept = true;
+  const Status noted = session_.startTask(scene_, 4);
+  ASSERT_TRUE(noted.ok()) << noted.toString();
+  EXPECT_NE(noted.message.find("kept corrections unavailable: fake damaged file"), std::string::npos);
+  EXPECT_EQ(session_.candidates().size(), 6u);
 }
 
 TEST_F(SessionTest, PreferDiscardsAPendingCorrection) {

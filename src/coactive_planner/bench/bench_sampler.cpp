@@ -1,5 +1,8 @@
 // Sampling 100 trajectories in the grocery checkout (Baxter): our sampler beside a straightforward reference
-// (OMPL SimpleSetup + RRTConnect, one plan per call, per-link FCL checks without a broad phase).
+// (OMPL SimpleSetup + RRTConnect, one plan per call, per-link FCL checks without a broad phase). And one waypoint
+// correction of a 30-waypoint trajectory there: Planner::correct (minimum-jerk deformation of the whole path, dense
+// validation, annotation) beside the blend it replaced (the joint delta spread by a raised cosine over +-5
+// waypoints, then the same dense validation and annotation).
 // Run from the repository root (make bench does). Counters: trajectories/s and collision checks/s.
 #include <benchmark/benchmark.h>
 #include <fcl/narrowphase/collision.h>
@@ -9,12 +12,14 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <atomic>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "coactive_core/fcl_shapes.h"
 #include "coactive_core/scene_yaml.h"
 #include "coactive_planner/ompl_logging.h"
+#include "coactive_planner/path_tools.h"
 #include "coactive_planner/planner.h"
 
 namespace coactive {
@@ -243,6 +248,90 @@ void BM_CollisionCheck(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CollisionCheck)->ArgName("reference")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+/// A sampled 30-waypoint trajectory of the fixture and a joint-space target for its waypoint 15 (a visible move of
+/// the shoulder and elbow that stays collision-free), found once.
+struct CorrectionCase {
+  Trajectory trajectory;
+  std::size_t waypoint = 15;
+  Eigen::VectorXd target;
+};
+
+const CorrectionCase& correctionCase(const Planner& planner) {
+  static const CorrectionCase found = [&] {
+    const Fixture& f = fixture();
+    CorrectionCase c;
+    CollisionWorld world(*f.model, planner.sharedDisabledPairs(), f.scene, planner.settings().collision);
+    for (std::uint32_t seed = 1; seed < 50; ++seed) {
+      SampleRequest request;
+      request.count = 1;
+      request.seed = seed;
+      request.time_budget = 10.0;
+      request.num_waypoints = 30;
+      SampleResult sampled = planner.sample(f.scene, request);
+      if (sampled.trajectories.empty()) continue;
+      const Trajectory& t = sampled.trajectories.front();
+      for (double step : {0.15, -0.15, 0.08, -0.08}) {
+        Eigen::VectorXd q = t.waypoints[c.waypoint].positions;
+        q[1] += step;
+        q[3] -= step;
+        if (world.inCollision(q)) continue;
+        CorrectionRequest probe;
+        probe.targets = {WaypointTarget::jointPositions(c.waypoint, q)};
+        if (!planner.correct(f.scene, t, probe).status.ok()) continue;
+        c.trajectory = t;
+        c.target = q;
+        return c;
+      }
+    }
+    std::cerr << "bench_sampler: no correctable trajectory found in the fixture\n";
+    std::exit(2);
+  }();
+  return found;
+}
+
+/// The pre-issue-11 correction: the joint delta at the waypoint spread over +-5 waypoints by a raised cosine.
+JointPath blendCorrection(const JointPath& path, std::size_t index, const Eigen::VectorXd& target) {
+  constexpr int kHalfWidth = 5;
+  JointPath out = path;
+  const Eigen::VectorXd delta = target - path[index];
+  for (int k = -kHalfWidth; k <= kHalfWidth; ++k) {
+    const long i = static_cast<long>(index) + k;
+    if (i <= 0 || i + 1 >= static_cast<long>(path.size())) continue;
+    const double weight = 0.5 * (1.0 + std::cos(M_PI * k / (kHalfWidth + 1)));
+    out[static_cast<std::size_t>(i)] += weight * delta;
+  }
+  return out;
+}
+
+void BM_Correction(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Result<Planner> planner = Planner::create(*f.model);
+  const CorrectionCase& c = correctionCase(planner.value());
+  const bool reference = state.range(0) == 1;
+  CollisionWorld world(*f.model, planner->sharedDisabledPairs(), f.scene, planner->settings().collision);
+  const double resolution = planner->settings().sampler.resolution;
+  const double scaling = planner->settings().sampler.velocity_scaling;
+  int valid = 0;
+  for (auto _ : state) {
+    if (reference) {
+      Trajectory blended =
+          makeTrajectory(*f.model, f.scene, blendCorrection(jointPath(c.trajectory), c.waypoint, c.target), scaling);
+      valid += checkTrajectory(world, blended, resolution).ok();
+      benchmark::DoNotOptimize(blended);
+    } else {
+      CorrectionRequest request;
+      request.targets = {WaypointTarget::jointPositions(c.waypoint, c.target)};
+      CorrectResult corrected = planner->correct(f.scene, c.trajectory, request);
+      valid += corrected.status.ok();
+      benchmark::DoNotOptimize(corrected);
+    }
+  }
+  state.SetLabel(reference ? "reference: raised-cosine blend +-5 waypoints + dense check"
+                           : "ours: minimum-jerk deformation of the whole path + dense check");
+  state.counters["valid_share"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_Correction)->ArgName("reference")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace coactive

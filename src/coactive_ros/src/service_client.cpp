@@ -1,5 +1,6 @@
 #include "coactive_ros/service_client.h"
 
+#include <coactive_msgs/GetKeptCorrections.h>
 #include <coactive_msgs/RankTrajectories.h>
 #include <coactive_msgs/ResetWeights.h>
 #include <coactive_msgs/SampleTrajectories.h>
@@ -18,6 +19,22 @@ static_assert(coactive_msgs::SubmitFeedback::Request::INTERACTIVE == static_cast
 /// The same status with "<service>: " in front of its message (the caller sees which service refused).
 Status named(const std::string& service, const Status& status) {
   return status.ok() ? status : Status::error(status.code, service + ": " + status.message);
+}
+
+/// The trajectories of a service's answer; the first that does not convert is an error naming the service.
+Result<std::vector<Trajectory>> trajectoriesFromMsgs(const std::string& service,
+                                                     const std::vector<coactive_msgs::Trajectory>& msgs) {
+  std::vector<Trajectory> trajectories;
+  trajectories.reserve(msgs.size());
+  for (std::size_t i = 0; i < msgs.size(); ++i) {
+    Result<Trajectory> trajectory = conversions::trajectoryFromMsg(msgs[i]);
+    if (!trajectory.ok()) {
+      return Status::error(trajectory.status().code, service + " returned a bad trajectories[" + std::to_string(i) +
+                                                         "]: " + trajectory.status().message);
+    }
+    trajectories.push_back(std::move(trajectory).value());
+  }
+  return trajectories;
 }
 
 }  // namespace
@@ -75,17 +92,7 @@ Result<std::vector<Trajectory>> RosServices::sampleTrajectories(const Scene& sce
     ROS_WARN_STREAM_NAMED("coactive.ros.services",
                           status.toString() << "; using the " << srv.response.trajectories.size() << " found");
   }
-  std::vector<Trajectory> trajectories;
-  trajectories.reserve(srv.response.trajectories.size());
-  for (std::size_t i = 0; i < srv.response.trajectories.size(); ++i) {
-    Result<Trajectory> trajectory = conversions::trajectoryFromMsg(srv.response.trajectories[i]);
-    if (!trajectory.ok()) {
-      return Status::error(trajectory.status().code, name + " returned a bad trajectories[" + std::to_string(i) +
-                                                         "]: " + trajectory.status().message);
-    }
-    trajectories.push_back(std::move(trajectory).value());
-  }
-  return trajectories;
+  return trajectoriesFromMsgs(name, srv.response.trajectories);
 }
 
 Result<TrajectoryRanking> RosServices::rankTrajectories(const std::string& profile, const Scene& scene,
@@ -147,6 +154,16 @@ Result<std::uint64_t> RosServices::resetWeights(const std::string& profile) {
   const Status status = call(learnerService(learner_names::kResetWeightsService), &srv);
   if (!status.ok()) return status;
   return static_cast<std::uint64_t>(srv.response.version);
+}
+
+Result<std::vector<Trajectory>> RosServices::keptCorrections(const std::string& profile, const Scene& scene) {
+  coactive_msgs::GetKeptCorrections srv;
+  srv.request.profile = profile;
+  srv.request.scene = conversions::toMsg(scene);
+  const std::string name = learnerService(learner_names::kGetKeptCorrectionsService);
+  const Status status = call(name, &srv);
+  if (!status.ok()) return status;
+  return trajectoriesFromMsgs(name, srv.response.trajectories);
 }
 
 }  // namespace coactive

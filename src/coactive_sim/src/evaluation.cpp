@@ -8,11 +8,20 @@
 #include <numeric>
 
 #include "coactive_core/parallel.h"
+#include "coactive_learner/feature_layout.h"
 #include "coactive_learner/metrics.h"
 
 namespace coactive {
 namespace sim {
 namespace {
+
+/// |delta phi_obj|^2 / |delta phi|^2 of one feedback's feature difference; NaN for a zero difference.
+double objectShare(const Eigen::VectorXd& delta) {
+  const FeatureRange object = featureRange(FeatureGroup::kObject);
+  const double total = delta.squaredNorm();
+  if (!(total > 0.0) || delta.size() < object.offset + object.size) return std::nan("");
+  return delta.segment(object.offset, object.size).squaredNorm() / total;
+}
 
 constexpr const char* kTable1Rankers[] = {"geometric",  "geometric_generation", "manual",
                                           "tpp",        "tpp_object_object",    "tpp_robot",
@@ -164,6 +173,7 @@ SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec
         if (s.ok()) {
           ++out.rerank_feedbacks;
           out.meter.add(judge[top], judge[response.better], judge_best);
+          out.meter.addObjectShare(objectShare(cs.featureVector(response.better) - cs.featureVector(top)));
           improved = true;
           gave_feedback_round = true;
         }
@@ -186,6 +196,7 @@ SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec
           if (ranker.update(cs, preference).ok()) {
             ++out.correction_feedbacks;
             out.meter.add(judge[top], judge_expert.score(task.info.scene, response.corrected), judge_best);
+            out.meter.addObjectShare(objectShare(preference.better - preference.shown));
             improved = true;
             gave_feedback_round = true;
           }

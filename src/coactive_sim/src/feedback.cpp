@@ -154,14 +154,26 @@ void InformativenessMeter::add(double shown, double feedback, double best) {
   gains_.push_back(feedback - shown);
 }
 
+void InformativenessMeter::addObjectShare(double share) {
+  if (std::isfinite(share)) object_shares_.push_back(share);
+}
+
 void InformativenessMeter::merge(const InformativenessMeter& other) {
   gaps_.insert(gaps_.end(), other.gaps_.begin(), other.gaps_.end());
   gains_.insert(gains_.end(), other.gains_.begin(), other.gains_.end());
+  object_shares_.insert(object_shares_.end(), other.object_shares_.begin(), other.object_shares_.end());
 }
 
 Informativeness InformativenessMeter::summary() const {
   constexpr double kEps = 1e-12;
   Informativeness s;
+  s.measured_feedbacks = static_cast<int>(object_shares_.size());
+  s.object_share = std::numeric_limits<double>::quiet_NaN();
+  if (!object_shares_.empty()) {
+    s.object_share = 0.0;
+    for (double share : object_shares_) s.object_share += share;
+    s.object_share /= static_cast<double>(object_shares_.size());
+  }
   s.rounds = static_cast<int>(gaps_.size());
   if (s.rounds == 0) return s;
   double gap_sum = 0.0;

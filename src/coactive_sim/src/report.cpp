@@ -362,6 +362,8 @@ void renderHeader(std::ostream& md, const EvalResults& results, const EvalSettin
      << "fixed). Feedback for Table 1, Fig. 7 and regret: " << strategyName(settings.strategy) << ", "
      << settings.rounds << " rounds; judgement noise sd " << fmt(settings.feedback.judgement_noise, 3)
      << "; expert label noise rate " << fmt(settings.label_noise, 3) << ".\n"
+     << "- Zero-G / interactive corrections (Fig. 8, user study): the `" << correctionStyleName(settings.correction.style)
+     << "` style of coactive_sim/correction.h, through the planner's minimum-jerk deformation.\n"
      << "- Wall time: " << fmt(context.wall_seconds, 1) << " s for the whole command (" << fmt(results.seconds, 1)
      << " s in the experiments) on " << context.threads << " threads.\n"
      << "- The expert is the simulated user profile `" << kExpertProfile
@@ -489,7 +491,7 @@ void renderFeedbackTypes(std::ostream& md, const EvalResults& results, const Eva
      << "![fig8](fig8.png)\n\n";
   tableHeader(md, {"setting", "feedback", "round 0", "round 5", "round 10",
                    "round " + std::to_string(settings.feedback_type_rounds), "alpha", "mean slack", "max slack",
-                   "min ratio", "worse share", "rounds"});
+                   "min ratio", "worse share", "rounds", "phi_obj share"});
   for (const InformativenessRow& info : results.informativeness) {
     auto at = [&](int r) {
       return pointText(findPoint(types, info.setting, "", info.feedback, r), &CurvePoint::ndcg1);
@@ -497,12 +499,15 @@ void renderFeedbackTypes(std::ostream& md, const EvalResults& results, const Eva
     const Informativeness& s = info.summary;
     tableRow(md, {info.setting, info.feedback, at(0), at(5), at(10),
                   at(lastRound(types, info.setting, "", info.feedback)), fmt(s.alpha, 3), fmt(s.mean_slack, 3),
-                  fmt(s.max_slack, 3), fmt(s.min_ratio, 3), fmt(s.worse_share, 3), std::to_string(s.rounds)});
+                  fmt(s.max_slack, 3), fmt(s.min_ratio, 3), fmt(s.worse_share, 3), std::to_string(s.rounds),
+                  s.measured_feedbacks > 0 ? fmt(s.object_share, 3) : "-"});
   }
   md << "\nalpha = sum_t gain_t / sum_t gap_t over rounds with gap_t > 0, where gain_t = s*(feedback) - s*(top) "
      << "and gap_t = max s* over the candidates - s*(top) under the judging user's own s*; slack_t = max(0, alpha "
      << "gap_t - gain_t); a round without feedback has gain 0. A zero-G correction is a new trajectory and may beat "
-     << "every candidate, so its gain can exceed the gap.\n\n";
+     << "every candidate, so its gain can exceed the gap. phi_obj share: the mean over the feedbacks of "
+     << "|phi_obj(feedback) - phi_obj(top)|^2 / |phi(feedback) - phi(top)|^2, phi_obj the object's band-power block "
+     << "(a bump-shaped correction puts most of what TPP learns there).\n\n";
 }
 
 void renderRegret(std::ostream& md, const EvalSettings& settings, const std::vector<RegretCurve>& regret) {
@@ -775,12 +780,13 @@ Status writeEvaluation(const EvalResults& results, const EvalSettings& settings,
 
   if (Status s = open(out + "informativeness.csv", &f); !s.ok()) return s;
   f << "setting,feedback,rounds,informative_rounds,alpha,mean_slack,max_slack,min_ratio,worse_share,mean_gap,"
-       "mean_gain\n";
+       "mean_gain,object_share\n";
   for (const InformativenessRow& r : results.informativeness) {
     const Informativeness& s = r.summary;
     f << r.setting << "," << r.feedback << "," << s.rounds << "," << s.informative_rounds << "," << fmt(s.alpha, 4)
       << "," << fmt(s.mean_slack, 4) << "," << fmt(s.max_slack, 4) << "," << fmt(s.min_ratio, 4) << ","
-      << fmt(s.worse_share, 4) << "," << fmt(s.mean_gap, 4) << "," << fmt(s.mean_gain, 4) << "\n";
+      << fmt(s.worse_share, 4) << "," << fmt(s.mean_gap, 4) << "," << fmt(s.mean_gain, 4) << ","
+      << (s.measured_feedbacks > 0 ? fmt(s.object_share, 4) : std::string()) << "\n";
   }
   f.close();
 

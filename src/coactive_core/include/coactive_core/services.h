@@ -93,6 +93,8 @@ class CoactiveServices {
                                                     const CorrectionRequest& request) = 0;
   /// ResetWeights; returns the new version (kUnknownProfile for a profile that never learned).
   virtual Result<std::uint64_t> resetWeights(const std::string& profile) = 0;
+  /// GetKeptCorrections: the corrections the profile made in this scene that the learner accepted, newest first.
+  virtual Result<std::vector<Trajectory>> keptCorrections(const std::string& profile, const Scene& scene) = 0;
 };
 
 }  // namespace coactive

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -49,6 +50,13 @@ struct Decision {
 };
 const char* decisionName(Decision::Kind kind);
 
+/// What a zero-G push makes of `shown`: the wrist taken just before `waypoint` and moved to `tool` (scene frame),
+/// the rest of the motion deformed with it (the simulated Baxter's correction), or why it cannot be done.
+using PushPreview =
+    std::function<Result<Trajectory>(const Trajectory& shown, std::size_t waypoint, const Eigen::Isometry3d& tool)>;
+/// Waypoints of a correction a person tries to show with one push before looking for another correction.
+constexpr int kPushCandidates = 3;
+
 class DemoUser {
  public:
   /// Fails (kInvalidArgument) for an unknown profile. `limits` lets s* judge joint limits (may be empty).
@@ -61,8 +69,13 @@ class DemoUser {
   /// profile's satisfied score), prefer the first shown lower rank that looks better, or else a waypoint correction
   /// through `corrector` (the planner) that moves the wrist visibly (up to kCorrectionAttempts rounds); give up
   /// when nothing better is found or after max_feedbacks_per_task.
+  ///
+  /// With `push` (zero-G), a hand shows one place: of the waypoints the correction moved, the person tries the ones
+  /// it moved most (up to kPushCandidates), asks `push` what pushing the wrist there to the corrected pose makes of
+  /// the rest of the motion, and pushes only where that looks better than the top (perceived s*, as the
+  /// correction simulator judges); Decision::corrected is then the push's result.
   Decision decide(const Scene& scene, const std::vector<Trajectory>& ranked, int feedbacks,
-                  const sim::WaypointCorrector& corrector);
+                  const sim::WaypointCorrector& corrector, const PushPreview* push = nullptr);
 
   const DemoUserSettings& settings() const { return settings_; }
   const sim::SimulatedExpert& expert() const { return expert_; }
@@ -75,6 +88,12 @@ class DemoUser {
   sim::RerankSimulator rerank_;
   sim::CorrectionSimulator correction_;
   std::mt19937 rng_;
+
+  /// The push (waypoint and result) that shows `correction` best, if one looks better than the top.
+  bool choosePush(const Scene& scene, const Trajectory& top, const sim::CorrectionResponse& correction,
+                  const PushPreview& push, Decision* decision);
+  /// s* as the person perceives it (judgement noise).
+  double perceived(const Scene& scene, const Trajectory& trajectory);
 };
 
 /// A correction a person can show moves the wrist (tool) at least this far at the corrected waypoint.

@@ -66,7 +66,17 @@ class DemoUserRos {
     bool satisfied = false;
     RankingQuality first, last;
     std::string end_reason;
+    bool revisit = false;      ///< the task was worked on earlier in this run
+    std::size_t kept = 0;      ///< corrections kept from earlier visits among the candidates at the start
+    bool kept_on_top = false;  ///< ... and one of them was the top at the start
   };
+
+  /// The summary of a task just shown (first ranking judged, revisit and kept corrections noted); prints it.
+  TaskSummary beginTask(const coactive_msgs::DisplayState& d, const Scene& scene, const std::vector<Trajectory>& ranked,
+                        const std::vector<TaskSummary>& earlier);
+  /// Carries out a prefer or correct decision through the interface; `kind` describes it for the progress line.
+  Status act(const Decision& decision, const Scene& scene, const std::vector<Trajectory>& ranked, TaskSummary* task,
+             std::string* kind);
 
   void onDisplayState(const coactive_msgs::DisplayStateConstPtr& msg);
   void onRobotState(const coactive_msgs::ExecutionStateConstPtr& msg);

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -324,6 +325,57 @@ void DemoUserRos::screenshot(const std::string& name) {
   }
 }
 
+DemoUserRos::TaskSummary DemoUserRos::beginTask(const coactive_msgs::DisplayState& d, const Scene& scene,
+                                                const std::vector<Trajectory>& ranked,
+                                                const std::vector<TaskSummary>& earlier) {
+  TaskSummary task;
+  task.task_id = scene.id;
+  task.first = user_.judge(scene, ranked);
+  task.revisit =
+      std::any_of(earlier.begin(), earlier.end(), [&](const TaskSummary& t) { return t.task_id == scene.id; });
+  task.kept = d.kept_ids.size();
+  task.kept_on_top = std::find(d.kept_ids.begin(), d.kept_ids.end(), ranked.front().id) != d.kept_ids.end();
+  std::printf(
+      "task %u/%u %s%s: %u candidates (%zu kept from earlier visits), top %s%s label %d, nDCG@1 %.2f "
+      "nDCG@3 %.2f\n",
+      d.task_index + 1, d.task_count, scene.id.c_str(), task.revisit ? " (again)" : "", d.num_candidates, task.kept,
+      ranked.front().id.c_str(), task.kept_on_top ? " (a kept correction)" : "", task.first.top_label,
+      task.first.ndcg_at_1, task.first.ndcg_at_3);
+  std::fflush(stdout);
+  screenshot("task" + std::to_string(d.task_index + 1) + "_before.png");
+  return task;
+}
+
+Status DemoUserRos::act(const Decision& decision, const Scene& scene, const std::vector<Trajectory>& ranked,
+                        TaskSummary* task, std::string* kind) {
+  if (decision.kind == Decision::Kind::kPrefer) {
+    *kind = "re-rank";
+    const Status done = prefer(decision.rank);
+    if (done.ok()) ++task->rerank;
+    return done;
+  }
+  if (settings_.correction == DemoUserRosSettings::Correction::kInteractive) {
+    *kind = "interactive";
+    const Status done = correctInteractive(decision);
+    if (done.ok()) ++task->interactive;
+    return done;
+  }
+  *kind = "zero-G";
+  const std::string shown_id = ranked.front().id;
+  const Status done = correctZeroG(decision);
+  if (!done.ok()) return done;
+  ++task->zero_g;
+  // What the push made, judged like the candidates: the person sees whether the correction itself was good.
+  Result<Trajectory> pushed = conversions::trajectoryFromMsg(robot()->corrected);
+  if (pushed.ok()) {
+    const RankingQuality made = user_.judge(scene, {pushed.value()});
+    const RankingQuality aimed = user_.judge(scene, {decision.corrected});
+    *kind += " of " + shown_id + " (label " + std::to_string(task->last.top_label) + "), the pushed path label " +
+             std::to_string(made.top_label) + ", aimed at label " + std::to_string(aimed.top_label);
+  }
+  return done;
+}
+
 Status DemoUserRos::run() {
   ros::AsyncSpinner spinner(1);
   spinner.start();
@@ -348,15 +400,7 @@ Status DemoUserRos::run() {
     if (!ranked_status.ok()) return ranked_status;
     if (tasks.empty() || tasks.back().task_id != scene->id) {
       if (!tasks.empty()) failures_in_a_row = 0;
-      TaskSummary task;
-      task.task_id = scene->id;
-      task.first = user_.judge(scene.value(), ranked);
-      tasks.push_back(task);
-      std::printf("task %u/%u %s: %u candidates, top label %d, nDCG@1 %.2f nDCG@3 %.2f\n", d->task_index + 1,
-                  d->task_count, scene->id.c_str(), d->num_candidates, task.first.top_label, task.first.ndcg_at_1,
-                  task.first.ndcg_at_3);
-      std::fflush(stdout);
-      screenshot("task" + std::to_string(d->task_index + 1) + "_before.png");
+      tasks.push_back(beginTask(*d, scene.value(), ranked, tasks));
     }
     TaskSummary& task = tasks.back();
     task.last = user_.judge(scene.value(), ranked);
@@ -366,7 +410,17 @@ Status DemoUserRos::run() {
       return corrected.ok() ? Result<Trajectory>(std::move(corrected->trajectory))
                             : Result<Trajectory>(corrected.status());
     };
-    Decision decision = user_.decide(scene.value(), ranked, feedbacks + task.failed, corrector);
+    // A push: the wrist taken before the waypoint (the robot deforms from the last waypoint passed to the goal).
+    const PushPreview push = [&](const Trajectory& shown, std::size_t waypoint, const Eigen::Isometry3d& tool) {
+      CorrectionRequest request;
+      request.targets = {WaypointTarget::toolPose(waypoint, tool)};
+      request.span_begin = waypoint - 1;
+      request.span_end = shown.size() - 1;
+      return corrector(shown, request);
+    };
+    const bool zero_g = settings_.correction == DemoUserRosSettings::Correction::kZeroG;
+    Decision decision =
+        user_.decide(scene.value(), ranked, feedbacks + task.failed, corrector, zero_g ? &push : nullptr);
     if (failures_in_a_row >= 2 && decision.kind != Decision::Kind::kSatisfied) {
       decision.kind = Decision::Kind::kGiveUp;
       decision.reason = "the interface did not take two feedbacks in a row";
@@ -394,21 +448,8 @@ Status DemoUserRos::run() {
       continue;
     }
 
-    Status done;
     std::string kind;
-    if (decision.kind == Decision::Kind::kPrefer) {
-      kind = "re-rank";
-      done = prefer(decision.rank);
-      if (done.ok()) ++task.rerank;
-    } else if (settings_.correction == DemoUserRosSettings::Correction::kZeroG) {
-      kind = "zero-G";
-      done = correctZeroG(decision);
-      if (done.ok()) ++task.zero_g;
-    } else {
-      kind = "interactive";
-      done = correctInteractive(decision);
-      if (done.ok()) ++task.interactive;
-    }
+    const Status done = act(decision, scene.value(), ranked, &task, &kind);
     if (!done.ok()) {
       ++task.failed;
       ++failures_in_a_row;
@@ -466,6 +507,16 @@ Status DemoUserRos::writeOutputs(const std::vector<TaskSummary>& tasks, double s
        << (t.satisfied ? "satisfied" : "gave up") << " | " << t.first.top_label << " → " << t.last.top_label << " | "
        << fixed(t.first.ndcg_at_1, 2) << " → " << fixed(t.last.ndcg_at_1, 2) << " | " << fixed(t.first.ndcg_at_3, 2)
        << " → " << fixed(t.last.ndcg_at_3, 2) << " |\n";
+  }
+  for (const TaskSummary& t : tasks) {
+    if (!t.revisit) continue;
+    const auto first =
+        std::find_if(tasks.begin(), tasks.end(), [&](const TaskSummary& e) { return e.task_id == t.task_id; });
+    md << "\nBack at " << t.task_id << " (a fresh sample of candidates): " << t.kept
+       << " correction(s) from the earlier visit were kept by the learner and offered again; the top at the start was "
+       << (t.kept_on_top ? "one of them" : "a sampled trajectory") << ", label " << t.first.top_label
+       << " (the first visit started at label " << first->first.top_label << " and ended at " << first->last.top_label
+       << ").\n";
   }
   md << "\n"
      << tasks.size() << " tasks, " << total << " feedbacks, satisfied on " << satisfied << ", " << fixed(seconds, 1)

@@ -4,6 +4,7 @@
 //
 // Threading: the callbacks are re-entrant; the node runs them on an AsyncSpinner with several threads.
 
+#include <coactive_msgs/GetKeptCorrections.h>
 #include <coactive_msgs/GetWeights.h>
 #include <coactive_msgs/RankTrajectories.h>
 #include <coactive_msgs/ResetWeights.h>
@@ -32,6 +33,7 @@ struct LearnerNodeSettings {
   std::uint64_t archive_max_bytes = 1ull << 30;  ///< WeightStoreSettings::archive_max_bytes
   std::size_t request_id_window = 1000;          ///< WeightStoreSettings::request_id_window
   std::size_t max_request_bytes = 128u << 20;    ///< LearnerRos: requests above are refused undecoded
+  std::size_t max_kept_per_task = 4;             ///< KeptCorrectionSettings::max_per_task
   LearnerServiceSettings service;
 };
 
@@ -43,7 +45,8 @@ std::string defaultStoreDirectory();
 Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& private_nh);
 
 /// Advertises the services on `private_nh` for as long as it lives. The feedback callback logs (ROS_WARN) every
-/// failed automatic journal rotation or snapshot of the store once.
+/// failed automatic journal rotation or snapshot of the store once, and every correction that was learned but could
+/// not be kept (or forgotten).
 class LearnerRos {
  public:
   /// Requests above `max_request_bytes` are refused before they are decoded (coactive_ros/bounded_service.h).
@@ -59,6 +62,8 @@ class LearnerRos {
   bool setWeights(coactive_msgs::SetWeights::Request& req, coactive_msgs::SetWeights::Response& res);
   bool resetWeights(coactive_msgs::ResetWeights::Request& req, coactive_msgs::ResetWeights::Response& res);
   bool rollbackWeights(coactive_msgs::RollbackWeights::Request& req, coactive_msgs::RollbackWeights::Response& res);
+  bool getKeptCorrections(coactive_msgs::GetKeptCorrections::Request& req,
+                          coactive_msgs::GetKeptCorrections::Response& res);
 
  private:
   /// Size caps checked on the message before anything is converted.
@@ -70,6 +75,9 @@ class LearnerRos {
   std::vector<ros::ServiceServer> servers_;
   /// WeightStore::maintenanceFailures() already logged, so each failed rotation/snapshot is logged once.
   std::atomic<std::uint64_t> logged_maintenance_failures_{0};
+  /// LearnerService::keptFailures() already logged.
+  std::atomic<std::uint64_t> logged_kept_failures_{0};
+  void logNewKeptFailures();
 };
 
 }  // namespace coactive

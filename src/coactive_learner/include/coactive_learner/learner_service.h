@@ -3,11 +3,14 @@
 // from one correction with the Trajectory Preference Perceptron, and reading / setting / resetting / rolling back
 // weights, every request validated at this boundary (sizes, finite numbers, scene identity) with a status naming
 // the field at fault. Weights live in a WeightStore, so an accepted feedback is durable before it is answered.
+// With KeptCorrections attached, an accepted ZERO_G or INTERACTIVE correction is also kept for its task and offered
+// again by keptCorrections(); a reset or rollback of the weights forgets the corrections it takes back.
 //
 // Threading: every method may be called from several threads at once. Ranking reads the store's in-memory state
 // only; feature extraction uses one FeatureExtractor per concurrent call (a pool); writes are serialised by the
 // store.
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -18,6 +21,7 @@
 #include "coactive_core/status.h"
 #include "coactive_core/trajectory.h"
 #include "coactive_learner/features.h"
+#include "coactive_learner/kept_corrections.h"
 #include "coactive_learner/ranker.h"
 #include "coactive_learner/weight_store.h"
 
@@ -51,7 +55,8 @@ class LearnerService {
  public:
   /// `store` must have been opened with dim_object = kObjectObjectDim and dim_environment = kEnvironmentDim.
   /// Throws std::invalid_argument if it was not or the settings are invalid (a programming error).
-  LearnerService(std::shared_ptr<WeightStore> store, LearnerServiceSettings settings);
+  LearnerService(std::shared_ptr<WeightStore> store, LearnerServiceSettings settings,
+                 std::unique_ptr<KeptCorrections> kept = nullptr);
 
   const LearnerServiceSettings& settings() const { return settings_; }
   WeightStore& store() { return *store_; }
@@ -69,6 +74,15 @@ class LearnerService {
   Result<WeightStore::VersionPtr> feedback(const std::string& profile, const Scene& scene, const Trajectory& shown,
                                            const Trajectory& better, std::uint8_t type, const std::string& payload,
                                            const std::string& request_id = "");
+
+  /// The corrections `profile` made in this scene (same id and content) that the learner accepted, newest first,
+  /// each checked against the scene as rank() checks candidates (one that no longer fits is left out). None
+  /// without KeptCorrections. kStoreError when the task's file was damaged (it is set aside; the next call has none).
+  Result<std::vector<KeptCorrection>> keptCorrections(const std::string& profile, const Scene& scene) const;
+  /// Corrections that were learned but could not be kept, or forgotten after a reset / rollback (each is also
+  /// the feedback's or the call's success: the weights are what counts), and the last such failure.
+  std::uint64_t keptFailures() const { return kept_failures_.load(); }
+  Status lastKeptFailure() const;
 
   /// A version of a profile's weights (`latest` ignores `version`); kUnknownProfile / kUnknownVersion.
   Result<WeightStore::VersionPtr> weights(const std::string& profile, std::uint64_t version, bool latest) const;
@@ -89,8 +103,14 @@ class LearnerService {
   std::unique_ptr<FeatureExtractor> takeExtractor();
   void returnExtractor(std::unique_ptr<FeatureExtractor> extractor);
 
+  void noteKeptFailure(const Status& status);
+
   std::shared_ptr<WeightStore> store_;
   const LearnerServiceSettings settings_;
+  const std::unique_ptr<KeptCorrections> kept_;
+  std::atomic<std::uint64_t> kept_failures_{0};
+  mutable std::mutex kept_failure_mutex_;
+  Status last_kept_failure_;
   std::mutex pool_mutex_;
   std::vector<std::unique_ptr<FeatureExtractor>> pool_;
 };

@@ -33,6 +33,9 @@ constexpr char kRequestIdWindowParam[] = "request_id_window";
 /// int 1024..1073741824: largest serialized request of any service, bytes; a bigger one is refused with
 /// REQUEST_TOO_LARGE before it is decoded (default 128 MiB, as planner_node's ~max_request_bytes).
 constexpr char kMaxRequestBytesParam[] = "max_request_bytes";
+/// int 0..1000: accepted corrections (ZERO_G, INTERACTIVE) kept per profile and task in <store_dir>/kept_corrections
+/// and offered by get_kept_corrections (default 4; 0 keeps none).
+constexpr char kMaxKeptPerTaskParam[] = "max_kept_per_task";
 
 }  // namespace learner_names
 }  // namespace coactive

@@ -43,7 +43,15 @@ int main(int argc, char** argv) {
   } else {
     ROS_WARN_NAMED(kLogger, "weight store %s: %s", settings->store_dir.c_str(), report.summary().c_str());
   }
-  auto service = std::make_shared<coactive::LearnerService>(std::move(store).value(), settings->service);
+  coactive::KeptCorrectionSettings kept_settings;
+  kept_settings.max_per_task = settings->max_kept_per_task;
+  auto kept = coactive::KeptCorrections::open(settings->store_dir + "/kept_corrections", kept_settings);
+  if (!kept.ok()) {
+    ROS_FATAL_NAMED(kLogger, "%s", kept.status().toString().c_str());
+    return 1;
+  }
+  auto service =
+      std::make_shared<coactive::LearnerService>(std::move(store).value(), settings->service, std::move(kept).value());
   coactive::LearnerRos ros_glue(nh, service, settings->max_request_bytes);
   ros::AsyncSpinner spinner(settings->threads);
   spinner.start();

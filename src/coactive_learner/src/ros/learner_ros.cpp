@@ -67,6 +67,7 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   int archive_max_megabytes = static_cast<int>(s.archive_max_bytes >> 20);
   int request_id_window = static_cast<int>(s.request_id_window);
   int max_request_bytes = static_cast<int>(s.max_request_bytes);
+  int max_kept_per_task = static_cast<int>(s.max_kept_per_task);
   Status status = readString(nh, n::kStoreDirParam, &s.store_dir);
   if (status.ok()) status = readInt(nh, n::kThreadsParam, 1, 64, &threads);
   if (status.ok()) status = readInt(nh, n::kSnapshotEveryParam, 0, 1000000, &snapshot_every);
@@ -75,6 +76,7 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   if (status.ok()) status = readInt(nh, n::kArchiveMaxMegabytesParam, 0, 1 << 24, &archive_max_megabytes);
   if (status.ok()) status = readInt(nh, n::kRequestIdWindowParam, 0, 1000000, &request_id_window);
   if (status.ok()) status = readInt(nh, n::kMaxRequestBytesParam, 1024, 1 << 30, &max_request_bytes);
+  if (status.ok()) status = readInt(nh, n::kMaxKeptPerTaskParam, 0, 1000, &max_kept_per_task);
   if (status.ok()) status = readInt(nh, n::kMaxTrajectoriesParam, 1, 100000, &max_trajectories);
   if (status.ok()) status = readInt(nh, n::kMaxWaypointsParam, 2, 100000, &max_waypoints);
   if (status.ok()) status = readInt(nh, n::kMaxObjectsParam, 0, 100000, &max_objects);
@@ -92,6 +94,7 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   s.archive_max_bytes = static_cast<std::uint64_t>(archive_max_megabytes) << 20;
   s.request_id_window = static_cast<std::size_t>(request_id_window);
   s.max_request_bytes = static_cast<std::size_t>(max_request_bytes);
+  s.max_kept_per_task = static_cast<std::size_t>(max_kept_per_task);
   service.max_trajectories = static_cast<std::size_t>(max_trajectories);
   service.max_waypoints = static_cast<std::size_t>(max_waypoints);
   service.max_objects = static_cast<std::size_t>(max_objects);
@@ -123,6 +126,8 @@ LearnerRos::LearnerRos(ros::NodeHandle private_nh, std::shared_ptr<LearnerServic
                                                                           &LearnerRos::resetWeights, this));
   servers_.push_back(advertiseBoundedService<coactive_msgs::RollbackWeights>(nh_, n::kRollbackWeightsService, cap,
                                                                              &LearnerRos::rollbackWeights, this));
+  servers_.push_back(advertiseBoundedService<coactive_msgs::GetKeptCorrections>(nh_, n::kGetKeptCorrectionsService, cap,
+                                                                                &LearnerRos::getKeptCorrections, this));
 }
 
 Status LearnerRos::checkSceneSize(const coactive_msgs::Scene& scene) const {
@@ -247,6 +252,7 @@ bool LearnerRos::feedback(coactive_msgs::SubmitFeedback::Request& req, coactive_
       }
       return reply(res, version.status());
     }
+    logNewKeptFailures();
     res.version = version.value()->version;
     ROS_DEBUG_NAMED(kLogger, "feedback %s for %s: version %lu", weightChangeName(static_cast<WeightChange>(req.type)),
                     req.profile.c_str(), static_cast<unsigned long>(res.version));
@@ -285,6 +291,7 @@ bool LearnerRos::setWeights(coactive_msgs::SetWeights::Request& req, coactive_ms
 bool LearnerRos::resetWeights(coactive_msgs::ResetWeights::Request& req, coactive_msgs::ResetWeights::Response& res) {
   try {
     Result<WeightStore::VersionPtr> v = service_->resetWeights(req.profile);
+    logNewKeptFailures();
     if (!v.ok()) return reply(res, v.status());
     res.version = v.value()->version;
     return reply(res, Status::success());
@@ -297,11 +304,48 @@ bool LearnerRos::rollbackWeights(coactive_msgs::RollbackWeights::Request& req,
                                  coactive_msgs::RollbackWeights::Response& res) {
   try {
     Result<WeightStore::VersionPtr> v = service_->rollbackWeights(req.profile, req.version);
+    logNewKeptFailures();
     if (!v.ok()) return reply(res, v.status());
     res.version = v.value()->version;
     return reply(res, Status::success());
   } catch (const std::exception& e) {
     return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
+  }
+}
+
+bool LearnerRos::getKeptCorrections(coactive_msgs::GetKeptCorrections::Request& req,
+                                    coactive_msgs::GetKeptCorrections::Response& res) {
+  try {
+    const Status size = checkSceneSize(req.scene);
+    if (!size.ok()) return reply(res, size);
+    Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+    if (!scene.ok()) return reply(res, scene.status());
+    Result<std::vector<KeptCorrection>> kept = service_->keptCorrections(req.profile, scene.value());
+    if (!kept.ok()) {
+      if (kept.status().code == StatusCode::kStoreError) {
+        ROS_ERROR_NAMED(kLogger, "kept corrections of %s: %s", req.profile.c_str(), kept.status().message.c_str());
+      }
+      return reply(res, kept.status());
+    }
+    for (const KeptCorrection& entry : kept.value()) {
+      res.trajectories.push_back(conversions::toMsg(entry.trajectory));
+      res.weight_versions.push_back(entry.weight_version);
+    }
+    return reply(res, Status::success());
+  } catch (const std::exception& e) {
+    ROS_ERROR_NAMED(kLogger, "get_kept_corrections: unexpected exception: %s", e.what());
+    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
+  }
+}
+
+void LearnerRos::logNewKeptFailures() {
+  const std::uint64_t failures = service_->keptFailures();
+  std::uint64_t logged = logged_kept_failures_.load();
+  if (failures > logged && logged_kept_failures_.compare_exchange_strong(logged, failures)) {
+    ROS_WARN_NAMED(kLogger,
+                   "kept corrections: %lu failure(s) so far, the last: %s; the weights are stored, only the offer of "
+                   "the corrected trajectory again is affected",
+                   static_cast<unsigned long>(failures), service_->lastKeptFailure().toString().c_str());
   }
 }
 

@@ -34,8 +34,10 @@ class InteractionSession {
   /// `services` must outlive the session.
   InteractionSession(CoactiveServices& services, SessionSettings settings);
 
-  /// Samples and ranks the candidates of a new task; clears any correction and the feedback count. On failure
-  /// the previous task stays shown.
+  /// Samples the candidates of a new task, adds the corrections the profile made on it before and the learner kept
+  /// (GetKeptCorrections; those of another waypoint count are left out, and an unavailable list only notes so in
+  /// the status), and ranks them all; clears any correction and the feedback count. On failure the previous task
+  /// stays shown.
   Status startTask(const Scene& scene, std::uint32_t seed);
   /// Re-rank feedback: the trajectory shown at `rank` (2 .. min(3, candidates)) is better than the top one.
   /// Discards a pending correction, then re-ranks.
@@ -63,6 +65,8 @@ class InteractionSession {
   bool hasTask() const { return scene_.has_value(); }
   const Scene& scene() const { return *scene_; }
   const std::vector<Trajectory>& candidates() const { return candidates_; }
+  /// Ids of the candidates that are corrections kept from earlier visits of the task.
+  const std::vector<std::string>& keptIds() const { return kept_ids_; }
   const TrajectoryRanking& ranking() const { return ranking_; }
   /// The k best candidates in rank order (fewer when the set is smaller).
   std::vector<const Trajectory*> top(std::size_t k) const;
@@ -76,11 +80,16 @@ class InteractionSession {
 
  private:
   Status rerank();
+  /// Appends the kept corrections of `scene` to `candidates`; returns a note for the status message.
+  std::string addKeptCorrections(const Scene& scene, std::vector<Trajectory>* candidates);
+  /// `base`, or base_2, base_3, ... : an id no candidate has.
+  static std::string uniqueId(const std::vector<Trajectory>& candidates, const std::string& base);
 
   CoactiveServices& services_;
   SessionSettings settings_;
   std::optional<Scene> scene_;
   std::vector<Trajectory> candidates_;
+  std::vector<std::string> kept_ids_;
   TrajectoryRanking ranking_;
   /// The correction of the top trajectory through `targets` (kIndexOutOfRange, planner errors).
   Result<Correction> deform(std::vector<WaypointTarget> targets, std::vector<std::size_t> moved) const;

@@ -20,6 +20,7 @@ constexpr char kGetWeightsService[] = "get_weights";            ///< coactive_ms
 constexpr char kSetWeightsService[] = "set_weights";            ///< coactive_msgs/SetWeights
 constexpr char kResetWeightsService[] = "reset_weights";        ///< coactive_msgs/ResetWeights
 constexpr char kRollbackWeightsService[] = "rollback_weights";  ///< coactive_msgs/RollbackWeights
+constexpr char kGetKeptCorrectionsService[] = "get_kept_corrections";  ///< coactive_msgs/GetKeptCorrections
 }  // namespace learner_names
 
 namespace marker_names {

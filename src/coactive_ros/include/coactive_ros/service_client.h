@@ -38,6 +38,7 @@ class RosServices : public CoactiveServices {
   Result<CorrectionResult> correctWaypoints(const Scene& scene, const Trajectory& trajectory,
                                             const CorrectionRequest& request) override;
   Result<std::uint64_t> resetWeights(const std::string& profile) override;
+  Result<std::vector<Trajectory>> keptCorrections(const std::string& profile, const Scene& scene) override;
 
   /// The resolved name of a planner or learner service, e.g. "/coactive_planner/sample_trajectories".
   std::string plannerService(const std::string& service) const;

@@ -105,6 +105,11 @@ struct Informativeness {
   double worse_share = 0.0;
   double mean_gap = 0.0;
   double mean_gain = 0.0;
+  /// Mean over the feedbacks of |delta phi_obj|^2 / |delta phi|^2 (delta phi = phi(feedback) - phi(top), phi_obj the
+  /// object band-power block): how much of what TPP learns from them is the object's motion spectrum. NaN when no
+  /// feedback was measured.
+  double object_share = 0.0;
+  int measured_feedbacks = 0;  ///< feedbacks whose share was measured
 };
 
 /// Accumulates rounds; not thread-safe.
@@ -112,6 +117,8 @@ class InformativenessMeter {
  public:
   /// One round: true s* of the shown top, of the feedback (pass `shown` when there was none), and of the best.
   void add(double shown, double feedback, double best);
+  /// One feedback's |delta phi_obj|^2 / |delta phi|^2 (the evaluation measures it; this library knows no features).
+  void addObjectShare(double share);
   Informativeness summary() const;
   void merge(const InformativenessMeter& other);
   std::size_t size() const { return gaps_.size(); }
@@ -119,6 +126,7 @@ class InformativenessMeter {
  private:
   std::vector<double> gaps_;
   std::vector<double> gains_;
+  std::vector<double> object_shares_;
 };
 
 }  // namespace sim

@@ -32,10 +32,12 @@ int main(int argc, char** argv) {
   try {
     const CliArgs args(
         argc, argv, {"--no-corrections", "--help"},
-        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only", "--rounds"});
+        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only", "--rounds",
+         "--correction-style"});
     if (args.has("--help")) {
       std::cout << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
                    "                     [--seeds N] [--threads N] [--rounds N] [--no-corrections]\n"
+                   "                     [--correction-style segment|worst_waypoint]\n"
                    "                     [--only table1,generalisation,feedback_types,user_study]\n";
       return 0;
     }
@@ -57,6 +59,16 @@ int main(int argc, char** argv) {
       settings.generalisation = on("generalisation");
       settings.feedback_types = on("feedback_types");
       settings.user_study = on("user_study");
+    }
+    // How the simulated users correct (coactive_sim/correction.h): segment (default since issue 11), or the first
+    // protocol's worst_waypoint, kept reproducible.
+    const std::string style = args.get("--correction-style", correctionStyleName(CorrectionStyle::kSegment));
+    if (style == correctionStyleName(CorrectionStyle::kSegment)) {
+      settings.correction.style = CorrectionStyle::kSegment;
+    } else if (style == correctionStyleName(CorrectionStyle::kWorstWaypoint)) {
+      settings.correction.style = CorrectionStyle::kWorstWaypoint;
+    } else {
+      throw std::runtime_error("--correction-style must be segment or worst_waypoint, not '" + style + "'");
     }
     if (Status s = settings.validate(); !s.ok()) throw std::runtime_error(s.toString());
 
