@@ -5,8 +5,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <limits>
 
 namespace coactive {
 namespace store {
@@ -18,16 +20,17 @@ Status ioError(const std::string& what, const std::string& path, int err) {
   return Status::error(StatusCode::kStoreError, what + " " + path + ": " + std::strerror(err));
 }
 
-Status readFile(const std::string& path, std::string* out) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return ioError("cannot open", path, errno);
+namespace {
+
+/// Reads from `fd` (just opened) until the end of the file or `max_bytes`, then closes it.
+Status readUpTo(int fd, const std::string& path, std::size_t max_bytes, std::string* out) {
   out->clear();
   char buffer[1 << 16];
-  while (true) {
-    ssize_t n = ::read(fd, buffer, sizeof buffer);
+  while (out->size() < max_bytes) {
+    const ssize_t n = ::read(fd, buffer, std::min(sizeof buffer, max_bytes - out->size()));
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
-      int err = errno;
+      const int err = errno;
       ::close(fd);
       return ioError("cannot read", path, err);
     }
@@ -38,25 +41,18 @@ Status readFile(const std::string& path, std::string* out) {
   return Status::success();
 }
 
-Status readFilePrefix(const std::string& path, std::size_t max_bytes, std::string* out) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+}  // namespace
+
+Status readFile(const std::string& path, std::string* out) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return ioError("cannot open", path, errno);
-  out->assign(max_bytes, '\0');
-  std::size_t got = 0;
-  while (got < max_bytes) {
-    ssize_t n = ::pread(fd, &(*out)[got], max_bytes - got, static_cast<off_t>(got));
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      int err = errno;
-      ::close(fd);
-      return ioError("cannot read", path, err);
-    }
-    if (n == 0) break;
-    got += static_cast<std::size_t>(n);
-  }
-  ::close(fd);
-  out->resize(got);
-  return Status::success();
+  return readUpTo(fd, path, std::numeric_limits<std::size_t>::max(), out);
+}
+
+Status readFilePrefix(const std::string& path, std::size_t max_bytes, std::string* out) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return ioError("cannot open", path, errno);
+  return readUpTo(fd, path, max_bytes, out);
 }
 
 std::uint64_t fileSize(const std::string& path) {

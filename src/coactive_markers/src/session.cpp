@@ -111,16 +111,7 @@ Status InteractionSession::prefer(int rank) {
   Result<std::uint64_t> version =
       services_.submitFeedback(settings_.profile, *scene_, shown, better, FeedbackType::kRerank);
   if (!version.ok()) return version.status();
-  ++feedback_count_;
-  correction_.reset();
-  preview_.reset();
-  ++revision_;
-  Status ranked = rerank();
-  if (!ranked.ok()) {
-    return Status::error(ranked.code, "feedback accepted (version " + std::to_string(version.value()) +
-                                          ") but the re-rank failed: " + ranked.message);
-  }
-  return Status::success("re-rank feedback accepted, weight version " + std::to_string(version.value()));
+  return afterFeedback(version.value(), "re-rank");
 }
 
 Result<Correction> InteractionSession::deform(std::vector<WaypointTarget> targets,
@@ -194,17 +185,21 @@ Status InteractionSession::submitCorrection() {
   Result<std::uint64_t> version = services_.submitFeedback(settings_.profile, *scene_, *topTrajectory(),
                                                            correction_->corrected, FeedbackType::kInteractive);
   if (!version.ok()) return version.status();
-  ++feedback_count_;
   candidates_.push_back(correction_->corrected);
+  return afterFeedback(version.value(), "interactive");
+}
+
+Status InteractionSession::afterFeedback(std::uint64_t version, const std::string& kind) {
+  ++feedback_count_;
   correction_.reset();
   preview_.reset();
   ++revision_;
   Status ranked = rerank();
   if (!ranked.ok()) {
-    return Status::error(ranked.code, "feedback accepted (version " + std::to_string(version.value()) +
+    return Status::error(ranked.code, "feedback accepted (version " + std::to_string(version) +
                                           ") but the re-rank failed: " + ranked.message);
   }
-  return Status::success("interactive feedback accepted, weight version " + std::to_string(version.value()));
+  return Status::success(kind + " feedback accepted, weight version " + std::to_string(version));
 }
 
 Status InteractionSession::addExternalCorrection(Trajectory better) {

@@ -66,6 +66,9 @@ class LearnerRos {
                           coactive_msgs::GetKeptCorrections::Response& res);
 
  private:
+  /// Runs a weight-changing call and answers its new version (or its error; an exception is kInternalError).
+  template <typename Response, typename Call>
+  bool replyVersion(Response& res, const Call& call);
   /// Size caps checked on the message before anything is converted.
   Status checkSceneSize(const coactive_msgs::Scene& scene) const;
   Status checkTrajectorySize(const coactive_msgs::Trajectory& trajectory, const std::string& field) const;

@@ -42,6 +42,19 @@ coactive_msgs::Weights weightsMsg(const std::string& profile, const WeightVersio
 
 }  // namespace
 
+template <typename Response, typename Call>
+bool LearnerRos::replyVersion(Response& res, const Call& call) {
+  try {
+    Result<WeightStore::VersionPtr> v = call();
+    logNewKeptFailures();  // a reset or rollback forgets kept corrections
+    if (!v.ok()) return reply(res, v.status());
+    res.version = v.value()->version;
+    return reply(res, Status::success());
+  } catch (const std::exception& e) {
+    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
+  }
+}
+
 std::string defaultStoreDirectory() {
   const char* ros_home = std::getenv("ROS_HOME");
   if (ros_home && *ros_home) return std::string(ros_home) + "/coactive_learner";
@@ -278,39 +291,16 @@ bool LearnerRos::getWeights(coactive_msgs::GetWeights::Request& req, coactive_ms
 }
 
 bool LearnerRos::setWeights(coactive_msgs::SetWeights::Request& req, coactive_msgs::SetWeights::Response& res) {
-  try {
-    Result<WeightStore::VersionPtr> v = service_->setWeights(req.profile, req.object_object, req.environment);
-    if (!v.ok()) return reply(res, v.status());
-    res.version = v.value()->version;
-    return reply(res, Status::success());
-  } catch (const std::exception& e) {
-    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
-  }
+  return replyVersion(res, [&] { return service_->setWeights(req.profile, req.object_object, req.environment); });
 }
 
 bool LearnerRos::resetWeights(coactive_msgs::ResetWeights::Request& req, coactive_msgs::ResetWeights::Response& res) {
-  try {
-    Result<WeightStore::VersionPtr> v = service_->resetWeights(req.profile);
-    logNewKeptFailures();
-    if (!v.ok()) return reply(res, v.status());
-    res.version = v.value()->version;
-    return reply(res, Status::success());
-  } catch (const std::exception& e) {
-    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
-  }
+  return replyVersion(res, [&] { return service_->resetWeights(req.profile); });
 }
 
 bool LearnerRos::rollbackWeights(coactive_msgs::RollbackWeights::Request& req,
                                  coactive_msgs::RollbackWeights::Response& res) {
-  try {
-    Result<WeightStore::VersionPtr> v = service_->rollbackWeights(req.profile, req.version);
-    logNewKeptFailures();
-    if (!v.ok()) return reply(res, v.status());
-    res.version = v.value()->version;
-    return reply(res, Status::success());
-  } catch (const std::exception& e) {
-    return reply(res, Status::error(StatusCode::kInternalError, std::string("unexpected exception: ") + e.what()));
-  }
+  return replyVersion(res, [&] { return service_->rollbackWeights(req.profile, req.version); });
 }
 
 bool LearnerRos::getKeptCorrections(coactive_msgs::GetKeptCorrections::Request& req,

@@ -80,6 +80,8 @@ class InteractionSession {
 
  private:
   Status rerank();
+  /// After a feedback the learner accepted as `version`: counts it, drops any correction, re-ranks.
+  Status afterFeedback(std::uint64_t version, const std::string& kind);
   /// Appends the kept corrections of `scene` to `candidates`; returns a note for the status message.
   std::string addKeptCorrections(const Scene& scene, std::vector<Trajectory>* candidates);
   /// `base`, or base_2, base_3, ... : an id no candidate has.
