@@ -87,6 +87,16 @@ class LearnerBadInput : public ::testing::Test {
   std::vector<coactive_msgs::Trajectory> trajectories_;
 };
 
+/// A consistent trajectory one waypoint shorter (every per-waypoint array shortened together).
+void dropLastWaypoint(coactive_msgs::Trajectory* t) {
+  t->joint_trajectory.points.pop_back();
+  t->object_poses.pop_back();
+  t->tool_poses.pop_back();
+  t->shoulder_positions.pop_back();
+  t->elbow_positions.pop_back();
+  t->wrist_positions.pop_back();
+}
+
 TEST_F(LearnerBadInput, EachBadRequestHasItsOwnStatusAndChangesNothing) {
   coactive_msgs::SubmitFeedback good = feedbackRequest();
   ASSERT_TRUE(ros::service::call(learnerService(n::kFeedbackService), good));
@@ -156,15 +166,7 @@ TEST_F(LearnerBadInput, EachBadRequestHasItsOwnStatusAndChangesNothing) {
   expectRejected(n::kRankService, rank, S::WAYPOINT_COUNT_MISMATCH, "object_poses has 29 entries for 30 waypoints",
                  "annotation count mismatch");
   rank = rankRequest();
-  {
-    coactive_msgs::Trajectory& t = rank.request.trajectories[3];
-    t.joint_trajectory.points.pop_back();
-    t.object_poses.pop_back();
-    t.tool_poses.pop_back();
-    t.shoulder_positions.pop_back();
-    t.elbow_positions.pop_back();
-    t.wrist_positions.pop_back();
-  }
+  dropLastWaypoint(&rank.request.trajectories[3]);
   expectRejected(n::kRankService, rank, S::WAYPOINT_COUNT_MISMATCH, "has 29 waypoints, trajectories[0] has 30",
                  "trajectories of different lengths");
   rank = rankRequest();
@@ -191,15 +193,7 @@ TEST_F(LearnerBadInput, EachBadRequestHasItsOwnStatusAndChangesNothing) {
   expectRejected(n::kFeedbackService, fb, S::SAME_TRAJECTORY, "identical", "better equals shown");
   fb = feedbackRequest();
   fb.request.better = trajectories_[2];
-  {
-    coactive_msgs::Trajectory& t = fb.request.better;
-    t.joint_trajectory.points.pop_back();
-    t.object_poses.pop_back();
-    t.tool_poses.pop_back();
-    t.shoulder_positions.pop_back();
-    t.elbow_positions.pop_back();
-    t.wrist_positions.pop_back();
-  }
+  dropLastWaypoint(&fb.request.better);
   expectRejected(n::kFeedbackService, fb, S::WAYPOINT_COUNT_MISMATCH, "better has 29 waypoints, shown has 30",
                  "waypoint count mismatch");
   fb = feedbackRequest();

@@ -727,16 +727,22 @@ TEST(WeightStoreRecovery, TornLastRecordAfterACleanCloseIsDamage) {
   }
 }
 
+/// A kSet record of profile "p0" (the small stores' dimensions 3 + 2) with every weight `value`.
+store::Record setRecord(std::uint64_t seq, std::uint64_t version, double value) {
+  store::Record record;
+  record.seq = seq;
+  record.profile = "p0";
+  record.weights.version = version;
+  record.weights.change = WeightChange::kSet;
+  record.weights.object = {value, value, value};
+  record.weights.environment = {value, value};
+  return record;
+}
+
 /// (A): a feedback whose payload holds a valid encoded record, torn mid-append, must restart cleanly with every
 /// acknowledged record; framing never resynchronises on the embedded frame.
 TEST(WeightStoreRecovery, EmbeddedRecordInATornAppendIsNotTrusted) {
-  store::Record forged;
-  forged.seq = 5;
-  forged.profile = "p0";
-  forged.weights.version = 3;
-  forged.weights.change = WeightChange::kSet;
-  forged.weights.object = {9, 9, 9};
-  forged.weights.environment = {9, 9};
+  const store::Record forged = setRecord(5, 3, 9.0);
   // In the current format and in format 1, so that neither decoder could be fooled.
   const std::string forged_frame =
       store::encodeRecord(forged) + store::encodeRecord(forged, store::kLegacyFormatVersion);
@@ -764,13 +770,7 @@ TEST(WeightStoreRecovery, EmbeddedRecordInATornAppendIsNotTrusted) {
 }
 
 TEST(WeightStoreRecovery, GarbageAndZerosAfterTheLastRecordAreDamage) {
-  store::Record bogus;
-  bogus.seq = 4;
-  bogus.profile = "p0";
-  bogus.weights.version = 3;
-  bogus.weights.change = WeightChange::kSet;
-  bogus.weights.object = {1, 1, 1};
-  bogus.weights.environment = {1, 1};
+  const store::Record bogus = setRecord(4, 3, 1.0);
   std::string bad_crc = store::encodeRecord(bogus);
   bad_crc[bad_crc.size() - 1] ^= 0x01;
   const std::vector<std::string> tails = {std::string(100, '\0'), std::string("CARC\x01\x00\x00\x00garbage", 15),

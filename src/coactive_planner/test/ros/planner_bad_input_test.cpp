@@ -13,6 +13,7 @@
 #include "coactive_planner/names.h"
 #include "coactive_planner/robot_model.h"
 #include "coactive_ros/conversions.h"
+#include "planner_ros_test_support.h"
 
 namespace coactive {
 namespace {
@@ -21,18 +22,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 template <typename Service>
 void call(const char* name, Service& service) {
-  const std::string full = std::string("/") + planner_names::kNodeName + "/" + name;
-  ASSERT_TRUE(ros::service::waitForService(full, ros::Duration(60.0)));
-  ASSERT_TRUE(ros::service::call(full, service)) << "the node must answer, not fail the call";
+  ASSERT_TRUE(planner_test::callService(name, service)) << "the node must answer, not fail the call";
 }
 
 class PlannerBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string scene_file;
-    ASSERT_TRUE(ros::param::get("~scene_file", scene_file));
-    Result<Scene> scene = loadSceneFile(scene_file);
-    ASSERT_TRUE(scene.ok()) << scene.status().toString();
+    Result<Scene> scene = planner_test::sceneParam();
+    ASSERT_TRUE(scene.ok());
     scene_ = conversions::toMsg(scene.value());
     std::string urdf;
     ASSERT_TRUE(ros::param::get("/robot_description", urdf));

@@ -16,6 +16,7 @@
 #include "coactive_core/scene_yaml.h"
 #include "coactive_planner/names.h"
 #include "coactive_ros/conversions.h"
+#include "planner_ros_test_support.h"
 
 namespace coactive {
 namespace {
@@ -23,7 +24,7 @@ namespace {
 using S = coactive_msgs::Status;
 constexpr std::chrono::seconds kAnswerWithin(30);  // far above every deadline involved; a wedged node never answers
 
-std::string serviceName(const char* service) { return std::string("/") + planner_names::kNodeName + "/" + service; }
+using planner_test::serviceName;
 
 /// Calls the service on a thread of its own; false when it has not answered within kAnswerWithin (the thread is
 /// left blocked on the wedged node, and the test fails instead of hanging).
@@ -43,10 +44,8 @@ bool callWithin(const char* name, Service* service) {
 class PlannerDeadline : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string scene_file;
-    ASSERT_TRUE(ros::param::get("~scene_file", scene_file));
-    Result<Scene> scene = loadSceneFile(scene_file);
-    ASSERT_TRUE(scene.ok()) << scene.status().toString();
+    Result<Scene> scene = planner_test::sceneParam();
+    ASSERT_TRUE(scene.ok());
     scene_ = conversions::toMsg(scene.value());
     coactive_msgs::SampleTrajectories srv;
     srv.request.scene = scene_;

@@ -12,28 +12,23 @@
 #include "coactive_planner/names.h"
 #include "coactive_planner/robot_model.h"
 #include "coactive_ros/conversions.h"
+#include "planner_ros_test_support.h"
 
 namespace coactive {
 namespace {
 
-std::string param(const std::string& key) {
-  std::string value;
-  if (!ros::param::get("~" + key, value)) ADD_FAILURE() << "test parameter ~" << key << " is not set";
-  return value;
-}
+using planner_test::param;
 
 template <typename Service>
 bool call(const char* name, Service& service) {
-  const std::string full = std::string("/") + planner_names::kNodeName + "/" + name;
-  if (!ros::service::waitForService(full, ros::Duration(60.0))) return false;
-  return ros::service::call(full, service);
+  return planner_test::callService(name, service);
 }
 
 class PlannerServices : public ::testing::Test {
  protected:
   void SetUp() override {
-    Result<Scene> scene = loadSceneFile(param("scene_file"));
-    ASSERT_TRUE(scene.ok()) << scene.status().toString();
+    Result<Scene> scene = planner_test::sceneParam();
+    ASSERT_TRUE(scene.ok());
     scene_ = scene.value();
     std::string urdf;
     ASSERT_TRUE(ros::param::get("/robot_description", urdf));
