@@ -17,10 +17,12 @@
   <arg name="seed" default="1" doc="sampling seed; task k uses seed + k"/>
   <arg name="robot_speed" default="1.0" doc="playback speed factor on the simulated Baxter"/>
   <arg name="urdf" default="$(dirname)/../urdf/baxter.urdf" doc="robot model"/>
+  <arg name="limits_file" default="$(dirname)/../urdf/baxter_limits.yaml" doc="the robot's acceleration limits"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
   <include file="$(dirname)/planner.launch">
     <arg name="urdf" value="$(arg urdf)"/>
+    <arg name="limits_file" value="$(arg limits_file)"/>
     <arg name="base_link" value="base"/>
     <arg name="tip_link" value="right_gripper"/>
   </include>

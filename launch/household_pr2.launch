@@ -16,10 +16,12 @@
   <arg name="num_candidates" default="60" doc="trajectories sampled per task"/>
   <arg name="seed" default="1" doc="sampling seed; task k uses seed + k"/>
   <arg name="urdf" default="$(dirname)/../urdf/pr2.urdf" doc="robot model"/>
+  <arg name="limits_file" default="$(dirname)/../urdf/pr2_limits.yaml" doc="the robot's acceleration limits"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
   <include file="$(dirname)/planner.launch">
     <arg name="urdf" value="$(arg urdf)"/>
+    <arg name="limits_file" value="$(arg limits_file)"/>
     <arg name="base_link" value="base_link"/>
     <arg name="tip_link" value="r_gripper_tool_frame"/>
   </include>

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -289,6 +290,34 @@ Result<Scene> loadSceneFile(const std::string& path) {
   std::stringstream buffer;
   buffer << file.rdbuf();
   return parseSceneYaml(buffer.str(), path);
+}
+
+Result<std::map<std::string, double>> loadNamedNumbers(const std::string& path, const std::string& key) {
+  std::ifstream file(path);
+  if (!file) return Status::error(StatusCode::kInvalidArgument, path + ": cannot open");
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(buffer.str());
+  } catch (const YAML::Exception& e) {
+    return Status::error(StatusCode::kInvalidArgument, path + ": YAML syntax error: " + e.what());
+  }
+  try {
+    const YAML::Node values = child(root, key, "", true);
+    if (!values.IsMap()) fail(key, "expected a mapping of names to numbers");
+    checkUniqueKeys(values, key);
+    std::map<std::string, double> out;
+    for (const auto& entry : values) {
+      const std::string name = entry.first.Scalar();
+      out[name] = toDouble(entry.second, join(key, name));
+    }
+    return out;
+  } catch (const YamlError& e) {
+    return Status::error(e.code, path + ": " + e.key + ": " + e.message);
+  } catch (const YAML::Exception& e) {
+    return Status::error(StatusCode::kInvalidArgument, path + ": " + e.what());
+  }
 }
 
 std::string sceneToYaml(const Scene& scene) {

@@ -98,6 +98,11 @@ void encodeTrajectoryTo(ByteWriter& w, const Trajectory& t) {
   for (const Waypoint& p : t.waypoints) {
     w.f64(p.time);
     for (Eigen::Index j = 0; j < p.positions.size(); ++j) w.f64(p.positions[j]);
+    // Velocities and accelerations: a flag (0: not known, 1: one value per joint each).
+    const bool rates = p.velocities.size() == p.positions.size() && p.accelerations.size() == p.positions.size();
+    w.u8(rates ? 1 : 0);
+    for (Eigen::Index j = 0; rates && j < p.positions.size(); ++j) w.f64(p.velocities[j]);
+    for (Eigen::Index j = 0; rates && j < p.positions.size(); ++j) w.f64(p.accelerations[j]);
     writePose(w, p.tool);
     writePose(w, p.object);
     writePoint(w, p.shoulder);
@@ -115,13 +120,22 @@ bool decodeTrajectoryFrom(ByteReader& r, Trajectory* t) {
     if (!readString(r, &name)) return false;
   }
   const std::uint32_t waypoints = r.u32();
-  const std::size_t waypoint_bytes = 8 * (1 + static_cast<std::size_t>(joints) + 12 + 12 + 9);
+  const std::size_t waypoint_bytes = 8 * (1 + static_cast<std::size_t>(joints) + 12 + 12 + 9) + 1;
   if (!r.ok() || waypoints > r.remaining() / waypoint_bytes) return false;
   t->waypoints.resize(waypoints);
   for (Waypoint& p : t->waypoints) {
     p.time = r.f64();
     p.positions.resize(joints);
     for (std::uint32_t j = 0; j < joints; ++j) p.positions[j] = r.f64();
+    const std::uint8_t rates = r.u8();
+    if (rates > 1) return false;
+    if (rates == 1) {
+      if (joints > r.remaining() / 16) return false;
+      p.velocities.resize(joints);
+      p.accelerations.resize(joints);
+      for (std::uint32_t j = 0; j < joints; ++j) p.velocities[j] = r.f64();
+      for (std::uint32_t j = 0; j < joints; ++j) p.accelerations[j] = r.f64();
+    }
     p.tool = readPose(r);
     p.object = readPose(r);
     p.shoulder = readPoint(r);

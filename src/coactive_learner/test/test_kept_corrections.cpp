@@ -67,6 +67,8 @@ void expectSameTrajectory(const Trajectory& a, const Trajectory& b) {
     const Waypoint& q = b.waypoints[i];
     EXPECT_EQ(p.time, q.time);
     EXPECT_EQ(p.positions, q.positions);
+    EXPECT_EQ(p.velocities, q.velocities);
+    EXPECT_EQ(p.accelerations, q.accelerations);
     EXPECT_EQ(p.tool.matrix(), q.tool.matrix());
     EXPECT_EQ(p.object.matrix(), q.object.matrix());
     EXPECT_EQ(p.shoulder, q.shoulder);
@@ -76,10 +78,17 @@ void expectSameTrajectory(const Trajectory& a, const Trajectory& b) {
 }
 
 TEST_F(KeptCorrectionsTest, TrajectoryEncodingRoundTripsExactlyAndRejectsEveryTruncation) {
-  const std::string bytes = encodeKeptTrajectory(candidates_[2]);
-  auto decoded = decodeKeptTrajectory(bytes);
-  ASSERT_TRUE(decoded.ok()) << decoded.status().toString();
-  expectSameTrajectory(decoded.value(), candidates_[2]);
+  Trajectory timed = candidates_[2];
+  for (Waypoint& w : timed.waypoints) {
+    w.velocities = 0.5 * w.positions;
+    w.accelerations = -0.25 * w.positions;
+  }
+  for (const Trajectory& t : {candidates_[2], timed}) {
+    auto decoded = decodeKeptTrajectory(encodeKeptTrajectory(t));
+    ASSERT_TRUE(decoded.ok()) << decoded.status().toString();
+    expectSameTrajectory(decoded.value(), t);
+  }
+  const std::string bytes = encodeKeptTrajectory(timed);
   for (std::size_t cut = 0; cut < bytes.size(); cut += 7) {
     EXPECT_FALSE(decodeKeptTrajectory(bytes.substr(0, cut)).ok()) << "cut at " << cut;
   }

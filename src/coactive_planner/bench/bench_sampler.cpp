@@ -26,6 +26,7 @@ namespace coactive {
 namespace {
 
 constexpr char kUrdf[] = "urdf/baxter.urdf";
+constexpr char kLimits[] = "urdf/baxter_limits.yaml";
 constexpr char kScene[] = "tasks/grocery/fixture_checkout.yaml";
 constexpr int kCount = 100;
 
@@ -37,7 +38,10 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture loaded = [] {
     Fixture f;
-    Result<RobotModel> model = RobotModel::fromUrdfFile(kUrdf, "base", "right_gripper");
+    RobotModelOptions options;
+    const Status limits = loadRobotLimits(kLimits, &options);
+    Result<RobotModel> model =
+        limits.ok() ? RobotModel::fromUrdfFile(kUrdf, "base", "right_gripper", options) : Result<RobotModel>(limits);
     Result<Scene> scene = loadSceneFile(kScene);
     if (!model.ok() || !scene.ok()) {
       std::cerr << "bench_sampler must run from the repository root: "

@@ -87,19 +87,96 @@ double meanJointDistance(const JointPath& a, const JointPath& b) {
   return sum / static_cast<double>(n);
 }
 
+namespace {
+
+/// Joint velocities of each segment and accelerations at each waypoint of a timed joint path (timeParameterize).
+class SegmentTiming {
+ public:
+  SegmentTiming(const std::vector<Waypoint>& waypoints, std::vector<double> durations)
+      : waypoints_(waypoints), durations_(std::move(durations)) {}
+
+  std::size_t segments() const { return durations_.size(); }
+  std::vector<double>& durations() { return durations_; }
+  /// Velocity of `joint` on segment k.
+  double velocity(std::size_t k, int joint) const {
+    return (waypoints_[k + 1].positions[joint] - waypoints_[k].positions[joint]) / durations_[k];
+  }
+  /// Acceleration of `joint` at waypoint i (from and to rest at the ends).
+  double acceleration(std::size_t i, int joint) const {
+    const double before = i == 0 ? 0.0 : velocity(i - 1, joint);
+    const double after = i == segments() ? 0.0 : velocity(i, joint);
+    const double span = (i == 0 ? 0.0 : durations_[i - 1]) + (i == segments() ? 0.0 : durations_[i]);
+    return 2.0 * (after - before) / span;
+  }
+  /// max over joints of |acceleration| / limit at waypoint i.
+  double excess(std::size_t i, const std::vector<double>& limits) const {
+    double worst = 0.0;
+    for (std::size_t j = 0; j < limits.size(); ++j) {
+      worst = std::max(worst, std::abs(acceleration(i, static_cast<int>(j))) / limits[j]);
+    }
+    return worst;
+  }
+
+ private:
+  const std::vector<Waypoint>& waypoints_;
+  std::vector<double> durations_;
+};
+
+}  // namespace
+
 void timeParameterize(const RobotModel& model, double velocity_scaling, Trajectory* trajectory,
                       double min_segment_time) {
   auto& waypoints = trajectory->waypoints;
   if (waypoints.empty()) return;
   const auto& limits = model.limits();
-  waypoints.front().time = 0.0;
+  const int dof = static_cast<int>(waypoints.front().positions.size());
+  std::vector<double> max_acceleration;
+  for (int j = 0; j < dof; ++j) max_acceleration.push_back(velocity_scaling * limits[j].acceleration);
+
+  std::vector<double> durations;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     double duration = min_segment_time;
     const Eigen::VectorXd delta = waypoints[i].positions - waypoints[i - 1].positions;
     for (int j = 0; j < delta.size(); ++j) {
       duration = std::max(duration, std::abs(delta[j]) / (velocity_scaling * limits[j].velocity));
     }
-    waypoints[i].time = waypoints[i - 1].time + duration;
+    durations.push_back(duration);
+  }
+  SegmentTiming timing(waypoints, std::move(durations));
+  constexpr double kSlack = 1.0 + 1e-9;
+  bool within = timing.segments() == 0;
+  for (int sweep = 0; sweep < 100 && !within; ++sweep) {
+    within = true;
+    for (std::size_t i = 0; i <= timing.segments(); ++i) {
+      const double excess = timing.excess(i, max_acceleration);
+      if (excess <= kSlack) continue;
+      within = false;
+      const double stretch = std::sqrt(excess) * (1.0 + 1e-12);
+      if (i > 0) timing.durations()[i - 1] *= stretch;
+      if (i < timing.segments()) timing.durations()[i] *= stretch;
+    }
+  }
+  if (!within) {  // stretching every segment by s divides every acceleration by s^2
+    double worst = 0.0;
+    for (std::size_t i = 0; i <= timing.segments(); ++i) worst = std::max(worst, timing.excess(i, max_acceleration));
+    if (worst > kSlack) {
+      const double stretch = std::sqrt(worst) * (1.0 + 1e-12);
+      for (double& d : timing.durations()) d *= stretch;
+    }
+  }
+
+  waypoints.front().time = 0.0;
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    Waypoint& w = waypoints[i];
+    if (i > 0) w.time = waypoints[i - 1].time + timing.durations()[i - 1];
+    w.velocities = Eigen::VectorXd::Zero(dof);
+    w.accelerations = Eigen::VectorXd::Zero(dof);
+    for (int j = 0; j < dof && timing.segments() > 0; ++j) {
+      const double before = i == 0 ? 0.0 : timing.velocity(i - 1, j);
+      const double after = i == timing.segments() ? 0.0 : timing.velocity(i, j);
+      w.velocities[j] = i == 0 || i == timing.segments() ? 0.0 : 0.5 * (before + after);
+      w.accelerations[j] = timing.acceleration(i, j);
+    }
   }
 }
 

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "coactive_core/scene_yaml.h"
+
 namespace coactive {
 namespace {
 
@@ -113,6 +115,7 @@ Result<JointLimits> chainJointLimits(const urdf::Joint& joint, std::vector<std::
   } else {
     warnings->push_back("joint '" + joint.name + "' has no positive velocity limit; using 1.0");
   }
+  limits.acceleration = kDefaultAccelerationPerVelocity * limits.velocity;
   if (!(limits.lower < limits.upper)) {
     return Status::error(StatusCode::kInvalidArgument, "joint '" + joint.name + "' has an empty position range [" +
                                                            std::to_string(limits.lower) + ", " +
@@ -217,6 +220,8 @@ struct RobotModel::Data {
   void setArmPoints(const ArmPointSettings& settings);
   /// Checks the requested positions of joints outside the chain and fixes every such joint's position.
   Status setOtherPositions(const urdf::ModelInterface& urdf_model, const std::map<std::string, double>& requested);
+  /// Sets the listed joints' acceleration limits (every name a chain joint, every value positive and finite).
+  Status setAccelerationLimits(const std::map<std::string, double>& requested);
   /// Sorts the collision primitives of every link into moving (with a chain joint) and static (base frame).
   void addCollisionGeometry(const urdf::ModelInterface& urdf_model);
   void assignBodies(const urdf::ModelInterface& urdf_model);
@@ -248,6 +253,23 @@ Status RobotModel::Data::setChain(const std::vector<urdf::JointConstSharedPtr>& 
   if (joints.empty()) {
     return Status::error(StatusCode::kInvalidArgument,
                          "chain '" + base_link + "' -> '" + tip_link + "' has no movable joint");
+  }
+  return Status::success();
+}
+
+Status RobotModel::Data::setAccelerationLimits(const std::map<std::string, double>& requested) {
+  for (const auto& [name, value] : requested) {
+    const auto it = std::find(joint_names.begin(), joint_names.end(), name);
+    if (it == joint_names.end()) {
+      return Status::error(
+          StatusCode::kUnknownJoint,
+          "acceleration limit for '" + name + "', which is not a joint of the chain " + base_link + " -> " + tip_link);
+    }
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      return Status::error(StatusCode::kInvalidArgument,
+                           "acceleration limit of '" + name + "' is " + std::to_string(value) + " (must be positive)");
+    }
+    limits[static_cast<std::size_t>(it - joint_names.begin())].acceleration = value;
   }
   return Status::success();
 }
@@ -351,6 +373,13 @@ void RobotModel::Data::assignBodies(const urdf::ModelInterface& urdf_model) {
   assign(urdf_model.getRoot(), next_body++);
 }
 
+Status loadRobotLimits(const std::string& path, RobotModelOptions* options) {
+  Result<std::map<std::string, double>> accelerations = loadNamedNumbers(path, "acceleration_limits");
+  if (!accelerations.ok()) return accelerations.status();
+  options->acceleration_limits = std::move(accelerations).value();
+  return Status::success();
+}
+
 Result<RobotModel> RobotModel::fromUrdfFile(const std::string& path, const std::string& base_link,
                                             const std::string& tip_link, const RobotModelOptions& options) {
   std::ifstream file(path);
@@ -373,6 +402,8 @@ Result<RobotModel> RobotModel::fromUrdf(const std::string& urdf_xml, const std::
   data->base_link = base_link;
   data->tip_link = tip_link;
   Status status = data->setChain(chain.value());
+  if (!status.ok()) return status;
+  status = data->setAccelerationLimits(options.acceleration_limits);
   if (!status.ok()) return status;
   data->setArmPoints(options.arm_points);
   status = data->setOtherPositions(urdf_model, options.other_joint_positions);

@@ -86,12 +86,25 @@ class TrajectoryTools : public ::testing::Test {
   Scene scene_;
 };
 
+/// The Baxter arm with acceleration limits so high that only the velocity limits shape the timing.
+RobotModel velocityLimitedBaxter() {
+  RobotModelOptions options;
+  for (const char* joint : {"right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2"}) {
+    options.acceleration_limits[joint] = 1e9;
+  }
+  Result<RobotModel> model =
+      RobotModel::fromUrdfFile(test::repoPath("urdf/baxter.urdf"), "base", "right_gripper", options);
+  if (!model.ok()) throw std::runtime_error(model.status().toString());
+  return model.value();
+}
+
 TEST_F(TrajectoryTools, TimingFollowsTheScaledVelocityLimits) {
   JointPath path = {scene_.start, scene_.start, scene_.start};
   path[1][0] += 0.3;  // s0: 1.5 rad/s
   path[2] = path[1];
   path[2][6] += 0.8;  // w2: 4 rad/s
-  Trajectory trajectory = makeTrajectory(model_, scene_, {path[0], path[0], path[1], path[2]}, 0.5);
+  const RobotModel model = velocityLimitedBaxter();
+  Trajectory trajectory = makeTrajectory(model, scene_, {path[0], path[0], path[1], path[2]}, 0.5);
   ASSERT_EQ(trajectory.size(), 4u);
   EXPECT_DOUBLE_EQ(trajectory.waypoints[0].time, 0.0);
   EXPECT_NEAR(trajectory.waypoints[1].time, 0.01, 1e-12);  // no motion: the minimum segment time
@@ -109,6 +122,62 @@ TEST_F(TrajectoryTools, TimingFollowsTheScaledVelocityLimits) {
   EXPECT_EQ(too_fast.code, StatusCode::kLimitsViolated);
   EXPECT_EQ(too_fast.first_invalid, 2);
   EXPECT_NE(too_fast.message.find("right_w2"), std::string::npos) << too_fast.message;
+}
+
+TEST_F(TrajectoryTools, TimingObeysVelocityAndAccelerationLimitsAtEveryWaypoint) {
+  RobotModelOptions options;
+  ASSERT_TRUE(loadRobotLimits(test::repoPath("urdf/baxter_limits.yaml"), &options).ok());
+  Result<RobotModel> limited =
+      RobotModel::fromUrdfFile(test::repoPath("urdf/baxter.urdf"), "base", "right_gripper", options);
+  ASSERT_TRUE(limited.ok()) << limited.status().toString();
+  EXPECT_DOUBLE_EQ(limited->limits()[0].acceleration, 1.5);
+  EXPECT_DOUBLE_EQ(limited->limits()[6].acceleration, 2.0);
+  const double scaling = 0.5;
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    JointPath path;
+    for (int i = 0; i < 30; ++i) path.push_back(limited->randomConfiguration(rng));
+    if (trial % 2 == 1) path = resamplePath(path, 30);  // also short, even steps
+    const Trajectory t = makeTrajectory(limited.value(), scene_, path, scaling);
+    const Trajectory again = makeTrajectory(limited.value(), scene_, path, scaling);
+    ASSERT_EQ(t.size(), path.size());
+    EXPECT_EQ(t.waypoints.back().time, again.waypoints.back().time) << "deterministic";
+    EXPECT_TRUE(t.waypoints.front().velocities.isZero()) << "starts at rest";
+    EXPECT_TRUE(t.waypoints.back().velocities.isZero()) << "ends at rest";
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const Waypoint& w = t.waypoints[i];
+      ASSERT_EQ(w.velocities.size(), 7);
+      ASSERT_EQ(w.accelerations.size(), 7);
+      if (i > 0) EXPECT_GT(w.time, t.waypoints[i - 1].time);
+      for (int j = 0; j < 7; ++j) {
+        const JointLimits& limit = limited->limits()[j];
+        EXPECT_LE(std::abs(w.velocities[j]), scaling * limit.velocity * (1 + 1e-9)) << "waypoint " << i;
+        EXPECT_LE(std::abs(w.accelerations[j]), scaling * limit.acceleration * (1 + 1e-6)) << "waypoint " << i;
+        if (i > 0) {  // every segment within the velocity limit, and the accelerations are what the segments say
+          const double v = (w.positions[j] - t.waypoints[i - 1].positions[j]) / (w.time - t.waypoints[i - 1].time);
+          EXPECT_LE(std::abs(v), scaling * limit.velocity * (1 + 1e-9));
+        }
+      }
+    }
+    // Slower than the velocity limits alone: starting and stopping take time.
+    const Trajectory fast = makeTrajectory(velocityLimitedBaxter(), scene_, path, scaling);
+    EXPECT_GT(t.waypoints.back().time, fast.waypoints.back().time);
+  }
+}
+
+TEST_F(TrajectoryTools, LimitsFileErrorsNameTheFileAndTheJoint) {
+  RobotModelOptions options;
+  EXPECT_EQ(loadRobotLimits(test::repoPath("urdf/no_such_limits.yaml"), &options).code, StatusCode::kInvalidArgument);
+  options.acceleration_limits = {{"left_s0", 1.0}};
+  Result<RobotModel> wrong =
+      RobotModel::fromUrdfFile(test::repoPath("urdf/baxter.urdf"), "base", "right_gripper", options);
+  EXPECT_EQ(wrong.status().code, StatusCode::kUnknownJoint);
+  EXPECT_NE(wrong.status().message.find("'left_s0'"), std::string::npos) << wrong.status().message;
+  options.acceleration_limits = {{"right_s0", -1.0}};
+  wrong = RobotModel::fromUrdfFile(test::repoPath("urdf/baxter.urdf"), "base", "right_gripper", options);
+  EXPECT_EQ(wrong.status().code, StatusCode::kInvalidArgument);
+  // Without a file every joint gets twice its velocity limit per second.
+  EXPECT_DOUBLE_EQ(model_.limits()[0].acceleration, kDefaultAccelerationPerVelocity * model_.limits()[0].velocity);
 }
 
 TEST_F(TrajectoryTools, AnnotationIsForwardKinematics) {

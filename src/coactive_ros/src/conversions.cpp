@@ -262,6 +262,21 @@ Result<Trajectory> jointPathFromMsg(const trajectory_msgs::JointTrajectory& msg)
       return Status::error(StatusCode::kNonFinite, where + ".positions contains NaN or infinity");
     }
     waypoint.time = point.time_from_start.toSec();
+    // Velocities and accelerations are optional (empty), else one finite value per joint.
+    const std::pair<const std::vector<double>*, Eigen::VectorXd*> rates[] = {
+        {&point.velocities, &waypoint.velocities}, {&point.accelerations, &waypoint.accelerations}};
+    for (const auto& [values, target] : rates) {
+      if (values->empty()) continue;
+      const char* field = values == &point.velocities ? "velocities" : "accelerations";
+      if (values->size() != dof) {
+        return Status::error(StatusCode::kWrongJointCount, where + " has " + std::to_string(values->size()) + " " +
+                                                               field + " for " + std::to_string(dof) + " joint_names");
+      }
+      *target = Eigen::Map<const Eigen::VectorXd>(values->data(), static_cast<Eigen::Index>(dof));
+      if (!target->allFinite()) {
+        return Status::error(StatusCode::kNonFinite, where + "." + field + " contains NaN or infinity");
+      }
+    }
   }
   return trajectory;
 }
@@ -326,6 +341,9 @@ coactive_msgs::Trajectory toMsg(const Trajectory& trajectory) {
     const Waypoint& waypoint = trajectory.waypoints[i];
     trajectory_msgs::JointTrajectoryPoint& point = msg.joint_trajectory.points[i];
     point.positions.assign(waypoint.positions.data(), waypoint.positions.data() + waypoint.positions.size());
+    point.velocities.assign(waypoint.velocities.data(), waypoint.velocities.data() + waypoint.velocities.size());
+    point.accelerations.assign(waypoint.accelerations.data(),
+                               waypoint.accelerations.data() + waypoint.accelerations.size());
     point.time_from_start = ros::Duration(waypoint.time);
     msg.object_poses.push_back(toMsg(waypoint.object));
     msg.tool_poses.push_back(toMsg(waypoint.tool));

@@ -26,8 +26,15 @@ Result<std::shared_ptr<const PlannerPool>> PlannerPool::load(const std::map<std:
     if (!in) return Status::error(StatusCode::kInvalidArgument, "robot " + name + ": cannot read " + spec.urdf);
     std::ostringstream text;
     text << in.rdbuf();
-    Result<RobotModel> model = RobotModel::fromUrdf(text.str(), spec.base_link, spec.tip_link);
+    Result<RobotModelOptions> options = spec.modelOptions();
+    if (!options.ok()) return Status::error(options.status().code, "robot " + name + ": " + options.status().message);
+    Result<RobotModel> model = RobotModel::fromUrdf(text.str(), spec.base_link, spec.tip_link, options.value());
     if (!model.ok()) return Status::error(model.status().code, "robot " + name + ": " + model.status().message);
+    // The cache key's robot hash covers what shapes the candidates: the URDF and the limits the timing uses.
+    if (!spec.limits.empty()) {
+      std::ifstream limits(spec.limits);
+      text << "\n# limits\n" << limits.rdbuf();
+    }
     Result<Planner> planner = Planner::create(model.value(), settings);
     if (!planner.ok()) return Status::error(planner.status().code, "robot " + name + ": " + planner.status().message);
     Entry entry;

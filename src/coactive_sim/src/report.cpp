@@ -362,7 +362,8 @@ void renderHeader(std::ostream& md, const EvalResults& results, const EvalSettin
      << "fixed). Feedback for Table 1, Fig. 7 and regret: " << strategyName(settings.strategy) << ", "
      << settings.rounds << " rounds; judgement noise sd " << fmt(settings.feedback.judgement_noise, 3)
      << "; expert label noise rate " << fmt(settings.label_noise, 3) << ".\n"
-     << "- Zero-G / interactive corrections (Fig. 8, user study): the `" << correctionStyleName(settings.correction.style)
+     << "- Zero-G / interactive corrections (Fig. 8, user study): the `"
+     << correctionStyleName(settings.correction.style)
      << "` style of coactive_sim/correction.h, through the planner's minimum-jerk deformation.\n"
      << "- Wall time: " << fmt(context.wall_seconds, 1) << " s for the whole command (" << fmt(results.seconds, 1)
      << " s in the experiments) on " << context.threads << " threads.\n"
@@ -497,10 +498,10 @@ void renderFeedbackTypes(std::ostream& md, const EvalResults& results, const Eva
       return pointText(findPoint(types, info.setting, "", info.feedback, r), &CurvePoint::ndcg1);
     };
     const Informativeness& s = info.summary;
-    tableRow(md, {info.setting, info.feedback, at(0), at(5), at(10),
-                  at(lastRound(types, info.setting, "", info.feedback)), fmt(s.alpha, 3), fmt(s.mean_slack, 3),
-                  fmt(s.max_slack, 3), fmt(s.min_ratio, 3), fmt(s.worse_share, 3), std::to_string(s.rounds),
-                  s.measured_feedbacks > 0 ? fmt(s.object_share, 3) : "-"});
+    tableRow(md,
+             {info.setting, info.feedback, at(0), at(5), at(10), at(lastRound(types, info.setting, "", info.feedback)),
+              fmt(s.alpha, 3), fmt(s.mean_slack, 3), fmt(s.max_slack, 3), fmt(s.min_ratio, 3), fmt(s.worse_share, 3),
+              std::to_string(s.rounds), s.measured_feedbacks > 0 ? fmt(s.object_share, 3) : "-"});
   }
   md << "\nalpha = sum_t gain_t / sum_t gap_t over rounds with gap_t > 0, where gain_t = s*(feedback) - s*(top) "
      << "and gap_t = max s* over the candidates - s*(top) under the judging user's own s*; slack_t = max(0, alpha "

@@ -57,9 +57,27 @@ Result<std::map<std::string, RobotSpec>> loadRobotSpecs(const std::string& path,
     if (!fs::path(spec.urdf).is_absolute()) spec.urdf = (fs::path(repo_root) / spec.urdf).lexically_normal().string();
     spec.base_link = entry.second["base_link"].as<std::string>();
     spec.tip_link = entry.second["tip_link"].as<std::string>();
+    if (const YAML::Node limits = entry.second["limits"]) {
+      if (!limits.IsScalar() || limits.as<std::string>().empty()) {
+        return error("robots." + spec.name + ".limits must be a non-empty string");
+      }
+      spec.limits = limits.as<std::string>();
+      if (!fs::path(spec.limits).is_absolute()) {
+        spec.limits = (fs::path(repo_root) / spec.limits).lexically_normal().string();
+      }
+    }
     specs[spec.name] = spec;
   }
   return specs;
+}
+
+Result<RobotModelOptions> RobotSpec::modelOptions() const {
+  RobotModelOptions options;
+  if (!limits.empty()) {
+    const Status status = loadRobotLimits(limits, &options);
+    if (!status.ok()) return status;
+  }
+  return options;
 }
 
 Result<std::vector<TaskInfo>> loadTaskSuite(const std::string& dir) {

@@ -22,6 +22,7 @@
 //     - {id: counter, type: table, shape: {...}, pose: {...}, attributes: [], table: true}
 //     - {id: cashier, type: human, shape: {...}, pose: {...}, attributes: [human], human: true}
 
+#include <map>
 #include <string>
 
 #include "coactive_core/scene.h"
@@ -33,6 +34,9 @@ namespace coactive {
 Result<Scene> parseSceneYaml(const std::string& text, const std::string& source);
 /// Reads and parses a task file.
 Result<Scene> loadSceneFile(const std::string& path);
+/// The mapping under `key` of a YAML file as name -> number (e.g. a robot's acceleration_limits), with the task
+/// files' checks: duplicate keys, numbers only, finite; errors name the file and the key.
+Result<std::map<std::string, double>> loadNamedNumbers(const std::string& path, const std::string& key);
 /// Writes a scene in the format above (round-trips through parseSceneYaml).
 std::string sceneToYaml(const Scene& scene);
 

@@ -10,6 +10,10 @@ namespace coactive {
 struct Waypoint {
   double time = 0.0;                                         ///< seconds from start
   Eigen::VectorXd positions;                                 ///< joint positions, chain order
+  /// rad/s and rad/s^2 per joint, chain order, as the planner's timing set them (empty when not known, e.g. a
+  /// trajectory read back from a cache that keeps positions and times only).
+  Eigen::VectorXd velocities;
+  Eigen::VectorXd accelerations;
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();    ///< tip link pose in the scene frame
   Eigen::Isometry3d object = Eigen::Isometry3d::Identity();  ///< held object's centre in the scene frame
   Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();

@@ -11,8 +11,9 @@
 //   *.corrupt-<n>           a file that failed its checks, moved aside when it was read
 // A file is "CKPT" | u16 format 1 | u16 0 | u32 body length | u32 crc32(body) | body, the body the scene id and the
 // entries newest first, each with the weight version its feedback created, the fingerprint of the scene it was made
-// in and the trajectory (every waypoint's time, joint positions, tool and object poses, arm points). Files are
-// written whole (write .tmp, fsync, rename, fsync the directory), so a crash leaves the old or the new file.
+// in and the trajectory (every waypoint's time, joint positions, velocities and accelerations when known, tool and
+// object poses, arm points). Files are written whole (write .tmp, fsync, rename, fsync the directory), so a crash
+// leaves the old or the new file.
 //
 // Which corrections a scene is offered: those of its id made in a scene with the same content (sceneFingerprint:
 // frame, start configuration, goal, objects and held object, to 10 µm / 1e-5), so a correction is never offered

@@ -24,6 +24,9 @@ constexpr char kMaxRequestBytesParam[] = "max_request_bytes";      ///< int >= 1
 constexpr char kNumWaypointsParam[] = "num_waypoints";             ///< int >= 2: default waypoints per trajectory (30)
 /// dict {joint name: position}: joints outside the chain (e.g. Baxter's left arm), which fix the static obstacles.
 constexpr char kOtherJointPositionsParam[] = "other_joint_positions";
+/// string: the robot's limits file (acceleration_limits by joint, e.g. urdf/baxter_limits.yaml); empty: every joint
+/// gets kDefaultAccelerationPerVelocity times its URDF velocity limit.
+constexpr char kLimitsFileParam[] = "limits_file";
 
 }  // namespace planner_names
 }  // namespace coactive

@@ -30,8 +30,15 @@ JointPath densifyPath(const JointPath& path, double max_step);
 /// Mean over waypoints of the Euclidean joint distance; the paths must have the same length.
 double meanJointDistance(const JointPath& a, const JointPath& b);
 
-/// Sets waypoint times: each segment lasts max_i |dq_i| / (velocity_scaling * v_i) with v_i the URDF velocity
-/// limit, and at least `min_segment_time` seconds (so times strictly increase).
+/// Sets waypoint times, velocities and accelerations within velocity_scaling times each joint's velocity AND
+/// acceleration limit (JointLimits; the acceleration limits come from the robot's limits file). The path is a
+/// sequence of straight joint-space segments; segment k's velocity is dq_k / dt_k, a waypoint's velocity the mean
+/// of its two segments' (zero at the start and the goal, where the arm rests), its acceleration
+/// 2 (v_k - v_{k-1}) / (dt_{k-1} + dt_k) (from and to rest at the ends). Segments start as short as the velocity
+/// limits allow (at least `min_segment_time`, so times strictly increase); wherever a waypoint's acceleration is
+/// too high, its two segments are stretched by the square root of the excess (which divides that acceleration by
+/// exactly the excess), until every waypoint is within its limits (after 100 sweeps, all segments are stretched
+/// together by what is still missing). Deterministic.
 void timeParameterize(const RobotModel& model, double velocity_scaling, Trajectory* trajectory,
                       double min_segment_time = 0.01);
 

@@ -20,6 +20,9 @@ struct JointLimits {
   double lower = 0.0;  ///< rad (or m for prismatic joints)
   double upper = 0.0;
   double velocity = 1.0;  ///< rad/s from the URDF <limit velocity>; positive
+  /// rad/s^2. URDFs carry none: RobotModelOptions::acceleration_limits (a robot's limits file, robot_limits.h),
+  /// else kDefaultAccelerationPerVelocity * velocity (full speed within half a second).
+  double acceleration = 2.0;
   /// Continuous joints get lower/upper = -2pi/2pi for planning, so a path may pass through +-pi without a
   /// wrap-around jump; values are never wrapped.
   bool continuous = false;
@@ -43,12 +46,23 @@ struct ArmPointSettings {
 };
 
 /// How the model is built besides the chain ends.
+/// Acceleration limit of a joint no limits file names, per rad/s of its velocity limit.
+constexpr double kDefaultAccelerationPerVelocity = 2.0;
+
 struct RobotModelOptions {
   ArmPointSettings arm_points;
+  /// Acceleration limits (rad/s^2, positive) of chain joints, by joint name; a name that is not a chain joint is
+  /// kInvalidArgument. Joints not listed get kDefaultAccelerationPerVelocity * their velocity limit.
+  std::map<std::string, double> acceleration_limits;
   /// Positions of joints outside the planning chain (e.g. Baxter's left arm, PR2's head), by joint name.
   /// Joints not listed sit at 0 (clamped into their limits). They fix where the static obstacles are.
   std::map<std::string, double> other_joint_positions;
 };
+
+/// Reads a robot's limits file into `options` (its acceleration_limits). The format, e.g. urdf/baxter_limits.yaml:
+///   acceleration_limits: {right_s0: 1.5, ...}   # rad/s^2 by joint name
+/// Errors name the file and the key (kInvalidArgument, kNonFinite); joint names are checked by fromUrdf.
+Status loadRobotLimits(const std::string& path, RobotModelOptions* options);
 
 struct ArmPoints {
   Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();

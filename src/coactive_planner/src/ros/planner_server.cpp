@@ -18,6 +18,7 @@ using ros_params::badParam;
 using ros_params::readInt;
 using ros_params::readPositiveDouble;
 using ros_params::readRequiredString;
+using ros_params::readString;
 namespace names = planner_names;
 
 constexpr char kLogger[] = "coactive.planner.server";
@@ -80,6 +81,12 @@ Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const
   for (const Status& status : checks) {
     if (!status.ok()) return status;
   }
+  std::string limits_file;
+  Status limits_status = readString(private_nh, names::kLimitsFileParam, &limits_file);
+  if (limits_status.ok() && !limits_file.empty()) {
+    limits_status = loadRobotLimits(limits_file, &config.model_options);
+  }
+  if (!limits_status.ok()) return badParam(private_nh, names::kLimitsFileParam, limits_status.message);
   config.max_request_bytes = static_cast<std::size_t>(max_request_bytes);
   if (sampler.num_waypoints > limits.max_waypoints) {
     return badParam(private_nh, names::kNumWaypointsParam,

@@ -10,6 +10,7 @@
 
 #include "coactive_core/scene.h"
 #include "coactive_core/status.h"
+#include "coactive_planner/robot_model.h"
 
 namespace coactive {
 namespace sim {
@@ -20,6 +21,9 @@ struct RobotSpec {
   std::string urdf;       ///< absolute path
   std::string base_link;  ///< must equal the task files' frame_id
   std::string tip_link;
+  std::string limits;  ///< absolute path of the robot's limits file (acceleration limits); empty: the defaults
+  /// The model options the limits file gives (RobotModelOptions::acceleration_limits).
+  Result<RobotModelOptions> modelOptions() const;
 };
 
 /// Reads robot specs; relative URDF paths are resolved against `repo_root`. Errors name the file and key.

@@ -74,7 +74,10 @@ int runOnlineNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
       return 2;
     }
     const RobotSpec& robot = specs->at(scene->robot);
-    Result<RobotModel> model = RobotModel::fromUrdfFile(robot.urdf, robot.base_link, robot.tip_link);
+    Result<RobotModelOptions> options = robot.modelOptions();
+    Result<RobotModel> model =
+        options.ok() ? RobotModel::fromUrdfFile(robot.urdf, robot.base_link, robot.tip_link, options.value())
+                     : Result<RobotModel>(options.status());
     if (!model.ok()) {
       ROS_ERROR_STREAM_NAMED(kLogger, model.status().toString());
       return 2;
