@@ -27,6 +27,7 @@ catkin_package(
 # ROS-free core: robot model (urdfdom), collision world (FCL), sampler (OMPL).
 add_library(coactive_planner_core src/robot_model.cpp
   src/collision_world.cpp src/path_tools.cpp src/joint_space_planner.cpp src/detour.cpp src/generators.cpp
+  src/path_optimizer.cpp
   src/sampler.cpp src/planner.cpp src/planner_correction.cpp src/deformation.cpp src/ompl_logging.cpp)
 target_include_directories(coactive_planner_core PUBLIC include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(coactive_planner_core PUBLIC coactive_core_fcl ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARIES}
@@ -76,7 +77,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_task_files coactive_planner_core GTest::gtest_main)
 
   # Collision world, path tools, sampler and planner core (no roscore).
-  foreach(planner_test test_collision_world test_path_tools test_sampler test_planner test_detour test_deformation)
+  foreach(planner_test test_collision_world test_path_tools test_sampler test_planner test_detour test_deformation
+                       test_path_optimizer)
     catkin_add_gtest(${planner_test} test/${planner_test}.cpp)
     target_compile_definitions(${planner_test} PRIVATE ${COACTIVE_MODEL_PATHS}
       COACTIVE_PLANNER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "coactive_planner/detour.h"
+#include "coactive_planner/path_optimizer.h"
 #include "coactive_planner/trajectory_generator.h"
 
 namespace coactive {
@@ -392,6 +393,40 @@ class ViaLowGenerator : public TrajectoryGenerator {
   std::string name_ = "via_low";
 };
 
+/// A seed from one of the other generators, then STOMP under geometric costs with weights drawn per candidate
+/// (path_optimizer.h), so the candidate set spans the trade-offs between clearance, height, uprightness,
+/// footprints, length and smoothness. Every accepted update passes the dense collision check.
+class OptimizedGenerator : public TrajectoryGenerator {
+ public:
+  OptimizedGenerator() {
+    for (const char* seed : {"via_around", "via_low", "via_upright", "rrt_connect"})
+      seeds_.push_back(makeGenerator(seed));
+  }
+  const std::string& name() const override { return name_; }
+  std::optional<JointPath> generate(const PlanningTask& task, GeneratorWorkspace& workspace,
+                                    std::mt19937& rng) const override {
+    const std::size_t pick = std::uniform_int_distribution<std::size_t>(0, seeds_.size() - 1)(rng);
+    std::optional<JointPath> seed = seeds_[pick]->generate(task, workspace, rng);
+    if (!seed) return std::nullopt;
+    const JointPath path = resamplePath(*seed, kOptimizedWaypoints);
+    if (!checkPath(workspace.world, path, task.resolution).ok()) return std::nullopt;
+    const GeometricCostWeights weights = GeometricCostWeights::sample(rng);
+    CollisionWorld& world = workspace.world;
+    const WaypointCosts costs = geometricCosts(*task.model, *task.scene, weights,
+                                               [&world](const Eigen::VectorXd& q) { return world.inCollision(q); });
+    const PathAcceptance accept = [&](const JointPath& candidate) {
+      return std::chrono::steady_clock::now() < task.deadline && checkPath(world, candidate, task.resolution).ok();
+    };
+    return stompOptimize(path, *task.model, costs, accept, rng, settings_).path;
+  }
+
+ private:
+  static constexpr int kOptimizedWaypoints = 30;
+  std::string name_ = "optimized";
+  std::vector<std::unique_ptr<TrajectoryGenerator>> seeds_;
+  StompSettings settings_;
+};
+
 }  // namespace
 
 std::optional<DetourPlan> planViaAround(const PlanningTask& task, std::mt19937& rng) {
@@ -419,12 +454,13 @@ std::unique_ptr<TrajectoryGenerator> makeGenerator(const std::string& name) {
   if (name == "via_rrt") return std::make_unique<ViaRrtGenerator>();
   if (name == "via_around") return std::make_unique<ViaAroundGenerator>();
   if (name == "via_low") return std::make_unique<ViaLowGenerator>();
+  if (name == "optimized") return std::make_unique<OptimizedGenerator>();
   return nullptr;
 }
 
 const std::vector<std::string>& builtinGeneratorNames() {
   static const std::vector<std::string> names = {"rrt_connect", "rrt",        "via_upright", "via_tilted",
-                                                 "via_rrt",     "via_around", "via_low"};
+                                                 "via_rrt",     "via_around", "via_low",     "optimized"};
   return names;
 }
 

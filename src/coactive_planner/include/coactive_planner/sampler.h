@@ -63,7 +63,7 @@ struct SamplerSettings {
   /// The mix of generators; slots are assigned by smooth weighted round robin in this order.
   std::vector<GeneratorShare> generators = {{"via_upright", 2.0}, {"via_around", 4.0},  {"via_tilted", 2.0},
                                             {"via_low", 2.0},     {"rrt_connect", 2.0}, {"via_rrt", 2.0},
-                                            {"rrt", 1.0}};
+                                            {"rrt", 1.0},         {"optimized", 4.0}};
 };
 
 struct SampleRequest {

@@ -74,7 +74,11 @@ class TrajectoryGenerator {
 ///    goal; objects far from the corridor push nothing, so skirting an object beside the corridor keeps the path
 ///    at least the clearance away from it;
 ///  - "via_low": a tool path that stays just above the surfaces below (sampleLowCarry), straight or bowed sideways,
-///    object upright.
+///    object upright;
+///  - "optimized": a seed from via_around, via_low, via_upright or rrt_connect, resampled to 30 waypoints and
+///    optimised by STOMP under geometric costs (clearance from objects, height above the surface below, tilt of the
+///    held object, footprints of objects below, length, smoothness) whose weights are drawn per candidate, some
+///    switched off (path_optimizer.h).
 /// The via-pose generators follow the tool path with damped least-squares IK whose null space drifts towards a
 /// random posture, so one tool path can become different arm motions.
 /// Returns nullptr for an unknown name.

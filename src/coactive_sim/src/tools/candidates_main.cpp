@@ -1,25 +1,63 @@
 // coactive_candidates: samples the evaluation's candidate sets once per task with the planner library and caches
 // them (results/cache/<setting>/<task>.cand). `make candidates` runs it; `--missing-only` keeps up-to-date files.
+// `--explain` prints, per task, the expert's labels of the set and what costs its best candidate the most: a
+// diagnosis of why a task has no acceptable candidate (it reads s*, so it is never part of sampling).
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "cli_args.h"
 #include "coactive_sim/candidate_cache.h"
+#include "coactive_sim/expert.h"
 #include "coactive_sim/planner_backend.h"
 #include "coactive_sim/task_suite.h"
 
 using namespace coactive;
 using namespace coactive::sim;
 
+namespace {
+
+/// One line per task: label counts, the best candidate's s*, generator and its three largest weighted penalties.
+void explain(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
+             const JointLimitTable& limits) {
+  const SimulatedExpert expert(userProfileByName(kExpertProfile).value(), limits);
+  std::array<int, 5> labels{};
+  PenaltyBreakdown best;
+  best.score = -std::numeric_limits<double>::infinity();
+  std::string best_generator;
+  for (const Trajectory& t : trajectories) {
+    PenaltyBreakdown b = expert.evaluate(task.scene, t);
+    ++labels[likertLabel(b.score) - 1];
+    if (b.score > best.score) {
+      best = b;
+      best_generator = t.generator;
+    }
+  }
+  std::vector<std::pair<double, int>> terms;
+  for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(best.weight[i] * best.penalty[i], i);
+  std::sort(terms.rbegin(), terms.rend());
+  std::printf("%s/%s: labels %d/%d/%d/%d/%d, best s* %.2f (%s):", setting.c_str(), task.name.c_str(), labels[0],
+              labels[1], labels[2], labels[3], labels[4], best.score, best_generator.c_str());
+  for (int k = 0; k < 3 && terms[k].first > 0.0; ++k) {
+    std::printf(" %s %.2f", penaltyName(static_cast<Penalty>(terms[k].second)), terms[k].first);
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   try {
-    const CliArgs args(argc, argv, {"--missing-only", "--help"},
+    const CliArgs args(argc, argv, {"--missing-only", "--explain", "--help"},
                        {"--repo", "--cache", "--settings", "--count", "--seed", "--budget", "--task"});
     if (args.has("--help")) {
-      std::cout << "usage: coactive_candidates [--repo DIR] [--cache DIR] [--settings grocery,household] [--count N]\n"
-                   "                           [--seed S] [--budget SECONDS] [--task NAME] [--missing-only]\n";
+      std::cout
+          << "usage: coactive_candidates [--repo DIR] [--cache DIR] [--settings grocery,household] [--count N]\n"
+             "                           [--seed S] [--budget SECONDS] [--task NAME] [--missing-only] [--explain]\n";
       return 0;
     }
     const std::string repo = args.get("--repo", std::filesystem::current_path().string());
@@ -50,7 +88,11 @@ int main(int argc, char** argv) {
         const std::string key = cacheKey(task, spec, urdf_hash);
         if (args.has("--missing-only")) {
           Result<CachedCandidates> cached = readCandidates(path);
-          if (cached.ok() && cached->key == key) continue;
+          if (cached.ok() && cached->key == key) {
+            if (args.has("--explain"))
+              explain(setting, task, cached->trajectories, pool.value()->limits(task.scene.robot));
+            continue;
+          }
         }
         const auto start = std::chrono::steady_clock::now();
         SampleRequest request;
@@ -76,6 +118,7 @@ int main(int argc, char** argv) {
         if (!written.ok()) throw std::runtime_error(written.toString());
         std::printf("%s/%s: %zu trajectories in %.2f s\n", setting.c_str(), task.name.c_str(),
                     result.trajectories.size(), seconds);
+        if (args.has("--explain")) explain(setting, task, trajectories, pool.value()->limits(task.scene.robot));
         std::fflush(stdout);
       }
     }
