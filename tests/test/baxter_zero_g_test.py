@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # Simulated Baxter zero-G through its ROS interface: while it plays the top trajectory, the wrist is grasped, a
-# wrench is applied for one second (the wrist moves along it, within the joint limits, collision-free, and the rest
-# of the motion is deformed with it, shown on ~trajectory), then released: the planner validates the deformation,
+# wrench is applied for one second (forward; the wrist moves along it, within the joint limits, collision-free, and
+# the rest of the motion is deformed with it, shown on ~trajectory), then released: the planner validates the deformation,
 # the learner accepts it as ZERO_G feedback, and the robot finishes along that trajectory, which differs from the
 # shown one on many waypoints and moves the pushed one the way it was pushed; the marker server takes the
 # correction up. Then the same through the Rviz cuff marker (press, drag, let go).
@@ -69,7 +69,10 @@ class ZeroGTest(unittest.TestCase):
         held = robot.wait(lambda s: s.state == S.HELD, 30.0, 'HELD after the grasp')
         paused_at = held.time_from_start
         start = held.tool_pose.position
-        force = (0.0, 0.0, 8.0)  # lift the wrist: 8 N up
+        # Push the wrist forward, away from the body (8 N along the base's x axis); lifting it here would swing the
+        # elbow into the head, and the planner would rightly narrow the correction to a few waypoints.
+        axis = 0
+        force = (8.0, 0.0, 0.0)
         wrench = WrenchStamped()
         wrench.header.frame_id = 'base'
         wrench.wrench.force.x, wrench.wrench.force.y, wrench.wrench.force.z = force
@@ -86,13 +89,13 @@ class ZeroGTest(unittest.TestCase):
                 self.assertTrue(lower - 1e-9 <= q <= upper + 1e-9, '%s = %f outside [%f, %f]' % (name, q, lower, upper))
             rate.sleep()
         # The wrench times out; the arm stays where it was pushed.
-        pushed = robot.wait_settled(lambda s: s.tool_pose.position.z, 1e-5, 10, 30.0, 'the wrist at rest')
+        pushed = robot.wait_settled(lambda s: s.tool_pose.position.x, 1e-5, 10, 30.0, 'the wrist at rest')
         self.assertAlmostEqual(pushed.time_from_start, paused_at, places=9, msg='playback must pause while held')
         moved = [pushed.tool_pose.position.x - start.x, pushed.tool_pose.position.y - start.y,
                  pushed.tool_pose.position.z - start.z]
         length = math.sqrt(sum(m * m for m in moved))
-        self.assertGreater(moved[2], 0.03, 'the wrist should rise along the wrench, moved %s' % moved)
-        self.assertGreater(moved[2] / length, 0.8, 'the wrist should move along the wrench, moved %s' % moved)
+        self.assertGreater(moved[axis], 0.03, 'the wrist should move along the wrench, moved %s' % moved)
+        self.assertGreater(moved[axis] / length, 0.8, 'the wrist should move along the wrench, moved %s' % moved)
 
         deformed_live = live.wait_any(lambda t: t.id == played.id + '_held', 10.0, 'the deformed rest of the motion')
         self.assertGreater(changed_waypoints(deformed_live, played), 5)
@@ -108,14 +111,15 @@ class ZeroGTest(unittest.TestCase):
         finished = robot.wait_any(lambda s: s.state == S.FINISHED and s.execution_id == execution, 120.0,
                                   'playback finished')
         self.assertAlmostEqual(finished.progress, 1.0, places=6)
-        # The correction: the whole rest of the motion, not one waypoint; the pushed waypoint went up like the push.
+        # The correction: the whole rest of the motion, not one waypoint; the pushed waypoint went forward like the
+        # push.
         corrected = resumed.corrected
         self.assertEqual(corrected.id, resumed.trajectory_id)
         self.assertGreater(changed_waypoints(corrected, played), 5, resumed.last_status.message)
         k = min(range(len(corrected.tool_poses)),
                 key=lambda i: mu.distance(corrected.tool_poses[i].position, pushed.tool_pose.position))
         self.assertLess(mu.distance(corrected.tool_poses[k].position, pushed.tool_pose.position), 0.01)
-        self.assertGreater(corrected.tool_poses[k].position.z - played.tool_poses[k].position.z, 0.02)
+        self.assertGreater(corrected.tool_poses[k].position.x - played.tool_poses[k].position.x, 0.02)
         # ... and the robot finished along it: every state after the release lies on the corrected joint path.
         after_release = [s for s in robot.history() if s.execution_id == execution and s.trajectory_id == corrected.id]
         self.assertTrue(after_release)

@@ -83,7 +83,11 @@ class Learner {
                  log_);
     ASSERT_GT(pid_, 0);
   }
-  bool waitUp() { return test_support::waitForService(learnerService(n::kFeedbackService), 60.0); }
+  /// Every service the test calls is advertised (the node advertises them one after another).
+  bool waitUp() {
+    return test_support::waitForService(learnerService(n::kFeedbackService), 60.0) &&
+           test_support::waitForService(learnerService(n::kGetWeightsService), 60.0);
+  }
   void kill(int signal) {
     if (pid_ <= 0) return;
     ::kill(pid_, signal);

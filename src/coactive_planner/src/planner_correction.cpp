@@ -131,10 +131,12 @@ std::optional<JointPath> replanThroughTargets(CollisionWorld& world, const Plann
   return result;
 }
 
-/// The deformation of `path` through `targets` on [first, last], or nullopt when the span is too small for them.
-std::optional<JointPath> deformed(const JointPath& path, const std::vector<DeformationTarget>& targets,
-                                  std::size_t first, std::size_t last) {
-  Result<JointPath> h = minimumJerkDeformation(path, targets, first, last);
+/// The bounded deformation of `path` through `targets` on [first, last] (boundedMinimumJerkDeformation), or nullopt
+/// when the span is too small for them.
+std::optional<JointPath> deformed(const RobotModel& model, const JointPath& path,
+                                  const std::vector<DeformationTarget>& targets, std::size_t first, std::size_t last) {
+  Result<JointPath> h =
+      boundedMinimumJerkDeformation(path, targets, first, last, model.lowerLimits(), model.upperLimits());
   if (!h.ok()) return std::nullopt;
   return addDeformation(path, h.value());
 }
@@ -270,7 +272,7 @@ Result<CheckedRequest> checkRequest(const CorrectionRequest& request, std::size_
 /// no displacement), added one invalid segment at a time: the deformation gives way around an obstacle instead of
 /// shrinking everywhere. nullopt when a segment that cannot be held (a target's own) stays invalid.
 std::optional<std::pair<JointPath, std::string>> deformedWithHolds(CollisionWorld& world, double resolution,
-                                                                   const JointPath& path,
+                                                                   const RobotModel& model, const JointPath& path,
                                                                    std::vector<DeformationTarget> targets,
                                                                    std::size_t first, std::size_t last,
                                                                    Clock::time_point deadline) {
@@ -279,7 +281,7 @@ std::optional<std::pair<JointPath, std::string>> deformedWithHolds(CollisionWorl
   std::string held;
   for (std::size_t round = 0; round < path.size() && Clock::now() < deadline; ++round) {
     std::sort(targets.begin(), targets.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
-    const std::optional<JointPath> candidate = deformed(path, targets, first, last);
+    const std::optional<JointPath> candidate = deformed(model, path, targets, first, last);
     if (!candidate) return std::nullopt;
     const PathCheck check = checkPath(world, *candidate, resolution);
     if (check.ok()) return std::make_pair(*candidate, held);
@@ -367,10 +369,11 @@ Result<CorrectionResult> Planner::Impl::searchCorrection(CollisionWorld& world, 
   std::sort(targets.begin(), targets.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
   const Clock::time_point deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
-  Result<JointPath> h = minimumJerkDeformation(path, targets, first, last);
+  Result<JointPath> h =
+      boundedMinimumJerkDeformation(path, targets, first, last, model.lowerLimits(), model.upperLimits());
   if (!h.ok()) return h.status();
-  // The bound on every candidate: the shown path's jerk norm plus what the targets alone require (the pure
-  // deformation's); the triangle inequality makes the deformed path meet it.
+  // The bound on every candidate: the shown path's jerk norm plus what the targets and the joint limits require (the
+  // deformation's own); the triangle inequality makes the deformed path meet it.
   const double shown = jerkNorm(path);
   const double needed = jerkNorm(h.value());
   const double resolution = settings.sampler.resolution;
@@ -380,7 +383,7 @@ Result<CorrectionResult> Planner::Impl::searchCorrection(CollisionWorld& world, 
   filter.offer(addDeformation(path, h.value()), CorrectionMethod::kDeformed, "deformed waypoints " + span + through);
   const std::string why = filter.accepted() ? "" : " (" + filter.problem().message + ")";
   if (!filter.done()) {
-    const auto holding = deformedWithHolds(world, resolution, path, targets, first, last, deadline);
+    const auto holding = deformedWithHolds(world, resolution, model, path, targets, first, last, deadline);
     if (holding) {
       filter.offer(holding->first, CorrectionMethod::kNarrowed,
                    "fell back: the deformation over " + span + " was not valid" + why + "; deformed it" + through +
@@ -389,7 +392,7 @@ Result<CorrectionResult> Planner::Impl::searchCorrection(CollisionWorld& world, 
   }
   for (const auto& [a, b] : narrowerSpans(first, last, targets.front().index, targets.back().index)) {
     if (filter.done()) break;
-    const std::optional<JointPath> narrow = deformed(path, targets, a, b);
+    const std::optional<JointPath> narrow = deformed(model, path, targets, a, b);
     if (narrow) {
       filter.offer(*narrow, CorrectionMethod::kNarrowed,
                    "fell back: the deformation over " + span + " was not valid" + why + "; deformed " +
@@ -411,13 +414,16 @@ Result<CorrectionResult> Planner::Impl::searchCorrection(CollisionWorld& world, 
     }
   }
   if (!filter.accepted()) {
-    const std::string what = "no valid correction of waypoint(s) " + indexList(targets, ", ");
+    // Both reasons: why the requested deformation failed, and why the last fallback did.
+    const std::string what = "no valid correction of waypoint(s) " + indexList(targets, ", ") +
+                             ": the deformation over " + span + " was not valid" + why;
     if (filter.expired()) {
-      return Status::error(StatusCode::kDeadlineExceeded, what + " within " + std::to_string(budget) +
-                                                              " s; last problem: " + filter.problem().message);
+      return Status::error(StatusCode::kDeadlineExceeded, what + "; no fallback found one within " +
+                                                              std::to_string(budget) +
+                                                              " s, last problem: " + filter.problem().message);
     }
     return Status::error(filter.problem().code == StatusCode::kOk ? StatusCode::kInCollision : filter.problem().code,
-                         what + ": " + filter.problem().message);
+                         what + "; fallbacks: " + filter.problem().message);
   }
   const CandidateFilter::Accepted& accepted = *filter.accepted();
   CorrectionResult correction;

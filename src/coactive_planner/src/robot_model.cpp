@@ -422,6 +422,18 @@ const std::string& RobotModel::tipLink() const { return data_->tip_link; }
 int RobotModel::dof() const { return static_cast<int>(data_->joints.size()); }
 const std::vector<std::string>& RobotModel::jointNames() const { return data_->joint_names; }
 const std::vector<JointLimits>& RobotModel::limits() const { return data_->limits; }
+
+Eigen::VectorXd RobotModel::lowerLimits() const {
+  Eigen::VectorXd lower(dof());
+  for (int j = 0; j < dof(); ++j) lower[j] = data_->limits[j].lower;
+  return lower;
+}
+
+Eigen::VectorXd RobotModel::upperLimits() const {
+  Eigen::VectorXd upper(dof());
+  for (int j = 0; j < dof(); ++j) upper[j] = data_->limits[j].upper;
+  return upper;
+}
 const std::map<std::string, double>& RobotModel::otherJointPositions() const { return data_->other_positions; }
 const std::vector<std::string>& RobotModel::warnings() const { return data_->warnings; }
 const std::vector<RobotCollisionGeometry>& RobotModel::movingGeometry() const { return data_->moving; }

@@ -1,5 +1,6 @@
 // The minimum-jerk deformation (deformation.h): fixed endpoints and span, exact targets, the smoothness bound,
-// minimality against a one-waypoint bump, several targets at once, determinism, and its refusals.
+// minimality against a one-waypoint bump, several targets at once, determinism, and its refusals; the bounded one
+// (a push next to the span's start held and blended back, a joint limit respected, the free one where neither binds).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -127,6 +128,80 @@ TEST(Deformation, JerkNormOfStraightAndKinkedPaths) {
   kink[5] += Eigen::VectorXd::Constant(2, 0.1);
   EXPECT_GT(jerkNorm(kink), 0.1);
   EXPECT_EQ(jerkNorm(JointPath(3, Eigen::VectorXd::Ones(2))), 0.0);
+}
+
+TEST(BoundedDeformation, APushNextToTheSpanStartShiftsTheMotionAndBlendsBack) {
+  // The zero-G case: the target is the first waypoint after the span's start. The free deformation swings the arm
+  // many times as far as the push; the bounded one holds the push and blends back to the goal.
+  const JointPath path = wavyPath(30, 7);
+  const Eigen::VectorXd push = offset(0.3);
+  const DeformationTarget target{7, path[7] + push};
+  Result<JointPath> free = minimumJerkDeformation(path, {target}, 6, 29);
+  ASSERT_TRUE(free.ok());
+  double swing = 0.0;
+  for (const Eigen::VectorXd& h : free.value()) swing = std::max(swing, h.norm());
+  EXPECT_GT(swing, 5.0 * push.norm()) << "the free deformation's overshoot this bound exists for";
+
+  const Eigen::VectorXd wide = Eigen::VectorXd::Constant(7, 10.0);
+  Result<JointPath> bounded = boundedMinimumJerkDeformation(path, {target}, 6, 29, -wide, wide);
+  ASSERT_TRUE(bounded.ok()) << bounded.status().toString();
+  const JointPath& h = bounded.value();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    for (int j = 0; j < 7; ++j) {
+      const double slack = kOvershootTolerance * std::abs(push[j]) + 1e-12;
+      EXPECT_LE(h[i][j], std::max(0.0, push[j]) + slack) << "waypoint " << i << " joint " << j;
+      EXPECT_GE(h[i][j], std::min(0.0, push[j]) - slack) << "waypoint " << i << " joint " << j;
+    }
+  }
+  EXPECT_LT((path[7] + h[7] - target.positions).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_EQ(h[6].norm(), 0.0);
+  EXPECT_EQ(h[29].norm(), 0.0);
+  EXPECT_GT(h[10].dot(push), 0.8 * push.squaredNorm()) << "the motion keeps the push for a while";
+  EXPECT_LT(h[27].norm(), 0.1 * push.norm()) << "and blends back to the goal";
+  EXPECT_LE(jerkNorm(addDeformation(path, h)), (jerkNorm(path) + jerkNorm(h)) * (1.0 + 1e-12));
+}
+
+TEST(BoundedDeformation, StopsAtTheJointLimit) {
+  // The arm at rest, pushed so that joint 6 reaches its upper limit exactly: no other waypoint may pass it.
+  const JointPath path(30, Eigen::VectorXd::Zero(7));
+  const DeformationTarget target{8, offset(1.0)};
+  Eigen::VectorXd lower = Eigen::VectorXd::Constant(7, -10.0);
+  Eigen::VectorXd upper = Eigen::VectorXd::Constant(7, 10.0);
+  upper[6] = target.positions[6];
+  Result<JointPath> free = minimumJerkDeformation(path, {target}, 0, 29);
+  ASSERT_TRUE(free.ok());
+  double highest = -1e9;
+  for (const Eigen::VectorXd& h : free.value()) highest = std::max(highest, h[6]);
+  ASSERT_GT(highest, upper[6]) << "the free deformation must cross the limit for this test to mean anything";
+  Result<JointPath> bounded = boundedMinimumJerkDeformation(path, {target}, 0, 29, lower, upper);
+  ASSERT_TRUE(bounded.ok()) << bounded.status().toString();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i != target.index) EXPECT_LE(bounded.value()[i][6], upper[6] - kLimitMargin + 1e-12) << "waypoint " << i;
+  }
+  EXPECT_LT((bounded.value()[8] - target.positions).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(BoundedDeformation, EqualsTheFreeOneWhenNoBoundIsTouched) {
+  // A push in the middle of the span does not overshoot: the bounded deformation is the free one.
+  const JointPath path = wavyPath(31, 9);
+  const DeformationTarget target{15, path[15] + offset(0.5)};
+  const Result<JointPath> free = minimumJerkDeformation(path, {target}, 0, 30);
+  const Eigen::VectorXd wide = Eigen::VectorXd::Constant(7, 10.0);
+  const Result<JointPath> bounded = boundedMinimumJerkDeformation(path, {target}, 0, 30, -wide, wide);
+  ASSERT_TRUE(free.ok() && bounded.ok());
+  for (std::size_t i = 0; i < path.size(); ++i) EXPECT_EQ(free.value()[i], bounded.value()[i]) << "waypoint " << i;
+}
+
+TEST(BoundedDeformation, RefusesLimitsOfTheWrongSize) {
+  const JointPath path = wavyPath(30, 10);
+  const Eigen::VectorXd wide = Eigen::VectorXd::Constant(7, 10.0);
+  EXPECT_EQ(
+      boundedMinimumJerkDeformation(path, {{5, path[5]}}, 0, 29, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3))
+          .status()
+          .code,
+      StatusCode::kInvalidArgument);
+  EXPECT_EQ(boundedMinimumJerkDeformation(path, {{0, path[0]}}, 0, 29, -wide, wide).status().code,
+            StatusCode::kInvalidArgument);
 }
 
 }  // namespace

@@ -268,8 +268,9 @@ std::optional<JointPath> BaxterSim::deformedRemainder() const {
   const std::optional<WaypointReplacement> replacement = currentReplacement();
   if (!replacement) return std::nullopt;
   const JointPath path = jointPath(trajectory_);
-  Result<JointPath> h = minimumJerkDeformation(path, {{replacement->waypoint, replacement->positions}},
-                                               replacement->span_begin, path.size() - 1);
+  Result<JointPath> h =
+      boundedMinimumJerkDeformation(path, {{replacement->waypoint, replacement->positions}}, replacement->span_begin,
+                                    path.size() - 1, model_.lowerLimits(), model_.upperLimits());
   if (!h.ok()) return std::nullopt;
   return addDeformation(path, h.value());
 }

@@ -5,6 +5,7 @@
 #include "coactive_core/scene_yaml.h"
 #include "coactive_learner/tpp.h"
 #include "coactive_planner/planner.h"
+#include "coactive_ros/conversions.h"
 #include "coactive_sim/online.h"
 
 namespace coactive {
@@ -46,7 +47,12 @@ TEST(Online, MatchesOfflineOnOneTask) {
   request.seed = spec.seed;
   request.time_budget = spec.time_budget;
   request.num_waypoints = spec.num_waypoints;
-  const SampleResult sampled = planner->sample(scene.value(), request);
+  // The node plans in the scene as the message carried it (poses through quaternions, so the last bits differ from
+  // the file's); the optimized generator's iterations can turn last-bit differences into different paths, so the
+  // library plans in that same scene here.
+  Result<Scene> carried = conversions::sceneFromMsg(conversions::toMsg(scene.value()));
+  ASSERT_TRUE(carried.ok()) << carried.status().toString();
+  const SampleResult sampled = planner->sample(carried.value(), request);
   ASSERT_TRUE(sampled.status.ok()) << sampled.status.toString();
   std::vector<Trajectory> candidates = sampled.trajectories;
   roundTimesToNanoseconds(&candidates);  // as coactive_candidates caches them
@@ -59,13 +65,19 @@ TEST(Online, MatchesOfflineOnOneTask) {
   Result<std::vector<Trajectory>> through = sampleThroughPlanner(services, scene.value(), spec);
   ASSERT_TRUE(through.ok()) << through.status().toString();
   ASSERT_EQ(through->size(), sampled.trajectories.size());
+  // Every position is compared before any time: a time depends on the whole path.
   for (std::size_t i = 0; i < through->size(); ++i) {
     ASSERT_EQ(through->at(i).size(), sampled.trajectories[i].size());
     for (std::size_t j = 0; j < through->at(i).size(); ++j) {
-      // The node plans in the scene as the message carried it (poses through quaternions), so joint values may
-      // differ in the last bits; times are rounded to nanoseconds on both sides.
-      ASSERT_LT((through->at(i).waypoints[j].positions - candidates[i].waypoints[j].positions).norm(), 1e-12);
-      ASSERT_NEAR(through->at(i).waypoints[j].time, candidates[i].waypoints[j].time, 1e-12);
+      ASSERT_LT((through->at(i).waypoints[j].positions - candidates[i].waypoints[j].positions).norm(), 1e-12)
+          << "trajectory " << i << " waypoint " << j;
+    }
+  }
+  // Times are rounded to nanoseconds on both sides.
+  for (std::size_t i = 0; i < through->size(); ++i) {
+    for (std::size_t j = 0; j < through->at(i).size(); ++j) {
+      ASSERT_NEAR(through->at(i).waypoints[j].time, candidates[i].waypoints[j].time, 1e-12)
+          << "trajectory " << i << " waypoint " << j;
     }
   }
   Result<EvalTask> online = makeEvalTask(info, through.value(), limits, settings, extractor);

@@ -75,7 +75,7 @@ struct CorrectionResult {
   std::string message;                ///< what was done; says so when it had to fall back
   double smoothness_shown = 0.0;      ///< jerk norm of the shown trajectory's joint path
   double smoothness_corrected = 0.0;  ///< ... of the corrected one; at most shown + required
-  double smoothness_required = 0.0;   ///< ... of the minimum-jerk deformation reaching the targets
+  double smoothness_required = 0.0;   ///< ... of the minimum-jerk deformation reaching the targets within the limits
 };
 
 /// The planner and learner calls (SPEC 3.1). Implementations report every failure in the Result; none throws.

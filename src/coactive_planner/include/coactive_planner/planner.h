@@ -87,13 +87,13 @@ class Planner {
   /// tool poses reachable (IK seeded with the old waypoint, then seeds scattered around it, keeping the
   /// collision-free solution nearest the old waypoint: kTargetUnreachable, kInCollision).
   /// Then, until the deadline (the request's time budget, else correct_time_budget; kDeadlineExceeded when it
-  /// passes): the minimum-jerk deformation over the span through every target; when it collides or leaves the
-  /// limits, the same over narrower spans around the targets; when those fail too, replanned segments (RRTConnect)
-  /// through the targets, smoothed by jerk descent while they stay valid. Whatever is returned passed the dense
-  /// check and satisfies the smoothness bound: its jerk norm is at most the shown path's plus the deformation's
-  /// (kInCollision naming the best candidate's problem otherwise); the message says when a fallback was used.
-  /// The result keeps the waypoint count; its id is the original id + "_c" + the target indices joined by "+", its
-  /// generator the original's.
+  /// passes): the minimum-jerk deformation over the span through every target, kept between the shown path
+  /// and the targets and within the joint limits (boundedMinimumJerkDeformation); when it collides, the same over
+  /// narrower spans around the targets; when those fail too, replanned segments (RRTConnect) through the targets,
+  /// smoothed by jerk descent while they stay valid. Whatever is returned passed the dense check and satisfies the
+  /// smoothness bound: its jerk norm is at most the shown path's plus the deformation's (kInCollision naming the best
+  /// candidate's problem otherwise); the message says when a fallback was used. The result keeps the waypoint count;
+  /// its id is the original id + "_c" + the target indices joined by "+", its generator the original's.
   CorrectResult correct(const Scene& scene, const Trajectory& trajectory, const CorrectionRequest& request) const;
   /// One target (waypoint `index`), the whole trajectory as the span, the default time budget.
   CorrectResult correct(const Scene& scene, const Trajectory& trajectory, int index,

@@ -20,12 +20,12 @@ struct JointLimits {
   double lower = 0.0;  ///< rad (or m for prismatic joints)
   double upper = 0.0;
   double velocity = 1.0;  ///< rad/s from the URDF <limit velocity>; positive
-  /// rad/s^2. URDFs carry none: RobotModelOptions::acceleration_limits (a robot's limits file, robot_limits.h),
-  /// else kDefaultAccelerationPerVelocity * velocity (full speed within half a second).
-  double acceleration = 2.0;
   /// Continuous joints get lower/upper = -2pi/2pi for planning, so a path may pass through +-pi without a
   /// wrap-around jump; values are never wrapped.
   bool continuous = false;
+  /// rad/s^2. URDFs carry none: RobotModelOptions::acceleration_limits (a robot's limits file, loadRobotLimits),
+  /// else kDefaultAccelerationPerVelocity * velocity (full speed within half a second).
+  double acceleration = 2.0;
 };
 
 /// One collision primitive of the robot.
@@ -95,6 +95,9 @@ class RobotModel {
   int dof() const;
   const std::vector<std::string>& jointNames() const;
   const std::vector<JointLimits>& limits() const;
+  /// The chain's lower and upper position limits, one entry per joint.
+  Eigen::VectorXd lowerLimits() const;
+  Eigen::VectorXd upperLimits() const;
   /// Positions used for the joints outside the chain, by name (every non-fixed joint outside the chain).
   const std::map<std::string, double>& otherJointPositions() const;
   /// Human-readable warnings from loading (skipped meshes, unsupported geometry).

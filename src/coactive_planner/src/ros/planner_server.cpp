@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <exception>
+#include <sstream>
 
 #include "coactive_planner/names.h"
 #include "coactive_planner/ompl_logging.h"
@@ -121,6 +122,11 @@ Result<std::unique_ptr<PlannerServer>> PlannerServer::create(ros::NodeHandle pri
       RobotModel::fromUrdf(config.robot_description, config.base_link, config.tip_link, config.model_options);
   if (!model.ok()) return model.status();
   for (const std::string& warning : model->warnings()) ROS_WARN_STREAM_NAMED(kLogger, warning);
+  std::ostringstream accelerations;
+  for (int j = 0; j < model->dof(); ++j) {
+    accelerations << (j ? ", " : "") << model->jointNames()[j] << " " << model->limits()[j].acceleration;
+  }
+  ROS_INFO_STREAM_NAMED(kLogger, "acceleration limits (rad/s^2): " << accelerations.str());
   Result<Planner> planner = Planner::create(model.value(), config.planner);
   if (!planner.ok()) return planner.status();
   for (const std::string& line : planner->disabledPairs().describe(planner->model())) {
