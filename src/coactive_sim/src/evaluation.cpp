@@ -547,6 +547,13 @@ std::vector<TaskSummary> summarise(const std::string& setting, const std::vector
     for (int label : t.profile_labels[t.expert]) ++summary.histogram[std::clamp(label, 1, 5) - 1];
     summary.best = t.best;
     summary.difficulty = t.difficulty;
+    const std::vector<double>& sstar = t.scores[t.expert];
+    std::vector<std::uint32_t> by_sstar(sstar.size());
+    std::iota(by_sstar.begin(), by_sstar.end(), 0u);
+    std::stable_sort(by_sstar.begin(), by_sstar.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return sstar[a] > sstar[b]; });
+    summary.sstar_ndcg1 = ndcgAtK(by_sstar, t.labels, 1);
+    summary.sstar_ndcg3 = ndcgAtK(by_sstar, t.labels, 3);
     out.push_back(summary);
   }
   return out;

@@ -1,11 +1,13 @@
 #include "coactive_sim/report.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -445,16 +447,36 @@ void renderDiagnostics(std::ostream& md, const EvalResults& results, const EvalS
      << "(at least two distinct labels).\n\n";
   for (const auto& [setting, n] : results.tasks_per_setting) {
     int count = 0;
-    tableHeader(md, {setting + " task", "category", "labels 1 / 2 / 3 / 4 / 5", "best s*", "difficulty"});
+    tableHeader(md, {setting + " task", "category", "labels 1 / 2 / 3 / 4 / 5", "best s*", "difficulty",
+                     "s*-ranked nDCG@1 (@3)"});
+    int acceptable = 0, all_low = 0;
+    // The ceiling, averaged like Table 1's mean column: per category, then over the categories.
+    std::map<std::string, std::array<double, 3>> ceiling;  // category -> sum nDCG@1, sum nDCG@3, tasks
     for (const TaskSummary& t : results.tasks) {
       if (t.setting != setting) continue;
       count += t.discriminative() ? 1 : 0;
+      acceptable += t.histogram[3] + t.histogram[4] > 0 ? 1 : 0;
+      all_low += t.histogram[0] == std::accumulate(t.histogram.begin(), t.histogram.end(), 0) ? 1 : 0;
+      std::array<double, 3>& c = ceiling[t.category];
+      c[0] += t.sstar_ndcg1;
+      c[1] += t.sstar_ndcg3;
+      c[2] += 1.0;
       std::string labels;
       for (int h : t.histogram) labels += (labels.empty() ? "" : " / ") + std::to_string(h);
       tableRow(md, {t.task + (t.discriminative() ? "" : " (not discriminative)"), t.category, labels, fmt(t.best),
-                    fmt(t.difficulty)});
+                    fmt(t.difficulty), fmtPair(t.sstar_ndcg1, t.sstar_ndcg3)});
     }
-    md << "\n" << count << " of " << n << " " << setting << " tasks are discriminative. Table 1 on them:\n\n";
+    double ceiling1 = 0.0, ceiling3 = 0.0;
+    for (const auto& [category, c] : ceiling) {
+      ceiling1 += c[0] / c[2] / static_cast<double>(ceiling.size());
+      ceiling3 += c[1] / c[2] / static_cast<double>(ceiling.size());
+    }
+    md << "\n"
+       << acceptable << " of " << n << " " << setting << " tasks have a candidate the expert labels 4 or 5; " << all_low
+       << " have every candidate at label 1. Ranking by the expert's own s* (the ceiling of every ranker "
+       << "on these labels, below 1 through label noise and ties only) scores " << fmtPair(ceiling1, ceiling3)
+       << " nDCG@1 (nDCG@3), mean of categories as in Table 1.\n\n"
+       << count << " of " << n << " " << setting << " tasks are discriminative. Table 1 on them:\n\n";
     renderTable1(md, table, setting);
   }
 }
