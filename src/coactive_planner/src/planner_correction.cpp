@@ -218,6 +218,33 @@ Result<Eigen::VectorXd> Planner::Impl::targetConfiguration(CollisionWorld& world
   return chosen;
 }
 
+Result<Eigen::VectorXd> Planner::Impl::partialTargetConfiguration(CollisionWorld& world, const JointPath& path,
+                                                                  const WaypointTarget& target, const Status& refusal,
+                                                                  int* tenths) const {
+  const Eigen::VectorXd& old = path[target.waypoint];
+  const Eigen::Isometry3d old_tool = model.toolPose(old);
+  const Eigen::Quaternion<double> from(old_tool.rotation());
+  const Eigen::Quaternion<double> to(target.tool_pose.rotation());
+  for (int k = 9; k >= 1; --k) {
+    const double f = k / 10.0;
+    WaypointTarget partial = target;
+    if (target.mode == WaypointTarget::Mode::kJointPositions) {
+      partial.joint_positions = old + f * (target.joint_positions - old);
+    } else {
+      partial.tool_pose = Eigen::Isometry3d::Identity();
+      partial.tool_pose.linear() = from.slerp(f, to).toRotationMatrix();
+      partial.tool_pose.translation() =
+          old_tool.translation() + f * (target.tool_pose.translation() - old_tool.translation());
+    }
+    Result<Eigen::VectorXd> q = targetConfiguration(world, path, partial);
+    if (q.ok()) {
+      *tenths = k;
+      return q;
+    }
+  }
+  return refusal;
+}
+
 CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory, int index,
                                const WaypointTarget& target) const {
   CorrectionRequest request;
@@ -321,8 +348,22 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
   const Status given = impl.checkGiven(world, path, "trajectory '" + trajectory.id + "'");
   if (!given.ok()) return fail(given);
   std::vector<DeformationTarget> targets;
+  std::string stopped;  // "waypoint 9 moved 7/10 of the way (beyond: ...)" for targets stopped at contact
   for (const WaypointTarget& target : request.targets) {
     Result<Eigen::VectorXd> q = impl.targetConfiguration(world, path, target);
+    const StatusCode code = q.status().code;
+    if (!q.ok() && request.stop_at_contact &&
+        (code == StatusCode::kInCollision || code == StatusCode::kTargetUnreachable ||
+         code == StatusCode::kLimitsViolated)) {
+      int tenths = 0;
+      const Status refusal = q.status();
+      q = impl.partialTargetConfiguration(world, path, target, refusal, &tenths);
+      if (q.ok()) {
+        stopped += (stopped.empty() ? "" : "; ") + std::string("waypoint ") + std::to_string(target.waypoint) +
+                   " moved " + std::to_string(tenths) + "/10 of the way to its target (beyond: " + refusal.message +
+                   ")";
+      }
+    }
     if (!q.ok()) return fail(q.status());
     targets.push_back({target.waypoint, q.value()});
   }
@@ -339,6 +380,7 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
   std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
   correction.trajectory.id = (trajectory.id.empty() ? "trajectory" : trajectory.id) + "_c" + indexList(sorted, "+");
   for (const DeformationTarget& target : targets) correction.positions.push_back(target.positions);
+  if (!stopped.empty()) correction.message = "stopped at contact: " + stopped + "; " + correction.message;
   result.status = Status::success(correction.message);
   return result;
 }

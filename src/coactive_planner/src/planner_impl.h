@@ -41,6 +41,13 @@ struct Planner::Impl {
   /// seeded with waypoint `target.waypoint` of `path`.
   Result<Eigen::VectorXd> targetConfiguration(CollisionWorld& world, const JointPath& path,
                                               const WaypointTarget& target) const;
+  /// For a target targetConfiguration refused (it collides, is out of reach or out of the limits): the
+  /// configuration of the largest tenth of the way from the shown waypoint towards it that is valid (tool poses
+  /// interpolated, orientation by slerp; joint positions linearly), with `*tenths` set to it; the refusal when no
+  /// tenth is valid.
+  Result<Eigen::VectorXd> partialTargetConfiguration(CollisionWorld& world, const JointPath& path,
+                                                     const WaypointTarget& target, const Status& refusal,
+                                                     int* tenths) const;
 };
 
 /// "a, b, c".

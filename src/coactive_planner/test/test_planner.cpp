@@ -1,6 +1,7 @@
 // Planner core: request validation (one status per fault), CompleteTrajectory and CorrectWaypoint semantics.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "coactive_planner/deformation.h"
@@ -422,6 +423,35 @@ TEST_F(PlannerTest, CorrectNarrowsTheSpanWhenTheWideDeformationCollidesAndSaysSo
   EXPECT_LE(c.smoothness_corrected, (c.smoothness_shown + c.smoothness_required) * (1.0 + 1e-9));
   CollisionWorld world(model_, planner_->sharedDisabledPairs(), blocked);
   EXPECT_TRUE(checkTrajectory(world, c.trajectory, planner_->settings().sampler.resolution).ok());
+}
+
+TEST_F(PlannerTest, CorrectStopsAtContactWhenAsked) {
+  // Waypoint 5 of a carry 15 cm above the start is pushed 40 cm down, into the counter: refused as it is; with
+  // stop_at_contact it moves down as far as it can without touching the counter, and the message says so.
+  StraightCarry carry = straightCarry(model_, scene_);
+  ASSERT_TRUE(planner_->complete(carry.scene, carry.trajectory, 0).status.ok());
+  const Eigen::Isometry3d shown = model_.toolPose(carry.path[5]);
+  CorrectionRequest request;
+  request.targets = {WaypointTarget::toolPose(5, shown)};
+  request.targets.front().tool_pose.translation().z() -= 0.4;
+  const CorrectResult refused = planner_->correct(carry.scene, carry.trajectory, request);
+  ASSERT_EQ(refused.status.code, StatusCode::kInCollision) << refused.status.toString();
+
+  request.stop_at_contact = true;
+  const CorrectResult stopped = planner_->correct(carry.scene, carry.trajectory, request);
+  ASSERT_TRUE(stopped.status.ok()) << stopped.status.toString();
+  EXPECT_EQ(stopped.status.message.rfind("stopped at contact: waypoint 5 moved ", 0), 0u) << stopped.status.message;
+  const Eigen::Vector3d moved = stopped.correction.trajectory.waypoints[5].tool.translation() - shown.translation();
+  EXPECT_LT(moved.z(), -0.03) << "down, towards the target";
+  EXPECT_GT(moved.z(), -0.4 + 0.03) << "but not into the counter";
+  EXPECT_LT(std::hypot(moved.x(), moved.y()), 0.01) << "along the push";
+  EXPECT_TRUE(planner_->complete(carry.scene, stopped.correction.trajectory, 0).status.ok()) << "and valid";
+
+  // A target that is valid as it is moves all the way, flag or not.
+  request.targets.front().tool_pose.translation().z() = shown.translation().z() - 0.03;
+  const CorrectResult direct = planner_->correct(carry.scene, carry.trajectory, request);
+  ASSERT_TRUE(direct.status.ok()) << direct.status.toString();
+  EXPECT_EQ(direct.status.message.find("stopped at contact"), std::string::npos) << direct.status.message;
 }
 
 TEST_F(PlannerTest, CorrectRefusesWhatOnlyAJerkyDetourCouldReach) {

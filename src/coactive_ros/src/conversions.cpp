@@ -391,6 +391,7 @@ Result<CorrectionRequest> correctionRequestFromMsg(const coactive_msgs::CorrectW
   request.span_begin = msg.span_begin;
   request.span_end = msg.span_end;
   request.time_budget = msg.time_budget;
+  request.stop_at_contact = msg.stop_at_contact;
   if (!std::isfinite(msg.time_budget)) return Status::error(StatusCode::kNonFinite, "time_budget is not finite");
   if (msg.mode == Request::TOOL_POSE) {
     if (several && msg.tool_poses.size() != indices.size()) {
@@ -447,6 +448,7 @@ void toMsg(const CorrectionRequest& request, coactive_msgs::CorrectWaypoint::Req
   msg->span_begin = static_cast<std::uint32_t>(request.span_begin);
   msg->span_end = static_cast<std::uint32_t>(request.span_end);
   msg->time_budget = request.time_budget;
+  msg->stop_at_contact = request.stop_at_contact;
 }
 
 void toMsg(const CorrectionResult& result, coactive_msgs::CorrectWaypoint::Response* msg) {

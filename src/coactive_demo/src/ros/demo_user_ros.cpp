@@ -405,8 +405,12 @@ Status DemoUserRos::run() {
     TaskSummary& task = tasks.back();
     task.last = user_.judge(scene.value(), ranked);
     const int feedbacks = static_cast<int>(d->feedback_count);
+    // The person's hand stops where the arm meets something: a target pushed into the counter moves the waypoint as
+    // far as it can go (the planner's stop_at_contact), instead of failing.
     const sim::WaypointCorrector corrector = [&](const Trajectory& t, const CorrectionRequest& request) {
-      Result<CorrectionResult> corrected = services_.correctWaypoints(scene.value(), t, request);
+      CorrectionRequest by_hand = request;
+      by_hand.stop_at_contact = true;
+      Result<CorrectionResult> corrected = services_.correctWaypoints(scene.value(), t, by_hand);
       return corrected.ok() ? Result<Trajectory>(std::move(corrected->trajectory))
                             : Result<Trajectory>(corrected.status());
     };
