@@ -220,12 +220,12 @@ Result<Eigen::VectorXd> Planner::Impl::targetConfiguration(CollisionWorld& world
 
 Result<Eigen::VectorXd> Planner::Impl::partialTargetConfiguration(CollisionWorld& world, const JointPath& path,
                                                                   const WaypointTarget& target, const Status& refusal,
-                                                                  int* tenths) const {
+                                                                  int max_tenths, int* tenths) const {
   const Eigen::VectorXd& old = path[target.waypoint];
   const Eigen::Isometry3d old_tool = model.toolPose(old);
   const Eigen::Quaternion<double> from(old_tool.rotation());
   const Eigen::Quaternion<double> to(target.tool_pose.rotation());
-  for (int k = 9; k >= 1; --k) {
+  for (int k = std::min(max_tenths, 9); k >= 1; --k) {
     const double f = k / 10.0;
     WaypointTarget partial = target;
     if (target.mode == WaypointTarget::Mode::kJointPositions) {
@@ -347,29 +347,51 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
   CollisionWorld world(impl.model, impl.disabled, prepared.value(), impl.settings.collision);
   const Status given = impl.checkGiven(world, path, "trajectory '" + trajectory.id + "'");
   if (!given.ok()) return fail(given);
+  // Targets stopped at contact: request index, the tenths of the way taken, why the whole way was refused.
+  struct Stop {
+    std::size_t target = 0;
+    int tenths = 0;
+    Status refusal;
+  };
+  std::vector<Stop> stops;
   std::vector<DeformationTarget> targets;
-  std::string stopped;  // "waypoint 9 moved 7/10 of the way (beyond: ...)" for targets stopped at contact
-  for (const WaypointTarget& target : request.targets) {
+  for (std::size_t i = 0; i < request.targets.size(); ++i) {
+    const WaypointTarget& target = request.targets[i];
     Result<Eigen::VectorXd> q = impl.targetConfiguration(world, path, target);
     const StatusCode code = q.status().code;
     if (!q.ok() && request.stop_at_contact &&
         (code == StatusCode::kInCollision || code == StatusCode::kTargetUnreachable ||
          code == StatusCode::kLimitsViolated)) {
-      int tenths = 0;
-      const Status refusal = q.status();
-      q = impl.partialTargetConfiguration(world, path, target, refusal, &tenths);
-      if (q.ok()) {
-        stopped += (stopped.empty() ? "" : "; ") + std::string("waypoint ") + std::to_string(target.waypoint) +
-                   " moved " + std::to_string(tenths) + "/10 of the way to its target (beyond: " + refusal.message +
-                   ")";
-      }
+      Stop stop{i, 0, q.status()};
+      q = impl.partialTargetConfiguration(world, path, target, stop.refusal, 9, &stop.tenths);
+      if (q.ok()) stops.push_back(stop);
     }
     if (!q.ok()) return fail(q.status());
     targets.push_back({target.waypoint, q.value()});
   }
-  Result<CorrectionResult> found =
-      impl.searchCorrection(world, path, targets, checked->first, checked->last, checked->budget);
+  // With stopped targets, a correction that is not valid is tried again with them moved less far, a tenth at a
+  // time (each try gets an equal share of the budget).
+  int most = 0;
+  for (const Stop& stop : stops) most = std::max(most, stop.tenths);
+  const double share = stops.empty() ? checked->budget : checked->budget / most;
+  Result<CorrectionResult> found = impl.searchCorrection(world, path, targets, checked->first, checked->last, share);
+  for (int cap = most - 1; !found.ok() && cap >= 1; --cap) {
+    for (Stop& stop : stops) {
+      if (stop.tenths <= cap) continue;
+      Result<Eigen::VectorXd> q =
+          impl.partialTargetConfiguration(world, path, request.targets[stop.target], stop.refusal, cap, &stop.tenths);
+      if (!q.ok()) return fail(found.status());
+      targets[stop.target].positions = q.value();
+    }
+    found = impl.searchCorrection(world, path, targets, checked->first, checked->last, share);
+  }
   if (!found.ok()) return fail(found.status());
+  std::string stopped;  // "waypoint 9 moved 7/10 of the way to its target (beyond: ...)"
+  for (const Stop& stop : stops) {
+    stopped += (stopped.empty() ? "" : "; ") + std::string("waypoint ") +
+               std::to_string(request.targets[stop.target].waypoint) + " moved " + std::to_string(stop.tenths) +
+               "/10 of the way to its target (beyond: " + stop.refusal.message + ")";
+  }
   CorrectionResult& correction = result.correction;
   correction = std::move(found).value();
   const JointPath corrected = jointPath(correction.trajectory);

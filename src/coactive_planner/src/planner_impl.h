@@ -42,12 +42,12 @@ struct Planner::Impl {
   Result<Eigen::VectorXd> targetConfiguration(CollisionWorld& world, const JointPath& path,
                                               const WaypointTarget& target) const;
   /// For a target targetConfiguration refused (it collides, is out of reach or out of the limits): the
-  /// configuration of the largest tenth of the way from the shown waypoint towards it that is valid (tool poses
-  /// interpolated, orientation by slerp; joint positions linearly), with `*tenths` set to it; the refusal when no
-  /// tenth is valid.
+  /// configuration of the largest tenth of the way (at most `max_tenths`) from the shown waypoint towards it that
+  /// is valid (tool poses interpolated, orientation by slerp; joint positions linearly), with `*tenths` set to it;
+  /// the refusal when no tenth is valid.
   Result<Eigen::VectorXd> partialTargetConfiguration(CollisionWorld& world, const JointPath& path,
                                                      const WaypointTarget& target, const Status& refusal,
-                                                     int* tenths) const;
+                                                     int max_tenths, int* tenths) const;
 };
 
 /// "a, b, c".

@@ -61,8 +61,8 @@ struct CorrectionRequest {
   std::size_t span_end = 0;
   double time_budget = 0.0;  ///< s for the planner's fallbacks; 0 lets the planner choose
   /// A hand stops where the arm meets something: a target whose configuration collides, is out of reach or out of
-  /// the joint limits moves its waypoint as far towards it, from the shown waypoint, as stays valid (in tenths of
-  /// the way; the result's message says how far). false: such a target fails the request.
+  /// the joint limits moves its waypoint as far towards it, from the shown waypoint, as stays valid and gives a valid
+  /// correction (in tenths of the way; the result's message says how far). false: such a target fails the request.
   bool stop_at_contact = false;
 };
 

@@ -155,6 +155,38 @@ TEST_F(PlannerServices, CorrectWaypointMovesItToAReachableToolPose) {
   EXPECT_EQ(check.response.status.code, coactive_msgs::Status::OK) << check.response.status.message;
 }
 
+TEST_F(PlannerServices, CorrectWaypointStopsAtContactWhenAsked) {
+  // Waypoint 12 pulled 1.5 m straight up, out of the arm's reach: refused as it is; with stop_at_contact the
+  // waypoint goes up as far as stays valid and the message says how far.
+  const coactive_msgs::SampleTrajectories sampled = sample(3, 11);
+  ASSERT_EQ(sampled.response.status.code, coactive_msgs::Status::OK) << sampled.response.status.message;
+  const coactive_msgs::Trajectory& original = sampled.response.trajectories.at(0);
+  const std::uint32_t j = 12;
+  coactive_msgs::CorrectWaypoint srv;
+  srv.request.scene = conversions::toMsg(scene_);
+  srv.request.trajectory = original;
+  srv.request.waypoint_index = j;
+  srv.request.mode = coactive_msgs::CorrectWaypoint::Request::TOOL_POSE;
+  srv.request.tool_pose = original.tool_poses.at(j);
+  srv.request.tool_pose.position.z += 1.5;
+  ASSERT_TRUE(call(planner_names::kCorrectWaypointService, srv));
+  ASSERT_NE(srv.response.status.code, coactive_msgs::Status::OK) << "the test needs a target that is not valid";
+
+  srv.request.stop_at_contact = true;
+  ASSERT_TRUE(call(planner_names::kCorrectWaypointService, srv));
+  ASSERT_EQ(srv.response.status.code, coactive_msgs::Status::OK) << srv.response.status.message;
+  EXPECT_EQ(srv.response.status.message.rfind("stopped at contact: waypoint 12 moved ", 0), 0u)
+      << srv.response.status.message;
+  const double raised = srv.response.trajectory.tool_poses.at(j).position.z - original.tool_poses.at(j).position.z;
+  EXPECT_GT(raised, 0.1) << "up, towards the target";
+  EXPECT_LT(raised, 1.5 - 0.1) << "but only as far as the arm reaches";
+  coactive_msgs::CompleteTrajectory check;
+  check.request.scene = conversions::toMsg(scene_);
+  check.request.path = srv.response.trajectory.joint_trajectory;
+  ASSERT_TRUE(call(planner_names::kCompleteTrajectoryService, check));
+  EXPECT_EQ(check.response.status.code, coactive_msgs::Status::OK) << check.response.status.message;
+}
+
 }  // namespace
 }  // namespace coactive
 
