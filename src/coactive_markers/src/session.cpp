@@ -119,6 +119,8 @@ Result<Correction> InteractionSession::deform(std::vector<WaypointTarget> target
   const Trajectory& top = *topTrajectory();
   CorrectionRequest request;
   request.targets = std::move(targets);
+  // A marker dragged into the table stops at the table: the preview shows how far the waypoint can go.
+  request.stop_at_contact = true;
   Result<CorrectionResult> corrected = services_.correctWaypoints(*scene_, top, request);
   if (!corrected.ok()) return corrected.status();
   if (corrected->trajectory.size() != top.size()) {

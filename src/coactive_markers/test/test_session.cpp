@@ -59,6 +59,7 @@ class FakeServices : public CoactiveServices {
                                             const CorrectionRequest& request) override {
     correction_bases.push_back(trajectory.id);
     correction_targets.push_back(request.targets.size());
+    stop_at_contact.push_back(request.stop_at_contact);
     if (fail_correct) return Status::error(StatusCode::kTargetUnreachable, "fake IK failure");
     CorrectionResult result;
     result.trajectory = trajectory;
@@ -100,6 +101,7 @@ class FakeServices : public CoactiveServices {
   std::vector<FeedbackCall> feedback;
   std::vector<std::string> correction_bases;
   std::vector<std::size_t> correction_targets;  ///< targets per correction request
+  std::vector<bool> stop_at_contact;            ///< ... and whether it asked to stop at contact
   Eigen::Isometry3d last_tool_pose = Eigen::Isometry3d::Identity();
   std::vector<Trajectory> kept;
   bool fail_sample = false, fail_rank = false, fail_feedback = false, fail_correct = false, broken_order = false;
@@ -203,6 +205,9 @@ TEST_F(SessionTest, CorrectionConvertsObjectPoseToToolPoseAndAccumulates) {
   ASSERT_TRUE(session_.correctWaypoint(5, object).ok());
   EXPECT_EQ(services_.correction_targets.back(), 2u);
   EXPECT_EQ(session_.correction()->moved, (std::vector<std::size_t>{5, 7}));
+  // A drag is a hand: every request asks the planner to stop a target at contact instead of refusing it.
+  EXPECT_EQ(services_.stop_at_contact, std::vector<bool>(services_.stop_at_contact.size(), true));
+  EXPECT_FALSE(services_.stop_at_contact.empty());
 }
 
 TEST_F(SessionTest, PreviewShowsTheDeformationWithoutCommittingIt) {
