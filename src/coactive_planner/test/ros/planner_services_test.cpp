@@ -61,6 +61,17 @@ class PlannerServices : public ::testing::Test {
     return srv;
   }
 
+  /// A CorrectWaypoint request that moves waypoint `j` of `original` to its own tool pose (edit the pose after).
+  coactive_msgs::CorrectWaypoint toolPoseCorrection(const coactive_msgs::Trajectory& original, std::uint32_t j) const {
+    coactive_msgs::CorrectWaypoint srv;
+    srv.request.scene = conversions::toMsg(scene_);
+    srv.request.trajectory = original;
+    srv.request.waypoint_index = j;
+    srv.request.mode = coactive_msgs::CorrectWaypoint::Request::TOOL_POSE;
+    srv.request.tool_pose = original.tool_poses.at(j);
+    return srv;
+  }
+
   Scene scene_;
   std::unique_ptr<RobotModel> model_;
   int count_ = 50;
@@ -130,12 +141,7 @@ TEST_F(PlannerServices, CorrectWaypointMovesItToAReachableToolPose) {
   ASSERT_EQ(sampled.response.status.code, coactive_msgs::Status::OK) << sampled.response.status.message;
   const coactive_msgs::Trajectory& original = sampled.response.trajectories.at(0);
   const std::uint32_t j = 12;
-  coactive_msgs::CorrectWaypoint srv;
-  srv.request.scene = conversions::toMsg(scene_);
-  srv.request.trajectory = original;
-  srv.request.waypoint_index = j;
-  srv.request.mode = coactive_msgs::CorrectWaypoint::Request::TOOL_POSE;
-  srv.request.tool_pose = original.tool_poses.at(j);
+  coactive_msgs::CorrectWaypoint srv = toolPoseCorrection(original, j);
   srv.request.tool_pose.position.z += 0.05;
   ASSERT_TRUE(call(planner_names::kCorrectWaypointService, srv));
   ASSERT_EQ(srv.response.status.code, coactive_msgs::Status::OK) << srv.response.status.message;
@@ -162,12 +168,7 @@ TEST_F(PlannerServices, CorrectWaypointStopsAtContactWhenAsked) {
   ASSERT_EQ(sampled.response.status.code, coactive_msgs::Status::OK) << sampled.response.status.message;
   const coactive_msgs::Trajectory& original = sampled.response.trajectories.at(0);
   const std::uint32_t j = 12;
-  coactive_msgs::CorrectWaypoint srv;
-  srv.request.scene = conversions::toMsg(scene_);
-  srv.request.trajectory = original;
-  srv.request.waypoint_index = j;
-  srv.request.mode = coactive_msgs::CorrectWaypoint::Request::TOOL_POSE;
-  srv.request.tool_pose = original.tool_poses.at(j);
+  coactive_msgs::CorrectWaypoint srv = toolPoseCorrection(original, j);
   srv.request.tool_pose.position.z += 1.5;
   ASSERT_TRUE(call(planner_names::kCorrectWaypointService, srv));
   ASSERT_NE(srv.response.status.code, coactive_msgs::Status::OK) << "the test needs a target that is not valid";

@@ -2,6 +2,10 @@
 // them (results/cache/<setting>/<task>.cand). `make candidates` runs it; `--missing-only` keeps up-to-date files.
 // `--explain` prints, per task, the expert's labels of the set and what costs its best candidate the most: a
 // diagnosis of why a task has no acceptable candidate (it reads s*, so it is never part of sampling).
+// `--diagnose` goes further: it optimises the five candidates s* likes best with s* itself as the cost (the
+// planner's STOMP, every accepted path densely valid) and prints the best label that reaches: when even that stays
+// below 4, no motion near the candidates is acceptable and the task's layout is what is wrong. A diagnosis tool
+// only; its paths are never cached or used as candidates.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -14,6 +18,7 @@
 #include "coactive_sim/candidate_cache.h"
 #include "coactive_sim/expert.h"
 #include "coactive_sim/planner_backend.h"
+#include "coactive_sim/sstar_diagnosis.h"
 #include "coactive_sim/task_suite.h"
 
 using namespace coactive;
@@ -48,16 +53,30 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   std::printf("\n");
 }
 
+/// --diagnose: the best label STOMP under s* reaches from the five candidates s* likes best (one line per task);
+/// true when it reaches 4 or more.
+bool diagnose(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
+              const Planner& planner, const JointLimitTable& limits) {
+  const SimulatedExpert expert(userProfileByName(kExpertProfile).value(), limits);
+  const SstarDiagnosis d =
+      optimiseForExpert(task.scene, trajectories, planner, expert, static_cast<std::uint32_t>(fnv1a(task.name)));
+  std::printf("%s/%s: best label %d (s* %.2f); s*-optimised %d (s* %.2f)%s\n", setting.c_str(), task.name.c_str(),
+              likertLabel(d.best_candidate), d.best_candidate, likertLabel(d.optimised), d.optimised,
+              likertLabel(d.optimised) >= 4 ? "" : ": no acceptable motion near the candidates");
+  return likertLabel(d.optimised) >= 4;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const CliArgs args(argc, argv, {"--missing-only", "--explain", "--help"},
+    const CliArgs args(argc, argv, {"--missing-only", "--explain", "--diagnose", "--help"},
                        {"--repo", "--cache", "--settings", "--count", "--seed", "--budget", "--task"});
     if (args.has("--help")) {
       std::cout
           << "usage: coactive_candidates [--repo DIR] [--cache DIR] [--settings grocery,household] [--count N]\n"
-             "                           [--seed S] [--budget SECONDS] [--task NAME] [--missing-only] [--explain]\n";
+             "                           [--seed S] [--budget SECONDS] [--task NAME] [--missing-only] [--explain]\n"
+             "                           [--diagnose]\n";
       return 0;
     }
     const std::string repo = args.get("--repo", std::filesystem::current_path().string());
@@ -66,7 +85,7 @@ int main(int argc, char** argv) {
         loadRobotSpecs(repo + "/src/coactive_sim/config/robots.yaml", repo);
     if (!specs.ok()) throw std::runtime_error(specs.status().toString());
 
-    int failures = 0;
+    int failures = 0, diagnosed = 0, acceptable = 0;
     for (const std::string& setting : CliArgs::list(args.get("--settings", "grocery,household"))) {
       Result<std::vector<TaskInfo>> tasks = loadTaskSuite(repo + "/tasks/" + setting);
       if (!tasks.ok()) throw std::runtime_error(tasks.status().toString());
@@ -81,6 +100,16 @@ int main(int argc, char** argv) {
       spec.count = args.getInt("--count", spec.count);
       spec.seed = static_cast<std::uint32_t>(args.getInt("--seed", static_cast<int>(spec.seed)));
       spec.time_budget = args.getInt("--budget", static_cast<int>(spec.time_budget));
+      // --explain and --diagnose of one task's candidate set.
+      const auto inspect = [&](const TaskInfo& task, const std::vector<Trajectory>& trajectories) {
+        const JointLimitTable& limits = pool.value()->limits(task.scene.robot);
+        if (args.has("--explain")) explain(setting, task, trajectories, limits);
+        if (args.has("--diagnose")) {
+          ++diagnosed;
+          if (diagnose(setting, task, trajectories, *pool.value()->planner(task.scene.robot), limits)) ++acceptable;
+        }
+        std::fflush(stdout);
+      };
       for (const TaskInfo& task : tasks.value()) {
         if (args.has("--task") && args.get("--task", "") != task.name) continue;
         const std::string path = cachePath(cache, task);
@@ -89,8 +118,7 @@ int main(int argc, char** argv) {
         if (args.has("--missing-only")) {
           Result<CachedCandidates> cached = readCandidates(path);
           if (cached.ok() && cached->key == key) {
-            if (args.has("--explain"))
-              explain(setting, task, cached->trajectories, pool.value()->limits(task.scene.robot));
+            inspect(task, cached->trajectories);
             continue;
           }
         }
@@ -118,9 +146,11 @@ int main(int argc, char** argv) {
         if (!written.ok()) throw std::runtime_error(written.toString());
         std::printf("%s/%s: %zu trajectories in %.2f s\n", setting.c_str(), task.name.c_str(),
                     result.trajectories.size(), seconds);
-        if (args.has("--explain")) explain(setting, task, trajectories, pool.value()->limits(task.scene.robot));
-        std::fflush(stdout);
+        inspect(task, trajectories);
       }
+    }
+    if (args.has("--diagnose")) {
+      std::printf("s*-optimised: %d of %d tasks reach label 4 or more\n", acceptable, diagnosed);
     }
     return failures == 0 ? 0 : 1;
   } catch (const std::exception& e) {

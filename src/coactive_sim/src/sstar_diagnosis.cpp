@@ -1,0 +1,60 @@
+#include "coactive_sim/sstar_diagnosis.h"
+
+#include <algorithm>
+#include <limits>
+#include <random>
+#include <utility>
+
+#include "coactive_planner/path_tools.h"
+
+namespace coactive {
+namespace sim {
+
+SstarDiagnosis optimiseForExpert(const Scene& scene, const std::vector<Trajectory>& candidates, const Planner& planner,
+                                 const SimulatedExpert& expert, std::uint32_t rng_seed, int seeds,
+                                 const StompSettings& settings) {
+  SstarDiagnosis diagnosis;
+  diagnosis.best_candidate = diagnosis.optimised = -std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, std::size_t>> ranked;
+  for (std::size_t i = 0; i < candidates.size(); ++i) ranked.emplace_back(expert.score(scene, candidates[i]), i);
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  if (ranked.empty()) return diagnosis;
+
+  const auto completed = [&](const JointPath& path) {
+    Trajectory t;
+    t.joint_names = planner.model().jointNames();
+    for (const Eigen::VectorXd& q : path) {
+      Waypoint w;
+      w.positions = q;
+      t.waypoints.push_back(w);
+    }
+    return planner.complete(scene, t, 0);
+  };
+  // s* spread evenly over the waypoints: a path's cost is -s*, and STOMP weighs whole rollouts by it.
+  const WaypointCosts costs = [&](const JointPath& path) {
+    const double score = expert.score(scene, completed(path).trajectory);
+    return Eigen::VectorXd::Constant(static_cast<Eigen::Index>(path.size()), -score / static_cast<double>(path.size()));
+  };
+  const PathAcceptance valid = [&](const JointPath& path) { return completed(path).status.ok(); };
+
+  std::mt19937 rng(rng_seed);
+  diagnosis.best_candidate = ranked.front().first;
+  for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(seeds); ++k) {
+    const Trajectory& seed = candidates[ranked[k].second];
+    const StompResult result = stompOptimize(jointPath(seed), planner.model(), costs, valid, rng, settings);
+    const CompleteResult done = completed(result.path);
+    const double score = expert.score(scene, done.trajectory);
+    if (done.status.ok() && score > diagnosis.optimised) {
+      diagnosis.optimised = score;
+      diagnosis.best = done.trajectory;
+    }
+  }
+  if (diagnosis.optimised < diagnosis.best_candidate) {  // the seeds themselves (STOMP returns them unchanged then)
+    diagnosis.optimised = diagnosis.best_candidate;
+    diagnosis.best = completed(jointPath(candidates[ranked.front().second])).trajectory;
+  }
+  return diagnosis;
+}
+
+}  // namespace sim
+}  // namespace coactive
