@@ -23,8 +23,8 @@ double objectShare(const Eigen::VectorXd& delta) {
   return delta.segment(object.offset, object.size).squaredNorm() / total;
 }
 
-constexpr const char* kTable1Rankers[] = {"geometric",  "geometric_generation", "manual",
-                                          "tpp",        "tpp_object_object",    "tpp_robot",
+constexpr const char* kTable1Rankers[] = {"random",     "sstar_oracle",  "geometric",         "geometric_generation",
+                                          "manual",     "tpp",           "tpp_object_object", "tpp_robot",
                                           "tpp_object", "tpp_object_env"};
 constexpr RerankStrategy kStrategies[] = {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
                                           RerankStrategy::kApproximateArgmax};
@@ -322,9 +322,27 @@ CurveRow sessionRow(const char* experiment, const std::string& setting, const st
   return {experiment, setting, split, ranker, feedback, task.info.name, categoryLabel(task.info.scene.category), seed};
 }
 
+/// The reference rows' rankers (FixedScoreRanker): "random" (uniform scores seeded per task) and "sstar_oracle"
+/// (the expert's s*); nullptr for any other name.
+std::unique_ptr<Ranker> referenceRanker(const std::string& name, const EvalTask& task) {
+  if (name == "sstar_oracle") {
+    const std::vector<double>& s = task.scores[task.expert];
+    return std::make_unique<FixedScoreRanker>(name, Eigen::Map<const Eigen::VectorXd>(s.data(), s.size()));
+  }
+  if (name == "random") {
+    std::mt19937 rng = seeded("random/" + task.info.setting + "/" + task.info.name);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Eigen::VectorXd scores(static_cast<Eigen::Index>(task.labels.size()));
+    for (Eigen::Index i = 0; i < scores.size(); ++i) scores[i] = unit(rng);
+    return std::make_unique<FixedScoreRanker>(name, scores);
+  }
+  return nullptr;
+}
+
 void table1Session(const SuiteJobs& c, const EvalTask& task, std::uint32_t seed, const std::string& name,
                    const std::string& reported_as, Slot& slot) {
-  std::unique_ptr<Ranker> ranker = c.rankers->make(name);
+  std::unique_ptr<Ranker> ranker = referenceRanker(name, task);
+  if (!ranker) ranker = c.rankers->make(name);
   if (!ranker) return;
   const SessionResult session = protocolSession(*ranker, task, *c.settings, seed, name);
   appendCurve(&slot.curves,

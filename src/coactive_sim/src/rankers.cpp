@@ -23,6 +23,11 @@ constexpr char kMmpPrefix[] = "mmp_online@";
 
 }  // namespace
 
+void FixedScoreRanker::score(const CandidateSet& candidates, Eigen::VectorXd* scores) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(candidates.size());
+  *scores = scores_.size() == n ? scores_ : Eigen::VectorXd::Zero(n);
+}
+
 RankerRegistry RankerRegistry::standard() { return RankerRegistry(); }
 
 std::string RankerRegistry::mmpName(double c) {

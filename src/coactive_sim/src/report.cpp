@@ -18,9 +18,9 @@ namespace {
 /// Table 1's columns: the three task categories and their mean.
 const std::vector<std::string> kTable1Columns = {"manipulation_centric", "environment_centric", "human_centric",
                                                  "mean"};
-const std::vector<std::string> kTable1Order = {"geometric",     "geometric_generation", "manual",    "mmp_online",
-                                               "tpp",           "tpp_object_object",    "tpp_robot", "tpp_object",
-                                               "tpp_object_env"};
+const std::vector<std::string> kTable1Order = {"random",    "sstar_oracle", "geometric",     "geometric_generation",
+                                               "manual",    "mmp_online",   "tpp",           "tpp_object_object",
+                                               "tpp_robot", "tpp_object",   "tpp_object_env"};
 
 struct MeanSd {
   double mean = 0.0, sd = 0.0;
@@ -393,6 +393,14 @@ void renderTable1(std::ostream& md, const std::vector<Table1Row>& rows, const st
     }
     md << " | " << (paper ? fmtPair(paper->at("mean").at1, paper->at("mean").at3) : "-") << " |\n";
   }
+  const Table1Row* random = findRow(rows, setting, "random", "mean");
+  const Table1Row* oracle = findRow(rows, setting, "sstar_oracle", "mean");
+  const Table1Row* tpp = findRow(rows, setting, "tpp", "mean");
+  if (random && oracle && tpp && oracle->ndcg1 > random->ndcg1 && oracle->ndcg3 > random->ndcg3) {
+    md << "\nGap closed by TPP, (TPP - random) / (s*-oracle - random): "
+       << fmt(100.0 * (tpp->ndcg1 - random->ndcg1) / (oracle->ndcg1 - random->ndcg1), 0) << "% by nDCG@1, "
+       << fmt(100.0 * (tpp->ndcg3 - random->ndcg3) / (oracle->ndcg3 - random->ndcg3), 0) << "% by nDCG@3.\n";
+  }
   md << "\nOurs first, the paper's in brackets. Across-seed sd of the mean column (nDCG@1/@3): ";
   for (const std::string& ranker : kTable1Order) {
     if (const Table1Row* r = findRow(rows, setting, ranker, "mean")) {
@@ -405,6 +413,8 @@ void renderTable1(std::ostream& md, const std::vector<Table1Row>& rows, const st
 void renderTable1Section(std::ostream& md, const EvalResults& results, const EvalSettings& settings,
                          const std::vector<Table1Row>& table) {
   md << "## Table 1: untrained, nDCG@1 (nDCG@3) averaged over " << settings.rounds << " feedbacks\n\n"
+     << "Reference rows, not learners: `random` ranks by a seeded random score per candidate; `sstar_oracle` ranks by "
+     << "the expert's own s* (a perfect learner from round 0: the ceiling on these noisy labels). "
      << "Rankers: `geometric` ranks the shortest held-object path first (task-independent geometric planning); "
      << "`geometric_generation` keeps the sampler's generation order, whose first slots are a carry around a "
      << "scene object and a via-pose plan that keeps the object upright (so it is not purely geometric); `manual` "
@@ -473,9 +483,10 @@ void renderDiagnostics(std::ostream& md, const EvalResults& results, const EvalS
     }
     md << "\n"
        << acceptable << " of " << n << " " << setting << " tasks have a candidate the expert labels 4 or 5; " << all_low
-       << " have every candidate at label 1. Ranking by the expert's own s* (the ceiling of every ranker "
-       << "on these labels, below 1 through label noise and ties only) scores " << fmtPair(ceiling1, ceiling3)
-       << " nDCG@1 (nDCG@3), mean of categories as in Table 1.\n\n"
+       << " have every candidate at label 1. Ranked by the expert's own s* with ties in candidate order, the sets "
+       << "score " << fmtPair(ceiling1, ceiling3) << " nDCG@1 (nDCG@3), mean of categories as in Table 1; the "
+       << "`sstar_oracle` row of Table 1 is the same ranking with the evaluation's tie-break (a seeded permutation), "
+       << "so the two differ where candidates tie in s*.\n\n"
        << count << " of " << n << " " << setting << " tasks are discriminative. Table 1 on them:\n\n";
     renderTable1(md, table, setting);
   }

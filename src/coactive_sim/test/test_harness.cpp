@@ -281,10 +281,20 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
   for (const CurveRow& r : a.curves) {
     if (r.round == 0) ++sessions_of[r.ranker];
   }
-  for (const char* name : {"geometric", "geometric_generation", "manual", "mmp_online", "tpp", "tpp_object_object",
-                           "tpp_robot", "tpp_object", "tpp_object_env"}) {
+  for (const char* name : {"random", "sstar_oracle", "geometric", "geometric_generation", "manual", "mmp_online", "tpp",
+                           "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"}) {
     EXPECT_EQ(sessions_of[name], 6) << name;
   }
+  // The reference rows: the s*-oracle ranks by the expert's s* in every round, so it never moves and (on these
+  // seeded tasks) no TPP round beats it; random never learns either and stays well below it.
+  std::map<std::string, std::map<int, double>> ndcg1_by_round;
+  for (const CurveRow& r : a.curves) ndcg1_by_round[r.ranker][r.round] += r.ndcg1 / 6.0;
+  for (const auto& [round, value] : ndcg1_by_round["sstar_oracle"]) {
+    EXPECT_NEAR(value, ndcg1_by_round["sstar_oracle"][0], 1e-12) << "round " << round;
+    EXPECT_GE(value + 1e-12, ndcg1_by_round["tpp"][round]) << "round " << round;
+  }
+  EXPECT_NEAR(ndcg1_by_round["random"][settings.rounds], ndcg1_by_round["random"][0], 1e-12);
+  EXPECT_GT(ndcg1_by_round["sstar_oracle"][0], ndcg1_by_round["random"][0] + 0.2);
   EXPECT_EQ(sessions_of[RankerRegistry::mmpName(settings.mmp_c.front())], 2 * settings.mmp_grid_seeds);
 
   // Same seeds, one thread: the same numbers in the same order.

@@ -187,8 +187,7 @@ struct TaskSummary {
   std::array<int, 5> histogram{};  ///< candidates with label 1..5
   double best = 0.0;               ///< max expert s*
   double difficulty = 0.0;
-  /// nDCG@1 and @3 of the ranking by the expert's own s* against the (noisy) labels: the ceiling of any ranker on
-  /// this task (below 1 only through label noise and ties).
+  /// nDCG@1 and @3 of the ranking by the expert's own s* (ties in candidate order) against the (noisy) labels.
   double sstar_ndcg1 = 0.0, sstar_ndcg3 = 0.0;
   /// At least two distinct noise-free labels: otherwise every order has the same nDCG without label noise.
   bool discriminative() const;

@@ -3,8 +3,10 @@
 // ablations, and the paper's baselines (Geometric, Manual, MMP-online, Oracle-SVM).
 // Thread safety: a registry is immutable; make() and trainOracle() may run concurrently.
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coactive_learner/candidate_set.h"
@@ -20,6 +22,23 @@ namespace sim {
 /// "mmp_online@<C>" (MMP-online
 /// with regularisation C, e.g. "mmp_online@0.1"; the evaluation picks C in hindsight and reports the winner as
 /// "mmp_online"). "oracle_svm" is trained, not made.
+/// A reference row of Table 1, not a learner: it ranks by fixed scores per candidate and ignores feedback.
+/// "random" (a seeded random score per candidate) and "sstar_oracle" (the expert's own s*: what a perfect learner
+/// would rank from round 0; the ceiling of every ranker on the labels).
+class FixedScoreRanker : public Ranker {
+ public:
+  FixedScoreRanker(std::string name, Eigen::VectorXd scores) : name_(std::move(name)), scores_(std::move(scores)) {}
+  std::string name() const override { return name_; }
+  /// The fixed scores; zeros when the set's size differs from theirs.
+  void score(const CandidateSet& candidates, Eigen::VectorXd* scores) const override;
+  Status update(const CandidateSet&, const Preference&) override { return Status::success("reference: ignored"); }
+  void reset() override {}
+
+ private:
+  std::string name_;
+  Eigen::VectorXd scores_;
+};
+
 class RankerRegistry {
  public:
   /// Everything the linked coactive_learner offers.
