@@ -169,7 +169,8 @@ std::vector<CurvePoint> meanCurves(const std::vector<const CurveRow*>& rows,
 
 }  // namespace
 
-std::vector<Table1Row> computeTable1(const EvalResults& results, int rounds, const std::set<std::string>* only) {
+std::vector<Table1Row> computeTable1(const EvalResults& results, int rounds, const std::set<std::string>* only,
+                                     int at_round) {
   // session (setting, ranker, category, seed, task) -> mean over rounds
   std::map<std::tuple<std::string, std::string, std::string, std::uint32_t, std::string>, std::pair<MeanSd, MeanSd>>
       sessions;
@@ -177,7 +178,7 @@ std::vector<Table1Row> computeTable1(const EvalResults& results, int rounds, con
            std::pair<std::vector<double>, std::vector<double>>>
       values;
   for (const CurveRow& r : results.curves) {
-    if (r.experiment != "table1" || r.round >= rounds) continue;
+    if (r.experiment != "table1" || (at_round >= 0 ? r.round != at_round : r.round >= rounds)) continue;
     if (only && !only->count(r.setting + "/" + r.task)) continue;
     auto& v = values[{r.setting, r.ranker, r.category, r.seed, r.task}];
     v.first.push_back(r.ndcg1);
@@ -380,6 +381,18 @@ void renderHeader(std::ostream& md, const EvalResults& results, const EvalSettin
 }
 
 /// One setting's Table 1: ours per category, the paper's in brackets, then the across-seed sd of the mean column.
+/// "62% by nDCG@1, 50% by nDCG@3": the share of the gap between the random and s*-oracle rows that TPP closes.
+std::string gapClosed(const std::vector<Table1Row>& rows, const std::string& setting) {
+  const Table1Row* random = findRow(rows, setting, "random", "mean");
+  const Table1Row* oracle = findRow(rows, setting, "sstar_oracle", "mean");
+  const Table1Row* tpp = findRow(rows, setting, "tpp", "mean");
+  if (!random || !oracle || !tpp || !(oracle->ndcg1 > random->ndcg1) || !(oracle->ndcg3 > random->ndcg3)) {
+    return "- (no gap)";
+  }
+  return fmt(100.0 * (tpp->ndcg1 - random->ndcg1) / (oracle->ndcg1 - random->ndcg1), 0) + "% by nDCG@1, " +
+         fmt(100.0 * (tpp->ndcg3 - random->ndcg3) / (oracle->ndcg3 - random->ndcg3), 0) + "% by nDCG@3";
+}
+
 void renderTable1(std::ostream& md, const std::vector<Table1Row>& rows, const std::string& setting) {
   tableHeader(md, {"ranker", "manipulation", "environment", "human", "mean", "paper mean"});
   for (const std::string& ranker : kTable1Order) {
@@ -393,14 +406,7 @@ void renderTable1(std::ostream& md, const std::vector<Table1Row>& rows, const st
     }
     md << " | " << (paper ? fmtPair(paper->at("mean").at1, paper->at("mean").at3) : "-") << " |\n";
   }
-  const Table1Row* random = findRow(rows, setting, "random", "mean");
-  const Table1Row* oracle = findRow(rows, setting, "sstar_oracle", "mean");
-  const Table1Row* tpp = findRow(rows, setting, "tpp", "mean");
-  if (random && oracle && tpp && oracle->ndcg1 > random->ndcg1 && oracle->ndcg3 > random->ndcg3) {
-    md << "\nGap closed by TPP, (TPP - random) / (s*-oracle - random): "
-       << fmt(100.0 * (tpp->ndcg1 - random->ndcg1) / (oracle->ndcg1 - random->ndcg1), 0) << "% by nDCG@1, "
-       << fmt(100.0 * (tpp->ndcg3 - random->ndcg3) / (oracle->ndcg3 - random->ndcg3), 0) << "% by nDCG@3.\n";
-  }
+  md << "\nGap closed by TPP, (TPP - random) / (s*-oracle - random): " << gapClosed(rows, setting) << ".\n";
   md << "\nOurs first, the paper's in brackets. Across-seed sd of the mean column (nDCG@1/@3): ";
   for (const std::string& ranker : kTable1Order) {
     if (const Table1Row* r = findRow(rows, setting, ranker, "mean")) {
@@ -421,9 +427,17 @@ void renderTable1Section(std::ostream& md, const EvalResults& results, const Eva
      << "is coactive_learner's hand-coded "
      << "preferences; `mmp_online` is MMP-online with C chosen in hindsight (below); `tpp_<group>` is TPP with one "
      << "feature group only.\n\n";
+  const std::vector<Table1Row> after = computeTable1(results, settings.rounds, nullptr, settings.rounds);
   for (const auto& [setting, n] : results.tasks_per_setting) {
     md << "### " << setting << " (all " << n << " tasks)\n\n";
     renderTable1(md, table, setting);
+    md << "After " << settings.rounds << " feedbacks (the ranking of round " << settings.rounds
+       << "), mean of categories, nDCG@1 (nDCG@3):";
+    for (const char* ranker : {"random", "sstar_oracle", "geometric", "manual", "mmp_online", "tpp"}) {
+      if (const Table1Row* r = findRow(after, setting, ranker, "mean"))
+        md << " " << ranker << " " << fmtNdcg(*r) << ";";
+    }
+    md << " gap closed by TPP " << gapClosed(after, setting) << ".\n\n";
   }
 }
 

@@ -1,6 +1,7 @@
 // Evaluation harness: candidate cache files, task suites and splits, and a small seeded end-to-end evaluation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -316,6 +317,13 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
     }
   }
   EXPECT_TRUE(found);
+  // After the last feedback (round `rounds` only): TPP's row is the mean of its last rankings, which computeTable1
+  // with at_round reads instead of the mean over rounds.
+  const std::vector<Table1Row> last = computeTable1(a, settings.rounds, nullptr, settings.rounds);
+  const auto tpp_last = std::find_if(last.begin(), last.end(),
+                                     [](const Table1Row& r) { return r.ranker == "tpp" && r.category == "mean"; });
+  ASSERT_NE(tpp_last, last.end());
+  EXPECT_NEAR(tpp_last->ndcg1, end, 1e-9) << "the synthetic suite has one category, so the mean is the round's mean";
 
   const fs::path dir = tempDir("outputs");
   ReportContext context;
@@ -329,6 +337,8 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
   const std::string text((std::istreambuf_iterator<char>(report)), {});
   EXPECT_NE(text.find("## The paper's claims on our benchmark"), std::string::npos);
   EXPECT_NE(text.find("all features beat each group alone"), std::string::npos);
+  EXPECT_NE(text.find("Gap closed by TPP, (TPP - random) / (s*-oracle - random): "), std::string::npos);
+  EXPECT_NE(text.find("feedbacks (the ranking of round"), std::string::npos);
   fs::remove_all(dir);
 }
 

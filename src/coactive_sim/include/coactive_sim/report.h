@@ -22,9 +22,10 @@ struct Table1Row {
   double sd1 = 0.0, sd3 = 0.0;
   int sessions = 0;
 };
-/// `only` (optional): keys "setting/task" of the tasks to include.
+/// `only` (optional): keys "setting/task" of the tasks to include. `at_round` >= 0: the rankings of that round only
+/// (e.g. `rounds`, after the last feedback) instead of the mean over rounds 0..rounds-1.
 std::vector<Table1Row> computeTable1(const EvalResults& results, int rounds,
-                                     const std::set<std::string>* only = nullptr);
+                                     const std::set<std::string>* only = nullptr, int at_round = -1);
 
 /// A mean curve over tasks and seeds: value per round.
 struct CurvePoint {
