@@ -339,15 +339,18 @@ std::unique_ptr<Ranker> referenceRanker(const std::string& name, const EvalTask&
   return nullptr;
 }
 
+/// One Table 1 session of ranker `name`, reported as `reported_as`; `ideal` gives it alpha = 1 feedback
+/// (RerankStrategy::kIdealArgmax) instead of the protocol's users.
 void table1Session(const SuiteJobs& c, const EvalTask& task, std::uint32_t seed, const std::string& name,
-                   const std::string& reported_as, Slot& slot) {
+                   const std::string& reported_as, Slot& slot, bool ideal = false) {
   std::unique_ptr<Ranker> ranker = referenceRanker(name, task);
   if (!ranker) ranker = c.rankers->make(name);
   if (!ranker) return;
-  const SessionResult session = protocolSession(*ranker, task, *c.settings, seed, name);
+  EvalSettings settings = *c.settings;
+  if (ideal) settings.strategy = RerankStrategy::kIdealArgmax;
+  const SessionResult session = protocolSession(*ranker, task, settings, seed, ideal ? reported_as : name);
   appendCurve(&slot.curves,
-              sessionRow("table1", c.setting, "", reported_as, strategyName(c.settings->strategy), task, seed),
-              session);
+              sessionRow("table1", c.setting, "", reported_as, strategyName(settings.strategy), task, seed), session);
 }
 
 /// On the first grid_seeds seeds every C of MMP-online's grid runs (phase 1); the other seeds run the chosen one.
@@ -360,6 +363,7 @@ void addTable1Jobs(const SuiteJobs& c) {
           3,
           [c, ti, seed](Slot& slot) {
             for (const char* name : kTable1Rankers) table1Session(c, (*c.suite)[ti], seed, name, name, slot);
+            table1Session(c, (*c.suite)[ti], seed, "tpp", "tpp_ideal_feedback", slot, true);
           },
           1);
     }

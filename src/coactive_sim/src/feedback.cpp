@@ -23,13 +23,15 @@ const char* strategyName(RerankStrategy strategy) {
       return "click_one_from_5";
     case RerankStrategy::kApproximateArgmax:
       return "approximate_argmax";
+    case RerankStrategy::kIdealArgmax:
+      return "ideal_argmax";
   }
   return "unknown";
 }
 
 std::optional<RerankStrategy> strategyFromName(const std::string& name) {
-  for (RerankStrategy s :
-       {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive, RerankStrategy::kApproximateArgmax}) {
+  for (RerankStrategy s : {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
+                           RerankStrategy::kApproximateArgmax, RerankStrategy::kIdealArgmax}) {
     if (name == strategyName(s)) return s;
   }
   return std::nullopt;
@@ -100,6 +102,17 @@ FeedbackResponse RerankSimulator::respond(const std::vector<double>& true_scores
 
   std::vector<int> pool;
   switch (strategy_) {
+    case RerankStrategy::kIdealArgmax: {
+      int best = top;
+      for (int i = 0; i < n; ++i) {
+        if (true_scores[i] > true_scores[best]) best = i;
+      }
+      if (best != top) {
+        response.outcome = FeedbackResponse::Outcome::kBetter;
+        response.better = best;
+      }
+      return response;
+    }
     case RerankStrategy::kClickOneToReplaceTop: {
       const int below = static_cast<int>(ranked.size()) - 1;
       const int limit = settings_.max_scan > 0 ? std::min(below, settings_.max_scan) : below;

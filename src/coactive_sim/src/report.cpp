@@ -18,9 +18,9 @@ namespace {
 /// Table 1's columns: the three task categories and their mean.
 const std::vector<std::string> kTable1Columns = {"manipulation_centric", "environment_centric", "human_centric",
                                                  "mean"};
-const std::vector<std::string> kTable1Order = {"random",    "sstar_oracle", "geometric",     "geometric_generation",
-                                               "manual",    "mmp_online",   "tpp",           "tpp_object_object",
-                                               "tpp_robot", "tpp_object",   "tpp_object_env"};
+const std::vector<std::string> kTable1Order = {
+    "random",     "sstar_oracle", "tpp_ideal_feedback", "geometric", "geometric_generation", "manual",
+    "mmp_online", "tpp",          "tpp_object_object",  "tpp_robot", "tpp_object",           "tpp_object_env"};
 
 struct MeanSd {
   double mean = 0.0, sd = 0.0;
@@ -420,7 +420,9 @@ void renderTable1Section(std::ostream& md, const EvalResults& results, const Eva
                          const std::vector<Table1Row>& table) {
   md << "## Table 1: untrained, nDCG@1 (nDCG@3) averaged over " << settings.rounds << " feedbacks\n\n"
      << "Reference rows, not learners: `random` ranks by a seeded random score per candidate; `sstar_oracle` ranks by "
-     << "the expert's own s* (a perfect learner from round 0: the ceiling on these noisy labels). "
+     << "the expert's own s* (a perfect learner from round 0: the ceiling on these noisy labels); "
+     << "`tpp_ideal_feedback` is TPP learning from alpha = 1 feedback (the candidate with the highest true s* "
+     << "whenever it beats the top). "
      << "Rankers: `geometric` ranks the shortest held-object path first (task-independent geometric planning); "
      << "`geometric_generation` keeps the sampler's generation order, whose first slots are a carry around a "
      << "scene object and a via-pose plan that keeps the object upright (so it is not purely geometric); `manual` "
@@ -433,7 +435,8 @@ void renderTable1Section(std::ostream& md, const EvalResults& results, const Eva
     renderTable1(md, table, setting);
     md << "After " << settings.rounds << " feedbacks (the ranking of round " << settings.rounds
        << "), mean of categories, nDCG@1 (nDCG@3):";
-    for (const char* ranker : {"random", "sstar_oracle", "geometric", "manual", "mmp_online", "tpp"}) {
+    for (const char* ranker :
+         {"random", "sstar_oracle", "tpp_ideal_feedback", "geometric", "manual", "mmp_online", "tpp"}) {
       if (const Table1Row* r = findRow(after, setting, ranker, "mean"))
         md << " " << ranker << " " << fmtNdcg(*r) << ";";
     }

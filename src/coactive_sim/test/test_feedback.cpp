@@ -46,6 +46,24 @@ TEST(Rerank, ClickOneFromFiveClicksTheBestOfTheTopFive) {
   EXPECT_EQ(r.inspected, 5);
 }
 
+TEST(Rerank, IdealArgmaxClicksTheTrueBestWhateverTheNoiseAndOrder) {
+  // alpha = 1: the candidate with the highest true s* (3, -0.05), even with judgement noise; nothing when the top is
+  // already the best.
+  FeedbackSettings noisy;
+  noisy.judgement_noise = 0.5;
+  const RerankSimulator sim(RerankStrategy::kIdealArgmax, noisy);
+  std::mt19937 rng(5);
+  for (int round = 0; round < 50; ++round) {
+    const FeedbackResponse r = sim.respond(kScores, kOrder, rng);
+    ASSERT_EQ(r.outcome, Outcome::kBetter);
+    ASSERT_EQ(r.better, 3);
+  }
+  const std::vector<int> best_first = {3, 6, 4, 1, 7, 5, 2, 0};
+  EXPECT_NE(RerankSimulator(RerankStrategy::kIdealArgmax, exact()).respond(kScores, best_first, rng).outcome,
+            Outcome::kBetter);
+  EXPECT_EQ(strategyFromName("ideal_argmax"), RerankStrategy::kIdealArgmax);
+}
+
 TEST(Rerank, ApproximateArgmaxClicksTheBestOfFiveRandomOthers) {
   std::mt19937 rng(3);
   const RerankSimulator sim(RerankStrategy::kApproximateArgmax, exact());

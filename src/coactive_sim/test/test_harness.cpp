@@ -282,8 +282,9 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
   for (const CurveRow& r : a.curves) {
     if (r.round == 0) ++sessions_of[r.ranker];
   }
-  for (const char* name : {"random", "sstar_oracle", "geometric", "geometric_generation", "manual", "mmp_online", "tpp",
-                           "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"}) {
+  for (const char* name :
+       {"random", "sstar_oracle", "tpp_ideal_feedback", "geometric", "geometric_generation", "manual", "mmp_online",
+        "tpp", "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"}) {
     EXPECT_EQ(sessions_of[name], 6) << name;
   }
   // The reference rows: the s*-oracle ranks by the expert's s* in every round, so it never moves and (on these
@@ -296,6 +297,8 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
   }
   EXPECT_NEAR(ndcg1_by_round["random"][settings.rounds], ndcg1_by_round["random"][0], 1e-12);
   EXPECT_GT(ndcg1_by_round["sstar_oracle"][0], ndcg1_by_round["random"][0] + 0.2);
+  // alpha = 1 feedback teaches TPP at least as well as the simulated users by the last round.
+  EXPECT_GE(ndcg1_by_round["tpp_ideal_feedback"][settings.rounds] + 1e-12, ndcg1_by_round["tpp"][settings.rounds]);
   EXPECT_EQ(sessions_of[RankerRegistry::mmpName(settings.mmp_c.front())], 2 * settings.mmp_grid_seeds);
 
   // Same seeds, one thread: the same numbers in the same order.

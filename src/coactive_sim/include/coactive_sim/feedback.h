@@ -27,8 +27,10 @@
 namespace coactive {
 namespace sim {
 
-enum class RerankStrategy { kClickOneToReplaceTop = 0, kClickOneFromFive, kApproximateArgmax };
-/// "click_one_to_replace_top", "click_one_from_5", "approximate_argmax".
+/// kIdealArgmax is a reference, not a user: the candidate with the highest true s* whenever it beats the top
+/// (alpha = 1 feedback, no judgement noise); Table 1's `tpp_ideal_feedback` row learns from it.
+enum class RerankStrategy { kClickOneToReplaceTop = 0, kClickOneFromFive, kApproximateArgmax, kIdealArgmax };
+/// "click_one_to_replace_top", "click_one_from_5", "approximate_argmax", "ideal_argmax".
 const char* strategyName(RerankStrategy strategy);
 std::optional<RerankStrategy> strategyFromName(const std::string& name);
 
