@@ -1,6 +1,7 @@
 #pragma once
 // Intake of the InteractiveMarkerFeedback that Rviz (or any client) publishes: received on a thread of its own, so a
-// flood of messages never starves a real click. Each message is screened there against a copy of the markers shown
+// flood of messages never starves a real click (up to a burst of 20000 waiting messages; beyond that roscpp drops
+// the oldest, which could be one). Each message is screened there against a copy of the markers shown
 // (parseFeedback); malformed ones are counted, logged and dropped at once, the rest wait, in arrival order, for the
 // thread that owns the session to drain them. A drain drops POSE_UPDATEs superseded by a later POSE_UPDATE or
 // MOUSE_UP of the same marker (only the latest drag pose matters), never a click.

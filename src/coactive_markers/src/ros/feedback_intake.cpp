@@ -10,7 +10,10 @@ namespace markers {
 namespace {
 
 constexpr char kLogger[] = "coactive.markers.intake";
-constexpr std::size_t kSubscriberQueue = 2000;
+// Messages waiting for the screening thread before roscpp drops the oldest: a burst longer than this can cost a
+// click. 20000 feedback messages are a few MB; the markers_feedback rostest floods 3000 in a burst (with 2000 the
+// queue overflowed on a loaded machine: 120 junk messages dropped).
+constexpr std::size_t kSubscriberQueue = 20000;
 constexpr int kLoggedPerSecond = 20;  ///< rejections logged one by one per second; more are summed up
 
 using visualization_msgs::InteractiveMarkerFeedback;
