@@ -209,6 +209,14 @@ JointPath jointPath(const Trajectory& trajectory) {
   return path;
 }
 
+Trajectory untimedTrajectory(const std::vector<std::string>& joint_names, const JointPath& path) {
+  Trajectory trajectory;
+  trajectory.joint_names = joint_names;
+  trajectory.waypoints.resize(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) trajectory.waypoints[i].positions = path[i];
+  return trajectory;
+}
+
 PathCheck checkPath(CollisionWorld& world, const JointPath& path, double resolution) {
   const RobotModel& model = world.model();
   PathCheck check;

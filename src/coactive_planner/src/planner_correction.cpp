@@ -491,12 +491,7 @@ Result<CorrectionResult> Planner::Impl::searchCorrection(CollisionWorld& world, 
   }
   const CandidateFilter::Accepted& accepted = *filter.accepted();
   CorrectionResult correction;
-  correction.trajectory.joint_names = model.jointNames();
-  for (const Eigen::VectorXd& q : accepted.path) {
-    Waypoint waypoint;
-    waypoint.positions = q;
-    correction.trajectory.waypoints.push_back(waypoint);
-  }
+  correction.trajectory = untimedTrajectory(model.jointNames(), accepted.path);
   correction.method = accepted.method;
   correction.message = accepted.note;
   correction.smoothness_shown = shown;

@@ -21,14 +21,7 @@ SstarDiagnosis optimiseForExpert(const Scene& scene, const std::vector<Trajector
   if (ranked.empty()) return diagnosis;
 
   const auto completed = [&](const JointPath& path) {
-    Trajectory t;
-    t.joint_names = planner.model().jointNames();
-    for (const Eigen::VectorXd& q : path) {
-      Waypoint w;
-      w.positions = q;
-      t.waypoints.push_back(w);
-    }
-    return planner.complete(scene, t, 0);
+    return planner.complete(scene, untimedTrajectory(planner.model().jointNames(), path), 0);
   };
   // s* spread evenly over the waypoints: a path's cost is -s*, and STOMP weighs whole rollouts by it.
   const WaypointCosts costs = [&](const JointPath& path) {

@@ -49,6 +49,9 @@ void annotate(const RobotModel& model, const HeldObject& held, Trajectory* traje
 Trajectory makeTrajectory(const RobotModel& model, const Scene& scene, const JointPath& path, double velocity_scaling);
 
 JointPath jointPath(const Trajectory& trajectory);
+/// The inverse of jointPath: waypoints with positions only (untimed, unannotated), for Planner::complete or a caller
+/// that times and annotates them.
+Trajectory untimedTrajectory(const std::vector<std::string>& joint_names, const JointPath& path);
 
 /// Outcome of a dense path check.
 struct PathCheck {
