@@ -17,6 +17,13 @@
   <arg name="archive_max_megabytes" default="1024" doc="MiB of archived journals kept (0: no limit)"/>
   <arg name="request_id_window" default="1000" doc="feedback request ids remembered, so a retry learns once"/>
   <arg name="max_kept_per_task" default="4" doc="accepted corrections kept per profile and task, offered again (0: none)"/>
+  <!-- The update rule (coactive_learner/tpp_variants.h): tpp, the paper's perceptron, or tpp_scaled, the same step in
+       fixed feature units (results/eval/report.md compares them). The store's LEARNER file records which. -->
+  <arg name="learner" default="tpp" doc="tpp or tpp_scaled"/>
+  <arg name="feature_scales" default="$(find coactive_learner)/config/feature_scales.yaml"
+       doc="YAML with feature_scales: [...] for tpp_scaled"/>
+  <arg name="allow_learner_change" default="false"
+       doc="continue a store whose weights were learned with another rule (its LEARNER record is rewritten)"/>
   <node pkg="coactive_learner" type="learner_node" name="coactive_learner" output="$(arg output)"
         respawn="$(arg respawn)">
     <param name="store_dir" type="str" value="$(arg store_dir)"/>
@@ -28,5 +35,8 @@
     <param name="archive_max_megabytes" type="int" value="$(arg archive_max_megabytes)"/>
     <param name="request_id_window" type="int" value="$(arg request_id_window)"/>
     <param name="max_kept_per_task" type="int" value="$(arg max_kept_per_task)"/>
+    <param name="learner" type="str" value="$(arg learner)"/>
+    <param name="allow_learner_change" type="bool" value="$(arg allow_learner_change)"/>
+    <rosparam if="$(eval learner == 'tpp_scaled')" command="load" file="$(arg feature_scales)"/>
   </node>
 </launch>

@@ -20,8 +20,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(coactive_tests_support PUBLIC ${catkin_LIBRARIES})
   add_dependencies(coactive_tests_support ${catkin_EXPORTED_TARGETS})
 
-  # learner_node: killed and respawned under a feedback stream, concurrent clients, bad input.
-  foreach(name learner_crash_restart learner_concurrency learner_bad_input)
+  # learner_node: killed and respawned under a feedback stream, concurrent clients, bad input, the tpp_scaled rule.
+  foreach(name learner_crash_restart learner_concurrency learner_bad_input learner_scaled)
     add_rostest_gtest(test_${name} test/${name}.test test/${name}.cpp)
     target_link_libraries(test_${name} coactive_tests_support GTest::gtest)
   endforeach()

@@ -34,6 +34,7 @@ add_library(coactive_learner
   src/candidate_set.cpp
   src/ranker.cpp
   src/tpp.cpp
+  src/tpp_variants.cpp
   src/metrics.cpp
   src/baselines.cpp
   src/svm_rankers.cpp
@@ -49,7 +50,7 @@ target_link_libraries(coactive_learner_synthetic PUBLIC coactive_learner)
 # ---------------------------------------------------------------------------------------------------------------
 # Tests (no roscore).
 if(CATKIN_ENABLE_TESTING)
-  foreach(name test_distance test_features test_ranker test_metrics test_baselines)
+  foreach(name test_distance test_features test_ranker test_tpp_variants test_metrics test_baselines)
     catkin_add_gtest(${name} test/${name}.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     target_link_libraries(${name} coactive_learner_synthetic coactive_learner fcl GTest::gtest_main)
   endforeach()

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 
+#include "coactive_learner/store_io.h"
 #include "coactive_learner/tpp.h"
+#include "coactive_learner/tpp_variants.h"
 
 namespace coactive {
 namespace {
@@ -47,7 +51,85 @@ Status LearnerServiceSettings::validate() const {
   if (max_waypoints < 2) return invalid("max_waypoints must be at least 2");
   if (max_joints == 0) return invalid("max_joints must be at least 1");
   if (!std::isfinite(start_tolerance) || start_tolerance <= 0.0) return invalid("start_tolerance must be positive");
+  if (learner == "tpp_scaled") {
+    const Status scales = validateFeatureScales(
+        Eigen::Map<const Eigen::VectorXd>(feature_scales.data(), static_cast<Eigen::Index>(feature_scales.size())));
+    if (!scales.ok()) return invalid("learner tpp_scaled: " + scales.message);
+  } else if (learner != "tpp") {
+    return invalid("learner must be tpp or tpp_scaled, not '" + learner + "'");
+  }
   return features.validate();
+}
+
+LearnerRecord LearnerRecord::of(const LearnerServiceSettings& settings) {
+  LearnerRecord record;
+  record.learner = settings.learner;
+  if (settings.learner == "tpp_scaled") {
+    std::uint64_t h = 1469598103934665603ull;
+    const auto* bytes = reinterpret_cast<const unsigned char*>(settings.feature_scales.data());
+    for (std::size_t i = 0; i < settings.feature_scales.size() * sizeof(double); ++i) {
+      h = (h ^ bytes[i]) * 1099511628211ull;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+    record.scales_digest = hex;
+  }
+  return record;
+}
+
+std::string LearnerRecord::text() const { return "learner " + learner + "\nfeature_scales " + scales_digest + "\n"; }
+
+Result<LearnerRecord> readLearnerRecord(const std::string& store_dir) {
+  const std::string path = store_dir + "/" + kLearnerRecordFile;
+  std::string text;
+  if (Status s = store::io::readFilePrefix(path, 4096, &text); !s.ok())
+    return Status::error(StatusCode::kStoreError, s.message);
+  LearnerRecord record;
+  char learner[64] = {0}, digest[64] = {0};
+  if (std::sscanf(text.c_str(), "learner %63s feature_scales %63s", learner, digest) != 2) {
+    return Status::error(StatusCode::kStoreError, path +
+                                                      " does not parse (expected 'learner <name>' and "
+                                                      "'feature_scales <digest>')");
+  }
+  record.learner = learner;
+  record.scales_digest = digest;
+  return record;
+}
+
+Status reconcileLearnerRecord(const std::string& store_dir, const LearnerRecord& record, bool store_has_weights,
+                              bool allow_change, std::string* previous) {
+  const std::string path = store_dir + "/" + kLearnerRecordFile;
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(path, ec);
+  LearnerRecord old;
+  if (exists) {
+    Result<LearnerRecord> read = readLearnerRecord(store_dir);
+    if (!read.ok()) return read.status();
+    old = read.value();
+  }
+  if ((exists || store_has_weights) && old == record) {
+    if (!exists) {
+      const store::io::AtomicWrite w =
+          store::io::writeFileAtomically(store_dir, kLearnerRecordFile, record.text(), nullptr);
+      if (!w.status.ok()) return Status::error(StatusCode::kStoreError, w.status.message);
+    }
+    return Status::success();
+  }
+  if ((exists || store_has_weights) && !allow_change) {
+    std::string was = old.text(), now = record.text();
+    std::replace(was.begin(), was.end(), '\n', ' ');
+    std::replace(now.begin(), now.end(), '\n', ' ');
+    return Status::error(StatusCode::kInvalidArgument,
+                         "the weights in " + store_dir + " were learned with [" + was + "], this node is set to [" +
+                             now +
+                             "]; use another store_dir, or set allow_learner_change to continue these "
+                             "weights with the new rule (the record is then rewritten)");
+  }
+  if (previous != nullptr && (exists || store_has_weights)) *previous = old.text();
+  const store::io::AtomicWrite w =
+      store::io::writeFileAtomically(store_dir, kLearnerRecordFile, record.text(), nullptr);
+  if (!w.status.ok()) return Status::error(StatusCode::kStoreError, w.status.message);
+  return Status::success();
 }
 
 LearnerService::LearnerService(std::shared_ptr<WeightStore> store, LearnerServiceSettings settings,
@@ -251,7 +333,11 @@ Result<WeightStore::VersionPtr> LearnerService::feedback(const std::string& prof
     if (status.ok()) status = extractor->compute(*prepared.value(), better, preference.better);
   }
   if (!status.ok()) return status;
-  const Eigen::VectorXd delta = TppRanker().step(preference);
+  const Eigen::VectorXd delta =
+      settings_.learner == "tpp_scaled"
+          ? ScaledTppRanker(Eigen::Map<const Eigen::VectorXd>(settings_.feature_scales.data(), kFeatureDim))
+                .step(preference)
+          : TppRanker().step(preference);
   const std::vector<double> delta_object(delta.data(), delta.data() + kObjectObjectDim);
   const std::vector<double> delta_environment(delta.data() + kObjectObjectDim, delta.data() + kFeatureDim);
   Result<WeightStore::VersionPtr> version =

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "coactive_learner/learner_service.h"
@@ -132,8 +133,8 @@ TEST_F(LearnerServiceTest, AcceptedCorrectionsAreKeptForTheTaskAndForgottenWithT
   ASSERT_TRUE(store.ok()) << store.status().toString();
   auto kept = KeptCorrections::open(dir_ + "/kept_corrections", KeptCorrectionSettings());
   ASSERT_TRUE(kept.ok()) << kept.status().toString();
-  service_ = std::make_unique<LearnerService>(std::move(store).value(), LearnerServiceSettings(),
-                                              std::move(kept).value());
+  service_ =
+      std::make_unique<LearnerService>(std::move(store).value(), LearnerServiceSettings(), std::move(kept).value());
   auto keptIds = [&](const Scene& scene) {
     auto listed = service_->keptCorrections("alice", scene);
     EXPECT_TRUE(listed.ok()) << listed.status().toString();
@@ -269,6 +270,95 @@ TEST_F(LearnerServiceTest, ConcurrentRanksDuringFeedbackNeverFail) {
   for (auto& thread : threads) thread.join();
   EXPECT_EQ(failures, 0);
   EXPECT_EQ(current("alice").second, 10u);
+}
+
+}  // namespace
+}  // namespace coactive
+
+namespace coactive {
+namespace {
+
+TEST_F(LearnerServiceTest, ScaledLearnerStepsByTheDifferenceOverTheSquaredScales) {
+  WeightStoreSettings store_settings;
+  store_settings.dim_object = kObjectObjectDim;
+  store_settings.dim_environment = kEnvironmentDim;
+  const std::string dir = dir_ + "/scaled";
+  fs::create_directories(dir);
+  auto store = WeightStore::open(dir, store_settings);
+  ASSERT_TRUE(store.ok());
+  LearnerServiceSettings settings;
+  settings.learner = "tpp_scaled";
+  settings.feature_scales.assign(kFeatureDim, 0.5);
+  settings.feature_scales[3] = 0.0;
+  LearnerService scaled(std::move(store).value(), settings);
+  auto ranked = service_->rank("alice", scene_, candidates_, true);
+  ASSERT_TRUE(ranked.ok());
+  auto v = scaled.feedback("alice", scene_, candidates_[1], candidates_[4], 0, "");
+  ASSERT_TRUE(v.ok()) << v.status().toString();
+  const Eigen::VectorXd delta = ranked->features.row(4) - ranked->features.row(1);
+  for (int i = 0; i < kFeatureDim; ++i) {
+    const double w = i < kObjectObjectDim ? v.value()->object[i] : v.value()->environment[i - kObjectObjectDim];
+    ASSERT_NEAR(w, i == 3 ? 0.0 : delta[i] * 4.0, 1e-9 * (1.0 + std::abs(delta[i] * 4.0))) << "feature " << i;
+  }
+  // It ranks with the stored weights as TPP does: the better trajectory now scores above the shown one.
+  auto after = scaled.rank("alice", scene_, candidates_, false);
+  ASSERT_TRUE(after.ok());
+  EXPECT_GT(after->scores[4], after->scores[1]);
+}
+
+TEST(LearnerServiceSettingsTest, LearnerAndScalesAreValidated) {
+  LearnerServiceSettings s;
+  EXPECT_TRUE(s.validate().ok());
+  s.learner = "svm";
+  EXPECT_NE(s.validate().message.find("tpp or tpp_scaled"), std::string::npos);
+  s.learner = "tpp_scaled";
+  EXPECT_NE(s.validate().message.find("0 values, expected"), std::string::npos) << s.validate().message;
+  s.feature_scales.assign(kFeatureDim, 1.0);
+  EXPECT_TRUE(s.validate().ok());
+  s.feature_scales[0] = -1.0;
+  EXPECT_FALSE(s.validate().ok());
+}
+
+TEST(LearnerRecordTest, TheStoreRecordsItsLearnerAndRefusesASilentChange) {
+  std::string pattern = (fs::temp_directory_path() / "coactive_learner_record_XXXXXX").string();
+  const std::string dir = ::mkdtemp(pattern.data());
+  LearnerServiceSettings paper;
+  LearnerServiceSettings scaled;
+  scaled.learner = "tpp_scaled";
+  scaled.feature_scales.assign(kFeatureDim, 2.0);
+  const LearnerRecord tpp_record = LearnerRecord::of(paper), scaled_record = LearnerRecord::of(scaled);
+  EXPECT_EQ(tpp_record.scales_digest, "-");
+  EXPECT_EQ(scaled_record.scales_digest.size(), 16u);
+  scaled.feature_scales[7] = 2.5;
+  EXPECT_NE(LearnerRecord::of(scaled).scales_digest, scaled_record.scales_digest) << "other scales, other record";
+
+  // A store with weights but no record was written by TPP: continuing with TPP writes the record.
+  ASSERT_TRUE(reconcileLearnerRecord(dir, tpp_record, true, false).ok());
+  Result<LearnerRecord> read = readLearnerRecord(dir);
+  ASSERT_TRUE(read.ok()) << read.status().toString();
+  EXPECT_EQ(read->learner, "tpp");
+  // Another learner on these weights is refused, naming both, and the record stays.
+  const Status refused = reconcileLearnerRecord(dir, scaled_record, true, false);
+  EXPECT_EQ(refused.code, StatusCode::kInvalidArgument);
+  EXPECT_NE(refused.message.find("learner tpp "), std::string::npos) << refused.message;
+  EXPECT_NE(refused.message.find("learner tpp_scaled"), std::string::npos) << refused.message;
+  EXPECT_NE(refused.message.find("allow_learner_change"), std::string::npos);
+  EXPECT_EQ(readLearnerRecord(dir)->learner, "tpp");
+  // Allowed explicitly: rewritten, and the old record is reported.
+  std::string previous;
+  ASSERT_TRUE(reconcileLearnerRecord(dir, scaled_record, true, true, &previous).ok());
+  EXPECT_NE(previous.find("learner tpp\n"), std::string::npos);
+  EXPECT_TRUE(readLearnerRecord(dir).value() == scaled_record);
+  // A damaged record is an error, not a silent default.
+  { std::ofstream(dir + "/" + kLearnerRecordFile) << "garbage"; }
+  EXPECT_EQ(reconcileLearnerRecord(dir, scaled_record, true, false).code, StatusCode::kStoreError);
+  // A fresh empty store takes any learner.
+  const std::string fresh = dir + "/fresh";
+  fs::create_directories(fresh);
+  ASSERT_TRUE(reconcileLearnerRecord(fresh, scaled_record, false, false).ok());
+  EXPECT_EQ(readLearnerRecord(fresh)->learner, "tpp_scaled");
+  std::error_code ec;
+  fs::remove_all(dir, ec);
 }
 
 }  // namespace

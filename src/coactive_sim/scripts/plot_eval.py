@@ -23,7 +23,8 @@ SERIES = [("manual", "Manual", "tab:gray", "-"), ("oracle_svm", "Oracle-SVM", "t
           ("mmp_online", "Untrained MMP-online", "tab:orange", "--"),
           ("tpp_pretrained", "Pre-trained TPP", "tab:blue", "-"), ("tpp", "Untrained TPP", "tab:blue", "--")]
 FEEDBACK = [("approximate_argmax", "Approx-argmax"), ("click_one_from_5", "Click-one-from-5"),
-            ("click_one_to_replace_top", "Click-one-to-replace-top"), ("zero_g", "Zero-G / interactive")]
+            ("click_one_to_replace_top", "Click-one-to-replace-top"), ("zero_g", "Zero-G / interactive"),
+            ("click_one_to_replace_top/jnd", "Click-one-to-replace-top, jnd users (dashed)")]
 
 
 def read(path):
@@ -75,7 +76,8 @@ def plot_fig8(out_dir):
         for feedback, label in FEEDBACK:
             pts = data.get((setting, feedback))
             if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], label=label)
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], label=label,
+                        linestyle="--" if feedback.endswith("/jnd") else "-")
         ax.set_title("Feedback types (TPP untrained), %s" % setting, fontsize=10)
         ax.set_xlabel("# feedback")
         ax.set_ylabel("nDCG@1")
@@ -110,7 +112,8 @@ def plot_regret(out_dir):
 
 
 def plot_study(out_dir):
-    rows = read(os.path.join(out_dir, "user_study.csv"))
+    # The paper protocol's users (report.md has the jnd users' table too).
+    rows = [r for r in read(os.path.join(out_dir, "user_study.csv")) if r.get("protocol", "paper") == "paper"]
     settings = sorted({r["setting"] for r in rows})
     if not settings:
         return

@@ -23,9 +23,9 @@ double objectShare(const Eigen::VectorXd& delta) {
   return delta.segment(object.offset, object.size).squaredNorm() / total;
 }
 
-constexpr const char* kTable1Rankers[] = {"random",     "sstar_oracle",  "geometric",         "geometric_generation",
-                                          "manual",     "tpp",           "tpp_object_object", "tpp_robot",
-                                          "tpp_object", "tpp_object_env"};
+constexpr const char* kTable1Rankers[] = {
+    "random",           "sstar_oracle",      "geometric", "geometric_generation", "manual",        "tpp", "tpp_scaled",
+    "tpp_standardised", "tpp_object_object", "tpp_robot", "tpp_object",           "tpp_object_env"};
 constexpr RerankStrategy kStrategies[] = {RerankStrategy::kClickOneToReplaceTop, RerankStrategy::kClickOneFromFive,
                                           RerankStrategy::kApproximateArgmax};
 constexpr const char* kZeroG = "zero_g";
@@ -80,6 +80,9 @@ Status EvalSettings::validate() const {
   for (double c : mmp_c) {
     if (!std::isfinite(c) || c <= 0.0) return error("mmp_c", "values must be finite and > 0");
   }
+  if (protocols.empty() || protocols.front() != UserProtocol::kPaper) {
+    return error("protocols", "must start with the paper protocol (generalisation, regret and zero-G use it)");
+  }
   if (Status s = feedback.validate(); !s.ok()) return s;
   return correction.validate();
 }
@@ -132,7 +135,7 @@ SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec
 
   // Step 2 of the paper's interaction model: a user who is satisfied with the top lets the robot execute it and
   // gives no feedback (in the user study that ends the task).
-  FeedbackSettings fs = settings.feedback;
+  FeedbackSettings fs = protocolSettings(spec.protocol, settings.feedback);
   fs.stop_when_satisfied = true;
   fs.satisfied_score = profile.satisfied_score;
   const RerankSimulator rerank(spec.strategy, fs);
@@ -164,7 +167,7 @@ SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec
       if (response.outcome == FeedbackResponse::Outcome::kSatisfied) {
         out.satisfied = true;
         if (spec.study) break;
-        out.meter.add(judge[top], judge[top], judge_best);
+        out.meter.add(judge[top], judge[top], judge_best, false);
         continue;
       }
       out.satisfied = false;
@@ -172,7 +175,7 @@ SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec
         const Status s = ranker.update(cs, Preference::between(cs, top, response.better));
         if (s.ok()) {
           ++out.rerank_feedbacks;
-          out.meter.add(judge[top], judge[response.better], judge_best);
+          out.meter.add(judge[top], judge[response.better], judge_best, true);
           out.meter.addObjectShare(objectShare(cs.featureVector(response.better) - cs.featureVector(top)));
           improved = true;
           gave_feedback_round = true;
@@ -183,7 +186,7 @@ SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec
       const CorrectionResponse response = correction.respond(task.info.scene, cs.trajectories()[top], *corrector, rng);
       if (response.outcome == FeedbackResponse::Outcome::kSatisfied) {
         out.satisfied = true;
-        out.meter.add(judge[top], judge[top], judge_best);
+        out.meter.add(judge[top], judge[top], judge_best, false);
         continue;
       }
       if (response.outcome == FeedbackResponse::Outcome::kBetter) {
@@ -195,7 +198,7 @@ SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec
           preference.shown_index = top;
           if (ranker.update(cs, preference).ok()) {
             ++out.correction_feedbacks;
-            out.meter.add(judge[top], judge_expert.score(task.info.scene, response.corrected), judge_best);
+            out.meter.add(judge[top], judge_expert.score(task.info.scene, response.corrected), judge_best, true);
             out.meter.addObjectShare(objectShare(preference.better - preference.shown));
             improved = true;
             gave_feedback_round = true;
@@ -203,19 +206,21 @@ SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec
         }
       }
     }
-    if (!gave_feedback_round && !spec.study) out.meter.add(judge[top], judge[top], judge_best);
+    if (!gave_feedback_round && !spec.study) out.meter.add(judge[top], judge[top], judge_best, false);
     if (spec.study && !improved) break;
   }
   return out;
 }
 
 SessionResult protocolSession(Ranker& ranker, const EvalTask& task, const EvalSettings& settings, std::uint32_t seed,
-                              const std::string& ranker_name) {
-  std::mt19937 rng =
-      seeded("table1/" + task.info.setting + "/" + task.info.name + "/" + std::to_string(seed) + "/" + ranker_name);
+                              const std::string& ranker_name, UserProtocol protocol) {
+  const std::string suffix = protocol == UserProtocol::kPaper ? "" : std::string("/") + protocolName(protocol);
+  std::mt19937 rng = seeded("table1/" + task.info.setting + "/" + task.info.name + "/" + std::to_string(seed) + "/" +
+                            ranker_name + suffix);
   SessionSpec spec;
   spec.rounds = settings.rounds;
   spec.strategy = settings.strategy;
+  spec.protocol = protocol;
   spec.profile = task.expert;
   return runSession(ranker, task, spec, settings, rng);
 }
@@ -241,7 +246,7 @@ MmpChoice chooseMmpC(const std::vector<const CurveRow*>& rows, const std::string
   std::map<std::string, std::pair<double, int>> sums;  // grid ranker -> sum of 0.5 (nDCG@1 + nDCG@3), rankings
   for (const CurveRow* r : rows) {
     if (r->experiment != "table1" || r->setting != setting || r->round >= settings.rounds) continue;
-    if (r->ranker.rfind("mmp_online@", 0) != 0) continue;
+    if (r->protocol != protocolName(UserProtocol::kPaper) || r->ranker.rfind("mmp_online@", 0) != 0) continue;
     sums[r->ranker].first += 0.5 * (r->ndcg1 + r->ndcg3);
     ++sums[r->ranker].second;
   }
@@ -318,8 +323,17 @@ struct SuiteJobs {
 };
 
 CurveRow sessionRow(const char* experiment, const std::string& setting, const std::string& split,
-                    const std::string& ranker, const std::string& feedback, const EvalTask& task, std::uint32_t seed) {
-  return {experiment, setting, split, ranker, feedback, task.info.name, categoryLabel(task.info.scene.category), seed};
+                    const std::string& ranker, const std::string& feedback, const EvalTask& task, std::uint32_t seed,
+                    UserProtocol protocol = UserProtocol::kPaper) {
+  return {experiment,
+          setting,
+          split,
+          ranker,
+          feedback,
+          protocolName(protocol),
+          task.info.name,
+          categoryLabel(task.info.scene.category),
+          seed};
 }
 
 /// The reference rows' rankers (FixedScoreRanker): "random" (uniform scores seeded per task) and "sstar_oracle"
@@ -342,47 +356,54 @@ std::unique_ptr<Ranker> referenceRanker(const std::string& name, const EvalTask&
 /// One Table 1 session of ranker `name`, reported as `reported_as`; `ideal` gives it alpha = 1 feedback
 /// (RerankStrategy::kIdealArgmax) instead of the protocol's users.
 void table1Session(const SuiteJobs& c, const EvalTask& task, std::uint32_t seed, const std::string& name,
-                   const std::string& reported_as, Slot& slot, bool ideal = false) {
+                   const std::string& reported_as, UserProtocol protocol, Slot& slot, bool ideal = false) {
   std::unique_ptr<Ranker> ranker = referenceRanker(name, task);
   if (!ranker) ranker = c.rankers->make(name);
   if (!ranker) return;
   EvalSettings settings = *c.settings;
   if (ideal) settings.strategy = RerankStrategy::kIdealArgmax;
-  const SessionResult session = protocolSession(*ranker, task, settings, seed, ideal ? reported_as : name);
+  const SessionResult session = protocolSession(*ranker, task, settings, seed, ideal ? reported_as : name, protocol);
   appendCurve(&slot.curves,
-              sessionRow("table1", c.setting, "", reported_as, strategyName(settings.strategy), task, seed), session);
+              sessionRow("table1", c.setting, "", reported_as, strategyName(settings.strategy), task, seed, protocol),
+              session);
 }
 
 /// On the first grid_seeds seeds every C of MMP-online's grid runs (phase 1); the other seeds run the chosen one.
+/// Every protocol runs every ranker; MMP-online's grid runs under the paper protocol only, and the other
+/// protocols run the C chosen there on every seed.
 void addTable1Jobs(const SuiteJobs& c) {
   const EvalSettings& settings = *c.settings;
   const int grid_seeds = std::min<int>(settings.mmp_grid_seeds, static_cast<int>(settings.seeds.size()));
   for (int ti = 0; ti < static_cast<int>(c.suite->size()); ++ti) {
-    for (std::uint32_t seed : settings.seeds) {
-      c.jobs->add(
-          3,
-          [c, ti, seed](Slot& slot) {
-            for (const char* name : kTable1Rankers) table1Session(c, (*c.suite)[ti], seed, name, name, slot);
-            table1Session(c, (*c.suite)[ti], seed, "tpp", "tpp_ideal_feedback", slot, true);
-          },
-          1);
-    }
-    for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
-      const std::uint32_t seed = settings.seeds[si];
-      const bool grid = static_cast<int>(si) < grid_seeds;
-      c.jobs->add(
-          grid ? 6 : 3,
-          [c, ti, seed, grid](Slot& slot) {
-            if (!grid) {
-              table1Session(c, (*c.suite)[ti], seed, c.mmp->at(c.setting), "mmp_online", slot);
-              return;
-            }
-            for (double value : c.settings->mmp_c) {
-              const std::string name = RankerRegistry::mmpName(value);
-              table1Session(c, (*c.suite)[ti], seed, name, name, slot);
-            }
-          },
-          grid ? 1 : 2);
+    for (UserProtocol protocol : settings.protocols) {
+      for (std::uint32_t seed : settings.seeds) {
+        c.jobs->add(
+            3,
+            [c, ti, seed, protocol](Slot& slot) {
+              for (const char* name : kTable1Rankers) {
+                table1Session(c, (*c.suite)[ti], seed, name, name, protocol, slot);
+              }
+              table1Session(c, (*c.suite)[ti], seed, "tpp", "tpp_ideal_feedback", protocol, slot, true);
+            },
+            1);
+      }
+      for (std::size_t si = 0; si < settings.seeds.size(); ++si) {
+        const std::uint32_t seed = settings.seeds[si];
+        const bool grid = protocol == UserProtocol::kPaper && static_cast<int>(si) < grid_seeds;
+        c.jobs->add(
+            grid ? 6 : 3,
+            [c, ti, seed, grid, protocol](Slot& slot) {
+              if (!grid) {
+                table1Session(c, (*c.suite)[ti], seed, c.mmp->at(c.setting), "mmp_online", protocol, slot);
+                return;
+              }
+              for (double value : c.settings->mmp_c) {
+                const std::string name = RankerRegistry::mmpName(value);
+                table1Session(c, (*c.suite)[ti], seed, name, name, protocol, slot);
+              }
+            },
+            grid ? 1 : 2);
+      }
     }
   }
 }
@@ -456,11 +477,14 @@ void addGeneralisationJobs(const SuiteJobs& c, std::map<std::string, int>* train
 void feedbackSession(const SuiteJobs& c, const EvalTask& task, std::uint32_t seed, const SessionSpec& spec,
                      const std::string& feedback, Ranker& ranker, const WaypointCorrector* corrector,
                      FeatureExtractor* extractor, Slot& slot) {
-  std::mt19937 rng =
-      seeded("feedback_types/" + c.setting + "/" + task.info.name + "/" + std::to_string(seed) + "/" + feedback);
+  const std::string protocol = protocolName(spec.protocol);
+  const std::string suffix = spec.protocol == UserProtocol::kPaper ? "" : "/" + protocol;
+  std::mt19937 rng = seeded("feedback_types/" + c.setting + "/" + task.info.name + "/" + std::to_string(seed) + "/" +
+                            feedback + suffix);
   const SessionResult session = runSession(ranker, task, spec, *c.settings, rng, corrector, extractor);
-  appendCurve(&slot.curves, sessionRow("feedback_types", c.setting, "", "tpp", feedback, task, seed), session);
-  slot.meters.emplace_back(c.setting + "|" + feedback, session.meter);
+  appendCurve(&slot.curves, sessionRow("feedback_types", c.setting, "", "tpp", feedback, task, seed, spec.protocol),
+              session);
+  slot.meters.emplace_back(c.setting + "|" + feedback + "|" + protocol, session.meter);
 }
 
 void feedbackTypesJob(const SuiteJobs& c, int ti, std::size_t si, Slot& slot) {
@@ -469,12 +493,16 @@ void feedbackTypesJob(const SuiteJobs& c, int ti, std::size_t si, Slot& slot) {
   SessionSpec spec;
   spec.rounds = c.settings->feedback_type_rounds;
   spec.profile = task.expert;
-  for (RerankStrategy strategy : kStrategies) {
-    std::unique_ptr<Ranker> ranker = c.rankers->make("tpp");
-    if (!ranker) return;
-    spec.strategy = strategy;
-    feedbackSession(c, task, seed, spec, strategyName(strategy), *ranker, nullptr, nullptr, slot);
+  for (UserProtocol protocol : c.settings->protocols) {
+    for (RerankStrategy strategy : kStrategies) {
+      std::unique_ptr<Ranker> ranker = c.rankers->make("tpp");
+      if (!ranker) return;
+      spec.strategy = strategy;
+      spec.protocol = protocol;
+      feedbackSession(c, task, seed, spec, strategyName(strategy), *ranker, nullptr, nullptr, slot);
+    }
   }
+  spec.protocol = c.settings->protocols.front();
   if (c.backend == nullptr || static_cast<int>(si) >= c.settings->correction_seeds) return;
   const WaypointCorrector corrector = c.backend->corrector_for(task);
   std::unique_ptr<FeatureExtractor> extractor = c.backend->make_extractor();
@@ -506,11 +534,13 @@ std::vector<int> difficultyLevels(const std::vector<EvalTask>& tasks) {
 }
 
 /// One simulated user (profile p) teaches one TPP every task of the suite, in a seeded order.
-void studyJob(const SuiteJobs& c, std::uint32_t seed, int p, const std::vector<int>& levels, Slot& slot) {
+void studyJob(const SuiteJobs& c, std::uint32_t seed, int p, UserProtocol protocol, const std::vector<int>& levels,
+              Slot& slot) {
   const std::vector<EvalTask>& tasks = *c.suite;
   const int n = static_cast<int>(tasks.size());
   const UserProfile& profile = userProfiles()[p];
-  std::mt19937 rng = seeded("study/" + c.setting + "/" + std::to_string(seed) + "/" + profile.name);
+  const std::string suffix = protocol == UserProtocol::kPaper ? "" : std::string("/") + protocolName(protocol);
+  std::mt19937 rng = seeded("study/" + c.setting + "/" + std::to_string(seed) + "/" + profile.name + suffix);
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   for (int i = n; i > 1; --i) {
@@ -525,6 +555,7 @@ void studyJob(const SuiteJobs& c, std::uint32_t seed, int p, const std::vector<i
     SessionSpec spec;
     spec.rounds = c.settings->study_max_rounds;
     spec.strategy = RerankStrategy::kClickOneFromFive;
+    spec.protocol = protocol;
     spec.profile = p;
     spec.study = true;
     WaypointCorrector corrector;
@@ -534,6 +565,7 @@ void studyJob(const SuiteJobs& c, std::uint32_t seed, int p, const std::vector<i
                                              correct ? extractor.get() : nullptr);
     StudyRow row;
     row.setting = c.setting;
+    row.protocol = protocolName(protocol);
     row.profile = profile.name;
     row.task = task.info.name;
     row.seed = seed;
@@ -553,8 +585,11 @@ void addStudyJobs(const SuiteJobs& c) {
   const int study_seeds = std::min<int>(c.settings->study_seeds, static_cast<int>(c.settings->seeds.size()));
   for (int si = 0; si < study_seeds; ++si) {
     const std::uint32_t seed = c.settings->seeds[si];
-    for (int p = 0; p < static_cast<int>(userProfiles().size()); ++p) {
-      c.jobs->add(c.backend ? 100 : 20, [c, seed, p, levels](Slot& slot) { studyJob(c, seed, p, levels, slot); });
+    for (UserProtocol protocol : c.settings->protocols) {
+      for (int p = 0; p < static_cast<int>(userProfiles().size()); ++p) {
+        c.jobs->add(c.backend ? 100 : 20,
+                    [c, seed, p, protocol, levels](Slot& slot) { studyJob(c, seed, p, protocol, levels, slot); });
+      }
     }
   }
 }
@@ -576,6 +611,9 @@ std::vector<TaskSummary> summarise(const std::string& setting, const std::vector
                      [&](std::uint32_t a, std::uint32_t b) { return sstar[a] > sstar[b]; });
     summary.sstar_ndcg1 = ndcgAtK(by_sstar, t.labels, 1);
     summary.sstar_ndcg3 = ndcgAtK(by_sstar, t.labels, 3);
+    const std::vector<double> clean(t.profile_labels[t.expert].begin(), t.profile_labels[t.expert].end());
+    summary.sstar_clean_ndcg1 = ndcgAtK(by_sstar, clean, 1);
+    summary.sstar_clean_ndcg3 = ndcgAtK(by_sstar, clean, 3);
     out.push_back(summary);
   }
   return out;
@@ -621,7 +659,9 @@ void mergeSlots(std::vector<Slot>* slots, EvalResults* results) {
   }
   for (const auto& [key, meter] : meters) {
     const auto bar = key.find('|');
-    results->informativeness.push_back({key.substr(0, bar), key.substr(bar + 1), meter.summary()});
+    const auto second = key.find('|', bar + 1);
+    results->informativeness.push_back(
+        {key.substr(0, bar), key.substr(bar + 1, second - bar - 1), key.substr(second + 1), meter.summary()});
   }
 }
 
@@ -633,7 +673,7 @@ void addStudyScores(const std::map<std::string, std::vector<EvalTask>>& suites, 
   }
   std::map<std::string, std::vector<StudyRow*>> same_task;  // setting/task/seed -> rows of every profile
   for (StudyRow& row : *study) {
-    same_task[row.setting + "/" + row.task + "/" + std::to_string(row.seed)].push_back(&row);
+    same_task[row.setting + "/" + row.protocol + "/" + row.task + "/" + std::to_string(row.seed)].push_back(&row);
   }
   for (auto& [key, rows] : same_task) {
     for (StudyRow* row : rows) {

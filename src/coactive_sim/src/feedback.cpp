@@ -37,6 +37,32 @@ std::optional<RerankStrategy> strategyFromName(const std::string& name) {
   return std::nullopt;
 }
 
+const char* protocolName(UserProtocol protocol) {
+  switch (protocol) {
+    case UserProtocol::kPaper:
+      return "paper";
+    case UserProtocol::kJnd:
+      return "jnd";
+  }
+  return "unknown";
+}
+
+std::optional<UserProtocol> protocolFromName(const std::string& name) {
+  for (UserProtocol p : {UserProtocol::kPaper, UserProtocol::kJnd}) {
+    if (name == protocolName(p)) return p;
+  }
+  return std::nullopt;
+}
+
+FeedbackSettings protocolSettings(UserProtocol protocol, FeedbackSettings base) {
+  if (protocol == UserProtocol::kJnd) {
+    base.min_improvement = kJustNoticeableDifference;
+    base.confirm_before_click = true;
+    base.satisfied_needs_no_better = true;
+  }
+  return base;
+}
+
 const char* outcomeName(FeedbackResponse::Outcome outcome) {
   switch (outcome) {
     case FeedbackResponse::Outcome::kBetter:
@@ -94,11 +120,28 @@ FeedbackResponse RerankSimulator::respond(const std::vector<double>& true_scores
   const int top = ranked.front();
   response.shown = top;
   const double top_score = look(top);
-  if (settings_.stop_when_satisfied && top_score >= settings_.satisfied_score) {
+  const bool acceptable = settings_.stop_when_satisfied && top_score >= settings_.satisfied_score;
+  if (acceptable && !settings_.satisfied_needs_no_better) {
     response.outcome = FeedbackResponse::Outcome::kSatisfied;
     return response;
   }
   const double bar = top_score + settings_.min_improvement;
+  // The second look before a click: fresh perceptions of the candidate and of the top.
+  auto confirmed = [&](int i) {
+    if (!settings_.confirm_before_click) return true;
+    const double again = judgement_.perceive(true_scores[i], rng);
+    const double top_again = judgement_.perceive(true_scores[top], rng);
+    return again > top_again + settings_.min_improvement;
+  };
+  auto click = [&](int i) {
+    response.outcome = FeedbackResponse::Outcome::kBetter;
+    response.better = i;
+    return response;
+  };
+  auto nothing_better = [&]() {
+    if (acceptable) response.outcome = FeedbackResponse::Outcome::kSatisfied;
+    return response;
+  };
 
   std::vector<int> pool;
   switch (strategy_) {
@@ -107,23 +150,16 @@ FeedbackResponse RerankSimulator::respond(const std::vector<double>& true_scores
       for (int i = 0; i < n; ++i) {
         if (true_scores[i] > true_scores[best]) best = i;
       }
-      if (best != top) {
-        response.outcome = FeedbackResponse::Outcome::kBetter;
-        response.better = best;
-      }
-      return response;
+      if (best != top) return click(best);
+      return nothing_better();
     }
     case RerankStrategy::kClickOneToReplaceTop: {
       const int below = static_cast<int>(ranked.size()) - 1;
       const int limit = settings_.max_scan > 0 ? std::min(below, settings_.max_scan) : below;
       for (int k = 1; k <= limit; ++k) {
-        if (look(ranked[k]) > bar) {
-          response.outcome = FeedbackResponse::Outcome::kBetter;
-          response.better = ranked[k];
-          return response;
-        }
+        if (look(ranked[k]) > bar && confirmed(ranked[k])) return click(ranked[k]);
       }
-      return response;
+      return nothing_better();
     }
     case RerankStrategy::kClickOneFromFive: {
       const int count = std::min<int>(settings_.shown, static_cast<int>(ranked.size()));
@@ -145,26 +181,24 @@ FeedbackResponse RerankSimulator::respond(const std::vector<double>& true_scores
       break;
     }
   }
-  int best = -1;
-  double best_score = bar;
+  // The best-looking trajectory above the bar; when its second look fails, the next best-looking one.
+  std::vector<std::pair<double, int>> above;
   for (int i : pool) {
     const double s = look(i);
-    if (s > best_score) {
-      best_score = s;
-      best = i;
-    }
+    if (s > bar) above.emplace_back(s, i);
   }
-  if (best >= 0) {
-    response.outcome = FeedbackResponse::Outcome::kBetter;
-    response.better = best;
+  std::stable_sort(above.begin(), above.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& candidate : above) {
+    if (confirmed(candidate.second)) return click(candidate.second);
   }
-  return response;
+  return nothing_better();
 }
 
-void InformativenessMeter::add(double shown, double feedback, double best) {
+void InformativenessMeter::add(double shown, double feedback, double best, bool gave_feedback) {
   if (!std::isfinite(shown) || !std::isfinite(feedback) || !std::isfinite(best)) return;
   gaps_.push_back(std::max(0.0, best - shown));
   gains_.push_back(feedback - shown);
+  gave_.push_back(gave_feedback);
 }
 
 void InformativenessMeter::addObjectShare(double share) {
@@ -174,6 +208,7 @@ void InformativenessMeter::addObjectShare(double share) {
 void InformativenessMeter::merge(const InformativenessMeter& other) {
   gaps_.insert(gaps_.end(), other.gaps_.begin(), other.gaps_.end());
   gains_.insert(gains_.end(), other.gains_.begin(), other.gains_.end());
+  gave_.insert(gave_.end(), other.gave_.begin(), other.gave_.end());
   object_shares_.insert(object_shares_.end(), other.object_shares_.begin(), other.object_shares_.end());
 }
 
@@ -193,10 +228,15 @@ Informativeness InformativenessMeter::summary() const {
   double gain_sum = 0.0;
   double min_ratio = std::numeric_limits<double>::infinity();
   int worse = 0;
+  int worse_feedbacks = 0;
   for (std::size_t t = 0; t < gaps_.size(); ++t) {
     s.mean_gap += gaps_[t];
     s.mean_gain += gains_[t];
     if (gains_[t] < -kEps) ++worse;
+    if (gave_[t]) {
+      ++s.feedbacks;
+      if (gains_[t] < -kEps) ++worse_feedbacks;
+    }
     if (gaps_[t] > kEps) {
       ++s.informative_rounds;
       gap_sum += gaps_[t];
@@ -207,6 +247,7 @@ Informativeness InformativenessMeter::summary() const {
   s.mean_gap /= s.rounds;
   s.mean_gain /= s.rounds;
   s.worse_share = static_cast<double>(worse) / s.rounds;
+  s.worse_feedback_share = s.feedbacks > 0 ? static_cast<double>(worse_feedbacks) / s.feedbacks : 0.0;
   s.alpha = gap_sum > kEps ? gain_sum / gap_sum : 0.0;
   s.min_ratio = std::isfinite(min_ratio) ? min_ratio : 0.0;
   for (std::size_t t = 0; t < gaps_.size(); ++t) {

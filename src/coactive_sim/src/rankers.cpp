@@ -1,11 +1,15 @@
 #include "coactive_sim/rankers.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 
 #include "coactive_learner/baselines.h"
 #include "coactive_learner/svm_rankers.h"
 #include "coactive_learner/tpp.h"
+#include "coactive_learner/tpp_variants.h"
 
 namespace coactive {
 namespace sim {
@@ -36,10 +40,55 @@ std::string RankerRegistry::mmpName(double c) {
   return buffer;
 }
 
+Result<Eigen::VectorXd> loadFeatureScales(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    const YAML::Node list = root["feature_scales"];
+    if (!list || !list.IsSequence()) {
+      return Status::error(StatusCode::kInvalidArgument, path + ": no `feature_scales` list");
+    }
+    Eigen::VectorXd scales(static_cast<Eigen::Index>(list.size()));
+    for (std::size_t i = 0; i < list.size(); ++i) scales[static_cast<Eigen::Index>(i)] = list[i].as<double>();
+    const Status valid = validateFeatureScales(scales);
+    if (!valid.ok()) return Status::error(valid.code, path + ": " + valid.message);
+    return scales;
+  } catch (const YAML::Exception& e) {
+    return Status::error(StatusCode::kInvalidArgument, path + ": " + e.what());
+  }
+}
+
+Status writeFeatureScales(const std::string& path, const Eigen::VectorXd& scales, const std::string& provenance) {
+  if (Status valid = validateFeatureScales(scales); !valid.ok()) return valid;
+  std::ofstream out(path, std::ios::trunc);
+  out << "# Fixed feature scales of the tpp_scaled learner (coactive_learner/tpp_variants.h), loaded by\n"
+      << "# learner_node as ~feature_scales. " << provenance << "\n"
+      << "# Per feature, the standard deviation over the pooled candidates; 0: constant there, never learned.\n"
+      << "feature_scales: [";
+  char buffer[32];
+  for (Eigen::Index i = 0; i < scales.size(); ++i) {
+    std::snprintf(buffer, sizeof(buffer), "%.17g", scales[i]);
+    out << (i == 0 ? "" : ",") << (i % 6 == 0 ? "\n  " : " ") << buffer;
+  }
+  out << "]\n";
+  out.close();
+  return out.good() ? Status::success() : Status::error(StatusCode::kStoreError, "cannot write " + path);
+}
+
+Status RankerRegistry::setFeatureScales(const Eigen::VectorXd& scales) {
+  const Status valid = validateFeatureScales(scales);
+  if (valid.ok()) feature_scales_ = scales;
+  return valid;
+}
+
 bool RankerRegistry::has(const std::string& name) const { return make(name) != nullptr; }
 
 std::unique_ptr<Ranker> RankerRegistry::make(const std::string& name) const {
   if (name == "tpp") return std::make_unique<TppRanker>();
+  if (name == "tpp_standardised") return std::make_unique<StandardisedTppRanker>();
+  if (name == "tpp_scaled") {
+    if (feature_scales_.size() == 0) return nullptr;
+    return std::make_unique<ScaledTppRanker>(feature_scales_);
+  }
   for (const Ablation& a : kAblations) {
     if (name == a.name) return std::make_unique<TppRanker>(FeatureGroupMask::only(a.group));
   }

@@ -19,8 +19,12 @@ namespace {
 const std::vector<std::string> kTable1Columns = {"manipulation_centric", "environment_centric", "human_centric",
                                                  "mean"};
 const std::vector<std::string> kTable1Order = {
-    "random",     "sstar_oracle", "tpp_ideal_feedback", "geometric", "geometric_generation", "manual",
-    "mmp_online", "tpp",          "tpp_object_object",  "tpp_robot", "tpp_object",           "tpp_object_env"};
+    "random",     "sstar_oracle",  "tpp_ideal_feedback", "geometric",        "geometric_generation", "manual",
+    "mmp_online", "tpp",           "tpp_scaled",         "tpp_standardised", "tpp_object_object",    "tpp_robot",
+    "tpp_object", "tpp_object_env"};
+/// TPP and its variants (tpp_variants.h): the learners whose gap closed the report states.
+const std::vector<std::string> kTppVariants = {"tpp", "tpp_scaled", "tpp_standardised"};
+const std::string kPaperProtocol = protocolName(UserProtocol::kPaper);
 
 struct MeanSd {
   double mean = 0.0, sd = 0.0;
@@ -169,8 +173,13 @@ std::vector<CurvePoint> meanCurves(const std::vector<const CurveRow*>& rows,
 
 }  // namespace
 
+std::string feedbackSeries(const std::string& feedback, const std::string& protocol) {
+  return protocol == kPaperProtocol ? feedback : feedback + "/" + protocol;
+}
+std::string feedbackSeries(const CurveRow& row) { return feedbackSeries(row.feedback, row.protocol); }
+
 std::vector<Table1Row> computeTable1(const EvalResults& results, int rounds, const std::set<std::string>* only,
-                                     int at_round) {
+                                     int at_round, const std::string& protocol) {
   // session (setting, ranker, category, seed, task) -> mean over rounds
   std::map<std::tuple<std::string, std::string, std::string, std::uint32_t, std::string>, std::pair<MeanSd, MeanSd>>
       sessions;
@@ -179,7 +188,7 @@ std::vector<Table1Row> computeTable1(const EvalResults& results, int rounds, con
       values;
   for (const CurveRow& r : results.curves) {
     if (r.experiment != "table1" || (at_round >= 0 ? r.round != at_round : r.round >= rounds)) continue;
-    if (only && !only->count(r.setting + "/" + r.task)) continue;
+    if (r.protocol != protocol || (only && !only->count(r.setting + "/" + r.task))) continue;
     auto& v = values[{r.setting, r.ranker, r.category, r.seed, r.task}];
     v.first.push_back(r.ndcg1);
     v.second.push_back(r.ndcg3);
@@ -252,6 +261,7 @@ std::vector<CurvePoint> computeGeneralisation(const EvalResults& results) {
   std::vector<CurveRow> copies;
   copies.reserve(results.curves.size());
   for (const CurveRow& r : results.curves) {
+    if (r.protocol != kPaperProtocol) continue;
     if (r.experiment == "generalisation") {
       rows.push_back(&r);
     } else if (r.experiment == "table1" && (r.ranker == "tpp" || r.ranker == "mmp_online" || r.ranker == "manual")) {
@@ -274,13 +284,13 @@ std::vector<CurvePoint> computeFeedbackTypes(const EvalResults& results) {
     if (r.experiment == "feedback_types") rows.push_back(&r);
   }
   return meanCurves(
-      rows, [](const CurveRow&) { return std::string(); }, [](const CurveRow& r) { return r.feedback; });
+      rows, [](const CurveRow&) { return std::string(); }, [](const CurveRow& r) { return feedbackSeries(r); });
 }
 
 std::vector<RegretCurve> computeRegret(const EvalResults& results, int rounds) {
   std::map<std::string, std::map<std::string, std::vector<double>>> sessions;  // setting -> session -> regret
   for (const CurveRow& r : results.curves) {
-    if (r.experiment != "table1" || r.ranker != "tpp" || r.round >= rounds) continue;
+    if (r.experiment != "table1" || r.ranker != "tpp" || r.round >= rounds || r.protocol != kPaperProtocol) continue;
     auto& v = sessions[r.setting][r.task + "/" + std::to_string(r.seed)];
     if (static_cast<int>(v.size()) <= r.round) v.resize(r.round + 1, 0.0);
     v[r.round] = r.regret;
@@ -382,10 +392,11 @@ void renderHeader(std::ostream& md, const EvalResults& results, const EvalSettin
 
 /// One setting's Table 1: ours per category, the paper's in brackets, then the across-seed sd of the mean column.
 /// "62% by nDCG@1, 50% by nDCG@3": the share of the gap between the random and s*-oracle rows that TPP closes.
-std::string gapClosed(const std::vector<Table1Row>& rows, const std::string& setting) {
+std::string gapClosed(const std::vector<Table1Row>& rows, const std::string& setting,
+                      const std::string& learner = "tpp") {
   const Table1Row* random = findRow(rows, setting, "random", "mean");
   const Table1Row* oracle = findRow(rows, setting, "sstar_oracle", "mean");
-  const Table1Row* tpp = findRow(rows, setting, "tpp", "mean");
+  const Table1Row* tpp = findRow(rows, setting, learner, "mean");
   if (!random || !oracle || !tpp || !(oracle->ndcg1 > random->ndcg1) || !(oracle->ndcg3 > random->ndcg3)) {
     return "- (no gap)";
   }
@@ -406,7 +417,12 @@ void renderTable1(std::ostream& md, const std::vector<Table1Row>& rows, const st
     }
     md << " | " << (paper ? fmtPair(paper->at("mean").at1, paper->at("mean").at3) : "-") << " |\n";
   }
-  md << "\nGap closed by TPP, (TPP - random) / (s*-oracle - random): " << gapClosed(rows, setting) << ".\n";
+  md << "\nGap closed, (learner - random) / (s*-oracle - random):";
+  for (const std::string& learner : kTppVariants) {
+    if (findRow(rows, setting, learner, "mean"))
+      md << " " << learner << " " << gapClosed(rows, setting, learner) << ";";
+  }
+  md << "\n";
   md << "\nOurs first, the paper's in brackets. Across-seed sd of the mean column (nDCG@1/@3): ";
   for (const std::string& ranker : kTable1Order) {
     if (const Table1Row* r = findRow(rows, setting, ranker, "mean")) {
@@ -416,31 +432,102 @@ void renderTable1(std::ostream& md, const std::vector<Table1Row>& rows, const st
   md << "\n\n";
 }
 
+/// "After N feedbacks" line of one setting: the reference rows, the baselines and every TPP variant.
+void renderAfterLine(std::ostream& md, const std::vector<Table1Row>& after, const std::string& setting, int rounds) {
+  md << "After " << rounds << " feedbacks (the ranking of round " << rounds
+     << "), mean of categories, nDCG@1 (nDCG@3):";
+  for (const char* ranker : {"random", "sstar_oracle", "tpp_ideal_feedback", "geometric", "manual", "mmp_online", "tpp",
+                             "tpp_scaled", "tpp_standardised"}) {
+    if (const Table1Row* r = findRow(after, setting, ranker, "mean")) md << " " << ranker << " " << fmtNdcg(*r) << ";";
+  }
+  md << " gap closed";
+  for (const std::string& learner : kTppVariants) {
+    if (findRow(after, setting, learner, "mean"))
+      md << " " << learner << " " << gapClosed(after, setting, learner) << ";";
+  }
+  md << "\n\n";
+}
+
 void renderTable1Section(std::ostream& md, const EvalResults& results, const EvalSettings& settings,
                          const std::vector<Table1Row>& table) {
   md << "## Table 1: untrained, nDCG@1 (nDCG@3) averaged over " << settings.rounds << " feedbacks\n\n"
+     << "The paper's users (protocol `paper`, coactive_sim/feedback.h): they click the first trajectory that looks "
+     << "better by any margin; Table 1 with users who judge like people follows below. "
      << "Reference rows, not learners: `random` ranks by a seeded random score per candidate; `sstar_oracle` ranks by "
-     << "the expert's own s* (a perfect learner from round 0: the ceiling on these noisy labels); "
+     << "the expert's own s* (a perfect learner from round 0: the ceiling on these noisy labels; against the "
+     << "noise-free labels it scores 1 by construction, see the diagnostics); "
      << "`tpp_ideal_feedback` is TPP learning from alpha = 1 feedback (the candidate with the highest true s* "
      << "whenever it beats the top). "
      << "Rankers: `geometric` ranks the shortest held-object path first (task-independent geometric planning); "
      << "`geometric_generation` keeps the sampler's generation order, whose first slots are a carry around a "
      << "scene object and a via-pose plan that keeps the object upright (so it is not purely geometric); `manual` "
      << "is coactive_learner's hand-coded "
-     << "preferences; `mmp_online` is MMP-online with C chosen in hindsight (below); `tpp_<group>` is TPP with one "
+     << "preferences; `mmp_online` is MMP-online with C chosen in hindsight (below); `tpp` is the paper's TPP, "
+     << "`tpp_scaled` and `tpp_standardised` its variants of coactive_learner/tpp_variants.h (fixed feature scales "
+     << "from the pooled candidates; per-candidate-set standardisation); `tpp_<group>` is TPP with one "
      << "feature group only.\n\n";
   const std::vector<Table1Row> after = computeTable1(results, settings.rounds, nullptr, settings.rounds);
   for (const auto& [setting, n] : results.tasks_per_setting) {
     md << "### " << setting << " (all " << n << " tasks)\n\n";
     renderTable1(md, table, setting);
-    md << "After " << settings.rounds << " feedbacks (the ranking of round " << settings.rounds
-       << "), mean of categories, nDCG@1 (nDCG@3):";
-    for (const char* ranker :
-         {"random", "sstar_oracle", "tpp_ideal_feedback", "geometric", "manual", "mmp_online", "tpp"}) {
-      if (const Table1Row* r = findRow(after, setting, ranker, "mean"))
-        md << " " << ranker << " " << fmtNdcg(*r) << ";";
+    renderAfterLine(md, after, setting, settings.rounds);
+  }
+}
+
+/// Table 1 again for each protocol after the paper's: all tasks, after the last feedback, the discriminative tasks,
+/// and the share of re-rank feedbacks that were truly worse than the top (Fig. 8's re-rank sessions).
+void renderProtocolTables(std::ostream& md, const EvalResults& results, const EvalSettings& settings) {
+  std::set<std::string> discriminative;
+  for (const TaskSummary& t : results.tasks) {
+    if (t.discriminative()) discriminative.insert(t.setting + "/" + t.task);
+  }
+  for (std::size_t p = 1; p < settings.protocols.size(); ++p) {
+    const std::string protocol = protocolName(settings.protocols[p]);
+    const std::vector<Table1Row> table = computeTable1(results, settings.rounds, nullptr, -1, protocol);
+    const std::vector<Table1Row> after = computeTable1(results, settings.rounds, nullptr, settings.rounds, protocol);
+    const std::vector<Table1Row> on_discriminative =
+        computeTable1(results, settings.rounds, &discriminative, -1, protocol);
+    const std::vector<Table1Row> after_discriminative =
+        computeTable1(results, settings.rounds, &discriminative, settings.rounds, protocol);
+    md << "## Table 1 with users who judge like people (protocol `" << protocol << "`)\n\n"
+       << "The same candidates, labels, expert and " << strategyName(settings.strategy) << " feedback; the users "
+       << "judge with a just-noticeable difference of " << fmt(kJustNoticeableDifference, 2) << " on s*, look again "
+       << "before they click, abstain when nothing looks better by that margin, and are satisfied only when nothing "
+       << "shown looks better and the top is acceptable to them (coactive_sim/feedback.h; decided before it was run, "
+       << "analysis.md). The paper's numbers in brackets belong to the paper's protocol.\n\n";
+    for (const auto& [setting, n] : results.tasks_per_setting) {
+      md << "### " << setting << ", `" << protocol << "` users (all " << n << " tasks)\n\n";
+      renderTable1(md, table, setting);
+      renderAfterLine(md, after, setting, settings.rounds);
+      md << "On the discriminative tasks only: mean over rounds 0-" << settings.rounds - 1 << ":";
+      for (const char* ranker : {"random", "sstar_oracle", "tpp", "tpp_scaled", "tpp_standardised"}) {
+        if (const Table1Row* r = findRow(on_discriminative, setting, ranker, "mean"))
+          md << " " << ranker << " " << fmtNdcg(*r) << ";";
+      }
+      md << " after " << settings.rounds << ":";
+      for (const char* ranker : {"random", "sstar_oracle", "tpp", "tpp_scaled", "tpp_standardised"}) {
+        if (const Table1Row* r = findRow(after_discriminative, setting, ranker, "mean"))
+          md << " " << ranker << " " << fmtNdcg(*r) << ";";
+      }
+      md << " gap closed after " << settings.rounds << ":";
+      for (const std::string& learner : kTppVariants) {
+        if (findRow(after_discriminative, setting, learner, "mean"))
+          md << " " << learner << " " << gapClosed(after_discriminative, setting, learner) << ";";
+      }
+      md << "\n\n";
     }
-    md << " gap closed by TPP " << gapClosed(after, setting) << ".\n\n";
+    md << "Re-rank feedback truly worse than the top (share of the feedbacks given; Fig. 8's untrained TPP "
+       << "sessions, " << settings.feedback_type_rounds << " rounds), `paper` users vs `" << protocol << "` users:";
+    for (const InformativenessRow& info : results.informativeness) {
+      if (info.protocol != protocol) continue;
+      for (const InformativenessRow& old : results.informativeness) {
+        if (old.protocol != kPaperProtocol || old.setting != info.setting || old.feedback != info.feedback) continue;
+        md << " " << info.setting << " " << info.feedback << " " << fmt(100.0 * old.summary.worse_feedback_share, 1)
+           << "% of " << old.summary.feedbacks << " vs " << fmt(100.0 * info.summary.worse_feedback_share, 1) << "% of "
+           << info.summary.feedbacks << ";";
+      }
+    }
+    md << "\n\n";
   }
 }
 
@@ -477,6 +564,7 @@ void renderDiagnostics(std::ostream& md, const EvalResults& results, const EvalS
     tableHeader(md, {setting + " task", "category", "labels 1 / 2 / 3 / 4 / 5", "best s*", "difficulty",
                      "s*-ranked nDCG@1 (@3)"});
     int acceptable = 0, all_low = 0;
+    double clean_min = 1.0;  // the s* ranking against the noise-free labels, worst task
     // The ceiling, averaged like Table 1's mean column: per category, then over the categories.
     std::map<std::string, std::array<double, 3>> ceiling;  // category -> sum nDCG@1, sum nDCG@3, tasks
     for (const TaskSummary& t : results.tasks) {
@@ -488,6 +576,7 @@ void renderDiagnostics(std::ostream& md, const EvalResults& results, const EvalS
       c[0] += t.sstar_ndcg1;
       c[1] += t.sstar_ndcg3;
       c[2] += 1.0;
+      clean_min = std::min({clean_min, t.sstar_clean_ndcg1, t.sstar_clean_ndcg3});
       std::string labels;
       for (int h : t.histogram) labels += (labels.empty() ? "" : " / ") + std::to_string(h);
       tableRow(md, {t.task + (t.discriminative() ? "" : " (not discriminative)"), t.category, labels, fmt(t.best),
@@ -503,7 +592,9 @@ void renderDiagnostics(std::ostream& md, const EvalResults& results, const EvalS
        << " have every candidate at label 1. Ranked by the expert's own s* with ties in candidate order, the sets "
        << "score " << fmtPair(ceiling1, ceiling3) << " nDCG@1 (nDCG@3), mean of categories as in Table 1; the "
        << "`sstar_oracle` row of Table 1 is the same ranking with the evaluation's tie-break (a seeded permutation), "
-       << "so the two differ where candidates tie in s*.\n\n"
+       << "so the two differ where candidates tie in s*. Against the noise-free labels the s* ranking scores "
+       << fmt(clean_min, 3) << " or more on every task (nDCG@1 and @3): the ceiling's distance from 1 is the label "
+       << "noise alone.\n\n"
        << count << " of " << n << " " << setting << " tasks are discriminative. Table 1 on them:\n\n";
     renderTable1(md, table, setting);
   }
@@ -542,23 +633,24 @@ void renderFeedbackTypes(std::ostream& md, const EvalResults& results, const Eva
      << "![fig8](fig8.png)\n\n";
   tableHeader(md, {"setting", "feedback", "round 0", "round 5", "round 10",
                    "round " + std::to_string(settings.feedback_type_rounds), "alpha", "mean slack", "max slack",
-                   "min ratio", "worse share", "rounds", "phi_obj share"});
+                   "min ratio", "worse share", "rounds", "feedbacks", "worse feedbacks", "phi_obj share"});
   for (const InformativenessRow& info : results.informativeness) {
-    auto at = [&](int r) {
-      return pointText(findPoint(types, info.setting, "", info.feedback, r), &CurvePoint::ndcg1);
-    };
+    const std::string series = feedbackSeries(info.feedback, info.protocol);
+    auto at = [&](int r) { return pointText(findPoint(types, info.setting, "", series, r), &CurvePoint::ndcg1); };
     const Informativeness& s = info.summary;
-    tableRow(md,
-             {info.setting, info.feedback, at(0), at(5), at(10), at(lastRound(types, info.setting, "", info.feedback)),
-              fmt(s.alpha, 3), fmt(s.mean_slack, 3), fmt(s.max_slack, 3), fmt(s.min_ratio, 3), fmt(s.worse_share, 3),
-              std::to_string(s.rounds), s.measured_feedbacks > 0 ? fmt(s.object_share, 3) : "-"});
+    tableRow(md, {info.setting, series, at(0), at(5), at(10), at(lastRound(types, info.setting, "", series)),
+                  fmt(s.alpha, 3), fmt(s.mean_slack, 3), fmt(s.max_slack, 3), fmt(s.min_ratio, 3),
+                  fmt(s.worse_share, 3), std::to_string(s.rounds), std::to_string(s.feedbacks),
+                  fmt(s.worse_feedback_share, 3), s.measured_feedbacks > 0 ? fmt(s.object_share, 3) : "-"});
   }
   md << "\nalpha = sum_t gain_t / sum_t gap_t over rounds with gap_t > 0, where gain_t = s*(feedback) - s*(top) "
      << "and gap_t = max s* over the candidates - s*(top) under the judging user's own s*; slack_t = max(0, alpha "
      << "gap_t - gain_t); a round without feedback has gain 0. A zero-G correction is a new trajectory and may beat "
      << "every candidate, so its gain can exceed the gap. phi_obj share: the mean over the feedbacks of "
      << "|phi_obj(feedback) - phi_obj(top)|^2 / |phi(feedback) - phi(top)|^2, phi_obj the object's band-power block "
-     << "(a bump-shaped correction puts most of what TPP learns there).\n\n";
+     << "(a bump-shaped correction puts most of what TPP learns there). worse share: of all rounds, those whose "
+     << "feedback was truly worse than the top; worse feedbacks: the same share of the feedbacks given. A series "
+     << "`<feedback>/jnd` has the users who judge like people (feedback.h).\n\n";
 }
 
 void renderRegret(std::ostream& md, const EvalSettings& settings, const std::vector<RegretCurve>& regret) {
@@ -573,32 +665,39 @@ void renderRegret(std::ostream& md, const EvalSettings& settings, const std::vec
   md << "\n";
 }
 
-void renderStudy(std::ostream& md, const EvalSettings& settings, const StudyByProfile& by_profile) {
+void renderStudy(std::ostream& md, const EvalSettings& settings,
+                 const std::map<std::string, StudyByProfile>& by_protocol) {
   md << "## Simulated user study (TPP, re-rank click-one-from-5, then a zero-G / interactive correction when no "
         "shown trajectory is better; stop when satisfied, give up when neither helps or after "
-     << settings.study_max_rounds << " rounds)\n\n![user study](user_study.png)\n\n";
-  for (const auto& [setting, profiles] : by_profile) {
-    tableHeader(md, {setting + " user", "re-rank", "zero-G / interactive", "satisfied", "self", "cross"});
-    for (const UserProfile& p : userProfiles()) {
-      if (!profiles.count(p.name)) continue;
-      std::vector<double> rr, zg, sat, self, cross;
-      for (const StudyRow* r : profiles.at(p.name)) {
-        rr.push_back(r->rerank);
-        zg.push_back(r->correction);
-        sat.push_back(r->satisfied ? 1.0 : 0.0);
-        self.push_back(r->self_score);
-        cross.push_back(r->cross_score);
+     << settings.study_max_rounds << " rounds)\n\n![user study](user_study.png) (the `paper` users)\n\n";
+  for (UserProtocol user_protocol : settings.protocols) {
+    const std::string protocol = protocolName(user_protocol);
+    if (!by_protocol.count(protocol)) continue;
+    for (const auto& [setting, profiles] : by_protocol.at(protocol)) {
+      tableHeader(md, {setting + " user (`" + protocol + "`)", "re-rank", "zero-G / interactive", "satisfied", "self",
+                       "cross"});
+      for (const UserProfile& p : userProfiles()) {
+        if (!profiles.count(p.name)) continue;
+        std::vector<double> rr, zg, sat, self, cross;
+        for (const StudyRow* r : profiles.at(p.name)) {
+          rr.push_back(r->rerank);
+          zg.push_back(r->correction);
+          sat.push_back(r->satisfied ? 1.0 : 0.0);
+          self.push_back(r->self_score);
+          cross.push_back(r->cross_score);
+        }
+        tableRow(md, {p.name, meanSdText(rr), meanSdText(zg), fmt(meanSd(sat).mean, 2), meanSdText(self),
+                      meanSdText(cross)});
       }
-      tableRow(md,
-               {p.name, meanSdText(rr), meanSdText(zg), fmt(meanSd(sat).mean, 2), meanSdText(self), meanSdText(cross)});
+      md << "\n";
     }
-    md << "\n";
   }
   md << "Paper (Table 2, means over users): grocery 3.4 re-rank and 2.1 zero-G per task, self 3.8, cross 3.6 "
      << "(mean |self - cross| 0.6); household 2.7 re-rank and 2.1 interactive, self 3.8, cross 3.9.\n\n";
 }
 
-void table1Claims(std::ostream& md, const std::vector<Table1Row>& table, const std::string& setting) {
+void table1Claims(std::ostream& md, const std::vector<Table1Row>& table, const std::string& setting,
+                  const std::string& where) {
   const Table1Row* tpp = findRow(table, setting, "tpp", "mean");
   const Table1Row* manual = findRow(table, setting, "manual", "mean");
   const Table1Row* geometric = findRow(table, setting, "geometric", "mean");
@@ -606,16 +705,22 @@ void table1Claims(std::ostream& md, const std::vector<Table1Row>& table, const s
   if (tpp && manual && geometric) {
     const bool ok = tpp->ndcg1 > manual->ndcg1 && manual->ndcg1 > geometric->ndcg1 && tpp->ndcg3 > manual->ndcg3 &&
                     manual->ndcg3 > geometric->ndcg3;
-    claimRow(md, "TPP > Manual > Geometric (Table 1 mean)", setting,
+    claimRow(md, "TPP > Manual > Geometric (Table 1 mean)", where,
              fmtNdcg(*tpp) + " / " + fmtNdcg(*manual) + " / " + fmtNdcg(*geometric), ok);
   } else {
-    tableRow(md, {"TPP > Manual > Geometric", setting, "Manual or Geometric missing", "not measured"});
+    tableRow(md, {"TPP > Manual > Geometric", where, "Manual or Geometric missing", "not measured"});
+  }
+  for (const char* variant : {"tpp_scaled", "tpp_standardised"}) {
+    const Table1Row* v = findRow(table, setting, variant, "mean");
+    if (!v || !mmp) continue;
+    claimRow(md, std::string("(variant) ") + variant + " > MMP-online (Table 1 mean)", where,
+             fmtNdcg(*v) + " vs " + fmtNdcg(*mmp), v->ndcg1 > mmp->ndcg1 && v->ndcg3 > mmp->ndcg3);
   }
   if (tpp && mmp) {
-    claimRow(md, "TPP > MMP-online (Table 1 mean)", setting, fmtNdcg(*tpp) + " vs " + fmtNdcg(*mmp),
+    claimRow(md, "TPP > MMP-online (Table 1 mean)", where, fmtNdcg(*tpp) + " vs " + fmtNdcg(*mmp),
              tpp->ndcg1 > mmp->ndcg1 && tpp->ndcg3 > mmp->ndcg3);
   } else {
-    tableRow(md, {"TPP > MMP-online", setting, "MMP-online missing", "not measured"});
+    tableRow(md, {"TPP > MMP-online", where, "MMP-online missing", "not measured"});
   }
   if (!tpp) return;
   std::string ablations;
@@ -626,7 +731,7 @@ void table1Claims(std::ostream& md, const std::vector<Table1Row>& table, const s
     ablations += std::string(ablation) + " " + fmtNdcg(*a) + "; ";
     ok = ok && tpp->ndcg1 > a->ndcg1 && tpp->ndcg3 > a->ndcg3;
   }
-  claimRow(md, "all features beat each group alone", setting, "tpp " + fmtNdcg(*tpp) + "; " + ablations, ok);
+  claimRow(md, "all features beat each group alone", where, "tpp " + fmtNdcg(*tpp) + "; " + ablations, ok);
 }
 
 /// The first round at which `series` has a higher nDCG@3 than `bar`, or -1.
@@ -695,17 +800,19 @@ double earlyArea(const std::vector<CurvePoint>& types, const std::string& settin
 }
 
 /// More informative feedback learns faster.
-void feedbackTypeClaim(std::ostream& md, const std::vector<CurvePoint>& types, const std::string& setting) {
-  const double top = earlyArea(types, setting, "click_one_to_replace_top");
-  const double five = earlyArea(types, setting, "click_one_from_5");
-  const double approx = earlyArea(types, setting, "approximate_argmax");
+void feedbackTypeClaim(std::ostream& md, const std::vector<CurvePoint>& types, const std::string& setting,
+                       const std::string& protocol) {
+  const double top = earlyArea(types, setting, feedbackSeries("click_one_to_replace_top", protocol));
+  const double five = earlyArea(types, setting, feedbackSeries("click_one_from_5", protocol));
+  const double approx = earlyArea(types, setting, feedbackSeries("approximate_argmax", protocol));
   if (top < 0 || five < 0 || approx < 0) return;
-  claimRow(md, "more informative feedback learns faster (mean nDCG@1, rounds 0-10)", setting,
+  const std::string where = protocol == kPaperProtocol ? setting : setting + " (" + protocol + " users)";
+  claimRow(md, "more informative feedback learns faster (mean nDCG@1, rounds 0-10)", where,
            "replace-top " + fmt(top) + ", from-5 " + fmt(five) + ", approx-argmax " + fmt(approx),
            top > approx && five > approx);
 }
 
-void studyClaims(std::ostream& md, const std::string& setting,
+void studyClaims(std::ostream& md, const std::string& where,
                  const std::map<std::string, std::vector<const StudyRow*>>& profiles) {
   double diff = 0.0;
   int users = 0;
@@ -723,9 +830,9 @@ void studyClaims(std::ostream& md, const std::string& setting,
     diff += std::abs(meanSd(self).mean - meanSd(cross).mean);
     ++users;
   }
-  claimRow(md, "users' preferences differ, but only marginally (mean |self - cross|, paper 0.6)", setting,
+  claimRow(md, "users' preferences differ, but only marginally (mean |self - cross|, paper 0.6)", where,
            fmt(users ? diff / users : 0.0), users && diff / users > 0.1 && diff / users < 1.5);
-  claimRow(md, "a few re-rank and zero-G feedbacks per task (paper ~3 and ~2)", setting,
+  claimRow(md, "a few re-rank and zero-G feedbacks per task (paper ~3 and ~2)", where,
            fmt(rows ? rr / rows : 0.0, 1) + " and " + fmt(rows ? zg / rows : 0.0, 1),
            rows && rr / rows <= 6.0 && zg / rows <= 4.0);
 }
@@ -733,13 +840,20 @@ void studyClaims(std::ostream& md, const std::string& setting,
 void renderClaims(std::ostream& md, const EvalResults& results, const EvalSettings& settings,
                   const std::vector<Table1Row>& table, const std::vector<CurvePoint>& general,
                   const std::vector<CurvePoint>& types, const std::vector<RegretCurve>& regret,
-                  const StudyByProfile& by_profile) {
-  md << "## The paper's claims on our benchmark\n\n";
+                  const std::map<std::string, StudyByProfile>& by_protocol) {
+  md << "## The paper's claims on our benchmark\n\n"
+     << "Each claim judged with the paper's users and again with the users who judge like people (`jnd`) where "
+     << "that protocol ran it (generalisation and regret run with the paper's users only).\n\n";
   tableHeader(md, {"claim", "setting", "ours", "verdict"});
   for (const auto& [setting, n] : results.tasks_per_setting) {
-    table1Claims(md, table, setting);
+    table1Claims(md, table, setting, setting);
+    for (std::size_t p = 1; p < settings.protocols.size(); ++p) {
+      const std::string protocol = protocolName(settings.protocols[p]);
+      table1Claims(md, computeTable1(results, settings.rounds, nullptr, -1, protocol), setting,
+                   setting + " (" + protocol + " users)");
+    }
     generalisationClaims(md, general, setting, settings.rounds);
-    feedbackTypeClaim(md, types, setting);
+    for (UserProtocol protocol : settings.protocols) feedbackTypeClaim(md, types, setting, protocolName(protocol));
   }
   for (const RegretCurve& c : regret) {
     claimRow(md, "regret falls like O(1/sqrt(T)) (log-log slope <= -0.4)", c.setting,
@@ -747,7 +861,13 @@ void renderClaims(std::ostream& md, const EvalResults& results, const EvalSettin
                  std::to_string(c.average.size()) + " " + fmt(c.average.back(), 3),
              c.slope <= -0.4);
   }
-  for (const auto& [setting, profiles] : by_profile) studyClaims(md, setting, profiles);
+  for (UserProtocol p : settings.protocols) {
+    const std::string protocol = protocolName(p);
+    if (!by_protocol.count(protocol)) continue;
+    for (const auto& [setting, profiles] : by_protocol.at(protocol)) {
+      studyClaims(md, protocol == kPaperProtocol ? setting : setting + " (" + protocol + " users)", profiles);
+    }
+  }
   md << "\n";
 }
 
@@ -758,18 +878,19 @@ std::string renderReport(const EvalResults& results, const EvalSettings& setting
   const std::vector<CurvePoint> general = computeGeneralisation(results);
   const std::vector<CurvePoint> types = computeFeedbackTypes(results);
   const std::vector<RegretCurve> regret = computeRegret(results, settings.rounds);
-  StudyByProfile by_profile;
-  for (const StudyRow& row : results.study) by_profile[row.setting][row.profile].push_back(&row);
+  std::map<std::string, StudyByProfile> by_protocol;
+  for (const StudyRow& row : results.study) by_protocol[row.protocol][row.setting][row.profile].push_back(&row);
   std::ostringstream md;
   renderHeader(md, results, settings, context);
   renderTable1Section(md, results, settings, table);
+  renderProtocolTables(md, results, settings);
   renderMmpChoice(md, results, settings);
   renderDiagnostics(md, results, settings);
   renderGeneralisation(md, results, settings, general);
   renderFeedbackTypes(md, results, settings, types);
   renderRegret(md, settings, regret);
-  renderStudy(md, settings, by_profile);
-  renderClaims(md, results, settings, table, general, types, regret, by_profile);
+  renderStudy(md, settings, by_protocol);
+  renderClaims(md, results, settings, table, general, types, regret, by_protocol);
   return md.str();
 }
 
@@ -785,24 +906,27 @@ Status writeEvaluation(const EvalResults& results, const EvalSettings& settings,
   const std::string out = out_dir + "/";
   std::ofstream f;
   if (Status s = open(raw_dir + "/rounds.csv", &f); !s.ok()) return s;
-  f << "experiment,setting,split,ranker,feedback,task,category,seed,round,ndcg1,ndcg3,regret\n";
+  f << "experiment,setting,split,ranker,feedback,task,category,seed,round,ndcg1,ndcg3,regret,protocol\n";
   for (const CurveRow& r : results.curves) {
     f << r.experiment << "," << r.setting << "," << r.split << "," << r.ranker << "," << r.feedback << ","
       << csvEscape(r.task) << "," << r.category << "," << r.seed << "," << r.round << "," << r.ndcg1 << "," << r.ndcg3
-      << "," << r.regret << "\n";
+      << "," << r.regret << "," << r.protocol << "\n";
   }
   f.close();
 
   if (Status s = open(out + "table1.csv", &f); !s.ok()) return s;
-  f << "setting,ranker,category,ndcg1,ndcg3,sd1,sd3,sessions,paper_ndcg1,paper_ndcg3\n";
-  for (const Table1Row& r : computeTable1(results, settings.rounds)) {
-    f << r.setting << "," << r.ranker << "," << r.category << "," << fmt(r.ndcg1, 4) << "," << fmt(r.ndcg3, 4) << ","
-      << fmt(r.sd1, 4) << "," << fmt(r.sd3, 4) << "," << r.sessions << ",";
-    if (const std::map<std::string, PaperCell>* paper = paperCells(r.setting, r.ranker)) {
-      const PaperCell p = paper->at(r.category);
-      f << p.at1 << "," << p.at3 << "\n";
-    } else {
-      f << ",\n";
+  f << "setting,ranker,category,ndcg1,ndcg3,sd1,sd3,sessions,paper_ndcg1,paper_ndcg3,protocol\n";
+  for (UserProtocol protocol : settings.protocols) {
+    for (const Table1Row& r : computeTable1(results, settings.rounds, nullptr, -1, protocolName(protocol))) {
+      f << r.setting << "," << r.ranker << "," << r.category << "," << fmt(r.ndcg1, 4) << "," << fmt(r.ndcg3, 4) << ","
+        << fmt(r.sd1, 4) << "," << fmt(r.sd3, 4) << "," << r.sessions << ",";
+      if (const std::map<std::string, PaperCell>* paper = paperCells(r.setting, r.ranker)) {
+        const PaperCell p = paper->at(r.category);
+        f << p.at1 << "," << p.at3;
+      } else {
+        f << ",";
+      }
+      f << "," << protocolName(protocol) << "\n";
     }
   }
   f.close();
@@ -831,22 +955,25 @@ Status writeEvaluation(const EvalResults& results, const EvalSettings& settings,
 
   if (Status s = open(out + "informativeness.csv", &f); !s.ok()) return s;
   f << "setting,feedback,rounds,informative_rounds,alpha,mean_slack,max_slack,min_ratio,worse_share,mean_gap,"
-       "mean_gain,object_share\n";
+       "mean_gain,object_share,protocol,feedbacks,worse_feedback_share\n";
   for (const InformativenessRow& r : results.informativeness) {
     const Informativeness& s = r.summary;
     f << r.setting << "," << r.feedback << "," << s.rounds << "," << s.informative_rounds << "," << fmt(s.alpha, 4)
       << "," << fmt(s.mean_slack, 4) << "," << fmt(s.max_slack, 4) << "," << fmt(s.min_ratio, 4) << ","
       << fmt(s.worse_share, 4) << "," << fmt(s.mean_gap, 4) << "," << fmt(s.mean_gain, 4) << ","
-      << (s.measured_feedbacks > 0 ? fmt(s.object_share, 4) : std::string()) << "\n";
+      << (s.measured_feedbacks > 0 ? fmt(s.object_share, 4) : std::string()) << "," << r.protocol << "," << s.feedbacks
+      << "," << fmt(s.worse_feedback_share, 4) << "\n";
   }
   f.close();
 
   if (Status s = open(out + "user_study.csv", &f); !s.ok()) return s;
-  f << "setting,profile,seed,order,task,difficulty,difficulty_level,rerank,correction,satisfied,final_top,self,cross\n";
+  f << "setting,profile,seed,order,task,difficulty,difficulty_level,rerank,correction,satisfied,final_top,self,cross,"
+       "protocol\n";
   for (const StudyRow& r : results.study) {
     f << r.setting << "," << r.profile << "," << r.seed << "," << r.order << "," << csvEscape(r.task) << ","
       << fmt(r.difficulty, 3) << "," << r.difficulty_level << "," << r.rerank << "," << r.correction << ","
-      << (r.satisfied ? 1 : 0) << "," << r.final_top << "," << r.self_score << "," << fmt(r.cross_score, 3) << "\n";
+      << (r.satisfied ? 1 : 0) << "," << r.final_top << "," << r.self_score << "," << fmt(r.cross_score, 3) << ","
+      << r.protocol << "\n";
   }
   f.close();
 

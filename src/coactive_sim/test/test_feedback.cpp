@@ -145,18 +145,123 @@ TEST(Rerank, SettingsAndNamesAreChecked) {
   EXPECT_FALSE(strategyFromName("click_all").has_value());
 }
 
+FeedbackSettings jnd(double noise) {
+  FeedbackSettings s;
+  s.judgement_noise = noise;
+  return protocolSettings(UserProtocol::kJnd, s);
+}
+
+TEST(JndUsers, ProtocolSettingsChangeOnlyTheJudgement) {
+  FeedbackSettings base;
+  base.judgement_noise = 0.07;
+  base.max_scan = 12;
+  const FeedbackSettings paper = protocolSettings(UserProtocol::kPaper, base);
+  EXPECT_EQ(paper.min_improvement, 0.0);
+  EXPECT_FALSE(paper.confirm_before_click);
+  EXPECT_FALSE(paper.satisfied_needs_no_better);
+  const FeedbackSettings people = protocolSettings(UserProtocol::kJnd, base);
+  EXPECT_EQ(people.min_improvement, kJustNoticeableDifference);
+  EXPECT_TRUE(people.confirm_before_click);
+  EXPECT_TRUE(people.satisfied_needs_no_better);
+  EXPECT_EQ(people.judgement_noise, 0.07);
+  EXPECT_EQ(people.max_scan, 12);
+  EXPECT_EQ(protocolFromName("jnd"), UserProtocol::kJnd);
+  EXPECT_EQ(protocolFromName("paper"), UserProtocol::kPaper);
+  EXPECT_FALSE(protocolFromName("people").has_value());
+}
+
+TEST(JndUsers, AbstainWhenNothingIsBetterByTheJnd) {
+  // Exact judgement: 1 beats the top by 0.05 only (below the JND), so the jnd user abstains where the paper's
+  // user clicks it; once 2 beats the top by 0.3 the jnd user clicks 2.
+  const std::vector<double> scores = {-0.60, -0.55, -0.90};
+  const std::vector<int> order = {0, 1, 2};
+  std::mt19937 rng(3);
+  EXPECT_EQ(RerankSimulator(RerankStrategy::kClickOneToReplaceTop, exact()).respond(scores, order, rng).better, 1);
+  const FeedbackResponse none =
+      RerankSimulator(RerankStrategy::kClickOneToReplaceTop, jnd(0.0)).respond(scores, order, rng);
+  EXPECT_EQ(none.outcome, Outcome::kNoBetter);
+  const std::vector<double> clear = {-0.60, -0.55, -0.30};
+  const FeedbackResponse clicked =
+      RerankSimulator(RerankStrategy::kClickOneToReplaceTop, jnd(0.0)).respond(clear, order, rng);
+  EXPECT_EQ(clicked.outcome, Outcome::kBetter);
+  EXPECT_EQ(clicked.better, 2);
+  for (RerankStrategy strategy : {RerankStrategy::kClickOneFromFive, RerankStrategy::kApproximateArgmax}) {
+    EXPECT_EQ(RerankSimulator(strategy, jnd(0.0)).respond(scores, order, rng).outcome, Outcome::kNoBetter);
+    EXPECT_EQ(RerankSimulator(strategy, jnd(0.0)).respond(clear, order, rng).better, 2);
+  }
+}
+
+TEST(JndUsers, SatisfiedOnlyWhenNothingShownLooksBetter) {
+  // The top (-0.05) is acceptable to the user (satisfied_score -0.10), but 1 is clearly better.
+  const std::vector<double> scores = {-0.05, 0.0, -0.9};
+  const std::vector<int> order = {0, 2, 1};
+  FeedbackSettings paper = exact();
+  paper.stop_when_satisfied = true;
+  FeedbackSettings people = jnd(0.0);
+  people.stop_when_satisfied = true;
+  std::mt19937 rng(4);
+  // The paper's user stops at an acceptable top; 1 beats it by 0.05 < JND, so the jnd user is satisfied too.
+  EXPECT_EQ(RerankSimulator(RerankStrategy::kClickOneToReplaceTop, paper).respond(scores, order, rng).outcome,
+            Outcome::kSatisfied);
+  EXPECT_EQ(RerankSimulator(RerankStrategy::kClickOneToReplaceTop, people).respond(scores, order, rng).outcome,
+            Outcome::kSatisfied);
+  // A clearly better trajectory (by 0.2) below an acceptable top: the jnd user clicks it instead.
+  const std::vector<double> clearer = {-0.08, 0.12, -0.9};
+  const FeedbackResponse r =
+      RerankSimulator(RerankStrategy::kClickOneToReplaceTop, people).respond(clearer, order, rng);
+  EXPECT_EQ(r.outcome, Outcome::kBetter);
+  EXPECT_EQ(r.better, 1);
+  // An unacceptable top with nothing better: no feedback, not satisfied.
+  const std::vector<double> poor = {-0.5, -0.45, -0.9};
+  EXPECT_EQ(RerankSimulator(RerankStrategy::kClickOneToReplaceTop, people).respond(poor, order, rng).outcome,
+            Outcome::kNoBetter);
+}
+
+TEST(JndUsers, RarelyClickWorseThanTheTopWhereThePaperUsersOftenDo) {
+  // Near-ties under judgement noise 0.05: every candidate is within 0.05 of the top's true s*, half of them below.
+  // The paper's users click the first that looks better by any margin; the jnd users need the margin twice.
+  std::mt19937 world(17);
+  std::uniform_real_distribution<double> offset(-0.05, 0.05);
+  const RerankSimulator paper(RerankStrategy::kClickOneToReplaceTop, [] {
+    FeedbackSettings s;
+    s.judgement_noise = 0.05;
+    return s;
+  }());
+  const RerankSimulator people(RerankStrategy::kClickOneToReplaceTop, jnd(0.05));
+  InformativenessMeter paper_meter, people_meter;
+  std::mt19937 rng_paper(1), rng_people(1);
+  for (int round = 0; round < 2000; ++round) {
+    std::vector<double> scores(20);
+    scores[0] = -0.5;
+    for (std::size_t i = 1; i < scores.size(); ++i) scores[i] = -0.5 + offset(world);
+    std::vector<int> order(scores.size());
+    std::iota(order.begin(), order.end(), 0);
+    const double best = *std::max_element(scores.begin(), scores.end());
+    const FeedbackResponse a = paper.respond(scores, order, rng_paper);
+    const FeedbackResponse b = people.respond(scores, order, rng_people);
+    const bool clicked_a = a.outcome == Outcome::kBetter, clicked_b = b.outcome == Outcome::kBetter;
+    paper_meter.add(scores[0], clicked_a ? scores[a.better] : scores[0], best, clicked_a);
+    people_meter.add(scores[0], clicked_b ? scores[b.better] : scores[0], best, clicked_b);
+  }
+  const Informativeness p = paper_meter.summary(), j = people_meter.summary();
+  EXPECT_GT(p.feedbacks, 1500);            // the paper's users click in almost every round
+  EXPECT_GT(p.worse_feedback_share, 0.3);  // and often on a worse trajectory
+  EXPECT_LT(j.feedbacks, p.feedbacks / 4);
+  EXPECT_LT(j.worse_feedback_share, p.worse_feedback_share);
+}
+
 TEST(Informativeness, HandComputedAlphaAndSlack) {
   InformativenessMeter m;
-  m.add(0.0, 0.5, 1.0);     // gap 1.0, gain 0.5
-  m.add(-1.0, -0.8, -0.6);  // gap 0.4, gain 0.2
+  m.add(0.0, 0.5, 1.0, true);     // gap 1.0, gain 0.5
+  m.add(-1.0, -0.8, -0.6, true);  // gap 0.4, gain 0.2
   Informativeness s = m.summary();
   EXPECT_EQ(s.rounds, 2);
   EXPECT_NEAR(s.alpha, 0.7 / 1.4, 1e-12);
   EXPECT_NEAR(s.mean_slack, 0.0, 1e-12);
   EXPECT_NEAR(s.min_ratio, 0.5, 1e-12);
 
-  m.add(-0.5, -0.7, 0.5);  // gap 1.0, gain -0.2: feedback worse than the top
-  m.add(0.0, 0.0, 0.0);    // top already best, no feedback: gap 0, gain 0
+  m.add(-0.5, -0.7, 0.5, true);  // gap 1.0, gain -0.2: feedback worse than the top
+  m.add(0.0, 0.0, 0.0, false);   // top already best, no feedback: gap 0, gain 0
   s = m.summary();
   EXPECT_EQ(s.rounds, 4);
   EXPECT_EQ(s.informative_rounds, 3);
@@ -168,6 +273,9 @@ TEST(Informativeness, HandComputedAlphaAndSlack) {
   EXPECT_NEAR(s.max_slack, alpha + 0.2, 1e-12);
   EXPECT_NEAR(s.min_ratio, -0.2, 1e-12);
   EXPECT_NEAR(s.worse_share, 0.25, 1e-12);
+  // Of the three feedbacks given, one was worse than the top.
+  EXPECT_EQ(s.feedbacks, 3);
+  EXPECT_NEAR(s.worse_feedback_share, 1.0 / 3.0, 1e-12);
 }
 
 TEST(Informativeness, StrategiesOnRandomRankingsAreInformative) {
@@ -189,7 +297,8 @@ TEST(Informativeness, StrategiesOnRandomRankingsAreInformative) {
       std::shuffle(order.begin(), order.end(), world);
       const FeedbackResponse r = sim.respond(scores, order, rng);
       const double best = *std::max_element(scores.begin(), scores.end());
-      meter.add(scores[r.shown], r.outcome == Outcome::kBetter ? scores[r.better] : scores[r.shown], best);
+      const bool clicked = r.outcome == Outcome::kBetter;
+      meter.add(scores[r.shown], clicked ? scores[r.better] : scores[r.shown], best, clicked);
     }
     const Informativeness s = meter.summary();
     EXPECT_GT(s.alpha, 0.1) << strategyName(strategy);

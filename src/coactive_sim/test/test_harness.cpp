@@ -235,6 +235,42 @@ TEST(TaskSuite, LoadsSortedTaskFilesAndBuildsTheThreeSplits) {
   fs::remove_all(dir.parent_path());
 }
 
+/// The files writeEvaluation writes and what the report says about the reference rows and the jnd users.
+void checkOutputs(const EvalResults& a, const EvalSettings& settings, const std::vector<Table1Row>& table) {
+  const fs::path dir = tempDir("outputs");
+  ReportContext context;
+  context.command = "test";
+  ASSERT_TRUE(writeEvaluation(a, settings, context, (dir / "eval").string(), (dir / "raw").string()).ok());
+  for (const char* file : {"eval/table1.csv", "eval/fig7.csv", "eval/fig8.csv", "eval/regret.csv",
+                           "eval/informativeness.csv", "eval/user_study.csv", "eval/report.md", "raw/rounds.csv"}) {
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  }
+  std::ifstream report(dir / "eval/report.md");
+  const std::string text((std::istreambuf_iterator<char>(report)), {});
+  EXPECT_NE(text.find("## The paper's claims on our benchmark"), std::string::npos);
+  EXPECT_NE(text.find("all features beat each group alone"), std::string::npos);
+  EXPECT_NE(text.find("Gap closed, (learner - random) / (s*-oracle - random): tpp "), std::string::npos);
+  EXPECT_NE(text.find("## Table 1 with users who judge like people (protocol `jnd`)"), std::string::npos);
+  EXPECT_NE(text.find("(jnd users)"), std::string::npos) << "claims judged with the jnd users too";
+  EXPECT_NE(text.find("Against the noise-free labels the s* ranking scores 1.000 or more"), std::string::npos);
+  // The jnd users' Table 1 differs from the paper users' (they judge differently) but the reference rows do not.
+  const std::vector<Table1Row> jnd = computeTable1(a, settings.rounds, nullptr, -1, "jnd");
+  auto mean_of = [](const std::vector<Table1Row>& rows, const std::string& ranker) {
+    for (const Table1Row& r : rows) {
+      if (r.ranker == ranker && r.category == "mean") return r.ndcg1;
+    }
+    return -1.0;
+  };
+  EXPECT_EQ(mean_of(jnd, "sstar_oracle"), mean_of(table, "sstar_oracle"));
+  EXPECT_EQ(mean_of(jnd, "random"), mean_of(table, "random"));
+  EXPECT_GE(mean_of(jnd, "tpp"), 0.0);
+  std::ifstream table1_csv(dir / "eval/table1.csv");
+  const std::string csv((std::istreambuf_iterator<char>(table1_csv)), {});
+  EXPECT_NE(csv.find(",jnd\n"), std::string::npos);
+  EXPECT_NE(text.find("feedbacks (the ranking of round"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(Evaluation, SmallSeededRunTppNdcgRises) {
   EvalSettings settings;
   settings.tie_seed = 3;  // its fixed permutation puts a poor candidate on top in both tasks (checked below)
@@ -259,11 +295,11 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
     EXPECT_LE(done, total);
     last_done = done;
   });
-  EXPECT_EQ(last_done, 12);  // per task and seed: one for the rankers, one for MMP-online
+  EXPECT_EQ(last_done, 24);  // per protocol, task and seed: one for the rankers, one for MMP-online
   double start = 0.0, end = 0.0;
   int sessions = 0;
   for (const CurveRow& r : a.curves) {
-    if (r.ranker != "tpp") continue;
+    if (r.ranker != "tpp" || r.protocol != "paper") continue;
     if (r.round == 0) {
       start += r.ndcg1;
       ++sessions;
@@ -278,19 +314,24 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
 
   // Every Table 1 ranker ran every session; MMP-online's C was chosen from the grid and reported under its name.
   ASSERT_EQ(a.mmp_c.count("synthetic"), 1u);
-  std::map<std::string, int> sessions_of;
+  std::map<std::string, int> sessions_of, jnd_sessions_of;
   for (const CurveRow& r : a.curves) {
-    if (r.round == 0) ++sessions_of[r.ranker];
+    if (r.round == 0) ++(r.protocol == "paper" ? sessions_of : jnd_sessions_of)[r.ranker];
   }
   for (const char* name :
        {"random", "sstar_oracle", "tpp_ideal_feedback", "geometric", "geometric_generation", "manual", "mmp_online",
-        "tpp", "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"}) {
+        "tpp", "tpp_standardised", "tpp_object_object", "tpp_robot", "tpp_object", "tpp_object_env"}) {
     EXPECT_EQ(sessions_of[name], 6) << name;
+    EXPECT_EQ(jnd_sessions_of[name], 6) << name << ": every ranker runs with the jnd users too";
   }
+  EXPECT_EQ(sessions_of.count("tpp_scaled"), 0u) << "no feature scales were set";
+  EXPECT_EQ(jnd_sessions_of.count(RankerRegistry::mmpName(settings.mmp_c.front())), 0u) << "the grid is paper-only";
   // The reference rows: the s*-oracle ranks by the expert's s* in every round, so it never moves and (on these
   // seeded tasks) no TPP round beats it; random never learns either and stays well below it.
   std::map<std::string, std::map<int, double>> ndcg1_by_round;
-  for (const CurveRow& r : a.curves) ndcg1_by_round[r.ranker][r.round] += r.ndcg1 / 6.0;
+  for (const CurveRow& r : a.curves) {
+    if (r.protocol == "paper") ndcg1_by_round[r.ranker][r.round] += r.ndcg1 / 6.0;
+  }
   for (const auto& [round, value] : ndcg1_by_round["sstar_oracle"]) {
     EXPECT_NEAR(value, ndcg1_by_round["sstar_oracle"][0], 1e-12) << "round " << round;
     EXPECT_GE(value + 1e-12, ndcg1_by_round["tpp"][round]) << "round " << round;
@@ -328,21 +369,7 @@ TEST(Evaluation, SmallSeededRunTppNdcgRises) {
   ASSERT_NE(tpp_last, last.end());
   EXPECT_NEAR(tpp_last->ndcg1, end, 1e-9) << "the synthetic suite has one category, so the mean is the round's mean";
 
-  const fs::path dir = tempDir("outputs");
-  ReportContext context;
-  context.command = "test";
-  ASSERT_TRUE(writeEvaluation(a, settings, context, (dir / "eval").string(), (dir / "raw").string()).ok());
-  for (const char* file : {"eval/table1.csv", "eval/fig7.csv", "eval/fig8.csv", "eval/regret.csv",
-                           "eval/informativeness.csv", "eval/user_study.csv", "eval/report.md", "raw/rounds.csv"}) {
-    EXPECT_TRUE(fs::exists(dir / file)) << file;
-  }
-  std::ifstream report(dir / "eval/report.md");
-  const std::string text((std::istreambuf_iterator<char>(report)), {});
-  EXPECT_NE(text.find("## The paper's claims on our benchmark"), std::string::npos);
-  EXPECT_NE(text.find("all features beat each group alone"), std::string::npos);
-  EXPECT_NE(text.find("Gap closed by TPP, (TPP - random) / (s*-oracle - random): "), std::string::npos);
-  EXPECT_NE(text.find("feedbacks (the ranking of round"), std::string::npos);
-  fs::remove_all(dir);
+  checkOutputs(a, settings, table);
 }
 
 TEST(Evaluation, UserStudyAndFeedbackTypesOnSyntheticTasks) {
@@ -355,7 +382,7 @@ TEST(Evaluation, UserStudyAndFeedbackTypesOnSyntheticTasks) {
   settings.generalisation = false;
   const std::vector<EvalTask> tasks = syntheticTasks(settings);
   const EvalResults r = runEvaluation({{"synthetic", tasks}}, RankerRegistry::standard(), settings, nullptr, nullptr);
-  ASSERT_EQ(r.study.size(), userProfiles().size() * tasks.size());
+  ASSERT_EQ(r.study.size(), 2 * userProfiles().size() * tasks.size());  // both protocols
   for (const StudyRow& row : r.study) {
     EXPECT_GE(row.self_score, 1.0);
     EXPECT_LE(row.self_score, 5.0);
@@ -364,10 +391,22 @@ TEST(Evaluation, UserStudyAndFeedbackTypesOnSyntheticTasks) {
     EXPECT_LE(row.rerank, settings.study_max_rounds);
     EXPECT_EQ(row.correction, 0);  // no planner backend
   }
-  ASSERT_EQ(r.informativeness.size(), 3u);
+  ASSERT_EQ(r.informativeness.size(), 6u);  // three strategies, two protocols
+  std::map<std::string, Informativeness> paper;
   for (const InformativenessRow& info : r.informativeness) {
     EXPECT_GT(info.summary.rounds, 0) << info.feedback;
-    EXPECT_GT(info.summary.alpha, 0.0) << info.feedback;
+    if (info.protocol == "paper") {
+      EXPECT_GT(info.summary.alpha, 0.0) << info.feedback;
+      paper[info.feedback] = info.summary;
+    }
+  }
+  // Here the seeded tie order already puts the best candidate on top: the paper's users click a worse one anyway
+  // (and then have to repair it), the jnd users mostly leave it alone.
+  for (const InformativenessRow& info : r.informativeness) {
+    if (info.protocol != "jnd") continue;
+    ASSERT_TRUE(paper.count(info.feedback));
+    EXPECT_LT(info.summary.feedbacks, paper[info.feedback].feedbacks) << info.feedback;
+    EXPECT_LE(info.summary.worse_feedback_share, paper[info.feedback].worse_feedback_share) << info.feedback;
   }
 }
 

@@ -34,6 +34,7 @@ struct LearnerNodeSettings {
   std::size_t request_id_window = 1000;          ///< WeightStoreSettings::request_id_window
   std::size_t max_request_bytes = 128u << 20;    ///< LearnerRos: requests above are refused undecoded
   std::size_t max_kept_per_task = 4;             ///< KeptCorrectionSettings::max_per_task
+  bool allow_learner_change = false;             ///< reconcileLearnerRecord's allow_change
   LearnerServiceSettings service;
 };
 

@@ -37,10 +37,40 @@ struct LearnerServiceSettings {
   double start_tolerance = 1e-3;
   std::uint64_t tie_seed = 0;  ///< seeds the fixed order that breaks ties between equal scores
   FeatureSettings features;
+  /// The update rule (tpp_variants.h): "tpp" (the paper's Algorithm 1) or "tpp_scaled" (the step divided by the
+  /// squared fixed feature_scales). Either way the stored weights score w . phi, so ranking is the same code.
+  std::string learner = "tpp";
+  std::vector<double> feature_scales;  ///< kFeatureDim values for "tpp_scaled"; ignored by "tpp"
 
   /// kInvalidArgument naming the field.
   Status validate() const;
 };
+
+/// Which learner a store's weights were learned with, kept beside them in <store>/LEARNER, two lines:
+/// "learner <name>" and "feature_scales <16 hex digits: FNV-1a of the scales' IEEE-754 bytes, or ->". A store
+/// without the file was written by the paper's TPP (the only learner before the file existed).
+struct LearnerRecord {
+  std::string learner = "tpp";
+  std::string scales_digest = "-";
+
+  static LearnerRecord of(const LearnerServiceSettings& settings);
+  std::string text() const;
+  bool operator==(const LearnerRecord& other) const {
+    return learner == other.learner && scales_digest == other.scales_digest;
+  }
+};
+/// Name of the record file in the store directory.
+constexpr char kLearnerRecordFile[] = "LEARNER";
+
+/// Makes the store's record say `record`. No record yet: it is written (durably). The same record: nothing to do.
+/// A different one (weights learned with another rule or other scales): kInvalidArgument naming both, unless
+/// `allow_change`, when the record is rewritten and `*previous` (if not null) gets the old one's text. A store
+/// without a record but with weights counts as recorded with "tpp". kStoreError when the file cannot be read,
+/// parsed or written.
+Status reconcileLearnerRecord(const std::string& store_dir, const LearnerRecord& record, bool store_has_weights,
+                              bool allow_change, std::string* previous = nullptr);
+/// The record in `store_dir`; kStoreError when there is none or it does not parse.
+Result<LearnerRecord> readLearnerRecord(const std::string& store_dir);
 
 /// One ranked request.
 struct RankResult {

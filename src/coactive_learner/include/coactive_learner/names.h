@@ -36,6 +36,13 @@ constexpr char kMaxRequestBytesParam[] = "max_request_bytes";
 /// int 0..1000: accepted corrections (ZERO_G, INTERACTIVE) kept per profile and task in <store_dir>/kept_corrections
 /// and offered by get_kept_corrections (default 4; 0 keeps none).
 constexpr char kMaxKeptPerTaskParam[] = "max_kept_per_task";
+/// string, the update rule: "tpp" (default, the paper's) or "tpp_scaled" (needs feature_scales); tpp_variants.h.
+constexpr char kLearnerParam[] = "learner";
+/// list of kFeatureDim numbers >= 0, the fixed scales of tpp_scaled (config/feature_scales.yaml holds the shipped
+/// ones, loaded by learner.launch).
+constexpr char kFeatureScalesParam[] = "feature_scales";
+/// bool (default false): continue a store whose LEARNER record names another rule or other scales.
+constexpr char kAllowLearnerChangeParam[] = "allow_learner_change";
 
 }  // namespace learner_names
 }  // namespace coactive

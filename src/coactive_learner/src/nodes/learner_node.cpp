@@ -2,6 +2,7 @@
 #include <ros/ros.h>
 
 #include "coactive_learner/learner_ros.h"
+#include "coactive_learner/learner_service.h"
 #include "coactive_learner/names.h"
 #include "coactive_learner/store_tool.h"
 
@@ -43,6 +44,20 @@ int main(int argc, char** argv) {
   } else {
     ROS_WARN_NAMED(kLogger, "weight store %s: %s", settings->store_dir.c_str(), report.summary().c_str());
   }
+  // The store records which learner its weights were learned with (learner_service.h, LearnerRecord).
+  const coactive::LearnerRecord learner = coactive::LearnerRecord::of(settings->service);
+  std::string previous;
+  const coactive::Status recorded = coactive::reconcileLearnerRecord(
+      settings->store_dir, learner, !store.value()->profiles().empty(), settings->allow_learner_change, &previous);
+  if (!recorded.ok()) {
+    ROS_FATAL_NAMED(kLogger, "%s", recorded.toString().c_str());
+    return 1;
+  }
+  if (!previous.empty()) {
+    ROS_WARN_NAMED(kLogger, "learner changed (allow_learner_change): the store's weights were learned with %s",
+                   previous.c_str());
+  }
+  ROS_INFO_NAMED(kLogger, "learner %s (feature scales %s)", learner.learner.c_str(), learner.scales_digest.c_str());
   coactive::KeptCorrectionSettings kept_settings;
   kept_settings.max_per_task = settings->max_kept_per_task;
   auto kept = coactive::KeptCorrections::open(settings->store_dir + "/kept_corrections", kept_settings);

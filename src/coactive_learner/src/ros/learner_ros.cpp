@@ -99,6 +99,11 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   if (status.ok()) status = readPositiveDouble(nh, n::kStartToleranceParam, &service.start_tolerance);
   if (status.ok()) status = readPositiveDouble(nh, n::kTauParam, &service.features.tau);
   if (status.ok()) status = readBool(nh, n::kReferenceFeaturesParam, &service.features.reference);
+  if (status.ok()) status = readString(nh, n::kLearnerParam, &service.learner);
+  if (status.ok() && service.learner == "tpp_scaled") {
+    status = readNumberList(nh, n::kFeatureScalesParam, &service.feature_scales);
+  }
+  if (status.ok()) status = readBool(nh, n::kAllowLearnerChangeParam, &s.allow_learner_change);
   if (!status.ok()) return status;
   s.threads = threads;
   s.snapshot_every = static_cast<std::size_t>(snapshot_every);
@@ -117,6 +122,10 @@ Result<LearnerNodeSettings> loadLearnerNodeSettings(const ros::NodeHandle& nh) {
   if (feature_waypoints % 3 != 0) return badParam(nh, n::kFeatureWaypointsParam, "must be a multiple of 3");
   if (s.store_dir.empty()) s.store_dir = defaultStoreDirectory();
   status = service.validate();
+  if (!status.ok() && status.message.rfind("learner", 0) == 0) {
+    return Status::error(status.code, nh.resolveName(n::kFeatureScalesParam) + " / " +
+                                          nh.resolveName(n::kLearnerParam) + ": " + status.message);
+  }
   if (!status.ok()) return status;
   return s;
 }

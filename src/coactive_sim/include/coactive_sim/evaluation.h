@@ -51,6 +51,9 @@ struct EvalSettings {
   int pretrain_rounds = 5;        ///< feedback rounds per training task when pre-training
   std::vector<std::uint32_t> seeds = {1, 2, 3, 4, 5};
   FeedbackSettings feedback;  ///< the simulated users' judgement (noise, shown = 5, ...)
+  /// The user protocols the re-rank experiments run under (feedback.h): Table 1, the re-rank curves of Fig. 8 and
+  /// the user study run once per protocol; generalisation, regret and the zero-G curve use the first (the paper's).
+  std::vector<UserProtocol> protocols = {UserProtocol::kPaper, UserProtocol::kJnd};
   RerankStrategy strategy = RerankStrategy::kClickOneToReplaceTop;  ///< feedback of Table 1 / Fig. 7 / regret
   CorrectionSettings correction;                                    ///< zero-G / interactive corrections
   int study_max_rounds = 20;  ///< user study: feedback rounds before a user gives up on a task
@@ -96,7 +99,8 @@ struct SessionSpec {
   int rounds = 20;
   bool correction = false;  ///< zero-G / interactive instead of re-rank
   RerankStrategy strategy = RerankStrategy::kClickOneToReplaceTop;
-  int profile = 0;  ///< whose judgement (index in userProfiles())
+  UserProtocol protocol = UserProtocol::kPaper;  ///< how the user judges re-rank candidates
+  int profile = 0;                               ///< whose judgement (index in userProfiles())
   /// User study: stop when satisfied; re-rank with `strategy` first and correct a waypoint when it finds nothing;
   /// give up when neither improves.
   bool study = false;
@@ -124,10 +128,11 @@ SessionResult runSession(Ranker& ranker, const EvalTask& task, const SessionSpec
                          FeatureExtractor* extractor = nullptr);
 
 /// One Table 1 session: settings.rounds rounds of settings.strategy feedback from the expert profile on `task`, with
-/// the generator Table 1 seeds for (task, seed, ranker_name). The online mode runs the same call with the learner
-/// node behind the Ranker, so its numbers equal the offline Table 1 rows of that ranker.
+/// the generator Table 1 seeds for (task, seed, ranker_name, protocol; the paper protocol's key is the one it always
+/// had). The online mode runs the same call with the learner node behind the Ranker, so its numbers equal the
+/// offline Table 1 rows of that ranker.
 SessionResult protocolSession(Ranker& ranker, const EvalTask& task, const EvalSettings& settings, std::uint32_t seed,
-                              const std::string& ranker_name = "tpp");
+                              const std::string& ranker_name = "tpp", UserProtocol protocol = UserProtocol::kPaper);
 
 /// Gives `ranker` pretrain_rounds re-rank feedback rounds (settings.strategy, expert profile) on each of
 /// `training`, in a seeded order.
@@ -136,11 +141,12 @@ void pretrain(Ranker& ranker, const std::vector<const EvalTask*>& training, cons
 
 /// One evaluated ranking in an experiment.
 struct CurveRow {
-  std::string experiment;  ///< "table1", "generalisation", "feedback_types"
-  std::string setting;     ///< "grocery", "household"
-  std::string split;       ///< generalisation split, else ""
-  std::string ranker;      ///< e.g. "tpp", "tpp_pretrained", "oracle_svm"
-  std::string feedback;    ///< strategy name or "zero_g"
+  std::string experiment;          ///< "table1", "generalisation", "feedback_types"
+  std::string setting;             ///< "grocery", "household"
+  std::string split;               ///< generalisation split, else ""
+  std::string ranker;              ///< e.g. "tpp", "tpp_pretrained", "oracle_svm"
+  std::string feedback;            ///< strategy name or "zero_g"
+  std::string protocol = "paper";  ///< the users' protocol (protocolName)
   std::string task;
   std::string category;
   std::uint32_t seed = 0;
@@ -162,12 +168,14 @@ MmpChoice chooseMmpC(const std::vector<const CurveRow*>& rows, const std::string
 struct InformativenessRow {
   std::string setting;
   std::string feedback;
+  std::string protocol;
   Informativeness summary;
 };
 
 /// One user-study session: a profile teaching one task (weights carried over from its previous tasks).
 struct StudyRow {
   std::string setting;
+  std::string protocol;  ///< the users' protocol (protocolName)
   std::string profile;
   std::string task;
   std::uint32_t seed = 0;
@@ -189,6 +197,8 @@ struct TaskSummary {
   double difficulty = 0.0;
   /// nDCG@1 and @3 of the ranking by the expert's own s* (ties in candidate order) against the (noisy) labels.
   double sstar_ndcg1 = 0.0, sstar_ndcg3 = 0.0;
+  /// The same ranking against the noise-free labels (1 whenever the labels are a monotone function of s*).
+  double sstar_clean_ndcg1 = 0.0, sstar_clean_ndcg3 = 0.0;
   /// At least two distinct noise-free labels: otherwise every order has the same nDCG without label noise.
   bool discriminative() const;
 };

@@ -15,6 +15,22 @@
 //   the highest s_hat if it exceeds s_hat(top) + min_improvement.
 // Before any of that, when stop_when_satisfied is set and s_hat(top) >= satisfied_score, the user is satisfied.
 //
+// User protocols (UserProtocol). "paper" is the behaviour above with min_improvement 0: the users of every result up
+// to round 6 of results/eval, kept so that those numbers stay reproducible. "jnd" models how people judge, and was
+// decided before it was ever run (results/eval/analysis.md, "Decided before running"):
+// - A just-noticeable difference of kJustNoticeableDifference = 0.10 on s*, absolute: the expert's Likert labels are
+//   fixed absolute bands of s* (kLikertThresholds: 0.40, 0.30 and 0.20 wide for labels 2, 3, 4), and 0.10 is half the
+//   narrowest of them, the difference at which two motions still get the same label as often as not. A trajectory
+//   "looks better" only when s_hat(y) >= s_hat(top) + 0.10 (min_improvement = the JND).
+// - A person clicks what they are sure of: a trajectory that looks better is watched again beside the top (a second,
+//   independent look at both) and clicked only if it looks better by the JND again (confirm_before_click). In the
+//   marker interface that is the replay before the click.
+// - Abstaining: when nothing shown looks better by the JND, the user gives no feedback that round (kNoBetter).
+// - Satisfied means that nothing shown looks better and the top is acceptable to the profile (s_hat(top) >=
+//   satisfied_score): the user first looks at what is shown (satisfied_needs_no_better), so a satisfied user who
+//   sees a clearly better motion still clicks it.
+// The judgement noise (0.05), the strategies, s* and its labels are the same in both protocols.
+//
 // Thread safety: everything here is a value type or a pure function; share nothing but the rng you pass.
 
 #include <optional>
@@ -34,6 +50,14 @@ enum class RerankStrategy { kClickOneToReplaceTop = 0, kClickOneFromFive, kAppro
 const char* strategyName(RerankStrategy strategy);
 std::optional<RerankStrategy> strategyFromName(const std::string& name);
 
+/// The named user protocols; see the header comment.
+enum class UserProtocol { kPaper = 0, kJnd };
+/// "paper", "jnd".
+const char* protocolName(UserProtocol protocol);
+std::optional<UserProtocol> protocolFromName(const std::string& name);
+/// The "jnd" protocol's just-noticeable difference on s*.
+constexpr double kJustNoticeableDifference = 0.10;
+
 struct FeedbackSettings {
   double judgement_noise = 0.05;  ///< standard deviation of the per-comparison noise on s*, >= 0
   int shown = 5;                  ///< trajectories shown by click-one-from-5 / drawn by approximate-argmax, >= 2
@@ -41,10 +65,20 @@ struct FeedbackSettings {
   double min_improvement = 0.0;   ///< perceived margin a trajectory must beat the top by, >= 0
   bool stop_when_satisfied = false;
   double satisfied_score = -0.10;  ///< perceived s* at or above which the user accepts the top
+  /// A trajectory that looks better by min_improvement is looked at again beside the top (fresh perceptions of both)
+  /// and clicked only if it looks better by min_improvement again.
+  bool confirm_before_click = false;
+  /// Satisfied only when nothing shown looks better (checked after the scan) and the top is acceptable; otherwise
+  /// (the paper protocol) an acceptable top ends the round before anything else is looked at.
+  bool satisfied_needs_no_better = false;
 
   /// kInvalidArgument naming the field when a value is out of range.
   Status validate() const;
 };
+
+/// `base` with the protocol's judgement: kPaper returns it as it is; kJnd sets min_improvement to the JND,
+/// confirm_before_click and satisfied_needs_no_better (noise, shown, max_scan and the satisfaction fields kept).
+FeedbackSettings protocolSettings(UserProtocol protocol, FeedbackSettings base);
 
 /// What the user did in one round.
 struct FeedbackResponse {
@@ -96,7 +130,8 @@ class RerankSimulator {
 ///   alpha = sum_t gain_t / sum_t gap_t              (rounds with gap_t > 0; the ratio of the expectations),
 ///   xi_t  = max(0, alpha * gap_t - gain_t)          (the slack each round needs at that alpha),
 /// and report mean and max xi_t over all rounds, the smallest per-round ratio gain_t / gap_t (the alpha that would
-/// need no slack at all), and the share of rounds whose feedback was truly worse than the top (gain_t < 0).
+/// need no slack at all), the share of rounds whose feedback was truly worse than the top (gain_t < 0), and the
+/// share of the feedbacks themselves (rounds without feedback left out) that were truly worse than the top.
 struct Informativeness {
   int rounds = 0;
   int informative_rounds = 0;  ///< rounds with gap_t > 0
@@ -105,6 +140,8 @@ struct Informativeness {
   double max_slack = 0.0;
   double min_ratio = 0.0;
   double worse_share = 0.0;
+  int feedbacks = 0;                  ///< rounds in which the user gave feedback
+  double worse_feedback_share = 0.0;  ///< of those, the share whose trajectory was truly worse than the top
   double mean_gap = 0.0;
   double mean_gain = 0.0;
   /// Mean over the feedbacks of |delta phi_obj|^2 / |delta phi|^2 (delta phi = phi(feedback) - phi(top), phi_obj the
@@ -117,8 +154,9 @@ struct Informativeness {
 /// Accumulates rounds; not thread-safe.
 class InformativenessMeter {
  public:
-  /// One round: true s* of the shown top, of the feedback (pass `shown` when there was none), and of the best.
-  void add(double shown, double feedback, double best);
+  /// One round: true s* of the shown top, of the feedback (pass `shown` when there was none), and of the best;
+  /// `gave_feedback` says whether the user gave any.
+  void add(double shown, double feedback, double best, bool gave_feedback);
   /// One feedback's |delta phi_obj|^2 / |delta phi|^2 (the evaluation measures it; this library knows no features).
   void addObjectShare(double share);
   Informativeness summary() const;
@@ -128,6 +166,7 @@ class InformativenessMeter {
  private:
   std::vector<double> gaps_;
   std::vector<double> gains_;
+  std::vector<bool> gave_;
   std::vector<double> object_shares_;
 };
 

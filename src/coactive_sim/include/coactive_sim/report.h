@@ -23,9 +23,15 @@ struct Table1Row {
   int sessions = 0;
 };
 /// `only` (optional): keys "setting/task" of the tasks to include. `at_round` >= 0: the rankings of that round only
-/// (e.g. `rounds`, after the last feedback) instead of the mean over rounds 0..rounds-1.
+/// (e.g. `rounds`, after the last feedback) instead of the mean over rounds 0..rounds-1. `protocol`: the users'
+/// protocol whose sessions count (protocolName).
 std::vector<Table1Row> computeTable1(const EvalResults& results, int rounds,
-                                     const std::set<std::string>* only = nullptr, int at_round = -1);
+                                     const std::set<std::string>* only = nullptr, int at_round = -1,
+                                     const std::string& protocol = "paper");
+/// Fig. 8's series name of a feedback under a protocol: the feedback name for the paper protocol, else
+/// "<feedback>/<protocol>".
+std::string feedbackSeries(const std::string& feedback, const std::string& protocol);
+std::string feedbackSeries(const CurveRow& row);
 
 /// A mean curve over tasks and seeds: value per round.
 struct CurvePoint {
@@ -34,8 +40,8 @@ struct CurvePoint {
   double ndcg1 = 0.0, ndcg3 = 0.0, regret = 0.0;
   int sessions = 0;
 };
-/// Fig. 7: per setting and split, tpp / mmp_online (untrained, from Table 1 sessions on the tasks that have training
-/// tasks in the split), their pre-trained runs, manual and oracle_svm.
+/// Fig. 7 (paper protocol): per setting and split, tpp / mmp_online (untrained, from Table 1 sessions on the tasks that
+/// have training tasks in the split), their pre-trained runs, manual and oracle_svm.
 std::vector<CurvePoint> computeGeneralisation(const EvalResults& results);
 /// Fig. 8: TPP per feedback type.
 std::vector<CurvePoint> computeFeedbackTypes(const EvalResults& results);

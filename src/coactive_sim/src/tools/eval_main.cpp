@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli_args.h"
+#include "coactive_learner/tpp_variants.h"
 #include "coactive_sim/planner_backend.h"
 #include "coactive_sim/report.h"
 
@@ -25,19 +27,44 @@ void progressBar(int done, int total, std::chrono::steady_clock::time_point star
   std::fflush(stderr);
 }
 
+/// tpp_scaled uses the scales learner_node serves; --write-feature-scales recomputes them from the loaded suites
+/// (features only) first. Without a readable file tpp_scaled is left out, with a message.
+void setUpFeatureScales(const CliArgs& args, const std::string& repo,
+                        const std::map<std::string, std::vector<EvalTask>>& suites, const std::string& candidates,
+                        RankerRegistry* rankers) {
+  const std::string scales_file =
+      args.get("--feature-scales", repo + "/src/coactive_learner/config/feature_scales.yaml");
+  if (args.has("--write-feature-scales")) {
+    std::vector<const FeatureMatrix*> pool;
+    for (const auto& [setting, tasks] : suites) {
+      for (const EvalTask& t : tasks) pool.push_back(&t.candidates.features());
+    }
+    const Status written = writeFeatureScales(
+        scales_file, featureScales(pool),
+        "Written by coactive_eval --write-feature-scales from the cached candidate sets of: " + candidates + ".");
+    if (!written.ok()) throw std::runtime_error(written.toString());
+    std::fprintf(stderr, "wrote %s\n", scales_file.c_str());
+  }
+  if (Result<Eigen::VectorXd> scales = loadFeatureScales(scales_file); scales.ok()) {
+    if (Status s = rankers->setFeatureScales(scales.value()); !s.ok()) throw std::runtime_error(s.toString());
+  } else {
+    std::fprintf(stderr, "tpp_scaled not run: %s\n", scales.status().toString().c_str());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   try {
-    const CliArgs args(
-        argc, argv, {"--no-corrections", "--help"},
-        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only", "--rounds",
-         "--correction-style"});
+    const CliArgs args(argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
+                       {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only",
+                        "--rounds", "--correction-style", "--feature-scales", "--protocols"});
     if (args.has("--help")) {
       std::cout << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
                    "                     [--seeds N] [--threads N] [--rounds N] [--no-corrections]\n"
                    "                     [--correction-style segment|worst_waypoint]\n"
+                   "                     [--protocols paper,jnd] [--feature-scales FILE] [--write-feature-scales]\n"
                    "                     [--only table1,generalisation,feedback_types,user_study]\n";
       return 0;
     }
@@ -62,6 +89,14 @@ int main(int argc, char** argv) {
     }
     // How the simulated users correct (coactive_sim/correction.h): segment (default since issue 11), or the first
     // protocol's worst_waypoint, kept reproducible.
+    if (args.has("--protocols")) {
+      settings.protocols.clear();
+      for (const std::string& name : CliArgs::list(args.get("--protocols", ""))) {
+        const std::optional<UserProtocol> protocol = protocolFromName(name);
+        if (!protocol) throw std::runtime_error("--protocols: unknown protocol '" + name + "' (paper, jnd)");
+        settings.protocols.push_back(*protocol);
+      }
+    }
     const std::string style = args.get("--correction-style", correctionStyleName(CorrectionStyle::kSegment));
     if (style == correctionStyleName(CorrectionStyle::kSegment)) {
       settings.correction.style = CorrectionStyle::kSegment;
@@ -103,7 +138,8 @@ int main(int argc, char** argv) {
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 
     const CorrectionBackend backend = plannerBackend(*pool.value());
-    const RankerRegistry rankers = RankerRegistry::standard();
+    RankerRegistry rankers = RankerRegistry::standard();
+    setUpFeatureScales(args, repo, suites, candidates.str(), &rankers);
     const auto run_start = std::chrono::steady_clock::now();
     EvalResults results = runEvaluation(suites, rankers, settings, args.has("--no-corrections") ? nullptr : &backend,
                                         [&](int done, int total) { progressBar(done, total, run_start); });
