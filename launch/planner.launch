@@ -8,6 +8,8 @@
   <arg name="base_link" default="base" doc="planning chain base (the scenes' frame_id)"/>
   <arg name="tip_link" default="right_gripper" doc="planning chain tip (the tool frame)"/>
   <arg name="limits_file" default="" doc="the robot's acceleration limits (urdf/*_limits.yaml); empty: 2 x each velocity limit per s"/>
+  <arg name="drop_unloadable_meshes" default="false"
+       doc="leave out (with a warning) collision meshes that cannot be loaded instead of refusing to start"/>
   <arg name="threads" default="2" doc="sampler worker threads"/>
   <arg name="max_count" default="200" doc="cap on trajectories per request"/>
   <arg name="output" default="screen"/>
@@ -17,6 +19,7 @@
     <param name="base_link" type="str" value="$(arg base_link)"/>
     <param name="tip_link" type="str" value="$(arg tip_link)"/>
     <param name="limits_file" type="str" value="$(arg limits_file)"/>
+    <param name="drop_unloadable_meshes" type="bool" value="$(arg drop_unloadable_meshes)"/>
     <param name="threads" type="int" value="$(arg threads)"/>
     <param name="max_count" type="int" value="$(arg max_count)"/>
   </node>

@@ -8,30 +8,31 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs coactive_ros geometry_msgs shape_msgs trajectory_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib coactive_msgs coactive_ros geometry_msgs shape_msgs trajectory_msgs)
 find_package(coactive_core REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
 find_package(ompl REQUIRED)
 find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES coactive_planner_core coactive_planner_server
-  CATKIN_DEPENDS coactive_core coactive_ros roscpp coactive_msgs geometry_msgs shape_msgs trajectory_msgs
+  CATKIN_DEPENDS coactive_core coactive_ros roscpp roslib coactive_msgs geometry_msgs shape_msgs trajectory_msgs
   DEPENDS EIGEN3
 )
 
 # ROS-free core: robot model (urdfdom), collision world (FCL), sampler (OMPL).
-add_library(coactive_planner_core src/robot_model.cpp
+add_library(coactive_planner_core src/robot_model.cpp src/collision_mesh.cpp
   src/collision_world.cpp src/path_tools.cpp src/joint_space_planner.cpp src/detour.cpp src/generators.cpp
   src/path_optimizer.cpp
   src/sampler.cpp src/planner.cpp src/planner_correction.cpp src/deformation.cpp src/ompl_logging.cpp)
 target_include_directories(coactive_planner_core PUBLIC include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(coactive_planner_core PUBLIC coactive_core_fcl ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARIES}
-  Threads::Threads)
+  Threads::Threads PRIVATE assimp::assimp)
 
 # Task-file generator: tasks/<setting>/*.yaml from tools/suites/<setting>.yaml (tasks/README.md).
 add_executable(coactive_make_tasks tools/make_tasks.cpp)
@@ -40,7 +41,7 @@ target_link_libraries(coactive_make_tasks coactive_planner_core yaml-cpp)
 # Glue and node: planner_node serves sample_trajectories, complete_trajectory and correct_waypoint.
 add_library(coactive_planner_server src/ros/planner_server.cpp)
 target_include_directories(coactive_planner_server PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(coactive_planner_server PUBLIC coactive_ros coactive_planner_core)
+target_link_libraries(coactive_planner_server PUBLIC coactive_ros coactive_planner_core ${catkin_LIBRARIES})
 add_dependencies(coactive_planner_server ${catkin_EXPORTED_TARGETS})
 add_executable(planner_node src/nodes/planner_node.cpp)
 target_link_libraries(planner_node coactive_planner_server)
@@ -77,8 +78,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_task_files coactive_planner_core GTest::gtest_main)
 
   # Collision world, path tools, sampler and planner core (no roscore).
-  foreach(planner_test test_collision_world test_path_tools test_sampler test_planner test_detour test_deformation
-                       test_path_optimizer)
+  foreach(planner_test test_collision_world test_collision_mesh test_path_tools test_sampler test_planner test_detour
+                       test_deformation test_path_optimizer)
     catkin_add_gtest(${planner_test} test/${planner_test}.cpp)
     target_compile_definitions(${planner_test} PRIVATE ${COACTIVE_MODEL_PATHS}
       COACTIVE_PLANNER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")

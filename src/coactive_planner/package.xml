@@ -12,6 +12,7 @@
   <depend>coactive_core</depend>
   <depend>coactive_ros</depend>
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>coactive_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>shape_msgs</depend>
@@ -20,6 +21,7 @@
   <depend>urdfdom</depend>
   <depend>ompl</depend>
   <depend>fcl</depend>
+  <depend>assimp</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

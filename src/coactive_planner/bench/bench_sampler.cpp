@@ -13,8 +13,12 @@
 
 #include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <regex>
+#include <sstream>
 
 #include "coactive_core/fcl_shapes.h"
 #include "coactive_core/scene_yaml.h"
@@ -88,10 +92,11 @@ class NaiveChecker {
   NaiveChecker(const RobotModel& model, const DisabledPairs& disabled, const Scene& scene, double margin)
       : model_(model) {
     for (const auto& g : model.movingGeometry()) {
-      moving_.push_back(std::make_unique<fcl::CollisionObjectd>(fclGeometry(g.shape)));
+      moving_.push_back(std::make_unique<fcl::CollisionObjectd>(g.mesh ? g.mesh->geometry : fclGeometry(g.shape)));
     }
     for (const auto& g : model.staticGeometry()) {
-      environment_.push_back(std::make_unique<fcl::CollisionObjectd>(fclGeometry(g.shape), g.origin));
+      environment_.push_back(
+          std::make_unique<fcl::CollisionObjectd>(g.mesh ? g.mesh->geometry : fclGeometry(g.shape), g.origin));
     }
     for (const auto& object : scene.objects) {
       environment_.push_back(std::make_unique<fcl::CollisionObjectd>(fclGeometry(object.shape), object.pose));
@@ -229,16 +234,20 @@ void BM_ReferenceSimpleSetup(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceSimpleSetup)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
-/// Collision checks alone, ours (broad phase + cheap bounds) against the per-pair reference, on seeded
-/// random configurations.
-void BM_CollisionCheck(benchmark::State& state) {
+/// Collision checks alone on `model` in the fixture's scene, ours (broad phase + cheap bounds) or (range(0) == 1)
+/// the per-pair reference, on 2000 seeded random configurations; `what` starts the label.
+void runCollisionChecks(benchmark::State& state, const RobotModel& model, const std::string& what) {
   const Fixture& f = fixture();
-  Result<Planner> planner = Planner::create(*f.model);
-  CollisionWorld world(*f.model, planner->sharedDisabledPairs(), f.scene, planner->settings().collision);
-  NaiveChecker naive(*f.model, planner->disabledPairs(), f.scene, planner->settings().collision.held_object_margin);
+  Result<Planner> planner = Planner::create(model);
+  if (!planner.ok()) {
+    state.SkipWithError(planner.status().toString().c_str());
+    return;
+  }
+  CollisionWorld world(model, planner->sharedDisabledPairs(), f.scene, planner->settings().collision);
+  NaiveChecker naive(model, planner->disabledPairs(), f.scene, planner->settings().collision.held_object_margin);
   std::mt19937 rng(2);
   std::vector<Eigen::VectorXd> samples;
-  for (int i = 0; i < 2000; ++i) samples.push_back(f.model->randomConfiguration(rng));
+  for (int i = 0; i < 2000; ++i) samples.push_back(model.randomConfiguration(rng));
   const bool reference = state.range(0) == 1;
   std::size_t i = 0;
   int colliding = 0;
@@ -247,11 +256,102 @@ void BM_CollisionCheck(benchmark::State& state) {
     colliding += reference ? naive.inCollision(q) : world.inCollision(q);
   }
   benchmark::DoNotOptimize(colliding);
-  state.SetLabel(reference ? "reference: every pair through fcl::collide" : "ours: broad phase + bounds");
+  state.SetLabel(what + (reference ? "reference: every pair through fcl::collide" : "ours: broad phase + bounds"));
   state.counters["checks_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+
+/// Collision checks on the fixture's Baxter (primitive links).
+void BM_CollisionCheck(benchmark::State& state) { runCollisionChecks(state, *fixture().model, ""); }
 BENCHMARK(BM_CollisionCheck)->ArgName("reference")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+/// Writes an ASCII STL of triangles `t` over vertices `v`.
+void writeStl(const std::string& path, const std::vector<Eigen::Vector3d>& v, const std::vector<Eigen::Vector3i>& t) {
+  std::ofstream out(path);
+  out << "solid m\n";
+  for (const Eigen::Vector3i& f : t) {
+    out << "facet normal 0 0 0\nouter loop\n";
+    for (int k = 0; k < 3; ++k) out << "vertex " << v[f[k]].x() << " " << v[f[k]].y() << " " << v[f[k]].z() << "\n";
+    out << "endloop\nendfacet\n";
+  }
+  out << "endsolid m\n";
+}
+
+/// A closed cylinder along z (radius r, length l) of `n` sides, or a box when n == 0 (sizes r x l x h).
+void tessellate(double a, double b, double c, int n, std::vector<Eigen::Vector3d>* v, std::vector<Eigen::Vector3i>* t) {
+  if (n == 0) {
+    for (int i = 0; i < 8; ++i)
+      v->emplace_back((i & 1 ? 0.5 : -0.5) * a, (i & 2 ? 0.5 : -0.5) * b, (i & 4 ? 0.5 : -0.5) * c);
+    const int faces[12][3] = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
+                              {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+    for (const auto& f : faces) t->emplace_back(f[0], f[1], f[2]);
+    return;
+  }
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2.0 * M_PI * i / n;
+    v->emplace_back(a * std::cos(angle), a * std::sin(angle), -0.5 * b);
+    v->emplace_back(a * std::cos(angle), a * std::sin(angle), 0.5 * b);
+  }
+  v->emplace_back(0, 0, -0.5 * b);
+  v->emplace_back(0, 0, 0.5 * b);
+  const int bottom = 2 * n, top = 2 * n + 1;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    t->emplace_back(2 * i, 2 * j, 2 * i + 1);
+    t->emplace_back(2 * j, 2 * j + 1, 2 * i + 1);
+    t->emplace_back(bottom, 2 * j, 2 * i);
+    t->emplace_back(top, 2 * i + 1, 2 * j + 1);
+  }
+}
+
+/// The fixture's Baxter with every box and cylinder collision primitive replaced by the same solid as a triangle
+/// mesh (cylinders with 32 sides), written to a temporary directory: the same robot, meshes instead of primitives.
+const RobotModel& meshBaxter() {
+  static const RobotModel model = [] {
+    std::ifstream in(kUrdf);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string urdf = text.str();
+    const std::string dir = std::filesystem::temp_directory_path() / "coactive_bench_meshes";
+    std::filesystem::create_directories(dir);
+    const std::regex primitive(
+        R"re(<(cylinder radius="([0-9.eE+-]+)" length="([0-9.eE+-]+)"|box size="([0-9.eE+-]+) ([0-9.eE+-]+) ([0-9.eE+-]+)")\s*/>)re");
+    std::string out;
+    auto begin = std::sregex_iterator(urdf.begin(), urdf.end(), primitive);
+    std::size_t last = 0;
+    int index = 0;
+    for (auto it = begin; it != std::sregex_iterator(); ++it, ++index) {
+      const std::smatch& m = *it;
+      std::vector<Eigen::Vector3d> v;
+      std::vector<Eigen::Vector3i> t;
+      if (m[2].matched) {
+        tessellate(std::stod(m[2]), std::stod(m[3]), 0.0, 32, &v, &t);
+      } else {
+        tessellate(std::stod(m[4]), std::stod(m[5]), std::stod(m[6]), 0, &v, &t);
+      }
+      const std::string path = dir + "/element_" + std::to_string(index) + ".stl";
+      writeStl(path, v, t);
+      out += urdf.substr(last, m.position(0) - last) + "<mesh filename=\"file://" + path + "\"/>";
+      last = m.position(0) + m.length(0);
+    }
+    out += urdf.substr(last);
+    RobotModelOptions options;
+    const Status limits = loadRobotLimits(kLimits, &options);
+    Result<RobotModel> loaded =
+        limits.ok() ? RobotModel::fromUrdf(out, "base", "right_gripper", options) : Result<RobotModel>(limits);
+    if (!loaded.ok()) {
+      std::cerr << "mesh Baxter: " << loaded.status().toString() << "\n";
+      std::exit(2);
+    }
+    return loaded.value();
+  }();
+  return model;
+}
+
+/// BM_CollisionCheck on the same Baxter with its links as triangle meshes (FCL BVH models): what loading real
+/// meshes costs per check, ours and the per-pair reference, beside the primitive rows above.
+void BM_CollisionCheckMeshes(benchmark::State& state) { runCollisionChecks(state, meshBaxter(), "mesh links, "); }
+BENCHMARK(BM_CollisionCheckMeshes)->ArgName("reference")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 /// A sampled 30-waypoint trajectory of the fixture and a joint-space target for its waypoint 15 (a visible move of
 /// the shoulder and elbow that stays collision-free), found once.

@@ -52,6 +52,15 @@ std::unique_ptr<fcl::CollisionObjectd> makeObject(const Shape& shape, const Eige
   return object;
 }
 
+/// A robot collision element: its mesh's shared BVH model, or its primitive.
+std::unique_ptr<fcl::CollisionObjectd> makeObject(const RobotCollisionGeometry& geometry,
+                                                  const Eigen::Isometry3d& pose) {
+  if (!geometry.mesh) return makeObject(geometry.shape, pose);
+  auto object = std::make_unique<fcl::CollisionObjectd>(geometry.mesh->geometry, pose);
+  object->computeAABB();
+  return object;
+}
+
 enum class BodyKind { kMoving, kHeld, kStatic, kObject };
 
 /// Cheap conservative bounds that let most non-colliding pairs skip GJK: every shape lies inside a capsule
@@ -97,6 +106,16 @@ Bound makeBound(const Shape& shape) {
       bound.radius = shape.dimensions.x();
       break;
   }
+  return bound;
+}
+
+/// A mesh element's bound: the sphere around its vertices.
+Bound makeBound(const RobotCollisionGeometry& geometry) {
+  if (!geometry.mesh) return makeBound(geometry.shape);
+  Bound bound;
+  bound.local_a = geometry.mesh->centre;
+  bound.local_b = geometry.mesh->centre;
+  bound.radius = geometry.mesh->radius;
   return bound;
 }
 
@@ -337,11 +356,11 @@ void CollisionWorld::build() {
 
   const auto& moving = model.movingGeometry();
   for (std::size_t k = 0; k < moving.size(); ++k) {
-    Impl::Body body{BodyKind::kMoving,         static_cast<int>(k),
-                    "link:" + moving[k].link,  model.movingGeometryJoint()[k],
-                    moving[k].origin,          nullptr,
-                    makeBound(moving[k].shape)};
-    body.object = makeObject(moving[k].shape, frames[body.frame] * body.origin);
+    Impl::Body body{BodyKind::kMoving,        static_cast<int>(k),
+                    "link:" + moving[k].link, model.movingGeometryJoint()[k],
+                    moving[k].origin,         nullptr,
+                    makeBound(moving[k])};
+    body.object = makeObject(moving[k], frames[body.frame] * body.origin);
     impl.bodies.push_back(std::move(body));
   }
   impl.num_moving = static_cast<int>(moving.size());
@@ -367,9 +386,9 @@ void CollisionWorld::build() {
   held_enabled_ = has_held_;
   const auto& fixed = model.staticGeometry();
   for (std::size_t s = 0; s < fixed.size(); ++s) {
-    Impl::Body body{BodyKind::kStatic, static_cast<int>(s),      "link:" + fixed[s].link, -1, fixed[s].origin,
-                    nullptr,           makeBound(fixed[s].shape)};
-    body.object = makeObject(fixed[s].shape, fixed[s].origin);
+    Impl::Body body{BodyKind::kStatic, static_cast<int>(s), "link:" + fixed[s].link, -1, fixed[s].origin,
+                    nullptr,           makeBound(fixed[s])};
+    body.object = makeObject(fixed[s], fixed[s].origin);
     impl.bodies.push_back(std::move(body));
   }
   if (scene_) {

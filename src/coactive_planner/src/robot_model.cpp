@@ -3,6 +3,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -124,42 +125,69 @@ Result<JointLimits> chainJointLimits(const urdf::Joint& joint, std::vector<std::
   return limits;
 }
 
-/// The primitive of one URDF collision element; meshes, unknown types and non-positive sizes are left out
-/// with a warning.
-std::optional<Shape> collisionShape(const urdf::Link& link, const urdf::Geometry& urdf_geometry,
-                                    std::vector<std::string>* warnings) {
-  Shape shape;
+/// Meshes already loaded while building one model, by URI and scale (Baxter's two arms share their meshes).
+using MeshCache = std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const CollisionMesh>>;
+
+/// The geometry of one URDF collision element: its primitive or its loaded mesh (in `*out`), or nothing (unknown
+/// types, non-positive sizes, and with drop_unloadable_meshes a mesh that cannot be loaded: each left out with a
+/// warning). A mesh that cannot be loaded is an error naming the link and the URI otherwise.
+Status collisionGeometry(const urdf::Link& link, const urdf::Geometry& urdf_geometry, const RobotModelOptions& options,
+                         MeshCache* cache, std::vector<std::string>* warnings,
+                         std::optional<RobotCollisionGeometry>* out) {
+  out->reset();
+  RobotCollisionGeometry geometry;
+  geometry.link = link.name;
   switch (urdf_geometry.type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(urdf_geometry);
-      shape = Shape::box(box.dim.x, box.dim.y, box.dim.z);
+      geometry.shape = Shape::box(box.dim.x, box.dim.y, box.dim.z);
       break;
     }
     case urdf::Geometry::CYLINDER: {
       const auto& cylinder = static_cast<const urdf::Cylinder&>(urdf_geometry);
-      shape = Shape::cylinder(cylinder.radius, cylinder.length);
+      geometry.shape = Shape::cylinder(cylinder.radius, cylinder.length);
       break;
     }
     case urdf::Geometry::SPHERE: {
       const auto& sphere = static_cast<const urdf::Sphere&>(urdf_geometry);
-      shape = Shape::sphere(sphere.radius);
+      geometry.shape = Shape::sphere(sphere.radius);
       break;
     }
     case urdf::Geometry::MESH: {
       const auto& mesh = static_cast<const urdf::Mesh&>(urdf_geometry);
-      warnings->push_back("link '" + link.name + "': collision mesh '" + mesh.filename +
-                          "' cannot be loaded (only primitives are supported); that geometry is left out");
-      return std::nullopt;
+      const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      const auto key = std::make_pair(mesh.filename, std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+      auto cached = cache->find(key);
+      if (cached == cache->end()) {
+        Result<std::shared_ptr<const CollisionMesh>> loaded =
+            loadCollisionMesh(mesh.filename, scale, options.package_path);
+        if (!loaded.ok()) {
+          const std::string what = "link '" + link.name + "': " + loaded.status().message;
+          if (!options.drop_unloadable_meshes) {
+            return Status::error(StatusCode::kInvalidArgument,
+                                 what +
+                                     " (set drop_unloadable_meshes to plan without it, knowing that the planner "
+                                     "then does not see that part of the robot)");
+          }
+          warnings->push_back(what + "; drop_unloadable_meshes is set, so that geometry is left out");
+          return Status::success();
+        }
+        cached = cache->emplace(key, loaded.value()).first;
+      }
+      geometry.mesh = cached->second;
+      *out = geometry;
+      return Status::success();
     }
     default:
       warnings->push_back("link '" + link.name + "': unsupported collision geometry left out");
-      return std::nullopt;
+      return Status::success();
   }
-  if (!shape.validate("link '" + link.name + "'").ok()) {
+  if (!geometry.shape.validate("link '" + link.name + "'").ok()) {
     warnings->push_back("link '" + link.name + "': collision primitive with a non-positive size left out");
-    return std::nullopt;
+    return Status::success();
   }
-  return shape;
+  *out = geometry;
+  return Status::success();
 }
 
 /// Pose of every link relative to the URDF root with the chain at zero, and which chain joint moves it.
@@ -222,8 +250,9 @@ struct RobotModel::Data {
   Status setOtherPositions(const urdf::ModelInterface& urdf_model, const std::map<std::string, double>& requested);
   /// Sets the listed joints' acceleration limits (every name a chain joint, every value positive and finite).
   Status setAccelerationLimits(const std::map<std::string, double>& requested);
-  /// Sorts the collision primitives of every link into moving (with a chain joint) and static (base frame).
-  void addCollisionGeometry(const urdf::ModelInterface& urdf_model);
+  /// Sorts the collision elements of every link into moving (with a chain joint) and static (base frame); fails
+  /// on a mesh that cannot be loaded (collisionGeometry).
+  Status addCollisionGeometry(const urdf::ModelInterface& urdf_model, const RobotModelOptions& options);
   void assignBodies(const urdf::ModelInterface& urdf_model);
 };
 
@@ -314,7 +343,9 @@ Status RobotModel::Data::setOtherPositions(const urdf::ModelInterface& urdf_mode
   return Status::success();
 }
 
-void RobotModel::Data::addCollisionGeometry(const urdf::ModelInterface& urdf_model) {
+Status RobotModel::Data::addCollisionGeometry(const urdf::ModelInterface& urdf_model,
+                                              const RobotModelOptions& options) {
+  MeshCache meshes;
   const LinkPlacement placement = placeLinks(urdf_model, joint_names, other_positions);
   const int dof = static_cast<int>(joints.size());
   const Eigen::Isometry3d base_inverse = placement.root_pose.at(base_link).inverse();
@@ -334,20 +365,20 @@ void RobotModel::Data::addCollisionGeometry(const urdf::ModelInterface& urdf_mod
         mover >= 0 ? joint_frames_root[mover].inverse() * link_root : base_inverse * link_root;
     for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
       if (!collision || !collision->geometry) continue;
-      std::optional<Shape> shape = collisionShape(link, *collision->geometry, &warnings);
-      if (!shape) continue;
-      RobotCollisionGeometry geometry;
-      geometry.link = link.name;
-      geometry.origin = attach * toEigen(collision->origin);
-      geometry.shape = *shape;
+      std::optional<RobotCollisionGeometry> geometry;
+      const Status status = collisionGeometry(link, *collision->geometry, options, &meshes, &warnings, &geometry);
+      if (!status.ok()) return status;
+      if (!geometry) continue;
+      geometry->origin = attach * toEigen(collision->origin);
       if (mover >= 0) {
-        moving.push_back(geometry);
+        moving.push_back(*geometry);
         moving_joint.push_back(mover);
       } else {
-        static_geometry.push_back(geometry);
+        static_geometry.push_back(*geometry);
       }
     }
   }
+  return Status::success();
 }
 
 void RobotModel::Data::assignBodies(const urdf::ModelInterface& urdf_model) {
@@ -408,7 +439,8 @@ Result<RobotModel> RobotModel::fromUrdf(const std::string& urdf_xml, const std::
   data->setArmPoints(options.arm_points);
   status = data->setOtherPositions(urdf_model, options.other_joint_positions);
   if (!status.ok()) return status;
-  data->addCollisionGeometry(urdf_model);
+  status = data->addCollisionGeometry(urdf_model, options);
+  if (!status.ok()) return status;
   data->assignBodies(urdf_model);
 
   RobotModel model;

@@ -28,9 +28,12 @@ inline RobotModel baxter() {
   return model.value();
 }
 
-/// Rethink's reference Baxter description (torso and pedestal meshes are skipped).
+/// Rethink's reference Baxter description; its torso and pedestal meshes (package://baxter_description, not in
+/// this repository) are dropped with a warning.
 inline RobotModel referenceBaxter() {
-  Result<RobotModel> model = RobotModel::fromUrdfFile(referencePath("baxter.urdf"), "base", "right_gripper");
+  RobotModelOptions options;
+  options.drop_unloadable_meshes = true;
+  Result<RobotModel> model = RobotModel::fromUrdfFile(referencePath("baxter.urdf"), "base", "right_gripper", options);
   if (!model.ok()) throw std::runtime_error(model.status().toString());
   return model.value();
 }

@@ -1,5 +1,5 @@
 // RobotModel on our Baxter and PR2 and on the reference Baxter: FK against the reference and against KDL, Jacobian
-// against finite differences, IK round trips within limits, mesh links skipped with a warning, bad inputs.
+// against finite differences, IK round trips within limits, unloadable meshes refused or dropped, bad inputs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,8 +29,11 @@ std::string readFile(const std::string& path) {
   return buffer.str();
 }
 
+/// The reference Baxter's torso and pedestal meshes are not in the repository: dropped, with a warning.
 RobotModel load(const std::string& path, const std::string& base, const std::string& tip) {
-  Result<RobotModel> model = RobotModel::fromUrdfFile(path, base, tip);
+  RobotModelOptions options;
+  options.drop_unloadable_meshes = path == kReferenceBaxter;
+  Result<RobotModel> model = RobotModel::fromUrdfFile(path, base, tip, options);
   if (!model.ok()) ADD_FAILURE() << path << ": " << model.status().toString();
   return model.value();
 }
@@ -282,8 +285,22 @@ TEST(RobotModel, OurModelsHaveNoLoadWarningsAndPrimitiveGeometry) {
   }
 }
 
-TEST(RobotModel, ReferenceMeshLinksAreSkippedWithAWarning) {
-  Result<RobotModel> model = RobotModel::fromUrdfFile(kReferenceBaxter, "base", "right_gripper");
+TEST(RobotModel, AnUnloadableMeshStopsLoadingNamingTheLinkAndUri) {
+  // The reference Baxter's torso mesh is a package://baxter_description URI that this machine cannot resolve.
+  const Result<RobotModel> refused = RobotModel::fromUrdfFile(kReferenceBaxter, "base", "right_gripper");
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.status().code, StatusCode::kInvalidArgument);
+  const std::string& message = refused.status().message;
+  EXPECT_NE(message.find("link '"), std::string::npos) << message;
+  EXPECT_NE(message.find("package://baxter_description/"), std::string::npos) << message;
+  EXPECT_NE(message.find("drop_unloadable_meshes"), std::string::npos) << message;
+}
+
+TEST(RobotModel, ReferenceMeshLinksAreDroppedWithAWarningWhenAllowed) {
+  RobotModelOptions drop;
+  drop.drop_unloadable_meshes = true;
+  Result<RobotModel> model = RobotModel::fromUrdfFile(kReferenceBaxter, "base", "right_gripper", drop);
+
   ASSERT_TRUE(model.ok()) << model.status().toString();
   bool torso_warned = false, pedestal_warned = false;
   for (const std::string& warning : model->warnings()) {

@@ -27,6 +27,8 @@ constexpr char kOtherJointPositionsParam[] = "other_joint_positions";
 /// string: the robot's limits file (acceleration_limits by joint, e.g. urdf/baxter_limits.yaml); empty: every joint
 /// gets kDefaultAccelerationPerVelocity times its URDF velocity limit.
 constexpr char kLimitsFileParam[] = "limits_file";
+/// bool (false): a collision mesh that cannot be loaded is left out with a warning instead of stopping the node.
+constexpr char kDropUnloadableMeshesParam[] = "drop_unloadable_meshes";
 
 }  // namespace planner_names
 }  // namespace coactive

@@ -13,6 +13,7 @@
 
 #include "coactive_core/scene.h"
 #include "coactive_core/status.h"
+#include "coactive_planner/collision_mesh.h"
 
 namespace coactive {
 
@@ -28,10 +29,11 @@ struct JointLimits {
   double acceleration = 2.0;
 };
 
-/// One collision primitive of the robot.
+/// One collision element of the robot: a primitive, or a mesh (collision_mesh.h).
 struct RobotCollisionGeometry {
-  std::string link;  ///< URDF link it belongs to
-  Shape shape;
+  std::string link;                                          ///< URDF link it belongs to
+  Shape shape;                                               ///< the primitive (unused for a mesh)
+  std::shared_ptr<const CollisionMesh> mesh;                 ///< set for a mesh element
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in the frame it is attached to (see below)
 };
 
@@ -57,6 +59,11 @@ struct RobotModelOptions {
   /// Positions of joints outside the planning chain (e.g. Baxter's left arm, PR2's head), by joint name.
   /// Joints not listed sit at 0 (clamped into their limits). They fix where the static obstacles are.
   std::map<std::string, double> other_joint_positions;
+  /// Resolves package:// mesh URIs (planner_node: ros::package::getPath); null: ROS_PACKAGE_PATH is searched.
+  PackagePathFn package_path;
+  /// A collision mesh that cannot be loaded is an error naming the link and the URI, unless this is set: then it
+  /// is left out with a warning (the robot plans without that geometry, as it did before meshes were loaded).
+  bool drop_unloadable_meshes = false;
 };
 
 /// Reads a robot's limits file into `options` (its acceleration_limits). The format, e.g. urdf/baxter_limits.yaml:
@@ -82,8 +89,8 @@ struct IkSettings {
 class RobotModel {
  public:
   /// Parses `urdf_xml` and extracts the chain from `base_link` to `tip_link`. Fails with kUnknownLink when a
-  /// link is missing or tip is not below base, kInvalidArgument on malformed URDF or a chain without
-  /// movable joints. Collision meshes are skipped: each skipped link is listed in warnings(), never a crash.
+  /// link is missing or tip is not below base, kInvalidArgument on malformed URDF, a chain without movable joints,
+  /// or a collision mesh that cannot be loaded (naming the link and the URI; see drop_unloadable_meshes).
   static Result<RobotModel> fromUrdf(const std::string& urdf_xml, const std::string& base_link,
                                      const std::string& tip_link, const RobotModelOptions& options = {});
   static Result<RobotModel> fromUrdfFile(const std::string& path, const std::string& base_link,
@@ -100,7 +107,7 @@ class RobotModel {
   Eigen::VectorXd upperLimits() const;
   /// Positions used for the joints outside the chain, by name (every non-fixed joint outside the chain).
   const std::map<std::string, double>& otherJointPositions() const;
-  /// Human-readable warnings from loading (skipped meshes, unsupported geometry).
+  /// Human-readable warnings from loading (dropped meshes, unsupported geometry).
   const std::vector<std::string>& warnings() const;
 
   /// Pose of every moving body frame in the base frame: entry i is the child link frame of chain joint i.
@@ -121,8 +128,8 @@ class RobotModel {
   Eigen::VectorXd randomConfiguration(std::mt19937& rng) const;
   Eigen::VectorXd clampToLimits(const Eigen::VectorXd& q) const;
 
-  /// Collision primitives attached to chain joint frames; `attached_joint[k]` is the forwardKinematics index
-  /// the k-th geometry moves with.
+  /// Collision elements (primitives and meshes) attached to chain joint frames; `attached_joint[k]` is the
+  /// forwardKinematics index the k-th geometry moves with.
   const std::vector<RobotCollisionGeometry>& movingGeometry() const;
   const std::vector<int>& movingGeometryJoint() const;
   /// Collision primitives of links not moved by the chain, with origin in the base frame (zero configuration

@@ -1,5 +1,7 @@
 #include "coactive_planner/planner_server.h"
 
+#include <ros/package.h>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -78,7 +80,10 @@ Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const
       readInt(private_nh, names::kNumWaypointsParam, 2, 1000000, &sampler.num_waypoints),
       ros_params::readNumberMap(private_nh, names::kOtherJointPositionsParam,
                                 &config.model_options.other_joint_positions),
+      ros_params::readBool(private_nh, names::kDropUnloadableMeshesParam, &config.model_options.drop_unloadable_meshes),
   };
+  // package:// mesh URIs through the ROS package index.
+  config.model_options.package_path = [](const std::string& package) { return ros::package::getPath(package); };
   for (const Status& status : checks) {
     if (!status.ok()) return status;
   }
@@ -132,10 +137,10 @@ Result<std::unique_ptr<PlannerServer>> PlannerServer::create(ros::NodeHandle pri
   for (const std::string& line : planner->disabledPairs().describe(planner->model())) {
     ROS_DEBUG_STREAM_NAMED(kLogger, "collision pair never checked: " << line);
   }
-  ROS_INFO_STREAM_NAMED(kLogger, "planning for " << model->name() << " " << config.base_link << " -> "
-                                                 << config.tip_link << " (" << model->dof() << " joints, "
-                                                 << model->movingGeometry().size() << " moving and "
-                                                 << model->staticGeometry().size() << " static collision primitives)");
+  ROS_INFO_STREAM_NAMED(
+      kLogger, "planning for " << model->name() << " " << config.base_link << " -> " << config.tip_link << " ("
+                               << model->dof() << " joints, " << model->movingGeometry().size() << " moving and "
+                               << model->staticGeometry().size() << " static collision elements, meshes included)");
   return std::unique_ptr<PlannerServer>(
       new PlannerServer(std::move(private_nh), planner.value(), config.max_request_bytes));
 }

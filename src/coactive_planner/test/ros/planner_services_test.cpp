@@ -32,7 +32,9 @@ class PlannerServices : public ::testing::Test {
     scene_ = scene.value();
     std::string urdf;
     ASSERT_TRUE(ros::param::get("/robot_description", urdf));
-    Result<RobotModel> model = RobotModel::fromUrdf(urdf, param("base_link"), param("tip_link"));
+    RobotModelOptions options;  // the node's: meshes it cannot load are dropped only when it was told so
+    ros::param::param("/coactive_planner/drop_unloadable_meshes", options.drop_unloadable_meshes, false);
+    Result<RobotModel> model = RobotModel::fromUrdf(urdf, param("base_link"), param("tip_link"), options);
     ASSERT_TRUE(model.ok()) << model.status().toString();
     model_ = std::make_unique<RobotModel>(model.value());
     ros::param::param("~count", count_, 50);
