@@ -49,7 +49,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(name markers_feedback baxter_zero_g rviz_render oversized_requests planner_meshes)
     add_rostest(test/${name}.test)
   endforeach()
-  add_rostest(test/demo_headless.test ARGS repo:=${COACTIVE_REPO_REAL_DIR})
+  add_rostest(test/demo_headless.test)
+  add_rostest(test/install_space.test ARGS build_dir:=${CMAKE_BINARY_DIR})
   # roslaunch_add_file_check needs the file inside a package; check_launch_files.py runs the same check
   # (roslaunch.rlutil.check_roslaunch) on the real paths.
   # Every launch file of the repository, so a new one cannot go unchecked.

@@ -22,6 +22,7 @@
   <test_depend>coactive_markers</test_depend>
   <test_depend>coactive_sim</test_depend>
   <test_depend>coactive_demo</test_depend>
+  <test_depend>coactive_bringup</test_depend>
   <test_depend>robot_state_publisher</test_depend>
   <test_depend>rviz</test_depend>
   <test_depend>python3-pil</test_depend>

@@ -14,10 +14,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 find_package(Threads REQUIRED)
 
+# fcl_shapes.h includes FCL's headers, so users of coactive_core_fcl need them (fcl's config names them FCL_*).
+set(fcl_INCLUDE_DIRS ${FCL_INCLUDE_DIRS})
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES coactive_core coactive_core_fcl
-  DEPENDS EIGEN3
+  DEPENDS EIGEN3 fcl
 )
 
 # The model: status, scene, trajectory, task files, the service interface, parallelFor. Eigen and yaml-cpp only.

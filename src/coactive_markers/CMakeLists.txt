@@ -21,7 +21,7 @@ catkin_package(
   LIBRARIES coactive_markers_core coactive_markers_ros
   CATKIN_DEPENDS roscpp coactive_msgs coactive_ros interactive_markers geometry_msgs sensor_msgs std_msgs
                  visualization_msgs
-  DEPENDS EIGEN3
+  DEPENDS EIGEN3 urdfdom
 )
 
 # ROS-light core: colour tables, marker construction, feedback parsing, the interaction session, playback.

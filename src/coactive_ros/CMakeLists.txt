@@ -35,6 +35,8 @@ set_target_properties(coactive_loopback_preload PROPERTIES LIBRARY_OUTPUT_DIRECT
 
 install(TARGETS coactive_loopback_preload LIBRARY DESTINATION ${CATKIN_GLOBAL_LIB_DESTINATION})
 install(PROGRAMS scripts/loopback_only DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# Also where the launch files find it, $(find coactive_ros)/scripts, in the install space too.
+install(PROGRAMS scripts/loopback_only DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 install(FILES src/loopback_bind.cpp DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/src)
 install(TARGETS coactive_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,0 +1,12 @@
+cmake_minimum_required(VERSION 3.10)
+project(coactive_bringup)
+
+find_package(catkin REQUIRED)
+catkin_package()
+
+# launch/, urdf/, rviz/ and tasks/ are links to the repository's top-level folders (where they stay); the install
+# space gets real copies, read through the links' targets.
+foreach(folder launch urdf rviz tasks)
+  get_filename_component(real_folder "${CMAKE_CURRENT_SOURCE_DIR}/${folder}" REALPATH)
+  install(DIRECTORY ${real_folder}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${folder})
+endforeach()
