@@ -17,33 +17,24 @@
   <arg name="seed" default="1" doc="sampling seed; task k uses seed + k"/>
   <arg name="robot_speed" default="1.0" doc="playback speed factor on the simulated Baxter"/>
   <arg name="urdf" default="$(dirname)/../urdf/baxter.urdf" doc="robot model"/>
-  <arg name="limits_file" default="$(dirname)/../urdf/baxter_limits.yaml" doc="the robot's acceleration limits"/>
+  <arg name="config" default="$(dirname)/../urdf/baxter_config.yaml" doc="the robot config (limits, arm links, ...)"/>
 
-  <param name="robot_description" textfile="$(arg urdf)"/>
-  <include file="$(dirname)/planner.launch">
+  <!-- launch/robot.launch with Baxter's chain and config, and the simulated Baxter. -->
+  <include file="$(dirname)/robot.launch">
     <arg name="urdf" value="$(arg urdf)"/>
-    <arg name="limits_file" value="$(arg limits_file)"/>
     <arg name="base_link" value="base"/>
     <arg name="tip_link" value="right_gripper"/>
-  </include>
-  <include file="$(dirname)/learner.launch">
+    <arg name="config" value="$(arg config)"/>
+    <arg name="simulated_baxter" value="true"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="rviz_config" value="$(arg rviz_config)"/>
+    <arg name="rviz_args" value="$(arg rviz_args)"/>
+    <arg name="task" value="$(arg task)"/>
+    <arg name="more_tasks" value="$(arg more_tasks)"/>
+    <arg name="profile" value="$(arg profile)"/>
     <arg name="store_dir" value="$(arg store_dir)"/>
+    <arg name="num_candidates" value="$(arg num_candidates)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="robot_speed" value="$(arg robot_speed)"/>
   </include>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"
-        launch-prefix="$(find coactive_ros)/scripts/loopback_only"/>
-  <node pkg="coactive_sim" type="baxter_sim_node" name="baxter_sim" output="screen">
-    <param name="base_link" value="base"/>
-    <param name="tip_link" value="right_gripper"/>
-  </node>
-  <node pkg="coactive_markers" type="marker_server_node" name="coactive_markers" output="screen">
-    <param name="task_files" value="$(arg task) $(arg more_tasks)"/>
-    <param name="profile" value="$(arg profile)"/>
-    <param name="num_candidates" value="$(arg num_candidates)"/>
-    <param name="seed" value="$(arg seed)"/>
-    <param name="animate" value="false"/>
-    <param name="robot_namespace" value="baxter_sim"/>
-    <param name="robot_speed" value="$(arg robot_speed)"/>
-  </node>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base $(arg rviz_args)"
-        launch-prefix="$(find coactive_ros)/scripts/loopback_only"/>
 </launch>

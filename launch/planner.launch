@@ -7,7 +7,7 @@
   <arg name="urdf" default="$(dirname)/../urdf/baxter.urdf" doc="URDF file of the robot"/>
   <arg name="base_link" default="base" doc="planning chain base (the scenes' frame_id)"/>
   <arg name="tip_link" default="right_gripper" doc="planning chain tip (the tool frame)"/>
-  <arg name="limits_file" default="" doc="the robot's acceleration limits (urdf/*_limits.yaml); empty: 2 x each velocity limit per s"/>
+  <arg name="limits_file" default="" doc="a robot config file (urdf/*_config.yaml) read on top of the robot_config parameters; empty: none"/>
   <arg name="drop_unloadable_meshes" default="false"
        doc="leave out (with a warning) collision meshes that cannot be loaded instead of refusing to start"/>
   <arg name="threads" default="2" doc="sampler worker threads"/>

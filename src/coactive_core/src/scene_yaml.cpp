@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -292,25 +293,37 @@ Result<Scene> loadSceneFile(const std::string& path) {
   return parseSceneYaml(buffer.str(), path);
 }
 
-Result<std::map<std::string, double>> loadNamedNumbers(const std::string& path, const std::string& key) {
+namespace {
+
+/// The file's YAML root, or the status naming the file.
+Result<YAML::Node> loadRoot(const std::string& path) {
   std::ifstream file(path);
   if (!file) return Status::error(StatusCode::kInvalidArgument, path + ": cannot open");
   std::stringstream buffer;
   buffer << file.rdbuf();
-  YAML::Node root;
   try {
-    root = YAML::Load(buffer.str());
+    return YAML::Load(buffer.str());
   } catch (const YAML::Exception& e) {
     return Status::error(StatusCode::kInvalidArgument, path + ": YAML syntax error: " + e.what());
   }
+}
+
+/// Every entry of the mapping under `key` through `convert` (name, value node, key path).
+template <typename Value, typename Convert>
+Result<std::map<std::string, Value>> loadNamed(const std::string& path, const std::string& key, bool required,
+                                               Convert convert) {
+  Result<YAML::Node> root = loadRoot(path);
+  if (!root.ok()) return root.status();
   try {
-    const YAML::Node values = child(root, key, "", true);
-    if (!values.IsMap()) fail(key, "expected a mapping of names to numbers");
+    std::map<std::string, Value> out;
+    if (root->IsNull() && !required) return out;
+    const YAML::Node values = child(root.value(), key, "", required);
+    if (!values.IsDefined()) return out;
+    if (!values.IsMap()) fail(key, "expected a mapping of names to values");
     checkUniqueKeys(values, key);
-    std::map<std::string, double> out;
     for (const auto& entry : values) {
       const std::string name = entry.first.Scalar();
-      out[name] = toDouble(entry.second, join(key, name));
+      out[name] = convert(entry.second, join(key, name));
     }
     return out;
   } catch (const YamlError& e) {
@@ -318,6 +331,36 @@ Result<std::map<std::string, double>> loadNamedNumbers(const std::string& path, 
   } catch (const YAML::Exception& e) {
     return Status::error(StatusCode::kInvalidArgument, path + ": " + e.what());
   }
+}
+
+}  // namespace
+
+Result<std::map<std::string, double>> loadNamedNumbers(const std::string& path, const std::string& key, bool required) {
+  return loadNamed<double>(path, key, required,
+                           [](const YAML::Node& node, const std::string& at) { return toDouble(node, at); });
+}
+
+Result<std::map<std::string, std::string>> loadNamedStrings(const std::string& path, const std::string& key,
+                                                            bool required) {
+  return loadNamed<std::string>(path, key, required, [](const YAML::Node& node, const std::string& at) {
+    if (!node.IsScalar() || node.Scalar().empty()) fail(at, "expected a non-empty string");
+    return node.Scalar();
+  });
+}
+
+Status checkTopLevelKeys(const std::string& path, const std::vector<std::string>& allowed) {
+  Result<YAML::Node> root = loadRoot(path);
+  if (!root.ok()) return root.status();
+  if (root->IsNull()) return Status::success();
+  if (!root->IsMap()) return Status::error(StatusCode::kInvalidArgument, path + ": expected a mapping");
+  for (const auto& entry : root.value()) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string known;
+    for (const std::string& a : allowed) known += (known.empty() ? "" : ", ") + a;
+    return Status::error(StatusCode::kInvalidArgument, path + ": " + key + ": unknown key (known: " + known + ")");
+  }
+  return Status::success();
 }
 
 std::string sceneToYaml(const Scene& scene) {

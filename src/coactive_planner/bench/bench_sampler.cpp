@@ -30,7 +30,7 @@ namespace coactive {
 namespace {
 
 constexpr char kUrdf[] = "urdf/baxter.urdf";
-constexpr char kLimits[] = "urdf/baxter_limits.yaml";
+constexpr char kLimits[] = "urdf/baxter_config.yaml";
 constexpr char kScene[] = "tasks/grocery/fixture_checkout.yaml";
 constexpr int kCount = 100;
 
@@ -43,7 +43,7 @@ const Fixture& fixture() {
   static const Fixture loaded = [] {
     Fixture f;
     RobotModelOptions options;
-    const Status limits = loadRobotLimits(kLimits, &options);
+    const Status limits = loadRobotConfig(kLimits, &options);
     Result<RobotModel> model =
         limits.ok() ? RobotModel::fromUrdfFile(kUrdf, "base", "right_gripper", options) : Result<RobotModel>(limits);
     Result<Scene> scene = loadSceneFile(kScene);
@@ -336,7 +336,7 @@ const RobotModel& meshBaxter() {
     }
     out += urdf.substr(last);
     RobotModelOptions options;
-    const Status limits = loadRobotLimits(kLimits, &options);
+    const Status limits = loadRobotConfig(kLimits, &options);
     Result<RobotModel> loaded =
         limits.ok() ? RobotModel::fromUrdf(out, "base", "right_gripper", options) : Result<RobotModel>(limits);
     if (!loaded.ok()) {

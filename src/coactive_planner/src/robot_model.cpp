@@ -235,6 +235,10 @@ struct RobotModel::Data {
   int shoulder = 0;
   int elbow = 0;
   int wrist = 0;
+  /// Each arm point's position in its chain frame (zero: the frame's origin, as for points chosen by index).
+  Eigen::Vector3d shoulder_offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d elbow_offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wrist_offset = Eigen::Vector3d::Zero();
   std::vector<RobotCollisionGeometry> moving;
   std::vector<int> moving_joint;
   std::vector<RobotCollisionGeometry> static_geometry;
@@ -250,6 +254,10 @@ struct RobotModel::Data {
   Status setOtherPositions(const urdf::ModelInterface& urdf_model, const std::map<std::string, double>& requested);
   /// Sets the listed joints' acceleration limits (every name a chain joint, every value positive and finite).
   Status setAccelerationLimits(const std::map<std::string, double>& requested);
+  /// Replaces the listed joints' velocity limits (the same checks) and their default acceleration limits.
+  Status setVelocityLimits(const std::map<std::string, double>& requested);
+  /// Arm points by link name (ArmPointSettings::*_link): which chain frame moves each link, and its offset.
+  Status setArmLinks(const urdf::ModelInterface& urdf_model, const ArmPointSettings& settings);
   /// Sorts the collision elements of every link into moving (with a chain joint) and static (base frame); fails
   /// on a mesh that cannot be loaded (collisionGeometry).
   Status addCollisionGeometry(const urdf::ModelInterface& urdf_model, const RobotModelOptions& options);
@@ -286,19 +294,60 @@ Status RobotModel::Data::setChain(const std::vector<urdf::JointConstSharedPtr>& 
   return Status::success();
 }
 
-Status RobotModel::Data::setAccelerationLimits(const std::map<std::string, double>& requested) {
+/// Applies `set` to the limits of every listed chain joint after checking the name and that the value is positive
+/// and finite; `what` names the limit in messages ("acceleration limit").
+template <typename Set>
+Status setJointLimits(const std::vector<std::string>& joint_names, const std::string& chain,
+                      const std::map<std::string, double>& requested, const std::string& what,
+                      std::vector<JointLimits>* limits, Set set) {
   for (const auto& [name, value] : requested) {
     const auto it = std::find(joint_names.begin(), joint_names.end(), name);
     if (it == joint_names.end()) {
-      return Status::error(
-          StatusCode::kUnknownJoint,
-          "acceleration limit for '" + name + "', which is not a joint of the chain " + base_link + " -> " + tip_link);
+      return Status::error(StatusCode::kUnknownJoint,
+                           what + " for '" + name + "', which is not a joint of the chain " + chain);
     }
     if (!(value > 0.0) || !std::isfinite(value)) {
       return Status::error(StatusCode::kInvalidArgument,
-                           "acceleration limit of '" + name + "' is " + std::to_string(value) + " (must be positive)");
+                           what + " of '" + name + "' is " + std::to_string(value) + " (must be positive)");
     }
-    limits[static_cast<std::size_t>(it - joint_names.begin())].acceleration = value;
+    set(&(*limits)[static_cast<std::size_t>(it - joint_names.begin())], value);
+  }
+  return Status::success();
+}
+
+Status RobotModel::Data::setAccelerationLimits(const std::map<std::string, double>& requested) {
+  return setJointLimits(joint_names, base_link + " -> " + tip_link, requested, "acceleration limit", &limits,
+                        [](JointLimits* l, double value) { l->acceleration = value; });
+}
+
+Status RobotModel::Data::setVelocityLimits(const std::map<std::string, double>& requested) {
+  return setJointLimits(joint_names, base_link + " -> " + tip_link, requested, "velocity limit", &limits,
+                        [](JointLimits* l, double value) {
+                          l->velocity = value;
+                          l->acceleration = kDefaultAccelerationPerVelocity * value;
+                        });
+}
+
+Status RobotModel::Data::setArmLinks(const urdf::ModelInterface& urdf_model, const ArmPointSettings& settings) {
+  const LinkPlacement placement = placeLinks(urdf_model, joint_names, other_positions);
+  const std::pair<const std::string*, std::pair<int*, Eigen::Vector3d*>> points[] = {
+      {&settings.shoulder_link, {&shoulder, &shoulder_offset}},
+      {&settings.elbow_link, {&elbow, &elbow_offset}},
+      {&settings.wrist_link, {&wrist, &wrist_offset}}};
+  for (const auto& [link, target] : points) {
+    if (link->empty()) continue;
+    const auto mover = placement.moved_by.find(*link);
+    if (mover == placement.moved_by.end()) {
+      return Status::error(StatusCode::kUnknownLink, "arm link '" + *link + "' is not a link of the robot");
+    }
+    if (mover->second < 0) {
+      return Status::error(StatusCode::kInvalidArgument,
+                           "arm link '" + *link + "' does not move with the chain " + base_link + " -> " + tip_link);
+    }
+    const urdf::JointConstSharedPtr joint = urdf_model.getJoint(joint_names[mover->second]);
+    const Eigen::Isometry3d frame = placement.root_pose.at(joint->child_link_name);
+    *target.first = mover->second;
+    *target.second = (frame.inverse() * placement.root_pose.at(*link)).translation();
   }
   return Status::success();
 }
@@ -404,10 +453,34 @@ void RobotModel::Data::assignBodies(const urdf::ModelInterface& urdf_model) {
   assign(urdf_model.getRoot(), next_body++);
 }
 
-Status loadRobotLimits(const std::string& path, RobotModelOptions* options) {
-  Result<std::map<std::string, double>> accelerations = loadNamedNumbers(path, "acceleration_limits");
-  if (!accelerations.ok()) return accelerations.status();
-  options->acceleration_limits = std::move(accelerations).value();
+Status loadRobotConfig(const std::string& path, RobotModelOptions* options) {
+  Status status = checkTopLevelKeys(
+      path, {"acceleration_limits", "velocity_limits", "other_joint_positions", "arm_links", "rviz_fixed_frame"});
+  if (!status.ok()) return status;
+  RobotModelOptions read = *options;
+  const std::pair<const char*, std::map<std::string, double>*> numbers[] = {
+      {"acceleration_limits", &read.acceleration_limits},
+      {"velocity_limits", &read.velocity_limits},
+      {"other_joint_positions", &read.other_joint_positions}};
+  for (const auto& [key, out] : numbers) {
+    Result<std::map<std::string, double>> values = loadNamedNumbers(path, key, false);
+    if (!values.ok()) return values.status();
+    for (const auto& [name, value] : values.value()) (*out)[name] = value;
+  }
+  Result<std::map<std::string, std::string>> arm = loadNamedStrings(path, "arm_links", false);
+  if (!arm.ok()) return arm.status();
+  for (const auto& [point, link] : arm.value()) {
+    std::string* target = point == "shoulder" ? &read.arm_points.shoulder_link
+                          : point == "elbow"  ? &read.arm_points.elbow_link
+                          : point == "wrist"  ? &read.arm_points.wrist_link
+                                              : nullptr;
+    if (target == nullptr) {
+      return Status::error(StatusCode::kInvalidArgument,
+                           path + ": arm_links." + point + ": unknown arm point (shoulder, elbow, wrist)");
+    }
+    *target = link;
+  }
+  *options = std::move(read);
   return Status::success();
 }
 
@@ -434,10 +507,14 @@ Result<RobotModel> RobotModel::fromUrdf(const std::string& urdf_xml, const std::
   data->tip_link = tip_link;
   Status status = data->setChain(chain.value());
   if (!status.ok()) return status;
+  status = data->setVelocityLimits(options.velocity_limits);
+  if (!status.ok()) return status;
   status = data->setAccelerationLimits(options.acceleration_limits);
   if (!status.ok()) return status;
   data->setArmPoints(options.arm_points);
   status = data->setOtherPositions(urdf_model, options.other_joint_positions);
+  if (!status.ok()) return status;
+  status = data->setArmLinks(urdf_model, options.arm_points);
   if (!status.ok()) return status;
   status = data->addCollisionGeometry(urdf_model, options);
   if (!status.ok()) return status;
@@ -496,9 +573,9 @@ ArmPoints RobotModel::armPoints(const Eigen::VectorXd& q) const {
   std::vector<Eigen::Isometry3d> frames;
   forwardKinematics(q, &frames);
   ArmPoints points;
-  points.shoulder = frames[data_->shoulder].translation();
-  points.elbow = frames[data_->elbow].translation();
-  points.wrist = frames[data_->wrist].translation();
+  points.shoulder = frames[data_->shoulder] * data_->shoulder_offset;
+  points.elbow = frames[data_->elbow] * data_->elbow_offset;
+  points.wrist = frames[data_->wrist] * data_->wrist_offset;
   return points;
 }
 

@@ -126,7 +126,7 @@ TEST_F(TrajectoryTools, TimingFollowsTheScaledVelocityLimits) {
 
 TEST_F(TrajectoryTools, TimingObeysVelocityAndAccelerationLimitsAtEveryWaypoint) {
   RobotModelOptions options;
-  ASSERT_TRUE(loadRobotLimits(test::repoPath("urdf/baxter_limits.yaml"), &options).ok());
+  ASSERT_TRUE(loadRobotConfig(test::repoPath("urdf/baxter_config.yaml"), &options).ok());
   Result<RobotModel> limited =
       RobotModel::fromUrdfFile(test::repoPath("urdf/baxter.urdf"), "base", "right_gripper", options);
   ASSERT_TRUE(limited.ok()) << limited.status().toString();
@@ -167,7 +167,7 @@ TEST_F(TrajectoryTools, TimingObeysVelocityAndAccelerationLimitsAtEveryWaypoint)
 
 TEST_F(TrajectoryTools, LimitsFileErrorsNameTheFileAndTheJoint) {
   RobotModelOptions options;
-  EXPECT_EQ(loadRobotLimits(test::repoPath("urdf/no_such_limits.yaml"), &options).code, StatusCode::kInvalidArgument);
+  EXPECT_EQ(loadRobotConfig(test::repoPath("urdf/no_such_limits.yaml"), &options).code, StatusCode::kInvalidArgument);
   options.acceleration_limits = {{"left_s0", 1.0}};
   Result<RobotModel> wrong =
       RobotModel::fromUrdfFile(test::repoPath("urdf/baxter.urdf"), "base", "right_gripper", options);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -363,6 +364,70 @@ TEST(RobotModel, HeldJointsMoveTheStaticObstacles) {
             StatusCode::kInvalidArgument);
   bad.other_joint_positions = {{"no_such_joint", 0.5}};
   EXPECT_EQ(RobotModel::fromUrdfFile(kBaxter, "base", "right_gripper", bad).status().code, StatusCode::kUnknownJoint);
+}
+
+}  // namespace
+}  // namespace coactive
+
+namespace coactive {
+namespace {
+
+TEST(RobotConfig, BaxterConfigGivesTheSameArmPointsAsTheDefaultIndicesAndItsLimits) {
+  RobotModelOptions options;
+  ASSERT_TRUE(loadRobotConfig(COACTIVE_REPO_DIR "/urdf/baxter_config.yaml", &options).ok());
+  EXPECT_EQ(options.arm_points.shoulder_link, "right_lower_shoulder");
+  EXPECT_DOUBLE_EQ(options.acceleration_limits.at("right_w0"), 2.0);
+  Result<RobotModel> configured = RobotModel::fromUrdfFile(kBaxter, "base", "right_gripper", options);
+  ASSERT_TRUE(configured.ok()) << configured.status().toString();
+  const RobotModel by_index = load(kBaxter, "base", "right_gripper");
+  std::mt19937 rng(3);
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::VectorXd q = by_index.randomConfiguration(rng);
+    const ArmPoints a = configured->armPoints(q), b = by_index.armPoints(q);
+    EXPECT_EQ(a.shoulder, b.shoulder);
+    EXPECT_EQ(a.elbow, b.elbow);
+    EXPECT_EQ(a.wrist, b.wrist);
+  }
+}
+
+TEST(RobotConfig, ArmLinksWithAFixedOffsetAndVelocityOverrides) {
+  // right_gripper hangs off the last chain frame through fixed joints: its origin, not the frame's, is the wrist.
+  RobotModelOptions options;
+  options.arm_points.wrist_link = "right_gripper";
+  options.velocity_limits = {{"right_w2", 0.5}};
+  options.acceleration_limits = {{"right_w1", 3.0}};
+  Result<RobotModel> model = RobotModel::fromUrdfFile(kBaxter, "base", "right_gripper", options);
+  ASSERT_TRUE(model.ok()) << model.status().toString();
+  std::mt19937 rng(4);
+  const Eigen::VectorXd q = model->randomConfiguration(rng);
+  EXPECT_TRUE(model->armPoints(q).wrist.isApprox(model->toolPose(q).translation(), 1e-12));
+  EXPECT_DOUBLE_EQ(model->limits()[6].velocity, 0.5);
+  EXPECT_DOUBLE_EQ(model->limits()[6].acceleration, kDefaultAccelerationPerVelocity * 0.5);
+  EXPECT_DOUBLE_EQ(model->limits()[5].acceleration, 3.0);
+
+  RobotModelOptions bad;
+  bad.arm_points.elbow_link = "left_lower_elbow";  // the other arm: not moved by this chain
+  EXPECT_NE(RobotModel::fromUrdfFile(kBaxter, "base", "right_gripper", bad).status().message.find("does not move"),
+            std::string::npos);
+  bad.arm_points.elbow_link = "no_such_link";
+  EXPECT_EQ(RobotModel::fromUrdfFile(kBaxter, "base", "right_gripper", bad).status().code, StatusCode::kUnknownLink);
+  RobotModelOptions slow;
+  slow.velocity_limits = {{"right_w2", -1.0}};
+  EXPECT_FALSE(RobotModel::fromUrdfFile(kBaxter, "base", "right_gripper", slow).ok());
+}
+
+TEST(RobotConfig, ConfigFileErrorsNameTheFileAndKey) {
+  const std::string path = (std::filesystem::temp_directory_path() / "coactive_bad_config.yaml").string();
+  RobotModelOptions options;
+  std::ofstream(path) << "acceleration_limits: {right_s0: 1.0}\nlimits: {}\n";
+  Status s = loadRobotConfig(path, &options);
+  EXPECT_NE(s.message.find("limits: unknown key"), std::string::npos) << s.message;
+  std::ofstream(path) << "arm_links: {hand: right_hand}\n";
+  s = loadRobotConfig(path, &options);
+  EXPECT_NE(s.message.find("arm_links.hand"), std::string::npos) << s.message;
+  std::ofstream(path) << "velocity_limits: {right_s0: fast}\n";
+  EXPECT_FALSE(loadRobotConfig(path, &options).ok());
+  std::filesystem::remove(path);
 }
 
 }  // namespace

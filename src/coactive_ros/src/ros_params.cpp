@@ -94,6 +94,19 @@ Status readNumberMap(const ros::NodeHandle& nh, const std::string& key, std::map
   return Status::success();
 }
 
+Status readStringMap(const ros::NodeHandle& nh, const std::string& key, std::map<std::string, std::string>* out) {
+  XmlRpcValue v;
+  if (!nh.getParam(key, v)) return Status::success();
+  if (v.getType() != XmlRpcValue::TypeStruct) return badParam(nh, key, "must be a dictionary {name: string}");
+  for (auto& [name, value] : v) {
+    if (value.getType() != XmlRpcValue::TypeString || static_cast<std::string>(value).empty()) {
+      return badParam(nh, key + "/" + name, "must be a non-empty string");
+    }
+    (*out)[name] = static_cast<std::string>(value);
+  }
+  return Status::success();
+}
+
 Status readNumberList(const ros::NodeHandle& nh, const std::string& key, std::vector<double>* out) {
   XmlRpcValue v;
   if (!nh.getParam(key, v)) return Status::success();

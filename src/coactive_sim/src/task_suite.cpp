@@ -57,9 +57,9 @@ Result<std::map<std::string, RobotSpec>> loadRobotSpecs(const std::string& path,
     if (!fs::path(spec.urdf).is_absolute()) spec.urdf = (fs::path(repo_root) / spec.urdf).lexically_normal().string();
     spec.base_link = entry.second["base_link"].as<std::string>();
     spec.tip_link = entry.second["tip_link"].as<std::string>();
-    if (const YAML::Node limits = entry.second["limits"]) {
+    if (const YAML::Node limits = entry.second["config"]) {
       if (!limits.IsScalar() || limits.as<std::string>().empty()) {
-        return error("robots." + spec.name + ".limits must be a non-empty string");
+        return error("robots." + spec.name + ".config must be a non-empty string");
       }
       spec.limits = limits.as<std::string>();
       if (!fs::path(spec.limits).is_absolute()) {
@@ -74,7 +74,7 @@ Result<std::map<std::string, RobotSpec>> loadRobotSpecs(const std::string& path,
 Result<RobotModelOptions> RobotSpec::modelOptions() const {
   RobotModelOptions options;
   if (!limits.empty()) {
-    const Status status = loadRobotLimits(limits, &options);
+    const Status status = loadRobotConfig(limits, &options);
     if (!status.ok()) return status;
   }
   return options;

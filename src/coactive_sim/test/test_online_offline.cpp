@@ -23,7 +23,7 @@ TEST(Online, MatchesOfflineOnOneTask) {
   Result<Scene> scene = loadSceneFile(param("task_file"));
   ASSERT_TRUE(scene.ok()) << scene.status().toString();
   RobotModelOptions options;
-  ASSERT_TRUE(loadRobotLimits(param("limits_file"), &options).ok());  // as planner_node's ~limits_file
+  ASSERT_TRUE(loadRobotConfig(param("limits_file"), &options).ok());  // as planner_node's ~limits_file
   Result<RobotModel> model = RobotModel::fromUrdfFile(param("urdf"), param("base_link"), param("tip_link"), options);
   ASSERT_TRUE(model.ok()) << model.status().toString();
   Result<Planner> planner = Planner::create(model.value());

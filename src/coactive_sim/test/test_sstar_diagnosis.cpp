@@ -21,7 +21,7 @@ namespace {
 TEST(SstarDiagnosis, FindsABetterValidMotionNearTheCandidatesAndIsDeterministic) {
   const std::string repo = COACTIVE_REPO_DIR;
   RobotModelOptions options;
-  ASSERT_TRUE(loadRobotLimits(repo + "/urdf/baxter_limits.yaml", &options).ok());
+  ASSERT_TRUE(loadRobotConfig(repo + "/urdf/baxter_config.yaml", &options).ok());
   Result<RobotModel> model = RobotModel::fromUrdfFile(repo + "/urdf/baxter.urdf", "base", "right_gripper", options);
   ASSERT_TRUE(model.ok()) << model.status().toString();
   Result<Planner> planner = Planner::create(model.value());

@@ -36,7 +36,14 @@ Result<Scene> parseSceneYaml(const std::string& text, const std::string& source)
 Result<Scene> loadSceneFile(const std::string& path);
 /// The mapping under `key` of a YAML file as name -> number (e.g. a robot's acceleration_limits), with the task
 /// files' checks: duplicate keys, numbers only, finite; errors name the file and the key.
-Result<std::map<std::string, double>> loadNamedNumbers(const std::string& path, const std::string& key);
+/// With required = false an absent key gives an empty mapping.
+Result<std::map<std::string, double>> loadNamedNumbers(const std::string& path, const std::string& key,
+                                                       bool required = true);
+/// The same for a mapping of names to strings (e.g. a robot config's arm_links).
+Result<std::map<std::string, std::string>> loadNamedStrings(const std::string& path, const std::string& key,
+                                                            bool required = true);
+/// kInvalidArgument naming the file and the key when the file's top-level mapping has a key not in `allowed`.
+Status checkTopLevelKeys(const std::string& path, const std::vector<std::string>& allowed);
 /// Writes a scene in the format above (round-trips through parseSceneYaml).
 std::string sceneToYaml(const Scene& scene);
 

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "coactive_markers/display.h"
+#include "coactive_planner/planner_server.h"
 #include "coactive_planner/robot_model.h"
 #include "coactive_ros/conversions.h"
 #include "coactive_ros/names.h"
@@ -100,7 +101,12 @@ sim::JointLimitTable jointLimitsFromParams(const ros::NodeHandle& nh, const ros:
     ROS_WARN_NAMED(kLogger, "no robot_description / ~base_link / ~tip_link: s* ignores joint limits");
     return {};
   }
-  Result<RobotModel> model = RobotModel::fromUrdf(urdf, base, tip);
+  RobotModelOptions options;  // the robot config the planner reads (velocity limit overrides reach s* too)
+  if (Status config = readRobotConfig(nh, &options); !config.ok()) {
+    ROS_WARN_NAMED(kLogger, "%s; s* ignores joint limits", config.toString().c_str());
+    return {};
+  }
+  Result<RobotModel> model = RobotModel::fromUrdf(urdf, base, tip, options);
   if (!model.ok()) {
     ROS_WARN_NAMED(kLogger, "robot model: %s; s* ignores joint limits", model.status().toString().c_str());
     return {};

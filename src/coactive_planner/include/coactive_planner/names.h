@@ -24,9 +24,12 @@ constexpr char kMaxRequestBytesParam[] = "max_request_bytes";      ///< int >= 1
 constexpr char kNumWaypointsParam[] = "num_waypoints";             ///< int >= 2: default waypoints per trajectory (30)
 /// dict {joint name: position}: joints outside the chain (e.g. Baxter's left arm), which fix the static obstacles.
 constexpr char kOtherJointPositionsParam[] = "other_joint_positions";
-/// string: the robot's limits file (acceleration_limits by joint, e.g. urdf/baxter_limits.yaml); empty: every joint
-/// gets kDefaultAccelerationPerVelocity times its URDF velocity limit.
+/// string: a robot config file read with loadRobotConfig (e.g. urdf/baxter_config.yaml), on top of the robot_config
+/// parameters; empty: none. Without either, every joint gets kDefaultAccelerationPerVelocity times its velocity.
 constexpr char kLimitsFileParam[] = "limits_file";
+/// Global namespace of the robot config (readRobotConfig): acceleration_limits, velocity_limits,
+/// other_joint_positions, arm_links, rviz_fixed_frame.
+constexpr char kRobotConfigNamespace[] = "robot_config";
 /// bool (false): a collision mesh that cannot be loaded is left out with a warning instead of stopping the node.
 constexpr char kDropUnloadableMeshesParam[] = "drop_unloadable_meshes";
 

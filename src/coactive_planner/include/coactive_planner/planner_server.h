@@ -33,6 +33,12 @@ struct PlannerNodeConfig {
   std::size_t max_request_bytes = 64u << 20;
 };
 
+/// The robot config (launch/robot.launch loads a config YAML into the global `robot_config` namespace; the keys of
+/// loadRobotConfig in robot_model.h), resolved in `nh`, added to `options`; absent keys change nothing. Every node
+/// that builds a RobotModel of the robot (planner_node, the simulated Baxter, the demo user) reads it, so they agree
+/// on limits, arm links and the joints outside the chain. kInvalidArgument naming the resolved key.
+Status readRobotConfig(const ros::NodeHandle& nh, RobotModelOptions* options);
+
 /// Reads `robot_description` (resolved in `nh`) and the private parameters of names.h from `private_nh`.
 /// Missing required keys, wrong types and out-of-range values are kInvalidArgument naming the resolved key.
 Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);

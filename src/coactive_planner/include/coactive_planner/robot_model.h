@@ -24,7 +24,7 @@ struct JointLimits {
   /// Continuous joints get lower/upper = -2pi/2pi for planning, so a path may pass through +-pi without a
   /// wrap-around jump; values are never wrapped.
   bool continuous = false;
-  /// rad/s^2. URDFs carry none: RobotModelOptions::acceleration_limits (a robot's limits file, loadRobotLimits),
+  /// rad/s^2. URDFs carry none: RobotModelOptions::acceleration_limits (a robot's config file, loadRobotConfig),
   /// else kDefaultAccelerationPerVelocity * velocity (full speed within half a second).
   double acceleration = 2.0;
 };
@@ -45,6 +45,11 @@ struct ArmPointSettings {
   int shoulder_joint = -1;
   int elbow_joint = -1;
   int wrist_joint = -1;
+  /// By link instead (a robot config's arm_links): the origin of this link, which must move with the chain (its
+  /// fixed offset from the chain frame that moves it is kept). Non-empty names take precedence over the indices.
+  std::string shoulder_link;
+  std::string elbow_link;
+  std::string wrist_link;
 };
 
 /// How the model is built besides the chain ends.
@@ -56,6 +61,9 @@ struct RobotModelOptions {
   /// Acceleration limits (rad/s^2, positive) of chain joints, by joint name; a name that is not a chain joint is
   /// kInvalidArgument. Joints not listed get kDefaultAccelerationPerVelocity * their velocity limit.
   std::map<std::string, double> acceleration_limits;
+  /// Velocity limits (rad/s, positive) replacing the URDF's, by chain joint name (kInvalidArgument otherwise). A
+  /// joint without an acceleration limit then gets kDefaultAccelerationPerVelocity times the new velocity.
+  std::map<std::string, double> velocity_limits;
   /// Positions of joints outside the planning chain (e.g. Baxter's left arm, PR2's head), by joint name.
   /// Joints not listed sit at 0 (clamped into their limits). They fix where the static obstacles are.
   std::map<std::string, double> other_joint_positions;
@@ -66,10 +74,16 @@ struct RobotModelOptions {
   bool drop_unloadable_meshes = false;
 };
 
-/// Reads a robot's limits file into `options` (its acceleration_limits). The format, e.g. urdf/baxter_limits.yaml:
-///   acceleration_limits: {right_s0: 1.5, ...}   # rad/s^2 by joint name
-/// Errors name the file and the key (kInvalidArgument, kNonFinite); joint names are checked by fromUrdf.
-Status loadRobotLimits(const std::string& path, RobotModelOptions* options);
+/// Reads a robot config file (what launch/robot.launch loads as the robot_config parameters) into `options`.
+/// Every key is optional; e.g. urdf/baxter_config.yaml:
+///   acceleration_limits: {right_s0: 1.5, ...}     # rad/s^2 by chain joint
+///   velocity_limits: {right_w0: 3.0}              # rad/s by chain joint, replacing the URDF's
+///   other_joint_positions: {left_s0: 0.5}         # joints outside the chain
+///   arm_links: {shoulder: right_lower_shoulder, elbow: right_lower_elbow, wrist: right_lower_forearm}
+///   rviz_fixed_frame: base                         # read by the launch files' users, not by the model
+/// Errors name the file and the key (kInvalidArgument, kNonFinite), also for an unknown key; joint and link names
+/// are checked by fromUrdf.
+Status loadRobotConfig(const std::string& path, RobotModelOptions* options);
 
 struct ArmPoints {
   Eigen::Vector3d shoulder = Eigen::Vector3d::Zero();

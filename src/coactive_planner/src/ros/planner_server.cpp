@@ -59,9 +59,33 @@ Result<Trajectory> correctionInput(const coactive_msgs::Trajectory& msg) {
 
 }  // namespace
 
+Status readRobotConfig(const ros::NodeHandle& nh, RobotModelOptions* options) {
+  const std::string ns = std::string(names::kRobotConfigNamespace) + "/";
+  Status status = ros_params::readNumberMap(nh, ns + "acceleration_limits", &options->acceleration_limits);
+  if (status.ok()) status = ros_params::readNumberMap(nh, ns + "velocity_limits", &options->velocity_limits);
+  if (status.ok()) {
+    status = ros_params::readNumberMap(nh, ns + "other_joint_positions", &options->other_joint_positions);
+  }
+  std::map<std::string, std::string> arm;
+  if (status.ok()) status = ros_params::readStringMap(nh, ns + "arm_links", &arm);
+  if (!status.ok()) return status;
+  for (const auto& [point, link] : arm) {
+    std::string* target = point == "shoulder" ? &options->arm_points.shoulder_link
+                          : point == "elbow"  ? &options->arm_points.elbow_link
+                          : point == "wrist"  ? &options->arm_points.wrist_link
+                                              : nullptr;
+    if (target == nullptr) {
+      return badParam(nh, ns + "arm_links/" + point, "is not an arm point (shoulder, elbow, wrist)");
+    }
+    *target = link;
+  }
+  return Status::success();
+}
+
 Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh) {
   int max_request_bytes = static_cast<int>(PlannerNodeConfig().max_request_bytes);
   PlannerNodeConfig config;
+  if (Status robot = readRobotConfig(nh, &config.model_options); !robot.ok()) return robot;
   PlannerLimits& limits = config.planner.limits;
   SamplerSettings& sampler = config.planner.sampler;
   const Status checks[] = {
@@ -90,7 +114,7 @@ Result<PlannerNodeConfig> loadPlannerNodeConfig(const ros::NodeHandle& nh, const
   std::string limits_file;
   Status limits_status = readString(private_nh, names::kLimitsFileParam, &limits_file);
   if (limits_status.ok() && !limits_file.empty()) {
-    limits_status = loadRobotLimits(limits_file, &config.model_options);
+    limits_status = loadRobotConfig(limits_file, &config.model_options);
   }
   if (!limits_status.ok()) return badParam(private_nh, names::kLimitsFileParam, limits_status.message);
   config.max_request_bytes = static_cast<std::size_t>(max_request_bytes);

@@ -34,6 +34,8 @@ Status readString(const ros::NodeHandle& nh, const std::string& key, std::string
 Status readRequiredString(const ros::NodeHandle& nh, const std::string& key, std::string* out);
 /// A dictionary {name: finite number}, e.g. joint positions {joint: position}; entries are added to *out.
 Status readNumberMap(const ros::NodeHandle& nh, const std::string& key, std::map<std::string, double>* out);
+/// A dictionary {name: non-empty string}, e.g. a robot config's arm_links; entries are added to *out.
+Status readStringMap(const ros::NodeHandle& nh, const std::string& key, std::map<std::string, std::string>* out);
 /// A list of finite numbers; entries are appended to *out.
 Status readNumberList(const ros::NodeHandle& nh, const std::string& key, std::vector<double>* out);
 

@@ -21,8 +21,8 @@ struct RobotSpec {
   std::string urdf;       ///< absolute path
   std::string base_link;  ///< must equal the task files' frame_id
   std::string tip_link;
-  std::string limits;  ///< absolute path of the robot's limits file (acceleration limits); empty: the defaults
-  /// The model options the limits file gives (RobotModelOptions::acceleration_limits).
+  std::string limits;  ///< absolute path of the robot's config file (loadRobotConfig); empty: the defaults
+  /// The model options the config file gives (limits, arm links, joints outside the chain).
   Result<RobotModelOptions> modelOptions() const;
 };
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "coactive_planner/planner_server.h"
 #include "coactive_ros/bounded_service.h"
 #include "coactive_ros/conversions.h"
 #include "coactive_ros/ros_params.h"
@@ -78,8 +79,9 @@ Result<std::unique_ptr<BaxterSimRos>> BaxterSimRos::create(ros::NodeHandle nh, r
     return Status::error(StatusCode::kInvalidArgument,
                          "parameter " + nh.resolveName(baxter_sim_names::kRobotDescriptionParam) + " is missing");
   }
-  RobotModelOptions options;
-  options.other_joint_positions = settings.held_joint_positions;
+  RobotModelOptions options;  // the robot config the planner reads too, then the simulator's own held joints
+  if (Status config = readRobotConfig(nh, &options); !config.ok()) return config;
+  for (const auto& [joint, position] : settings.held_joint_positions) options.other_joint_positions[joint] = position;
   Result<RobotModel> model = RobotModel::fromUrdf(urdf, settings.base_link, settings.tip_link, options);
   if (!model.ok()) return model.status();
   if (!settings.initial_positions.empty() && static_cast<int>(settings.initial_positions.size()) != model->dof()) {
