@@ -7,11 +7,18 @@
     household_pr2, demo, record), the robot descriptions and their limits, the Rviz configurations and the task files.
     They live in the repository's top-level launch/, urdf/, rviz/ and tasks/ (linked here) and are installed into
     this package's share directory, so `roslaunch coactive_bringup demo.launch` works from the devel and the install
-    space.
+    space. Also the `coactive` Python package: task files as coactive_msgs/Scene messages and thin clients of the
+    planner and learner services, with a worked example (scripts/coactive_example.py).
   </description>
   <maintainer email="dev@coactive.invalid">coactive developers</maintainer>
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>python3-setuptools</buildtool_depend>
+  <exec_depend>coactive_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>shape_msgs</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>coactive_planner</exec_depend>
   <exec_depend>coactive_learner</exec_depend>
   <exec_depend>coactive_markers</exec_depend>
