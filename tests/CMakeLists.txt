@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs coactive_ros coactive_planner coactive_learner)
+find_package(catkin REQUIRED COMPONENTS roscpp coactive_msgs coactive_ros coactive_planner coactive_learner control_msgs)
 catkin_package()
 
 if(CATKIN_ENABLE_TESTING)
@@ -19,6 +19,12 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(coactive_tests_support PUBLIC include ${catkin_INCLUDE_DIRS})
   target_link_libraries(coactive_tests_support PUBLIC ${catkin_LIBRARIES})
   add_dependencies(coactive_tests_support ${catkin_EXPORTED_TARGETS})
+
+  # The bundled control_msgs (src/control_msgs) against upstream's MD5 sums (no roscore).
+  catkin_add_gtest(test_control_msgs_md5 test/control_msgs_md5.cpp)
+  target_include_directories(test_control_msgs_md5 PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_control_msgs_md5 ${catkin_LIBRARIES} GTest::gtest_main)
+  add_dependencies(test_control_msgs_md5 ${catkin_EXPORTED_TARGETS})
 
   # learner_node: killed and respawned under a feedback stream, concurrent clients, bad input, the tpp_scaled rule.
   foreach(name learner_crash_restart learner_concurrency learner_bad_input learner_scaled)

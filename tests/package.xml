@@ -10,6 +10,7 @@
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>roscpp</build_depend>
+  <build_depend>control_msgs</build_depend>
   <build_depend>coactive_msgs</build_depend>
   <build_depend>coactive_core</build_depend>
   <build_depend>coactive_ros</build_depend>

@@ -18,13 +18,13 @@
   <depend>shape_msgs</depend>
   <depend>trajectory_msgs</depend>
   <depend>eigen</depend>
-  <depend>urdfdom</depend>
+  <depend>liburdfdom-dev</depend>
   <depend>ompl</depend>
-  <depend>fcl</depend>
+  <depend>libfcl-dev</depend>
   <depend>assimp</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>kdl_parser</test_depend>
-  <test_depend>orocos_kdl</test_depend>
+  <test_depend>liborocos-kdl-dev</test_depend>
 </package>

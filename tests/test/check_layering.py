@@ -24,6 +24,8 @@ ALLOWED = {
     'coactive_sim': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner', 'coactive_learner'},
     'coactive_demo': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner', 'coactive_learner',
                       'coactive_markers', 'coactive_sim'},
+    'coactive_bringup': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner', 'coactive_learner',
+                         'coactive_markers', 'coactive_sim', 'coactive_demo'},
 }
 # Shared libraries a node must not load (ldd, transitively): (node, forbidden library name patterns).
 FORBIDDEN_LINKS = [

@@ -65,15 +65,25 @@ Status RosServices::waitForServices(double timeout) {
 }
 
 template <typename Srv>
-Status RosServices::call(const std::string& name, Srv* srv) {
-  ros::ServiceClient client = nh_.serviceClient<Srv>(name);
-  if (!client.exists() && !client.waitForExistence(ros::Duration(names_.wait_timeout))) {
-    return Status::error(StatusCode::kInternalError, "service " + name + " is not available");
+Status RosServices::call(const std::string& name, Srv* srv, bool read_only) {
+  // A call that fails in transport (the server just started or restarted) is retried when it changes nothing on the
+  // server (sample, rank, correct, kept corrections); a feedback or reset is not, so it can never be applied twice.
+  const int attempts = read_only ? kReadOnlyAttempts : 1;
+  for (int attempt = 1;; ++attempt) {
+    ros::ServiceClient client = nh_.serviceClient<Srv>(name);
+    if (!client.exists() && !client.waitForExistence(ros::Duration(names_.wait_timeout))) {
+      return Status::error(StatusCode::kInternalError, "service " + name + " is not available");
+    }
+    if (client.call(*srv)) return named(name, conversions::fromMsg(srv->response.status));
+    if (attempt >= attempts) {
+      return Status::error(StatusCode::kInternalError,
+                           "service " + name + " could not be called" +
+                               (attempts > 1 ? " (" + std::to_string(attempts) + " attempts)" : std::string()));
+    }
+    ROS_WARN_NAMED("coactive.ros.services", "service %s: call failed in transport, retrying (attempt %d of %d)",
+                   name.c_str(), attempt + 1, attempts);
+    ros::Duration(kRetryDelay).sleep();
   }
-  if (!client.call(*srv)) {
-    return Status::error(StatusCode::kInternalError, "service " + name + " could not be called");
-  }
-  return named(name, conversions::fromMsg(srv->response.status));
 }
 
 Result<std::vector<Trajectory>> RosServices::sampleTrajectories(const Scene& scene, const SamplingSettings& settings) {
@@ -84,7 +94,7 @@ Result<std::vector<Trajectory>> RosServices::sampleTrajectories(const Scene& sce
   srv.request.time_budget = settings.time_budget;
   srv.request.num_waypoints = settings.num_waypoints;
   const std::string name = plannerService(planner_names::kSampleTrajectoriesService);
-  const Status status = call(name, &srv);
+  const Status status = call(name, &srv, true);
   const bool partial =
       settings.accept_partial && status.code == StatusCode::kPlanningFailed && !srv.response.trajectories.empty();
   if (!status.ok() && !partial) return status;
@@ -103,7 +113,7 @@ Result<TrajectoryRanking> RosServices::rankTrajectories(const std::string& profi
   srv.request.trajectories.reserve(candidates.size());
   for (const Trajectory& t : candidates) srv.request.trajectories.push_back(conversions::toMsg(t));
   const std::string name = learnerService(learner_names::kRankService);
-  const Status status = call(name, &srv);
+  const Status status = call(name, &srv, true);
   if (!status.ok()) return status;
   if (srv.response.scores.size() != candidates.size() || srv.response.order.size() != candidates.size()) {
     return Status::error(StatusCode::kInternalError, name + " returned " + std::to_string(srv.response.scores.size()) +
@@ -139,7 +149,7 @@ Result<CorrectionResult> RosServices::correctWaypoints(const Scene& scene, const
   srv.request.trajectory = conversions::toMsg(trajectory);
   conversions::toMsg(request, &srv.request);
   const std::string name = plannerService(planner_names::kCorrectWaypointService);
-  const Status status = call(name, &srv);
+  const Status status = call(name, &srv, true);
   if (!status.ok()) return status;
   Result<CorrectionResult> corrected = conversions::correctionResultFromMsg(srv.response);
   if (!corrected.ok()) {
@@ -161,7 +171,7 @@ Result<std::vector<Trajectory>> RosServices::keptCorrections(const std::string& 
   srv.request.profile = profile;
   srv.request.scene = conversions::toMsg(scene);
   const std::string name = learnerService(learner_names::kGetKeptCorrectionsService);
-  const Status status = call(name, &srv);
+  const Status status = call(name, &srv, true);
   if (!status.ok()) return status;
   return trajectoriesFromMsgs(name, srv.response.trajectories);
 }

@@ -4,6 +4,8 @@
 // simulated robot and the online evaluation use it).
 // Every call resolves the service in the node handle's namespace, waits up to `wait_timeout` for it to appear and
 // reports a missing service, a failed call and a refused request as a Status naming the service; nothing throws.
+// A read-only call (sample, rank, correct, kept corrections) that fails in transport is retried twice; a feedback
+// or a reset is never retried, so it cannot be applied twice.
 // Threading: each call blocks the calling thread until the service answers; one instance per thread.
 
 #include <ros/ros.h>
@@ -45,8 +47,11 @@ class RosServices : public CoactiveServices {
   std::string learnerService(const std::string& service) const;
 
  private:
+  /// `read_only`: a transport failure is retried (kReadOnlyAttempts in all, kRetryDelay s apart).
   template <typename Srv>
-  Status call(const std::string& name, Srv* srv);
+  Status call(const std::string& name, Srv* srv, bool read_only = false);
+  static constexpr int kReadOnlyAttempts = 3;
+  static constexpr double kRetryDelay = 0.5;
 
   ros::NodeHandle nh_;
   ServiceNames names_;
