@@ -29,6 +29,9 @@
   <test_depend>python3-pil</test_depend>
   <!-- the Python rostests: clients, the messages they publish and read, the launch check -->
   <test_depend>rospy</test_depend>
+  <test_depend>actionlib</test_depend>
+  <test_depend>std_srvs</test_depend>
+  <test_depend>coactive_executor</test_depend>
   <test_depend>python3-yaml</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rosnode</test_depend>

@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.10)
+project(coactive_executor)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp actionlib control_msgs std_srvs coactive_msgs coactive_ros)
+find_package(coactive_core REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES coactive_executor_core coactive_executor_ros
+  CATKIN_DEPENDS roscpp actionlib control_msgs std_srvs coactive_msgs coactive_ros coactive_core
+)
+
+# ROS-free core: settings, joint-name mapping, speed scaling.
+add_library(coactive_executor_core src/executor.cpp)
+target_include_directories(coactive_executor_core PUBLIC include)
+target_link_libraries(coactive_executor_core PUBLIC coactive_core)
+
+# Glue and node: the FollowJointTrajectory action client behind execute_trajectory / state / cancel.
+add_library(coactive_executor_ros src/ros/executor_ros.cpp)
+target_include_directories(coactive_executor_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(coactive_executor_ros PUBLIC coactive_executor_core coactive_ros ${catkin_LIBRARIES})
+add_dependencies(coactive_executor_ros ${catkin_EXPORTED_TARGETS})
+add_executable(executor_node src/nodes/executor_node.cpp)
+target_link_libraries(executor_node coactive_executor_ros)
+coactive_bind_loopback(executor_node)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_executor test/test_executor.cpp)
+  target_link_libraries(test_executor coactive_executor_core GTest::gtest_main)
+endif()
+
+install(TARGETS coactive_executor_core coactive_executor_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS executor_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
