@@ -24,3 +24,10 @@ arm_links:
 other_joint_positions: {}
 # Rviz's fixed frame for this robot (the chain's base link, the scenes' frame_id).
 rviz_fixed_frame: base
+# executor_node (coactive_executor): the real robot's FollowJointTrajectory action (Baxter's joint trajectory action
+# server for the right arm), the joints it drives, and goal tolerances (rad). The simulated Baxter does not serve it.
+executor:
+  action: /robot/limb/right/follow_joint_trajectory
+  controller_joints: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
+  goal_time_tolerance: 0.5
+  goal_tolerance: {right_s0: 0.02, right_s1: 0.02, right_e0: 0.02, right_e1: 0.02, right_w0: 0.02, right_w1: 0.02, right_w2: 0.02}

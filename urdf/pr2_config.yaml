@@ -23,3 +23,7 @@ arm_links:
 other_joint_positions: {}
 # Rviz's fixed frame for this robot (the chain's base link, the scenes' frame_id).
 rviz_fixed_frame: base_link
+# executor_node (coactive_executor): the PR2 right arm controller's FollowJointTrajectory action.
+executor:
+  action: /r_arm_controller/follow_joint_trajectory
+  controller_joints: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]

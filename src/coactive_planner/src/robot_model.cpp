@@ -454,8 +454,9 @@ void RobotModel::Data::assignBodies(const urdf::ModelInterface& urdf_model) {
 }
 
 Status loadRobotConfig(const std::string& path, RobotModelOptions* options) {
-  Status status = checkTopLevelKeys(
-      path, {"acceleration_limits", "velocity_limits", "other_joint_positions", "arm_links", "rviz_fixed_frame"});
+  // executor: read by executor_node from the robot_config parameters (coactive_executor), not by the model.
+  Status status = checkTopLevelKeys(path, {"acceleration_limits", "velocity_limits", "other_joint_positions",
+                                           "arm_links", "rviz_fixed_frame", "executor"});
   if (!status.ok()) return status;
   RobotModelOptions read = *options;
   const std::pair<const char*, std::map<std::string, double>*> numbers[] = {

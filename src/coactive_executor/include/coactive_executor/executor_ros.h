@@ -26,9 +26,11 @@
 
 namespace coactive {
 
-/// Private parameters: action (string), controller_joints (list), joint_name_map (dict), goal_time_tolerance (s),
-/// path_tolerance / goal_tolerance (dict joint: position), server_timeout (s). kInvalidArgument naming the key.
-Result<ExecutorSettings> loadExecutorSettings(const ros::NodeHandle& private_nh);
+/// The keys action (string), controller_joints (list), joint_name_map (dict), goal_time_tolerance (s),
+/// path_tolerance / goal_tolerance (dict joint: position) and server_timeout (s): first from the robot config's
+/// `executor` section (the global robot_config/executor, resolved in `nh`), then the node's private parameters,
+/// which override. kInvalidArgument naming the key.
+Result<ExecutorSettings> loadExecutorSettings(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
 
 class ExecutorRos {
  public:

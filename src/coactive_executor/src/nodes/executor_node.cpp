@@ -6,7 +6,7 @@
 int main(int argc, char** argv) {
   ros::init(argc, argv, "coactive_executor");
   ros::NodeHandle nh, private_nh("~");
-  coactive::Result<coactive::ExecutorSettings> settings = coactive::loadExecutorSettings(private_nh);
+  coactive::Result<coactive::ExecutorSettings> settings = coactive::loadExecutorSettings(nh, private_nh);
   if (!settings.ok()) {
     ROS_FATAL_NAMED("coactive.executor.node", "%s", settings.status().toString().c_str());
     return 1;

@@ -45,23 +45,39 @@ std::vector<control_msgs::JointTolerance> tolerances(const std::map<std::string,
 
 }  // namespace
 
-Result<ExecutorSettings> loadExecutorSettings(const ros::NodeHandle& nh) {
+namespace {
+
+/// The executor keys under `ns` of `nh` (an empty ns: the node's private handle) into `s`; absent keys keep it.
+Status readExecutorKeys(const ros::NodeHandle& nh, const std::string& ns, ExecutorSettings* s) {
   using namespace ros_params;
+  const std::string p = ns.empty() ? "" : ns + "/";
+  Status status = readString(nh, p + "action", &s->action);
+  if (status.ok() && nh.hasParam(p + "controller_joints")) {
+    s->controller_joints.clear();
+    if (!nh.getParam(p + "controller_joints", s->controller_joints)) {
+      status = badParam(nh, p + "controller_joints", "must be a list of joint names");
+    }
+  }
+  if (status.ok()) status = readStringMap(nh, p + "joint_name_map", &s->joint_name_map);
+  if (status.ok()) status = readPositiveDouble(nh, p + "server_timeout", &s->server_timeout);
+  if (status.ok()) status = readNumberMap(nh, p + "path_tolerance", &s->path_tolerance);
+  if (status.ok()) status = readNumberMap(nh, p + "goal_tolerance", &s->goal_tolerance);
+  if (status.ok() && nh.hasParam(p + "goal_time_tolerance") &&
+      !nh.getParam(p + "goal_time_tolerance", s->goal_time_tolerance)) {
+    status = badParam(nh, p + "goal_time_tolerance", "must be a number of seconds");
+  }
+  return status;
+}
+
+}  // namespace
+
+Result<ExecutorSettings> loadExecutorSettings(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh) {
   ExecutorSettings s;
-  std::vector<std::string> joints;
-  Status status = readString(nh, "action", &s.action);
-  if (status.ok() && nh.hasParam("controller_joints") && !nh.getParam("controller_joints", s.controller_joints)) {
-    status = badParam(nh, "controller_joints", "must be a list of joint names");
-  }
-  if (status.ok()) status = readStringMap(nh, "joint_name_map", &s.joint_name_map);
-  if (status.ok()) status = readPositiveDouble(nh, "server_timeout", &s.server_timeout);
-  if (status.ok()) status = readNumberMap(nh, "path_tolerance", &s.path_tolerance);
-  if (status.ok()) status = readNumberMap(nh, "goal_tolerance", &s.goal_tolerance);
-  if (status.ok() && nh.hasParam("goal_time_tolerance") && !nh.getParam("goal_time_tolerance", s.goal_time_tolerance)) {
-    status = badParam(nh, "goal_time_tolerance", "must be a number of seconds");
-  }
+  // The robot config's executor section (robot.launch loads it as robot_config), then the node's own parameters.
+  Status status = readExecutorKeys(nh, "robot_config/executor", &s);
+  if (status.ok()) status = readExecutorKeys(private_nh, "", &s);
   if (!status.ok()) return status;
-  if (Status valid = s.validate(); !valid.ok()) return badParam(nh, "", valid.message);
+  if (Status valid = s.validate(); !valid.ok()) return ros_params::badParam(private_nh, "", valid.message);
   return s;
 }
 

@@ -81,6 +81,7 @@ struct RobotModelOptions {
 ///   other_joint_positions: {left_s0: 0.5}         # joints outside the chain
 ///   arm_links: {shoulder: right_lower_shoulder, elbow: right_lower_elbow, wrist: right_lower_forearm}
 ///   rviz_fixed_frame: base                         # read by the launch files' users, not by the model
+///   executor: {action: ..., controller_joints: [...], goal_tolerance: {...}}   # for executor_node, not the model
 /// Errors name the file and the key (kInvalidArgument, kNonFinite), also for an unknown key; joint and link names
 /// are checked by fromUrdf.
 Status loadRobotConfig(const std::string& path, RobotModelOptions* options);
