@@ -143,6 +143,11 @@ LearnerService::LearnerService(std::shared_ptr<WeightStore> store, LearnerServic
   }
   Status status = settings_.validate();
   if (!status.ok()) throw std::invalid_argument(status.toString());
+  step_factor_ = Eigen::VectorXd::Ones(kFeatureDim);
+  if (settings_.learner == "tpp_scaled") {
+    step_factor_ =
+        inverseScales(Eigen::Map<const Eigen::VectorXd>(settings_.feature_scales.data(), kFeatureDim)).cwiseAbs2();
+  }
 }
 
 std::unique_ptr<FeatureExtractor> LearnerService::takeExtractor() {
@@ -333,11 +338,7 @@ Result<WeightStore::VersionPtr> LearnerService::feedback(const std::string& prof
     if (status.ok()) status = extractor->compute(*prepared.value(), better, preference.better);
   }
   if (!status.ok()) return status;
-  const Eigen::VectorXd delta =
-      settings_.learner == "tpp_scaled"
-          ? ScaledTppRanker(Eigen::Map<const Eigen::VectorXd>(settings_.feature_scales.data(), kFeatureDim))
-                .step(preference)
-          : TppRanker().step(preference);
+  const Eigen::VectorXd delta = TppRanker().step(preference).cwiseProduct(step_factor_);
   const std::vector<double> delta_object(delta.data(), delta.data() + kObjectObjectDim);
   const std::vector<double> delta_environment(delta.data() + kObjectObjectDim, delta.data() + kFeatureDim);
   Result<WeightStore::VersionPtr> version =

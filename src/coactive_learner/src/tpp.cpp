@@ -33,13 +33,16 @@ Status LinearRanker::update(const CandidateSet& candidates, const Preference& pr
   return preference.validate(candidates);
 }
 
-bool LinearRanker::breakdown(const CandidateSet& candidates, ScoreBreakdown* out) const {
-  out->resize(static_cast<Eigen::Index>(candidates.size()), kNumFeatureGroups);
+void linearBreakdown(const FeatureMatrix& features, const Eigen::VectorXd& weights, ScoreBreakdown* out) {
+  out->resize(features.rows(), kNumFeatureGroups);
   for (int g = 0; g < kNumFeatureGroups; ++g) {
     const FeatureRange range = featureRange(static_cast<FeatureGroup>(g));
-    out->col(g).noalias() =
-        candidates.features().middleCols(range.offset, range.size) * weights_.segment(range.offset, range.size);
+    out->col(g).noalias() = features.middleCols(range.offset, range.size) * weights.segment(range.offset, range.size);
   }
+}
+
+bool LinearRanker::breakdown(const CandidateSet& candidates, ScoreBreakdown* out) const {
+  linearBreakdown(candidates.features(), weights_, out);
   return true;
 }
 

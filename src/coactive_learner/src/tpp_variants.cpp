@@ -92,13 +92,7 @@ Status StandardisedTppRanker::update(const CandidateSet& candidates, const Prefe
 }
 
 bool StandardisedTppRanker::breakdown(const CandidateSet& candidates, ScoreBreakdown* out) const {
-  const Eigen::VectorXd effective = weights_.cwiseProduct(setInverseScales(candidates));
-  out->resize(static_cast<Eigen::Index>(candidates.size()), kNumFeatureGroups);
-  for (int g = 0; g < kNumFeatureGroups; ++g) {
-    const FeatureRange range = featureRange(static_cast<FeatureGroup>(g));
-    out->col(g).noalias() =
-        candidates.features().middleCols(range.offset, range.size) * effective.segment(range.offset, range.size);
-  }
+  linearBreakdown(candidates.features(), weights_.cwiseProduct(setInverseScales(candidates)), out);
   return true;
 }
 

@@ -453,6 +453,16 @@ void RobotModel::Data::assignBodies(const urdf::ModelInterface& urdf_model) {
   assign(urdf_model.getRoot(), next_body++);
 }
 
+bool setArmLink(ArmPointSettings* settings, const std::string& point, const std::string& link) {
+  std::string* target = point == "shoulder" ? &settings->shoulder_link
+                        : point == "elbow"  ? &settings->elbow_link
+                        : point == "wrist"  ? &settings->wrist_link
+                                            : nullptr;
+  if (target == nullptr) return false;
+  *target = link;
+  return true;
+}
+
 Status loadRobotConfig(const std::string& path, RobotModelOptions* options) {
   // executor: read by executor_node from the robot_config parameters (coactive_executor), not by the model.
   Status status = checkTopLevelKeys(path, {"acceleration_limits", "velocity_limits", "other_joint_positions",
@@ -471,15 +481,10 @@ Status loadRobotConfig(const std::string& path, RobotModelOptions* options) {
   Result<std::map<std::string, std::string>> arm = loadNamedStrings(path, "arm_links", false);
   if (!arm.ok()) return arm.status();
   for (const auto& [point, link] : arm.value()) {
-    std::string* target = point == "shoulder" ? &read.arm_points.shoulder_link
-                          : point == "elbow"  ? &read.arm_points.elbow_link
-                          : point == "wrist"  ? &read.arm_points.wrist_link
-                                              : nullptr;
-    if (target == nullptr) {
+    if (!setArmLink(&read.arm_points, point, link)) {
       return Status::error(StatusCode::kInvalidArgument,
                            path + ": arm_links." + point + ": unknown arm point (shoulder, elbow, wrist)");
     }
-    *target = link;
   }
   *options = std::move(read);
   return Status::success();

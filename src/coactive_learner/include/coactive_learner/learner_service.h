@@ -137,6 +137,9 @@ class LearnerService {
 
   std::shared_ptr<WeightStore> store_;
   const LearnerServiceSettings settings_;
+  /// Per feature, what the learner rule multiplies phi(better) - phi(shown) by: 1 for "tpp", 1 / scale^2 for
+  /// "tpp_scaled" (ScaledTppRanker's step), computed once.
+  Eigen::VectorXd step_factor_;
   const std::unique_ptr<KeptCorrections> kept_;
   std::atomic<std::uint64_t> kept_failures_{0};
   mutable std::mutex kept_failure_mutex_;

@@ -8,6 +8,9 @@
 
 namespace coactive {
 
+/// The score w . phi of every row of `features` split by feature group (ScoreBreakdown's columns); `out` is resized.
+void linearBreakdown(const FeatureMatrix& features, const Eigen::VectorXd& weights, ScoreBreakdown* out);
+
 /// A ranker whose score is w . phi with w = [w_O (196), w_E (75)]; the score breakdown is the dot product of each
 /// group. Weights of groups switched off in the mask stay zero, so those groups never affect the score.
 /// Used as is, it ranks with fixed weights (setWeights, e.g. a profile's stored weights) and does not learn;

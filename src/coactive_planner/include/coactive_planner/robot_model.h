@@ -52,6 +52,10 @@ struct ArmPointSettings {
   std::string wrist_link;
 };
 
+/// Sets the link of arm point `point` ("shoulder", "elbow" or "wrist"; a robot config's arm_links key); false for
+/// any other name, leaving `settings` unchanged.
+bool setArmLink(ArmPointSettings* settings, const std::string& point, const std::string& link);
+
 /// How the model is built besides the chain ends.
 /// Acceleration limit of a joint no limits file names, per rad/s of its velocity limit.
 constexpr double kDefaultAccelerationPerVelocity = 2.0;

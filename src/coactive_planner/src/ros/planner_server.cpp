@@ -70,14 +70,9 @@ Status readRobotConfig(const ros::NodeHandle& nh, RobotModelOptions* options) {
   if (status.ok()) status = ros_params::readStringMap(nh, ns + "arm_links", &arm);
   if (!status.ok()) return status;
   for (const auto& [point, link] : arm) {
-    std::string* target = point == "shoulder" ? &options->arm_points.shoulder_link
-                          : point == "elbow"  ? &options->arm_points.elbow_link
-                          : point == "wrist"  ? &options->arm_points.wrist_link
-                                              : nullptr;
-    if (target == nullptr) {
+    if (!setArmLink(&options->arm_points, point, link)) {
       return badParam(nh, ns + "arm_links/" + point, "is not an arm point (shoulder, elbow, wrist)");
     }
-    *target = link;
   }
   return Status::success();
 }
