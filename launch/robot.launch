@@ -53,6 +53,7 @@
     <param name="profile" value="$(arg profile)"/>
     <param name="num_candidates" value="$(arg num_candidates)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="base_link" value="$(arg base_link)"/>
     <param if="$(arg simulated_baxter)" name="animate" value="false"/>
     <param if="$(arg simulated_baxter)" name="robot_namespace" value="baxter_sim"/>
     <param if="$(arg simulated_baxter)" name="robot_speed" value="$(arg robot_speed)"/>

@@ -42,4 +42,5 @@
   <test_depend>sensor_msgs</test_depend>
   <test_depend>visualization_msgs</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 </package>

@@ -17,6 +17,7 @@
   <exec_depend>coactive_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>shape_msgs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>coactive_planner</exec_depend>

@@ -9,7 +9,8 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp coactive_msgs coactive_ros interactive_markers geometry_msgs sensor_msgs std_msgs visualization_msgs)
+  roscpp coactive_msgs coactive_ros interactive_markers geometry_msgs sensor_msgs std_msgs visualization_msgs tf2_ros
+  tf2_eigen)
 find_package(coactive_core REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -20,7 +21,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES coactive_markers_core coactive_markers_ros
   CATKIN_DEPENDS roscpp coactive_msgs coactive_ros interactive_markers geometry_msgs sensor_msgs std_msgs
-                 visualization_msgs
+                 visualization_msgs tf2_ros tf2_eigen
   DEPENDS EIGEN3 urdfdom
 )
 
@@ -32,9 +33,10 @@ target_include_directories(coactive_markers_core PUBLIC include ${catkin_INCLUDE
 target_link_libraries(coactive_markers_core PUBLIC coactive_core)
 add_dependencies(coactive_markers_core ${catkin_EXPORTED_TARGETS})
 
-# ROS glue: parameters, the InteractiveMarkerServer wiring (the service client is coactive_ros's).
+# ROS glue: parameters, the InteractiveMarkerServer wiring, run-time scenes through TF and /joint_states (the service
+# client is coactive_ros's).
 add_library(coactive_markers_ros src/ros/settings.cpp src/ros/feedback_intake.cpp src/ros/robot_link.cpp
-  src/ros/marker_server.cpp)
+  src/ros/scene_input.cpp src/ros/marker_server.cpp)
 target_link_libraries(coactive_markers_ros PUBLIC coactive_markers_core coactive_ros ${catkin_LIBRARIES}
   ${urdfdom_LIBRARIES})
 
@@ -49,6 +51,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_markers_${name} coactive_markers_core GTest::gtest_main)
   endforeach()
   target_link_libraries(test_markers_animation ${urdfdom_LIBRARIES})
+  # The pure steps of run-time scenes (no master needed).
+  catkin_add_gtest(test_markers_scene_input test/test_scene_input.cpp)
+  target_link_libraries(test_markers_scene_input coactive_markers_ros GTest::gtest_main)
 endif()
 
 install(TARGETS coactive_markers_core coactive_markers_ros marker_server_node

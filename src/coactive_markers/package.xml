@@ -21,6 +21,8 @@
   <depend>std_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>interactive_markers</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
   <depend>liburdfdom-dev</depend>
   <depend>eigen</depend>
   <exec_depend>robot_state_publisher</exec_depend>

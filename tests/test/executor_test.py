@@ -11,6 +11,7 @@ import rospy
 import rostest
 from coactive_msgs.msg import ExecutionState, Scene, Status, Trajectory
 from coactive_msgs.srv import ExecuteTrajectory, ExecuteTrajectoryRequest
+from std_msgs.msg import Header
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
@@ -56,7 +57,7 @@ class Executor(unittest.TestCase):
         self.fail('execution %d never reached state %d (last states: %s)' % (execution, state, last))
 
     def run_request(self, t, speed=0.0):
-        response = self.execute(ExecuteTrajectoryRequest(scene=Scene(id='executor/test', frame_id='base'),
+        response = self.execute(ExecuteTrajectoryRequest(scene=Scene(id='executor/test', header=Header(frame_id='base')),
                                                          trajectory=t, speed=speed))
         return response
 

@@ -49,7 +49,7 @@ class MarkerFeedbackTest(unittest.TestCase):
         # One TPP step guarantees s'(better) > s'(shown): the clicked path moves up past the old top, which loses
         # the top place. Its absolute rank may still fall if other candidates align better with the update.
         before = self.display.get()
-        frame = before.scene.frame_id
+        frame = before.scene.header.frame_id
         clicked = before.top[2].id
         old_top = before.top[0].id
         version = mu.latest_weight_version(self.profile)
@@ -69,7 +69,7 @@ class MarkerFeedbackTest(unittest.TestCase):
 
     def test_2_drag_shows_a_corrected_valid_trajectory_and_submit_learns(self):
         before = self.display.get()
-        frame = before.scene.frame_id
+        frame = before.scene.header.frame_id
         self.assertTrue(before.waypoint_markers, 'no waypoint markers shown')
         name = before.waypoint_markers[len(before.waypoint_markers) // 2]
         index = before.waypoint_indices[len(before.waypoint_markers) // 2]
@@ -109,7 +109,7 @@ class MarkerFeedbackTest(unittest.TestCase):
 
     def test_2a_dragging_shows_the_deformation_live_and_the_release_keeps_it(self):
         before = self.display.get()
-        frame = before.scene.frame_id
+        frame = before.scene.header.frame_id
         name = before.waypoint_markers[0]
         index = before.waypoint_indices[0]
         start = before.top[0].object_poses[index]
@@ -135,7 +135,7 @@ class MarkerFeedbackTest(unittest.TestCase):
 
     def test_3_malformed_feedback_is_ignored_with_a_reason_and_changes_nothing(self):
         before = self.display.get()
-        frame = before.scene.frame_id
+        frame = before.scene.header.frame_id
         version = mu.latest_weight_version(self.profile)
         nan_pose = copy.deepcopy(before.top[0].object_poses[before.waypoint_indices[0]])
         nan_pose.position.x = float('nan')
@@ -173,7 +173,7 @@ class MarkerFeedbackTest(unittest.TestCase):
 
     def test_3b_a_flood_of_malformed_feedback_does_not_cost_a_real_click(self):
         before = self.display.get()
-        frame = before.scene.frame_id
+        frame = before.scene.header.frame_id
         version = mu.latest_weight_version(self.profile)
         flood = rospy.Publisher('/coactive_markers/feedback', F, queue_size=5000)
         mu.wait_for_subscribers(flood)
@@ -190,7 +190,7 @@ class MarkerFeedbackTest(unittest.TestCase):
 
     def test_4_next_task_skips_a_broken_task_file(self):
         before = self.display.get()
-        self.send(mu.feedback('task_menu', F.MENU_SELECT, before.scene.frame_id, menu_entry=mu.NEXT_TASK))
+        self.send(mu.feedback('task_menu', F.MENU_SELECT, before.scene.header.frame_id, menu_entry=mu.NEXT_TASK))
         after = self.display.wait(lambda d: d.task_index == 2 and 'bad_task.yaml' in d.last_status.message, 300.0,
                                   'the third task, the broken second one skipped')
         self.assertIn('bad_task.yaml', after.last_status.message)

@@ -58,7 +58,7 @@ class PythonApi(unittest.TestCase):
 
     def test_service_errors_become_coactive_errors(self):
         scene = coactive.load_task(self.tasks[0])
-        scene.frame_id = 'no_such_frame'
+        scene.header.frame_id = 'no_such_frame'
         with self.assertRaises(coactive.CoactiveError) as error:
             coactive.Planner().sample(scene, count=3)
         self.assertIn('sample_trajectories', str(error.exception))

@@ -36,7 +36,7 @@ class RvizRenderTest(unittest.TestCase):
         path = rospy.get_param('~screenshot')
         display = mu.Latest('/coactive_markers/display_state', DisplayState)
         shown = display.wait(lambda d: len(d.top) == 3, 300.0, 'three shown paths')
-        self.assertEqual(shown.scene.frame_id, frame)
+        self.assertEqual(shown.scene.header.frame_id, frame)
 
         self.xvfb = coactive_record.Xvfb(1280, 720)
         self.rviz = coactive_record.start_rviz(self.xvfb, config, frame, path + '.rviz.log')

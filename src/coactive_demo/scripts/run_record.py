@@ -52,7 +52,7 @@ class Recorder(object):
         video = coactive_record.start_video(self.xvfb, os.path.join(self.out, name + '.mp4'))
         time.sleep(1.0)
         f = self.Feedback()
-        f.header.frame_id = self.display.scene.frame_id
+        f.header.frame_id = self.display.scene.header.frame_id
         f.client_id = '/recorder/InteractiveMarkers'
         f.marker_name, f.control_name, f.event_type, f.menu_entry_id = 'path_rank_1', 'menu', f.MENU_SELECT, 5
         f.pose.orientation.w = 1.0

@@ -1,8 +1,8 @@
 # What the interactive-marker server (coactive_markers) shows now; latched on ~display_state and republished on
 # every change and after every feedback message it handled. A simulated user reads it the way a person looks at Rviz.
 std_msgs/Header header          # stamp: when this state was published; frame_id: the scene frame
-string task_file                # task file of the current task
-uint32 task_index               # 0-based index of the current task in the server's task list
+string task_file                # task file of the current task; "set_scene" for a scene given on ~set_scene
+uint32 task_index               # 0-based index of the current (or, after set_scene, the last) task file in the list
 uint32 task_count               # number of tasks in the list
 Scene scene                     # the current task
 string profile                  # learner profile the feedback goes to

@@ -11,7 +11,7 @@ uint8 HUMAN = 6
 string id                        # unique within the scene, e.g. "laptop_1"
 string type                      # what it is, e.g. "laptop", "egg_carton"; informational
 shape_msgs/SolidPrimitive shape  # BOX (x, y, z sizes), CYLINDER (height, radius), SPHERE (radius); metres
-geometry_msgs/Pose pose          # pose of the shape's centre in Scene.frame_id
+geometry_msgs/Pose pose          # pose of the shape's centre in Scene.header.frame_id
 uint8[] attributes               # attribute values from the list above, each at most once
 bool is_table                    # a supporting surface (tables, counters, conveyor belts)
 bool is_human                    # a person; implies the HUMAN attribute

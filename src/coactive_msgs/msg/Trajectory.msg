@@ -1,5 +1,5 @@
 # A candidate arm trajectory with the forward-kinematics annotations the learner needs.
-# All per-waypoint arrays have one entry per joint_trajectory point; poses are in the Scene's frame_id.
+# All per-waypoint arrays have one entry per joint_trajectory point; poses are in the Scene's header.frame_id.
 string id                                   # unique within a candidate set, e.g. "rrtconnect_s3_0007"
 string scene_id                             # Scene.id of the task this trajectory was made for
 string generator                            # which sampler strategy made it, e.g. "rrt_connect", "via_tilted"

@@ -154,7 +154,7 @@ geometry_msgs::Point toPointMsg(const Eigen::Vector3d& point) {
 Result<Scene> sceneFromMsg(const coactive_msgs::Scene& msg) {
   Scene scene;
   scene.id = msg.id;
-  scene.frame_id = msg.frame_id;
+  scene.frame_id = msg.header.frame_id;
   scene.robot = msg.robot;
   scene.arm = msg.arm;
   scene.environment = msg.environment;
@@ -216,7 +216,7 @@ Result<Scene> sceneFromMsg(const coactive_msgs::Scene& msg) {
 coactive_msgs::Scene toMsg(const Scene& scene) {
   coactive_msgs::Scene msg;
   msg.id = scene.id;
-  msg.frame_id = scene.frame_id;
+  msg.header.frame_id = scene.frame_id;
   msg.robot = scene.robot;
   msg.arm = scene.arm;
   msg.environment = scene.environment;

@@ -1,11 +1,12 @@
-"""Thin clients of planner_node (/coactive_planner/...) and learner_node (/coactive_learner/...): one method per
+"""Thin clients of planner_node (/coactive_planner/...), learner_node (/coactive_learner/...) and the marker server
+(/coactive_markers/...): one method per
 service, the request fields as keyword arguments, the response returned as it is. A response whose status is not
 OK raises CoactiveError carrying the status code's name and the node's message (PLANNING_FAILED included: pass
 allow_partial=True to sample() to keep what was found)."""
 import rospy
 from coactive_msgs.msg import Status
 from coactive_msgs.srv import (CorrectWaypoint, CorrectWaypointRequest, GetWeights, RankTrajectories,
-                               SampleTrajectories, SubmitFeedback)
+                               SampleTrajectories, SetScene, SubmitFeedback)
 
 STATUS_NAMES = {getattr(Status, n): n for n in dir(Status) if n.isupper() and isinstance(getattr(Status, n), int)}
 
@@ -90,3 +91,16 @@ class Learner(_Client):
         """The profile's latest coactive_msgs/Weights."""
         request = GetWeights._request_class(profile=profile, latest=True)
         return _call(self._proxies['get_weights'], request).weights
+
+
+class Markers(_Client):
+    """The marker server's set_scene: show a scene that comes from no task file."""
+
+    def __init__(self, namespace='/coactive_markers', timeout=60.0):
+        super().__init__(namespace, {'set_scene': SetScene}, timeout)
+
+    def set_scene(self, scene, seed=0, timeout=0.0):
+        """Samples, ranks and shows `scene`, whose poses may be in any TF frame (header.frame_id) and whose empty
+        start_positions are taken from /joint_states; returns the scene as planned (base link, start filled in)."""
+        request = SetScene._request_class(scene=scene, seed=seed, timeout=timeout)
+        return _call(self._proxies['set_scene'], request).resolved

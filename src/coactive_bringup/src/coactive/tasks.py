@@ -7,6 +7,7 @@ import yaml
 from coactive_msgs.msg import HeldObject, Scene, SceneObject
 from geometry_msgs.msg import Pose
 from shape_msgs.msg import SolidPrimitive
+from std_msgs.msg import Header
 
 ATTRIBUTES = ['heavy', 'fragile', 'sharp', 'hot', 'liquid', 'electronic', 'human']  # SceneObject.HEAVY .. HUMAN
 CATEGORIES = {'manipulation_centric': Scene.MANIPULATION_CENTRIC, 'environment_centric': Scene.ENVIRONMENT_CENTRIC,
@@ -110,8 +111,9 @@ def scene_from_dict(task, source='task'):
     try:
         _check_keys(task, '', TOP_KEYS, ('id', 'frame_id', 'category', 'activity', 'joint_names', 'start', 'goal',
                                          'held_object'))
-        scene = Scene(id=str(task['id']), frame_id=str(task['frame_id']), robot=str(task.get('robot', '')),
-                      arm=str(task.get('arm', '')), environment=str(task.get('environment', '')))
+        scene = Scene(id=str(task['id']), header=Header(frame_id=str(task['frame_id'])),
+                      robot=str(task.get('robot', '')), arm=str(task.get('arm', '')),
+                      environment=str(task.get('environment', '')))
         if task['category'] not in CATEGORIES:
             raise TaskError("category: unknown category '%s' (%s)" % (task['category'], ', '.join(CATEGORIES)))
         if task['activity'] not in ACTIVITIES:

@@ -160,7 +160,7 @@ bool DemoUserRos::waitFor(const std::function<bool()>& done, double timeout) {
 void DemoUserRos::sendMenu(const std::string& marker, std::uint32_t entry) {
   InteractiveMarkerFeedback f;
   const auto d = display();
-  f.header.frame_id = d ? d->scene.frame_id : "";
+  f.header.frame_id = d ? d->scene.header.frame_id : "";
   f.client_id = ros::this_node::getName() + "/InteractiveMarkers";
   f.marker_name = marker;
   f.control_name = "menu";
@@ -173,7 +173,7 @@ void DemoUserRos::sendMenu(const std::string& marker, std::uint32_t entry) {
 void DemoUserRos::sendPose(const std::string& marker, std::uint8_t event, const geometry_msgs::Pose& pose) {
   InteractiveMarkerFeedback f;
   const auto d = display();
-  f.header.frame_id = d ? d->scene.frame_id : "";
+  f.header.frame_id = d ? d->scene.header.frame_id : "";
   f.client_id = ros::this_node::getName() + "/InteractiveMarkers";
   f.marker_name = marker;
   f.control_name = "drag";
@@ -278,7 +278,7 @@ Status DemoUserRos::correctZeroG(const Decision& decision) {
     const auto w = guidingWrench(wrist, target, 150.0, 4.0, 15.0, 2.0);
     geometry_msgs::WrenchStamped wrench;
     wrench.header.stamp = ros::Time::now();
-    wrench.header.frame_id = before->scene.frame_id;
+    wrench.header.frame_id = before->scene.header.frame_id;
     wrench.wrench.force.x = w[0];
     wrench.wrench.force.y = w[1];
     wrench.wrench.force.z = w[2];

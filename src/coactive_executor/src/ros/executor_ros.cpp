@@ -141,7 +141,7 @@ bool ExecutorRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& req,
   state_.execution_id = execution;
   state_.trajectory_id = req.trajectory.id;
   state_.joint_names = req.trajectory.joint_trajectory.joint_names;
-  state_.header.frame_id = req.scene.frame_id;
+  state_.header.frame_id = req.scene.header.frame_id;
   state_.last_status = statusMsg(Status::success());
   duration_ = goal->trajectory.points.back().time_from_start.toSec();
   publishLocked();

@@ -16,11 +16,16 @@
 // waypoint marker is dragged (POSE_UPDATE), the deformation the drag would give is shown live (preview_path, at most
 // every ~preview_interval); the release (MOUSE_UP) adds it to the pending correction.
 //
+// A scene from no task file (a perception pipeline's, a script's) is shown through ~set_scene (coactive_msgs/SetScene):
+// its poses may be in any TF frame and its start may be left to /joint_states (scene_input.h); it replaces the task
+// shown, and "next task" goes on with the task files after the last one shown.
+//
 // With a robot (~robot_namespace, e.g. the simulated Baxter "baxter_sim"), a RobotLink plays the top trajectory on it
 // whenever it changes and the wrist is not being held, and on "execute on robot"; a zero-G correction the robot
 // validated and the learner accepted joins the candidate set and everything is re-ranked.
 
 #include <coactive_msgs/DisplayState.h>
+#include <coactive_msgs/SetScene.h>
 #include <interactive_markers/interactive_marker_server.h>
 #include <ros/ros.h>
 #include <visualization_msgs/InteractiveMarkerFeedback.h>
@@ -35,6 +40,7 @@
 #include "coactive_markers/feedback.h"
 #include "coactive_markers/feedback_intake.h"
 #include "coactive_markers/robot_link.h"
+#include "coactive_markers/scene_input.h"
 #include "coactive_markers/session.h"
 
 namespace coactive {
@@ -52,6 +58,7 @@ struct MarkerServerSettings {
   std::string robot_namespace;                         ///< robot executing the top trajectory; empty: none
   double robot_speed = 1.0;                            ///< playback speed factor sent with each execution
   double preview_interval = 0.1;                       ///< s between two live previews of a drag
+  std::string base_link;  ///< the frame ~set_scene resolves scenes into; empty: the frame of the task shown
 };
 
 /// Reads the private parameters of names.h; the Status names the parameter at fault (missing, wrong type, range).
@@ -72,6 +79,12 @@ class MarkerServer {
   void handleFeedback(const visualization_msgs::InteractiveMarkerFeedback& feedback);
 
  private:
+  /// Samples and ranks `scene` (blocks) and shows it; `source` names it in the display state (task_file), `where`
+  /// in the log. On failure the task shown stays.
+  Status showTask(const Scene& scene, std::uint32_t seed, const std::string& source, const std::string& where);
+  /// ~set_scene: resolves the scene (frame, start; scene_input.h) and shows it.
+  bool setScene(coactive_msgs::SetScene::Request& req, coactive_msgs::SetScene::Response& res);
+  Status setScene(const coactive_msgs::SetScene::Request& req, coactive_msgs::Scene* resolved);
   void onDrainTimer(const ros::TimerEvent& event);
   void onAnimationTimer(const ros::TimerEvent& event);
   /// Plays the top trajectory on the robot when it changed (or always with `force`) unless the wrist is held.
@@ -100,9 +113,12 @@ class MarkerServer {
   ros::Timer animation_timer_;
   std::vector<std::pair<std::string, double>> held_joints_;
   std::unique_ptr<RobotLink> robot_;  ///< null without ~robot_namespace
+  SceneSource scene_source_;
+  ros::ServiceServer set_scene_server_;
 
   Display display_;
-  std::size_t task_index_ = 0;
+  std::size_t task_index_ = 0;  ///< of the last task file shown
+  std::string task_source_;     ///< the task file shown, or "set_scene" for a scene given at run time
   std::uint64_t drawn_revision_ = ~std::uint64_t{0};
   ros::WallTime animation_start_;
   coactive_msgs::DisplayState state_;

@@ -8,6 +8,7 @@
 #include "coactive_core/scene_yaml.h"
 #include "coactive_markers/animation.h"
 #include "coactive_markers/names.h"
+#include "coactive_ros/bounded_service.h"
 #include "coactive_ros/conversions.h"
 
 namespace coactive {
@@ -15,6 +16,9 @@ namespace markers {
 namespace {
 
 constexpr char kLogger[] = "coactive.markers.server";
+/// ~set_scene requests above this are refused before decoding (a scene of a few hundred objects is ~100 KB).
+constexpr std::size_t kMaxSetSceneBytes = 1 << 20;
+constexpr double kMaxSetSceneTimeout = 60.0;
 
 }  // namespace
 
@@ -25,7 +29,8 @@ MarkerServer::MarkerServer(ros::NodeHandle nh, ros::NodeHandle private_nh, Marke
       settings_(std::move(settings)),
       session_(services, settings_.session),
       server_(marker_names::kServerTopicNamespace, "", false),
-      intake_(nh_, std::string(marker_names::kServerTopicNamespace) + marker_names::kFeedbackTopicSuffix) {
+      intake_(nh_, std::string(marker_names::kServerTopicNamespace) + marker_names::kFeedbackTopicSuffix),
+      scene_source_(nh_, marker_names::kJointStatesTopic) {
   drain_timer_ = nh_.createTimer(ros::Duration(0.01), &MarkerServer::onDrainTimer, this);
   scene_pub_ = private_nh_.advertise<visualization_msgs::MarkerArray>(marker_names::kSceneMarkersTopic, 1, true);
   held_object_pub_ = private_nh_.advertise<visualization_msgs::Marker>(marker_names::kHeldObjectTopic, 10);
@@ -50,6 +55,8 @@ MarkerServer::MarkerServer(ros::NodeHandle nh, ros::NodeHandle private_nh, Marke
                                          settings_.robot_speed, std::move(callbacks));
     state_.robot_namespace = robot_->resolvedNamespace();
   }
+  set_scene_server_ = advertiseBoundedService<coactive_msgs::SetScene>(
+      private_nh_, marker_names::kSetSceneService, kMaxSetSceneBytes, &MarkerServer::setScene, this);
   state_.task_count = static_cast<std::uint32_t>(settings_.task_files.size());
   state_.profile = settings_.session.profile;
 }
@@ -61,16 +68,32 @@ Status MarkerServer::loadTask(std::size_t index) {
   }
   const std::string& file = settings_.task_files[index];
   Result<Scene> scene = loadSceneFile(file);
-  Status status = scene.status();
-  if (scene.ok())
-    status = session_.startTask(scene.value(), settings_.session.sampling.seed + static_cast<std::uint32_t>(index));
+  if (!scene.ok()) {
+    ROS_ERROR_NAMED(kLogger, "task %s: %s", file.c_str(), scene.status().toString().c_str());
+    state_.last_status = conversions::toMsg(scene.status());
+    publishDisplayState();
+    return scene.status();
+  }
+  const std::size_t previous = task_index_;
+  task_index_ = index;
+  const std::string where =
+      "task " + std::to_string(index + 1) + "/" + std::to_string(settings_.task_files.size()) + " " + file;
+  const Status status =
+      showTask(scene.value(), settings_.session.sampling.seed + static_cast<std::uint32_t>(index), file, where);
+  if (!status.ok()) task_index_ = previous;
+  return status;
+}
+
+Status MarkerServer::showTask(const Scene& scene, std::uint32_t seed, const std::string& source,
+                              const std::string& where) {
+  Status status = session_.startTask(scene, seed);
   if (!status.ok()) {
-    ROS_ERROR_NAMED(kLogger, "task %s: %s", file.c_str(), status.toString().c_str());
+    ROS_ERROR_NAMED(kLogger, "%s: %s", where.c_str(), status.toString().c_str());
     state_.last_status = conversions::toMsg(status);
     publishDisplayState();
     return status;
   }
-  task_index_ = index;
+  task_source_ = source;
   held_joints_.clear();
   std::string urdf_xml;
   if (nh_.getParam(marker_names::kRobotDescriptionParam, urdf_xml)) {
@@ -83,8 +106,7 @@ Status MarkerServer::loadTask(std::size_t index) {
   } else if (settings_.animate) {
     ROS_WARN_NAMED(kLogger, "no robot_description; joint_states carries the arm joints only");
   }
-  ROS_INFO_NAMED(kLogger, "task %zu/%zu %s: %s", index + 1, settings_.task_files.size(), file.c_str(),
-                 status.message.c_str());
+  ROS_INFO_NAMED(kLogger, "%s: %s", where.c_str(), status.message.c_str());
   state_.last_status = conversions::toMsg(status);
   scene_pub_.publish(sceneMarkers(session_.scene(), settings_.display));
   redraw();
@@ -95,6 +117,46 @@ Status MarkerServer::loadTask(std::size_t index) {
   }
   publishDisplayState();
   return status;
+}
+
+bool MarkerServer::setScene(coactive_msgs::SetScene::Request& req, coactive_msgs::SetScene::Response& res) {
+  Status status;
+  try {
+    status = setScene(req, &res.resolved);
+  } catch (const std::exception& error) {
+    status = Status::error(StatusCode::kInternalError, std::string("set_scene: ") + error.what());
+  }
+  if (!status.ok()) {
+    ROS_WARN_NAMED(kLogger, "set_scene '%s' refused: %s", req.scene.id.c_str(), status.toString().c_str());
+    state_.last_status = conversions::toMsg(status);
+    publishDisplayState();
+  }
+  res.status = conversions::toMsg(status);
+  return true;
+}
+
+Status MarkerServer::setScene(const coactive_msgs::SetScene::Request& req, coactive_msgs::Scene* resolved) {
+  const std::string base =
+      !settings_.base_link.empty() ? settings_.base_link : (session_.hasTask() ? session_.scene().frame_id : "");
+  if (base.empty()) {
+    return Status::error(StatusCode::kUnknownFrame,
+                         std::string("no base link to resolve the scene into: set ~") + marker_names::kBaseLinkParam);
+  }
+  if (!std::isfinite(req.timeout) || req.timeout < 0.0 || req.timeout > kMaxSetSceneTimeout) {
+    return Status::error(StatusCode::kInvalidArgument, "timeout " + std::to_string(req.timeout) + " is not in [0, " +
+                                                           std::to_string(kMaxSetSceneTimeout) + "] s");
+  }
+  const std::vector<std::string> shown_joints =
+      session_.hasTask() ? session_.scene().joint_names : std::vector<std::string>{};
+  Result<coactive_msgs::Scene> msg =
+      scene_source_.resolve(req.scene, base, shown_joints, req.timeout > 0.0 ? req.timeout : 1.0);
+  if (!msg.ok()) return msg.status();
+  Result<Scene> scene = conversions::sceneFromMsg(msg.value());
+  if (!scene.ok()) return scene.status();
+  const Status shown = showTask(scene.value(), req.seed != 0 ? req.seed : settings_.session.sampling.seed,
+                                marker_names::kSetSceneService, "set_scene '" + req.scene.id + "'");
+  if (shown.ok()) *resolved = msg.value();
+  return shown;
 }
 
 Status MarkerServer::loadTaskFrom(std::size_t index) {
@@ -264,7 +326,7 @@ void MarkerServer::publishDisplayState() {
     state_.header.frame_id = scene.frame_id;
     state_.scene = conversions::toMsg(scene);
     state_.task_index = static_cast<std::uint32_t>(task_index_);
-    state_.task_file = settings_.task_files[task_index_];
+    state_.task_file = task_source_;
     state_.weight_version = session_.ranking().weight_version;
     state_.num_candidates = static_cast<std::uint32_t>(session_.candidates().size());
     state_.kept_ids = session_.keptIds();

@@ -67,6 +67,7 @@ Result<MarkerServerSettings> loadMarkerServerSettings(const ros::NodeHandle& nh)
            readString(nh, n::kRobotNamespaceParam, &s.robot_namespace),
            readDouble(nh, n::kRobotSpeedParam, 0.01, 10.0, &s.robot_speed),
            readDouble(nh, n::kPreviewIntervalParam, 0.0, 10.0, &s.preview_interval),
+           readString(nh, n::kBaseLinkParam, &s.base_link),
        }) {
     if (!status.ok()) return status;
   }

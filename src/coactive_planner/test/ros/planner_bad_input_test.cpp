@@ -33,7 +33,7 @@ class PlannerBadInput : public ::testing::Test {
     scene_ = conversions::toMsg(scene.value());
     std::string urdf;
     ASSERT_TRUE(ros::param::get("/robot_description", urdf));
-    Result<RobotModel> model = RobotModel::fromUrdf(urdf, scene_.frame_id, "right_gripper");
+    Result<RobotModel> model = RobotModel::fromUrdf(urdf, scene_.header.frame_id, "right_gripper");
     ASSERT_TRUE(model.ok()) << model.status().toString();
     start_tool_ = model->toolPose(scene.value().start);
   }
@@ -83,7 +83,7 @@ TEST_F(PlannerBadInput, EveryFaultGetsItsOwnStatusAndMessage) {
        }},
       {"start shorter than joint_names", S::WRONG_JOINT_COUNT, "start",
        [](auto& r) { r.scene.start_positions.pop_back(); }},
-      {"unknown frame", S::UNKNOWN_FRAME, "odom", [](auto& r) { r.scene.frame_id = "odom"; }},
+      {"unknown frame", S::UNKNOWN_FRAME, "odom", [](auto& r) { r.scene.header.frame_id = "odom"; }},
       {"unknown joint", S::UNKNOWN_JOINT, "head_pan", [](auto& r) { r.scene.joint_names[0] = "head_pan"; }},
       {"start in collision", S::START_IN_COLLISION, "crate",
        [gripper](auto& r) {
@@ -147,7 +147,7 @@ TEST_F(PlannerBadInput, CompleteAndCorrectRefuseBadPathsAndTargets) {
   EXPECT_EQ(complete([](auto& r) { r.path.points[4].positions[0] = kNaN; }).code, S::NON_FINITE);
   EXPECT_EQ(complete([](auto& r) { r.path.points.resize(101, r.path.points.back()); }).code, S::REQUEST_TOO_LARGE);
   EXPECT_EQ(complete([](auto& r) { r.path.points.clear(); }).code, S::INVALID_ARGUMENT);
-  EXPECT_EQ(complete([](auto& r) { r.scene.frame_id = "map"; }).code, S::UNKNOWN_FRAME);
+  EXPECT_EQ(complete([](auto& r) { r.scene.header.frame_id = "map"; }).code, S::UNKNOWN_FRAME);
   EXPECT_EQ(complete([](auto&) {}).code, S::OK);
 
   auto correct = [&](const std::function<void(coactive_msgs::CorrectWaypoint::Request&)>& edit) {

@@ -14,12 +14,12 @@ constexpr char kCorrectWaypointService[] = "correct_waypoint";        ///< coact
 
 namespace learner_names {
 constexpr char kNodeName[] = "coactive_learner";
-constexpr char kRankService[] = "rank";                         ///< coactive_msgs/RankTrajectories
-constexpr char kFeedbackService[] = "feedback";                 ///< coactive_msgs/SubmitFeedback
-constexpr char kGetWeightsService[] = "get_weights";            ///< coactive_msgs/GetWeights
-constexpr char kSetWeightsService[] = "set_weights";            ///< coactive_msgs/SetWeights
-constexpr char kResetWeightsService[] = "reset_weights";        ///< coactive_msgs/ResetWeights
-constexpr char kRollbackWeightsService[] = "rollback_weights";  ///< coactive_msgs/RollbackWeights
+constexpr char kRankService[] = "rank";                                ///< coactive_msgs/RankTrajectories
+constexpr char kFeedbackService[] = "feedback";                        ///< coactive_msgs/SubmitFeedback
+constexpr char kGetWeightsService[] = "get_weights";                   ///< coactive_msgs/GetWeights
+constexpr char kSetWeightsService[] = "set_weights";                   ///< coactive_msgs/SetWeights
+constexpr char kResetWeightsService[] = "reset_weights";               ///< coactive_msgs/ResetWeights
+constexpr char kRollbackWeightsService[] = "rollback_weights";         ///< coactive_msgs/RollbackWeights
 constexpr char kGetKeptCorrectionsService[] = "get_kept_corrections";  ///< coactive_msgs/GetKeptCorrections
 }  // namespace learner_names
 
@@ -31,6 +31,7 @@ constexpr char kFeedbackTopicSuffix[] = "/feedback";
 constexpr char kSceneMarkersTopic[] = "scene_markers";  ///< private, latched visualization_msgs/MarkerArray
 constexpr char kDisplayStateTopic[] = "display_state";  ///< private, latched coactive_msgs/DisplayState
 constexpr char kHeldObjectTopic[] = "held_object";      ///< private, visualization_msgs/Marker moving with the robot
+constexpr char kSetSceneService[] = "set_scene";        ///< private, coactive_msgs/SetScene: show a run-time scene
 }  // namespace marker_names
 
 /// A robot that executes trajectories for the stack (the simulated Baxter), below its namespace.
