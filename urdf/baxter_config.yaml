@@ -25,7 +25,8 @@ other_joint_positions: {}
 # Rviz's fixed frame for this robot (the chain's base link, the scenes' frame_id).
 rviz_fixed_frame: base
 # executor_node (coactive_executor): the real robot's FollowJointTrajectory action (Baxter's joint trajectory action
-# server for the right arm), the joints it drives, and goal tolerances (rad). The simulated Baxter does not serve it.
+# server for the right arm), the joints it drives, and goal tolerances (rad). The simulated Baxter serves the same
+# action under the same name (baxter_sim_node reads executor/action), so one launch drives either.
 executor:
   action: /robot/limb/right/follow_joint_trajectory
   controller_joints: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]

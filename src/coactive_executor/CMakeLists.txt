@@ -8,17 +8,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp actionlib control_msgs std_srvs coactive_msgs coactive_ros)
+find_package(catkin REQUIRED COMPONENTS roscpp actionlib control_msgs std_srvs coactive_msgs coactive_ros sensor_msgs std_msgs)
 find_package(coactive_core REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES coactive_executor_core coactive_executor_ros
-  CATKIN_DEPENDS roscpp actionlib control_msgs std_srvs coactive_msgs coactive_ros coactive_core
+  CATKIN_DEPENDS roscpp actionlib control_msgs std_srvs coactive_msgs coactive_ros coactive_core sensor_msgs std_msgs
 )
 
-# ROS-free core: settings, joint-name mapping, speed scaling.
-add_library(coactive_executor_core src/executor.cpp)
+# ROS-free core: settings, joint-name mapping, speed scaling, demonstrations as corrections.
+add_library(coactive_executor_core src/executor.cpp src/correction_recorder.cpp)
 target_include_directories(coactive_executor_core PUBLIC include)
 target_link_libraries(coactive_executor_core PUBLIC coactive_core)
 
@@ -32,7 +32,7 @@ target_link_libraries(executor_node coactive_executor_ros)
 coactive_bind_loopback(executor_node)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_executor test/test_executor.cpp)
+  catkin_add_gtest(test_executor test/test_executor.cpp test/test_correction_recorder.cpp)
   target_link_libraries(test_executor coactive_executor_core GTest::gtest_main)
 endif()
 

@@ -18,6 +18,8 @@
   <depend>actionlib</depend>
   <depend>control_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>trajectory_msgs</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>

@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS coactive_planner coactive_learner coactive_ros roscpp roslib coactive_msgs
-  geometry_msgs sensor_msgs std_msgs visualization_msgs interactive_markers)
+  geometry_msgs sensor_msgs std_msgs visualization_msgs interactive_markers actionlib control_msgs)
 find_package(coactive_core REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -19,7 +19,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES coactive_sim_users coactive_sim_eval coactive_sim_online coactive_baxter_sim coactive_baxter_sim_ros
   CATKIN_DEPENDS coactive_planner coactive_learner coactive_ros roscpp roslib coactive_msgs geometry_msgs sensor_msgs
-                 std_msgs visualization_msgs interactive_markers
+                 std_msgs visualization_msgs interactive_markers actionlib control_msgs
   DEPENDS EIGEN3
 )
 

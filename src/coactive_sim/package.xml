@@ -23,6 +23,8 @@
   <depend>std_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>interactive_markers</depend>
+  <depend>actionlib</depend>
+  <depend>control_msgs</depend>
   <depend>roslib</depend>
   <exec_depend>python3-matplotlib</exec_depend>  <!-- scripts/plot_eval.py (make eval) -->
   <test_depend>rosunit</test_depend>

@@ -29,6 +29,7 @@ Status ExecutorSettings::validate() const {
     return invalid("goal_time_tolerance must be finite and >= 0");
   }
   if (!std::isfinite(server_timeout) || server_timeout <= 0.0) return invalid("server_timeout must be positive");
+  if (!std::isfinite(min_correction) || min_correction <= 0.0) return invalid("min_correction must be positive");
   if (Status s = checkTolerances(path_tolerance, "path_tolerance", joints); !s.ok()) return s;
   return checkTolerances(goal_tolerance, "goal_tolerance", joints);
 }

@@ -229,13 +229,14 @@ void BaxterSim::retrace(double dt) {
 
 Status BaxterSim::grasp() {
   if (phase_ == ExecutionPhase::kHeld) return Status::success("already held");
-  if (phase_ != ExecutionPhase::kExecuting || !retrace_.empty()) {
+  if (phase_ == ExecutionPhase::kValidating || !retrace_.empty()) {
     return Status::error(StatusCode::kInvalidArgument, std::string("cannot take the wrist while ") +
                                                            executionPhaseName(phase_) +
                                                            (retrace_.empty() ? "" : " (retracing)"));
   }
+  resumable_ = phase_ == ExecutionPhase::kExecuting;
   held_path_ = {q_};
-  grasped_before_ = nextWaypoint();
+  grasped_before_ = resumable_ ? nextWaypoint() : 0;
   force_.setZero();
   torque_.setZero();
   target_.reset();
@@ -244,7 +245,9 @@ Status BaxterSim::grasp() {
 }
 
 std::optional<WaypointReplacement> BaxterSim::currentReplacement() const {
-  if (phase_ != ExecutionPhase::kHeld || held_path_.empty() || trajectory_.size() < 3) return std::nullopt;
+  if (phase_ != ExecutionPhase::kHeld || !resumable_ || held_path_.empty() || trajectory_.size() < 3) {
+    return std::nullopt;
+  }
   if ((q_ - held_path_.front()).cwiseAbs().maxCoeff() < settings_.min_correction) return std::nullopt;
   // The part already played stays as it was: the target is the waypoint ahead nearest the arm (never the goal),
   // and the deformation starts at the last waypoint passed.
@@ -281,6 +284,11 @@ std::optional<WaypointReplacement> BaxterSim::release() {
   force_.setZero();
   torque_.setZero();
   target_.reset();
+  if (!resumable_) {
+    held_path_.clear();
+    phase_ = ExecutionPhase::kAborted;
+    return std::nullopt;
+  }
   if (!replacement) {
     q_ = held_path_.front();
     held_path_.clear();
@@ -329,6 +337,17 @@ void BaxterSim::rejectCorrection() {
   pending_.reset();
   held_path_.clear();
   phase_ = ExecutionPhase::kExecuting;
+}
+
+void BaxterSim::stop() {
+  retrace_.clear();
+  pending_.reset();
+  if (phase_ == ExecutionPhase::kHeld) {
+    resumable_ = false;
+  } else if (phase_ == ExecutionPhase::kExecuting || phase_ == ExecutionPhase::kValidating) {
+    held_path_.clear();
+    phase_ = ExecutionPhase::kAborted;
+  }
 }
 
 void BaxterSim::setWrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {

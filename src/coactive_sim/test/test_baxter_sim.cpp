@@ -284,10 +284,40 @@ TEST(BaxterSim, AcceptRefusesAMismatchedTrajectory) {
   EXPECT_EQ(sim.phase(), ExecutionPhase::kValidating);
 }
 
-TEST(BaxterSim, GraspNeedsARunningExecution) {
+TEST(BaxterSim, AtRestTheWristMovesInZeroGAndNothingResumes) {
   BaxterSim sim = makeSim();
-  EXPECT_EQ(sim.grasp().code, StatusCode::kInvalidArgument);
-  EXPECT_EQ(sim.phase(), ExecutionPhase::kIdle);
+  const Eigen::VectorXd before = sim.positions();
+  ASSERT_TRUE(sim.grasp().ok());
+  EXPECT_EQ(sim.phase(), ExecutionPhase::kHeld);
+  sim.setWrench(Eigen::Vector3d(0.0, 0.0, 8.0), Eigen::Vector3d::Zero());
+  run(sim, 0.3);
+  EXPECT_GT((sim.positions() - before).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_FALSE(sim.currentReplacement().has_value());
+  const Eigen::VectorXd moved = sim.positions();
+  EXPECT_FALSE(sim.release().has_value());
+  EXPECT_EQ(sim.phase(), ExecutionPhase::kAborted);
+  EXPECT_EQ(sim.positions(), moved);  // it stays where it was let go
+}
+
+TEST(BaxterSim, AStoppedPlaybackStaysInZeroGWhileHeldAndDoesNotResume) {
+  BaxterSim sim = makeSim();
+  ASSERT_TRUE(sim.execute(makeScene(), makeTrajectory(), 1.0).ok());
+  run(sim, 0.5);
+  sim.stop();
+  EXPECT_EQ(sim.phase(), ExecutionPhase::kAborted);
+  const Eigen::VectorXd stopped = sim.positions();
+  run(sim, 0.5);
+  EXPECT_EQ(sim.positions(), stopped);
+
+  ASSERT_TRUE(sim.execute(makeScene(), makeTrajectory(), 1.0).ok());
+  run(sim, 0.5);
+  ASSERT_TRUE(sim.grasp().ok());
+  sim.stop();  // the goal is cancelled while the person holds the wrist
+  EXPECT_EQ(sim.phase(), ExecutionPhase::kHeld);
+  sim.setWrench(Eigen::Vector3d(0.0, 0.0, 8.0), Eigen::Vector3d::Zero());
+  run(sim, 0.3);
+  EXPECT_FALSE(sim.release().has_value());
+  EXPECT_EQ(sim.phase(), ExecutionPhase::kAborted);
 }
 
 TEST(BaxterSim, BadRequestsChangeNothing) {

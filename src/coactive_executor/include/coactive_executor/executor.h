@@ -27,9 +27,14 @@ struct ExecutorSettings {
   std::map<std::string, double> path_tolerance;
   std::map<std::string, double> goal_tolerance;
   double server_timeout = 10.0;  ///< s to wait for the action server before a goal is refused
+  /// Physical corrections (correction_recorder.h): a std_msgs/Bool topic that is true while a person holds the arm
+  /// (a cuff button, a foot pedal, a key; the simulated Baxter's /baxter_sim/grasp). Empty: no recorder.
+  std::string held_topic;
+  std::string joint_states_topic = "joint_states";  ///< sensor_msgs/JointState of the arm, controller joint names
+  double min_correction = 1e-3;                     ///< rad a joint must move while held to count as a correction
 
   /// kInvalidArgument naming the field (an empty action, negative or non-finite tolerances, a tolerance for a joint
-  /// the controller does not have, duplicate controller joints).
+  /// the controller does not have, duplicate controller joints, a non-positive min_correction).
   Status validate() const;
 };
 

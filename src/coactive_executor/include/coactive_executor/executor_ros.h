@@ -10,24 +10,45 @@
 // positions and the progress; its result sets FINISHED (SUCCEEDED) or ABORTED with the controller's error code and
 // string in last_status (aborted, rejected or preempted). A request is refused, nothing sent, when its joints do not
 // match the controller's or the action server is not there.
-// Threading: callbacks may run on several spinner threads; one mutex guards the goal and the state.
+//
+// Physical corrections (with ~held_topic): while the held topic is true during an execution, the goal is cancelled
+// (the arm stops; the person moves it: gravity compensation on a real robot, the simulated Baxter's admittance) and
+// the joint states are recorded (state HELD). On release the demonstration becomes a correction of the trajectory
+// being executed (correction_recorder.h: the demonstrated stretch replaces the stretch it corresponds to, through
+// the planner's correct_waypoint deformation and validation; state VALIDATING), a ZERO_G feedback for the
+// request's profile goes to the learner, and the robot finishes along the corrected trajectory from where it was let
+// go (state EXECUTING again, same execution id; `corrected`, `corrections` and `weight_version` in the state, as the
+// simulated Baxter reports them, so the marker server takes the correction up). When the planner refuses the
+// correction, or the arm hardly moved, the robot goes back onto the trajectory at the waypoint ahead and finishes it;
+// last_status says why.
+// Threading: callbacks may run on several spinner threads; one mutex guards the goal, the recorder and the state.
+// The planner and learner calls on release are made without it.
 
 #include <actionlib/client/simple_action_client.h>
 #include <coactive_msgs/ExecuteTrajectory.h>
 #include <coactive_msgs/ExecutionState.h>
 #include <control_msgs/FollowJointTrajectoryAction.h>
 #include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Bool.h>
 #include <std_srvs/Trigger.h>
 
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
 
+#include "coactive_core/scene.h"
+#include "coactive_executor/correction_recorder.h"
 #include "coactive_executor/executor.h"
+#include "coactive_ros/service_client.h"
 
 namespace coactive {
 
 /// The keys action (string), controller_joints (list), joint_name_map (dict), goal_time_tolerance (s),
-/// path_tolerance / goal_tolerance (dict joint: position) and server_timeout (s): first from the robot config's
+/// path_tolerance / goal_tolerance (dict joint: position), server_timeout (s), held_topic, joint_states_topic and
+/// min_correction (rad): first from the robot config's
 /// `executor` section (the global robot_config/executor, resolved in `nh`), then the node's private parameters,
 /// which override. kInvalidArgument naming the key.
 Result<ExecutorSettings> loadExecutorSettings(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
@@ -45,8 +66,15 @@ class ExecutorRos {
   void onFeedback(std::uint32_t execution, const control_msgs::FollowJointTrajectoryFeedbackConstPtr& feedback);
   void onDone(std::uint32_t execution, const actionlib::SimpleClientGoalState& state,
               const control_msgs::FollowJointTrajectoryResultConstPtr& result);
-  /// Builds the goal; the status says why not.
-  Result<control_msgs::FollowJointTrajectoryGoal> makeGoal(const coactive_msgs::ExecuteTrajectory::Request& req);
+  void onHeld(const std_msgs::BoolConstPtr& msg);
+  void onJointState(const sensor_msgs::JointStateConstPtr& msg);
+  /// The release: the correction, the feedback, the rest of the motion. Called without the mutex.
+  void release(std::uint32_t execution);
+  /// The goal of `trajectory` (chain joints, unscaled times) at `speed`; the status says why not.
+  Result<control_msgs::FollowJointTrajectoryGoal> makeGoal(const Trajectory& trajectory, double speed);
+  /// Sends `trajectory` from waypoint `from` on (times rebased so that waypoint `from` is at `lead` s) for the
+  /// current execution, with the mutex held.
+  Status sendLocked(const Trajectory& trajectory, std::size_t from, double lead);
   void publishLocked();
 
   ros::NodeHandle nh_, private_nh_;
@@ -56,8 +84,22 @@ class ExecutorRos {
   ros::Publisher state_pub_, trajectory_pub_;
   std::mutex mutex_;
   coactive_msgs::ExecutionState state_;
-  double duration_ = 0.0;  ///< s, of the running goal
+  double duration_ = 0.0;  ///< s, of the trajectory being executed at its speed
   std::uint32_t next_execution_ = 1;
+
+  // What the recorder needs of the execution in progress.
+  RosServices services_;  ///< the planner's correct_waypoint and the learner's feedback
+  ros::Subscriber held_sub_, joints_sub_;
+  std::optional<Scene> scene_;       ///< of the execution; unset when its scene or trajectory did not convert
+  std::optional<Trajectory> shown_;  ///< the trajectory being executed (after accepted corrections)
+  std::string profile_;
+  double speed_ = 1.0;
+  double goal_offset_ = 0.0;                   ///< s along shown_ (unscaled) where the running goal's time 0 lies
+  double taken_at_ = 0.0;                      ///< s along shown_ (unscaled) where the arm was taken
+  std::vector<std::string> controller_names_;  ///< the controller's name of each chain joint, chain order
+  Eigen::VectorXd latest_;                     ///< the arm's latest configuration from the joint states, chain order
+  bool held_ = false;
+  CorrectionRecorder recorder_;
 };
 
 }  // namespace coactive

@@ -1,6 +1,7 @@
 #include "coactive_executor/executor_ros.h"
 
 #include <algorithm>
+#include <cstddef>
 
 #include "coactive_ros/conversions.h"
 #include "coactive_ros/names.h"
@@ -62,6 +63,9 @@ Status readExecutorKeys(const ros::NodeHandle& nh, const std::string& ns, Execut
   if (status.ok()) status = readPositiveDouble(nh, p + "server_timeout", &s->server_timeout);
   if (status.ok()) status = readNumberMap(nh, p + "path_tolerance", &s->path_tolerance);
   if (status.ok()) status = readNumberMap(nh, p + "goal_tolerance", &s->goal_tolerance);
+  if (status.ok()) status = readString(nh, p + "held_topic", &s->held_topic);
+  if (status.ok()) status = readString(nh, p + "joint_states_topic", &s->joint_states_topic);
+  if (status.ok()) status = readPositiveDouble(nh, p + "min_correction", &s->min_correction);
   if (status.ok() && nh.hasParam(p + "goal_time_tolerance") &&
       !nh.getParam(p + "goal_time_tolerance", s->goal_time_tolerance)) {
     status = badParam(nh, p + "goal_time_tolerance", "must be a number of seconds");
@@ -82,7 +86,7 @@ Result<ExecutorSettings> loadExecutorSettings(const ros::NodeHandle& nh, const r
 }
 
 ExecutorRos::ExecutorRos(ros::NodeHandle nh, ros::NodeHandle private_nh, ExecutorSettings settings)
-    : nh_(std::move(nh)), private_nh_(std::move(private_nh)), settings_(std::move(settings)) {
+    : nh_(std::move(nh)), private_nh_(std::move(private_nh)), settings_(std::move(settings)), services_(nh_) {
   client_ = std::make_unique<Client>(nh_, settings_.action, true);
   state_pub_ = private_nh_.advertise<coactive_msgs::ExecutionState>(robot_names::kStateTopic, 10, true);
   trajectory_pub_ = private_nh_.advertise<coactive_msgs::Trajectory>(robot_names::kTrajectoryTopic, 1, true);
@@ -93,17 +97,19 @@ ExecutorRos::ExecutorRos(ros::NodeHandle nh, ros::NodeHandle private_nh, Executo
   }
   execute_server_ = private_nh_.advertiseService(robot_names::kExecuteService, &ExecutorRos::onExecute, this);
   cancel_server_ = private_nh_.advertiseService("cancel", &ExecutorRos::onCancel, this);
+  if (!settings_.held_topic.empty()) {
+    held_sub_ = nh_.subscribe(settings_.held_topic, 10, &ExecutorRos::onHeld, this);
+    joints_sub_ = nh_.subscribe(settings_.joint_states_topic, 100, &ExecutorRos::onJointState, this);
+    ROS_INFO_NAMED(kLogger, "recording physical corrections while %s is true (joint states on %s)",
+                   nh_.resolveName(settings_.held_topic).c_str(),
+                   nh_.resolveName(settings_.joint_states_topic).c_str());
+  }
   ROS_INFO_NAMED(kLogger, "executing through the FollowJointTrajectory action %s",
                  nh_.resolveName(settings_.action).c_str());
 }
 
-Result<control_msgs::FollowJointTrajectoryGoal> ExecutorRos::makeGoal(
-    const coactive_msgs::ExecuteTrajectory::Request& req) {
-  // Only the timed joint path is executed (the annotations are the planner's, for display and learning).
-  Result<Trajectory> trajectory = conversions::jointPathFromMsg(req.trajectory.joint_trajectory);
-  if (!trajectory.ok()) return trajectory.status();
-  trajectory->id = req.trajectory.id;
-  Result<Trajectory> scaled = scaledForSpeed(trajectory.value(), req.speed);
+Result<control_msgs::FollowJointTrajectoryGoal> ExecutorRos::makeGoal(const Trajectory& trajectory, double speed) {
+  Result<Trajectory> scaled = scaledForSpeed(trajectory, speed);
   if (!scaled.ok()) return scaled.status();
   Result<std::vector<std::string>> names = controllerJointNames(scaled->joint_names, settings_);
   if (!names.ok()) return names.status();
@@ -119,7 +125,10 @@ Result<control_msgs::FollowJointTrajectoryGoal> ExecutorRos::makeGoal(
 
 bool ExecutorRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& req,
                             coactive_msgs::ExecuteTrajectory::Response& res) {
-  Result<control_msgs::FollowJointTrajectoryGoal> goal = makeGoal(req);
+  // Only the timed joint path is executed (the annotations are the planner's, for display and learning).
+  Result<Trajectory> path = conversions::jointPathFromMsg(req.trajectory.joint_trajectory);
+  Result<control_msgs::FollowJointTrajectoryGoal> goal = path.status();
+  if (path.ok()) goal = makeGoal(path.value(), req.speed);
   if (goal.ok() && !client_->isServerConnected() && !client_->waitForServer(ros::Duration(settings_.server_timeout))) {
     goal = Status::error(StatusCode::kDeadlineExceeded, "the FollowJointTrajectory action server " +
                                                             nh_.resolveName(settings_.action) + " is not there");
@@ -129,8 +138,11 @@ bool ExecutorRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& req,
     ROS_WARN_NAMED(kLogger, "execute refused: %s", goal.status().toString().c_str());
     return true;
   }
+  // What a correction needs (the planner and the learner take the full trajectory and the scene).
+  Result<Scene> scene = conversions::sceneFromMsg(req.scene);
+  Result<Trajectory> shown = conversions::trajectoryFromMsg(req.trajectory);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (state_.state == coactive_msgs::ExecutionState::EXECUTING) {
+  if (state_.state == coactive_msgs::ExecutionState::EXECUTING || state_.state == coactive_msgs::ExecutionState::HELD) {
     state_.state = coactive_msgs::ExecutionState::ABORTED;
     state_.last_status = statusMsg(Status::error(StatusCode::kInternalError, "replaced by a new request"));
     publishLocked();
@@ -143,6 +155,20 @@ bool ExecutorRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& req,
   state_.joint_names = req.trajectory.joint_trajectory.joint_names;
   state_.header.frame_id = req.scene.header.frame_id;
   state_.last_status = statusMsg(Status::success());
+  scene_.reset();
+  shown_.reset();
+  if (scene.ok() && shown.ok()) {
+    scene_ = scene.value();
+    shown_ = shown.value();
+  } else if (!settings_.held_topic.empty()) {
+    ROS_WARN_NAMED(kLogger, "execution %u cannot be corrected: %s", execution,
+                   (scene.ok() ? shown.status() : scene.status()).toString().c_str());
+  }
+  profile_ = req.profile;
+  speed_ = req.speed == 0.0 ? 1.0 : req.speed;
+  goal_offset_ = 0.0;
+  controller_names_ = goal->trajectory.joint_names;
+  recorder_ = CorrectionRecorder();
   duration_ = goal->trajectory.points.back().time_from_start.toSec();
   publishLocked();
   trajectory_pub_.publish(req.trajectory);
@@ -155,6 +181,117 @@ bool ExecutorRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& req,
   res.status = statusMsg(Status::success());
   res.execution_id = execution;
   return true;
+}
+
+Status ExecutorRos::sendLocked(const Trajectory& trajectory, std::size_t from, double lead) {
+  Trajectory rest = trajectory;
+  rest.waypoints.erase(rest.waypoints.begin(), rest.waypoints.begin() + static_cast<std::ptrdiff_t>(from));
+  const double start = trajectory.waypoints[from].time - lead * speed_;
+  for (Waypoint& w : rest.waypoints) w.time -= start;
+  Result<control_msgs::FollowJointTrajectoryGoal> goal = makeGoal(rest, speed_);
+  if (!goal.ok()) return goal.status();
+  goal_offset_ = start;
+  duration_ = trajectory.waypoints.back().time / speed_;
+  const std::uint32_t execution = state_.execution_id;
+  client_->sendGoal(
+      goal.value(),
+      [this, execution](const actionlib::SimpleClientGoalState& s,
+                        const control_msgs::FollowJointTrajectoryResultConstPtr& r) { onDone(execution, s, r); },
+      Client::SimpleActiveCallback(),
+      [this, execution](const control_msgs::FollowJointTrajectoryFeedbackConstPtr& f) { onFeedback(execution, f); });
+  return Status::success();
+}
+
+void ExecutorRos::onJointState(const sensor_msgs::JointStateConstPtr& msg) {
+  if (msg->name.size() != msg->position.size()) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (controller_names_.empty()) return;
+  Eigen::VectorXd q(static_cast<Eigen::Index>(controller_names_.size()));
+  for (std::size_t i = 0; i < controller_names_.size(); ++i) {
+    const auto found = std::find(msg->name.begin(), msg->name.end(), controller_names_[i]);
+    if (found == msg->name.end()) return;  // another group's joint states
+    q[static_cast<Eigen::Index>(i)] = msg->position[static_cast<std::size_t>(found - msg->name.begin())];
+  }
+  if (!q.allFinite()) return;
+  latest_ = q;
+  recorder_.add(q);
+}
+
+void ExecutorRos::onHeld(const std_msgs::BoolConstPtr& msg) {
+  std::uint32_t released = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (msg->data == held_) return;
+    held_ = msg->data;
+    if (held_) {
+      if (state_.state != coactive_msgs::ExecutionState::EXECUTING || !shown_ ||
+          latest_.size() != static_cast<Eigen::Index>(controller_names_.size())) {
+        ROS_INFO_NAMED(kLogger, "held, but no execution that can be corrected is running: nothing recorded");
+        return;
+      }
+      client_->cancelGoal();  // the arm stops where it is; the person moves it
+      taken_at_ = state_.time_from_start * speed_;
+      recorder_.begin(*shown_, taken_at_, latest_);
+      state_.state = coactive_msgs::ExecutionState::HELD;
+      ROS_INFO_NAMED(kLogger, "execution %u held at %.2f s: recording the demonstration", state_.execution_id,
+                     taken_at_);
+      publishLocked();
+      return;
+    }
+    if (state_.state != coactive_msgs::ExecutionState::HELD || !recorder_.recording()) return;
+    state_.state = coactive_msgs::ExecutionState::VALIDATING;
+    publishLocked();
+    released = state_.execution_id;
+  }
+  release(released);
+}
+
+void ExecutorRos::release(std::uint32_t execution) {
+  Trajectory shown;
+  Scene scene;
+  std::string profile;
+  std::uint32_t corrections = 0;
+  Result<DemonstratedCorrection> demo = Status::error(StatusCode::kInternalError, "not recorded");
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    demo = recorder_.finish(settings_.min_correction);
+    shown = recorder_.shown();
+    scene = *scene_;
+    profile = profile_;
+    corrections = state_.corrections;
+  }
+  Result<CorrectionResult> correction = demo.status();
+  if (demo.ok()) correction = services_.correctWaypoints(scene, shown, demo->request);
+  Result<std::uint64_t> version = correction.status();
+  if (correction.ok()) {
+    correction->trajectory.id = shown.id + "_zero_g_" + std::to_string(corrections + 1);
+    correction->trajectory.scene_id = scene.id;
+    version = services_.submitFeedback(profile, scene, shown, correction->trajectory, FeedbackType::kZeroG);
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (execution != state_.execution_id || state_.state != coactive_msgs::ExecutionState::VALIDATING) return;
+  Status resumed;
+  if (correction.ok()) {
+    shown_ = correction->trajectory;
+    ++state_.corrections;
+    state_.corrected = conversions::toMsg(*shown_);
+    trajectory_pub_.publish(state_.corrected);
+    if (version.ok()) state_.weight_version = version.value();
+    state_.last_status = statusMsg(version.ok() ? Status::success(correction->message + "; learned as weight version " +
+                                                                  std::to_string(version.value()))
+                                                : version.status());
+    resumed = sendLocked(*shown_, demo->continue_from, 0.0);
+  } else {
+    // Back onto the trajectory at the waypoint ahead of where the arm was taken, reached in a second.
+    state_.last_status = statusMsg(correction.status());
+    std::size_t ahead = 1;
+    while (ahead + 1 < shown.size() && shown.waypoints[ahead].time <= taken_at_) ++ahead;
+    resumed = sendLocked(shown, std::min(ahead, shown.size() - 1), 1.0);
+  }
+  state_.state = resumed.ok() ? coactive_msgs::ExecutionState::EXECUTING : coactive_msgs::ExecutionState::ABORTED;
+  if (!resumed.ok()) state_.last_status = statusMsg(resumed);
+  ROS_INFO_NAMED(kLogger, "execution %u released: %s", execution, state_.last_status.message.c_str());
+  publishLocked();
 }
 
 bool ExecutorRos::onCancel(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
@@ -175,7 +312,7 @@ void ExecutorRos::onFeedback(std::uint32_t execution,
   std::lock_guard<std::mutex> lock(mutex_);
   if (execution != state_.execution_id || state_.state != coactive_msgs::ExecutionState::EXECUTING) return;
   state_.positions = feedback->actual.positions;
-  state_.time_from_start = feedback->desired.time_from_start.toSec();
+  state_.time_from_start = feedback->desired.time_from_start.toSec() + goal_offset_ / speed_;
   state_.progress = duration_ > 0.0 ? std::clamp(state_.time_from_start / duration_, 0.0, 1.0) : 0.0;
   publishLocked();
 }

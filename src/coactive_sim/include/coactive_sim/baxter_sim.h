@@ -68,11 +68,17 @@ class BaxterSim {
   /// Advances time by `dt` seconds: playback, or the admittance motion while held.
   void step(double dt);
 
-  /// The wrist is taken: playback pauses (kExecuting -> kHeld). kInvalidArgument when nothing is playing.
+  /// The wrist is taken: playback pauses (kExecuting -> kHeld). At rest (kIdle, kFinished, kAborted) the arm goes
+  /// into zero-G too, with nothing to resume (a real Baxter's cuff works at any time). kInvalidArgument while a
+  /// correction is validated or the arm retraces.
   Status grasp();
   /// The wrist is let go (kHeld -> kValidating). Returns the waypoint replacement, or nothing when the arm moved
-  /// less than min_correction (then playback simply resumes).
+  /// less than min_correction (then playback simply resumes) or there is nothing to resume (then kAborted, the arm
+  /// staying where it was let go).
   std::optional<WaypointReplacement> release();
+  /// Ends the playback where the arm is (a cancelled action goal): kExecuting / kValidating -> kAborted. While held,
+  /// the arm stays in zero-G with nothing to resume.
+  void stop();
   /// kValidating -> kExecuting on `corrected` from the replaced waypoint. kWaypointCountMismatch / kInvalidArgument
   /// when it does not fit the trajectory being played (the phase stays kValidating).
   Status acceptCorrection(const Trajectory& corrected);
@@ -130,6 +136,7 @@ class BaxterSim {
   std::size_t grasped_before_ = 0;          ///< the waypoint the arm was moving towards when it was taken
   std::vector<Eigen::VectorXd> retrace_;    ///< still to visit (back to the grasp configuration)
   std::optional<WaypointReplacement> pending_;
+  bool resumable_ = false;  ///< while held: a playback is paused (false when held at rest or after stop())
   bool in_collision_ = false;
   bool blocked_ = false;
   int corrections_ = 0;

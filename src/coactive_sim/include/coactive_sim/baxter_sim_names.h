@@ -25,6 +25,9 @@ constexpr char kHeldJointsParam[] = "held_joint_positions";     ///< private, {j
 constexpr char kForceAdmittanceParam[] = "force_admittance";    ///< private, m/s per N
 constexpr char kTorqueAdmittanceParam[] = "torque_admittance";  ///< private, rad/s per N m
 constexpr char kDampingParam[] = "damping";                     ///< private, pseudo-inverse damping
+/// private, the FollowJointTrajectory action to serve (empty: none); robot.launch sets the robot config's
+/// executor/action, the real Baxter's /robot/limb/right/follow_joint_trajectory
+constexpr char kActionParam[] = "action";
 
 }  // namespace baxter_sim_names
 }  // namespace coactive

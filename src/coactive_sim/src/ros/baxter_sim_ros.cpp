@@ -3,6 +3,7 @@
 #include <coactive_msgs/Trajectory.h>
 #include <sensor_msgs/JointState.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "coactive_planner/planner_server.h"
@@ -66,9 +67,12 @@ Result<BaxterSimRosSettings> loadBaxterSimSettings(const ros::NodeHandle& nh) {
            readDouble(nh, n::kForceAdmittanceParam, 0.0, 1.0, &s.zero_g.force_admittance),
            readDouble(nh, n::kTorqueAdmittanceParam, 0.0, 10.0, &s.zero_g.torque_admittance),
            readDouble(nh, n::kDampingParam, 1e-6, 1.0, &s.zero_g.damping),
+           ros_params::readString(nh, n::kActionParam, &s.action),
        }) {
     if (!status.ok()) return status;
   }
+  // Unset: the robot config's executor action, the name the real robot serves (robot_config/executor/action).
+  if (!nh.hasParam(n::kActionParam)) ros::NodeHandle().getParam("robot_config/executor/action", s.action);
   return s;
 }
 
@@ -119,6 +123,13 @@ BaxterSimRos::BaxterSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   wrench_sub_ = private_nh_.subscribe(n::kWrenchTopic, 10, &BaxterSimRos::onWrench, this);
   target_sub_ = private_nh_.subscribe(n::kWristTargetTopic, 10, &BaxterSimRos::onWristTarget, this);
   timer_ = nh_.createTimer(ros::Duration(1.0 / settings_.rate), &BaxterSimRos::onTimer, this);
+  if (!settings_.action.empty()) {
+    action_server_ = std::make_unique<ActionServer>(
+        private_nh_, settings_.action, [this](ActionServer::GoalHandle goal) { onGoal(goal); },
+        [this](ActionServer::GoalHandle goal) { onCancelGoal(goal); }, false);
+    action_server_->start();
+    ROS_INFO_NAMED(kLogger, "serving FollowJointTrajectory on %s", private_nh_.resolveName(settings_.action).c_str());
+  }
   last_status_.code = coactive_msgs::Status::OK;
   updateCuffMarker(true);
   ROS_INFO_NAMED(kLogger, "simulated %s: chain %s -> %s, %d joints", model_.name().c_str(), settings_.base_link.c_str(),
@@ -142,18 +153,11 @@ bool BaxterSimRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& request,
                                                               "' is not scene.id '" + scene->id + "'"));
   }
   const double speed = request.speed == 0.0 ? 1.0 : request.speed;
-  const bool was_running = sim_->phase() == ExecutionPhase::kExecuting || sim_->phase() == ExecutionPhase::kHeld ||
-                           sim_->phase() == ExecutionPhase::kValidating;
-  const std::uint32_t previous = execution_id_;
+  const bool was_playing = playing();
   const Status status = sim_->execute(scene.value(), trajectory.value(), speed);
   if (!status.ok()) return fail(status);
-  if (was_running) {
-    coactive_msgs::ExecutionState aborted;
-    aborted.header.stamp = ros::Time::now();
-    aborted.state = coactive_msgs::ExecutionState::ABORTED;
-    aborted.execution_id = previous;
-    state_pub_.publish(aborted);
-  }
+  endServiceExecution(was_playing);
+  abortGoal("replaced by an execute_trajectory request");
   scene_ = scene.value();
   profile_ = request.profile;
   weight_version_ = 0;
@@ -256,6 +260,14 @@ void BaxterSimRos::handleRelease() {
   const std::optional<WaypointReplacement> replacement = sim_->release();
   if (!replacement) {
     if (sim_->phase() == ExecutionPhase::kExecuting) ROS_INFO_NAMED(kLogger, "released without moving: resuming");
+    if (sim_->phase() == ExecutionPhase::kAborted)
+      ROS_INFO_NAMED(kLogger, "released: the arm rests where it was let go");
+    return;
+  }
+  if (goal_) {
+    // A goal carries no scene or profile: its sender records corrections. Nobody cancelled it, so it goes on.
+    ROS_INFO_NAMED(kLogger, "released during a FollowJointTrajectory goal: retracing, the goal goes on");
+    sim_->rejectCorrection();
     return;
   }
   publishState();
@@ -307,6 +319,7 @@ void BaxterSimRos::onTimer(const ros::TimerEvent& event) {
   }
   sim_->step(dt);
   publishJointStates();
+  updateGoal();
   const bool active = sim_->phase() == ExecutionPhase::kExecuting || sim_->phase() == ExecutionPhase::kHeld;
   ++idle_ticks_;
   if (active || sim_->phase() != published_phase_ || idle_ticks_ >= static_cast<int>(settings_.rate / 2.0)) {
@@ -320,6 +333,147 @@ void BaxterSimRos::onTimer(const ros::TimerEvent& event) {
     preview_ticks_ = 0;
     publishDeformedRemainder();
   }
+}
+
+bool BaxterSimRos::playing() const {
+  return sim_->phase() == ExecutionPhase::kExecuting || sim_->phase() == ExecutionPhase::kHeld ||
+         sim_->phase() == ExecutionPhase::kValidating;
+}
+
+void BaxterSimRos::endServiceExecution(bool was_playing) {
+  if (goal_ || !was_playing || execution_id_ == 0) return;
+  coactive_msgs::ExecutionState aborted;
+  aborted.header.stamp = ros::Time::now();
+  aborted.state = coactive_msgs::ExecutionState::ABORTED;
+  aborted.execution_id = execution_id_;
+  state_pub_.publish(aborted);
+}
+
+Result<Trajectory> BaxterSimRos::goalTrajectory(const control_msgs::FollowJointTrajectoryGoal& goal) const {
+  const trajectory_msgs::JointTrajectory& in = goal.trajectory;
+  const std::vector<std::string>& chain = model_.jointNames();
+  std::vector<int> column(chain.size(), -1);  // chain joint -> index in the goal
+  for (std::size_t k = 0; k < in.joint_names.size(); ++k) {
+    const auto found = std::find(chain.begin(), chain.end(), in.joint_names[k]);
+    if (found == chain.end()) {
+      return Status::error(StatusCode::kUnknownJoint, "joint '" + in.joint_names[k] + "' is not in the chain");
+    }
+    column[static_cast<std::size_t>(found - chain.begin())] = static_cast<int>(k);
+  }
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    if (column[i] < 0 || in.joint_names.size() != chain.size()) {
+      return Status::error(StatusCode::kWrongJointCount,
+                           "the goal must name each of the " + std::to_string(chain.size()) + " chain joints once");
+    }
+  }
+  if (in.points.empty()) return Status::error(StatusCode::kWaypointCountMismatch, "the goal has no points");
+  Trajectory out;
+  out.id = "follow_joint_trajectory";
+  out.scene_id = out.id;
+  out.joint_names = chain;
+  if (in.points.front().time_from_start.toSec() > 0.0) out.waypoints.push_back({0.0, sim_->positions()});
+  double last = 0.0;
+  for (std::size_t p = 0; p < in.points.size(); ++p) {
+    const trajectory_msgs::JointTrajectoryPoint& point = in.points[p];
+    const double t = point.time_from_start.toSec();
+    if (point.positions.size() != chain.size() || !std::isfinite(t) || t < last) {
+      return Status::error(StatusCode::kInvalidTrajectory,
+                           "point " + std::to_string(p) + ": wrong number of positions or a time going back");
+    }
+    Waypoint w;
+    w.time = t;
+    w.positions.resize(model_.dof());
+    for (std::size_t i = 0; i < chain.size(); ++i)
+      w.positions[static_cast<Eigen::Index>(i)] = point.positions[column[i]];
+    out.waypoints.push_back(w);
+    last = t;
+  }
+  if (out.waypoints.size() == 1) out.waypoints.insert(out.waypoints.begin(), {0.0, sim_->positions()});
+  return out;
+}
+
+void BaxterSimRos::onGoal(ActionServer::GoalHandle goal) {
+  using Result = control_msgs::FollowJointTrajectoryResult;
+  const auto refuse = [&](int code, const std::string& why) {
+    Result result;
+    result.error_code = code;
+    result.error_string = why;
+    ROS_WARN_NAMED(kLogger, "FollowJointTrajectory goal rejected: %s", why.c_str());
+    goal.setRejected(result, why);
+  };
+  const coactive::Result<Trajectory> trajectory = goalTrajectory(*goal.getGoal());
+  if (!trajectory.ok()) {
+    return refuse(
+        trajectory.status().code == StatusCode::kInvalidTrajectory ? Result::INVALID_GOAL : Result::INVALID_JOINTS,
+        trajectory.status().message);
+  }
+  Scene scene;  // a goal has no scene: the robot alone
+  scene.id = trajectory->scene_id;
+  scene.frame_id = model_.baseLink();
+  scene.joint_names = model_.jointNames();
+  scene.start = trajectory->waypoints.front().positions;
+  scene.goal = model_.toolPose(trajectory->waypoints.back().positions);
+  scene.held.name = "nothing";
+  scene.held.shape = Shape::sphere(0.01);
+  const bool was_playing = playing();
+  const Status status = sim_->execute(scene, trajectory.value(), 1.0);
+  if (!status.ok()) return refuse(Result::INVALID_GOAL, status.message);
+  endServiceExecution(was_playing);
+  abortGoal("replaced by a new goal");
+  goal.setAccepted();
+  goal_ = goal;
+  scene_ = scene;
+  profile_.clear();
+  weight_version_ = 0;
+  ++execution_id_;
+  trajectory_pub_.publish(conversions::toMsg(trajectory.value()));
+  ROS_INFO_NAMED(kLogger, "FollowJointTrajectory goal: %zu points, %.1f s", trajectory->size(), trajectory->duration());
+  publishState();
+}
+
+void BaxterSimRos::onCancelGoal(ActionServer::GoalHandle goal) {
+  if (!goal_ || !(goal == *goal_)) return;
+  sim_->stop();
+  control_msgs::FollowJointTrajectoryResult result;
+  result.error_string = "cancelled: the arm stopped where it was";
+  goal_->setCanceled(result, result.error_string);
+  goal_.reset();
+  ROS_INFO_NAMED(kLogger, "FollowJointTrajectory goal cancelled%s", held_ ? " (the wrist is held: zero-G)" : "");
+  publishState();
+}
+
+void BaxterSimRos::abortGoal(const std::string& why) {
+  if (!goal_) return;
+  control_msgs::FollowJointTrajectoryResult result;
+  result.error_code = control_msgs::FollowJointTrajectoryResult::PATH_TOLERANCE_VIOLATED;
+  result.error_string = why;
+  goal_->setAborted(result, why);
+  goal_.reset();
+}
+
+void BaxterSimRos::updateGoal() {
+  if (!goal_) return;
+  if (sim_->phase() == ExecutionPhase::kFinished) {
+    control_msgs::FollowJointTrajectoryResult result;
+    result.error_code = control_msgs::FollowJointTrajectoryResult::SUCCESSFUL;
+    goal_->setSucceeded(result);
+    goal_.reset();
+    return;
+  }
+  if (++feedback_ticks_ < static_cast<int>(settings_.rate / 10.0)) return;
+  feedback_ticks_ = 0;
+  control_msgs::FollowJointTrajectoryFeedback feedback;
+  feedback.header.stamp = ros::Time::now();
+  feedback.joint_names = model_.jointNames();
+  const Eigen::VectorXd desired = sampleJoints(sim_->trajectory(), sim_->time());
+  const Eigen::VectorXd& actual = sim_->positions();
+  feedback.desired.positions.assign(desired.data(), desired.data() + desired.size());
+  feedback.desired.time_from_start = ros::Duration(sim_->time());
+  feedback.actual.positions.assign(actual.data(), actual.data() + actual.size());
+  feedback.actual.time_from_start = feedback.desired.time_from_start;
+  const Eigen::VectorXd error = desired - actual;
+  feedback.error.positions.assign(error.data(), error.data() + error.size());
+  goal_->publishFeedback(feedback);
 }
 
 void BaxterSimRos::publishDeformedRemainder() {

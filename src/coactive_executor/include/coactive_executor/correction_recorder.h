@@ -1,0 +1,62 @@
+#pragma once
+// A physical correction from any robot: the joint path a person demonstrated by hand (the arm in gravity
+// compensation on a real robot, the simulated Baxter's admittance in simulation) becomes the correction of the
+// trajectory the robot was executing, as a CorrectWaypoint request for the planner's deformation and validation.
+//
+// The arm was taken at time `taken_at` along the shown trajectory, moving towards waypoint k (the first one later
+// than taken_at). The person's path d_0 .. d_M (d_0 where the arm was taken, d_M where it was let go) replaces the
+// stretch of the shown trajectory it corresponds to: as many waypoints from k on as the shown path covers within the
+// demonstration's joint-space length (at least one, never the goal), m of them. Waypoint k + i (i = 0 .. m-1) gets the
+// demonstrated configuration at (i + 1) / m of the demonstration's length, so the last one is where the person let
+// go. The deformation spans from waypoint k - 1 (already passed, kept) to the goal, so the robot leaves the
+// demonstrated stretch smoothly and still ends where the task ends; the planner validates the whole path. The robot
+// finishes along the corrected trajectory from waypoint k + m - 1 (the release configuration).
+//
+// ROS-free. Thread safety: not thread-safe; one owner (executor_node's recorder, under its mutex).
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "coactive_core/services.h"
+#include "coactive_core/status.h"
+#include "coactive_core/trajectory.h"
+
+namespace coactive {
+
+/// What a demonstration gives: the request for the planner, and the waypoint the robot continues from.
+struct DemonstratedCorrection {
+  CorrectionRequest request;
+  std::size_t continue_from = 0;  ///< waypoint of the corrected trajectory where the person let go
+};
+
+/// The correction of `shown` by `demonstrated` (chain-order configurations, at least two) taken at `taken_at` s
+/// along `shown`. kInvalidArgument for a shown trajectory of fewer than 3 waypoints, fewer than two samples, a
+/// sample of another size or not finite, and a demonstration that hardly moved (every joint within `min_motion` rad
+/// of d_0: "moved less than ...").
+Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, double taken_at,
+                                                      const std::vector<Eigen::VectorXd>& demonstrated,
+                                                      double min_motion = 1e-3);
+
+/// Collects a demonstration: begin() when the arm is taken, add() every joint state while it is held, finish() on
+/// release.
+class CorrectionRecorder {
+ public:
+  /// Starts recording a correction of `shown` taken at `taken_at` s along it; `at` is where the arm is now.
+  void begin(const Trajectory& shown, double taken_at, const Eigen::VectorXd& at);
+  /// One configuration while held (chain order); samples closer than 1e-4 rad to the previous one are dropped.
+  void add(const Eigen::VectorXd& q);
+  bool recording() const { return recording_; }
+  const std::vector<Eigen::VectorXd>& demonstration() const { return path_; }
+  const Trajectory& shown() const { return shown_; }
+  /// Stops recording and returns demonstratedCorrection() of what was recorded.
+  Result<DemonstratedCorrection> finish(double min_motion = 1e-3);
+
+ private:
+  bool recording_ = false;
+  Trajectory shown_;
+  double taken_at_ = 0.0;
+  std::vector<Eigen::VectorXd> path_;
+};
+
+}  // namespace coactive

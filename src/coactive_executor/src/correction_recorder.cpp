@@ -1,0 +1,99 @@
+#include "coactive_executor/correction_recorder.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace coactive {
+namespace {
+
+/// Cumulative joint-space length along `path`, from 0.
+std::vector<double> cumulativeLength(const std::vector<Eigen::VectorXd>& path) {
+  std::vector<double> s(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + (path[i] - path[i - 1]).norm();
+  return s;
+}
+
+/// The configuration at length `at` along `path` (linear between samples).
+Eigen::VectorXd atLength(const std::vector<Eigen::VectorXd>& path, const std::vector<double>& s, double at) {
+  if (at <= 0.0) return path.front();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (s[i] >= at) {
+      const double span = s[i] - s[i - 1];
+      const double f = span > 0.0 ? (at - s[i - 1]) / span : 1.0;
+      return (1.0 - f) * path[i - 1] + f * path[i];
+    }
+  }
+  return path.back();
+}
+
+}  // namespace
+
+Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, double taken_at,
+                                                      const std::vector<Eigen::VectorXd>& demonstrated,
+                                                      double min_motion) {
+  const std::size_t n = shown.size();
+  if (n < 3) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "the shown trajectory has " + std::to_string(n) + " waypoints; a correction needs 3");
+  }
+  if (demonstrated.size() < 2) {
+    return Status::error(StatusCode::kInvalidArgument, "the demonstration has fewer than two joint states");
+  }
+  const Eigen::Index dof = shown.waypoints.front().positions.size();
+  double moved = 0.0;
+  for (const Eigen::VectorXd& q : demonstrated) {
+    if (q.size() != dof || !q.allFinite()) {
+      return Status::error(StatusCode::kInvalidArgument,
+                           "a demonstrated configuration has " + std::to_string(q.size()) + " values or is not finite");
+    }
+    moved = std::max(moved, (q - demonstrated.front()).cwiseAbs().maxCoeff());
+  }
+  if (moved < min_motion) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "the arm moved less than " + std::to_string(min_motion) + " rad while held: no correction");
+  }
+  // k: the waypoint the arm was moving towards (never the first, never the goal).
+  std::size_t k = 1;
+  while (k + 1 < n && shown.waypoints[k].time <= taken_at) ++k;
+  k = std::min(k, n - 2);
+  const std::vector<double> demo_length = cumulativeLength(demonstrated);
+  const double length = demo_length.back();
+  // m: the shown waypoints from k on within the demonstration's length of the configuration it was taken at.
+  std::size_t m = 1;
+  double covered = (shown.waypoints[k].positions - demonstrated.front()).norm();
+  while (k + m < n - 1) {
+    covered += (shown.waypoints[k + m].positions - shown.waypoints[k + m - 1].positions).norm();
+    if (covered > length) break;
+    ++m;
+  }
+  DemonstratedCorrection out;
+  out.request.span_begin = k - 1;
+  out.request.span_end = n - 1;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double at = length * static_cast<double>(i + 1) / static_cast<double>(m);
+    out.request.targets.push_back(WaypointTarget::jointPositions(
+        k + i, i + 1 == m ? demonstrated.back() : atLength(demonstrated, demo_length, at)));
+  }
+  out.continue_from = k + m - 1;
+  return out;
+}
+
+void CorrectionRecorder::begin(const Trajectory& shown, double taken_at, const Eigen::VectorXd& at) {
+  recording_ = true;
+  shown_ = shown;
+  taken_at_ = taken_at;
+  path_ = {at};
+}
+
+void CorrectionRecorder::add(const Eigen::VectorXd& q) {
+  if (!recording_) return;
+  if (!path_.empty() && path_.back().size() == q.size() && (q - path_.back()).cwiseAbs().maxCoeff() < 1e-4) return;
+  path_.push_back(q);
+}
+
+Result<DemonstratedCorrection> CorrectionRecorder::finish(double min_motion) {
+  recording_ = false;
+  return demonstratedCorrection(shown_, taken_at_, path_, min_motion);
+}
+
+}  // namespace coactive
