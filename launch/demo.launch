@@ -4,7 +4,9 @@
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <!-- The headless demo: the grocery-checkout setup on the simulated Baxter, driven by a simulated person
        (demo_user_node) who sees what the marker server shows, clicks paths through InteractiveMarkerFeedback exactly
-       as Rviz publishes it, and corrects waypoints by holding and pushing the simulated wrist (zero-G). Its judgement
+       as Rviz publishes it, and corrects waypoints by holding and pushing the simulated wrist (zero-G). The robot
+       plays through executor_node and the FollowJointTrajectory action, as a real Baxter would; the executor
+       records the push as the correction. Its judgement
        is coactive_sim's simulated expert. It works through the tasks until satisfied, writes results_dir, and the
        launch ends with it. `make demo` runs this with a fresh store and Rviz stills from an offscreen display. -->
   <arg name="rviz" default="false" doc="start Rviz (record config) on $DISPLAY, e.g. Xvfb for stills"/>
@@ -42,7 +44,8 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="max_feedbacks" value="$(arg max_feedbacks)"/>
     <param name="correction" value="zero_g"/>
-    <param name="robot_namespace" value="baxter_sim"/>
+    <param name="robot_namespace" value="coactive_executor"/>
+    <param name="hand_namespace" value="baxter_sim"/>
     <param name="results_dir" value="$(arg results_dir)"/>
     <param name="screenshot_command" value="$(arg screenshot_command)"/>
     <param name="base_link" value="base"/>

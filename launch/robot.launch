@@ -16,7 +16,13 @@
   <arg name="fixed_frame" default="$(arg base_link)"
        doc="Rviz fixed frame (a launch file cannot read it from the config: pass the config's rviz_fixed_frame)"/>
   <arg name="simulated_baxter" default="false"
-       doc="start the simulated Baxter (baxter_sim) to play the top trajectory and take zero-G corrections"/>
+       doc="start the simulated Baxter (baxter_sim): the robot behind the FollowJointTrajectory action, with zero-G"/>
+  <arg name="execute" default="$(arg simulated_baxter)"
+       doc="start executor_node: the top trajectory plays on the robot through the config's FollowJointTrajectory
+            action (the simulated Baxter, or a real robot serving that action), and holding it records a correction"/>
+  <arg name="held_topic" default="/baxter_sim/cuff_held"
+       doc="std_msgs/Bool, true while a person holds the arm (the simulated cuff; on a real robot a cuff, a pedal)"/>
+  <arg name="joint_states_topic" default="/joint_states" doc="the arm's sensor_msgs/JointState"/>
   <arg name="rviz" default="true" doc="start Rviz"/>
   <arg name="rviz_config" default="$(dirname)/../rviz/interactive.rviz" doc="Rviz config"/>
   <arg name="rviz_args" default="" doc="extra Rviz arguments, e.g. --fullscreen for offscreen recording"/>
@@ -27,7 +33,7 @@
   <arg name="learner" default="tpp" doc="the learner's update rule: tpp or tpp_scaled"/>
   <arg name="num_candidates" default="60" doc="trajectories sampled per task"/>
   <arg name="seed" default="1" doc="sampling seed; task k uses seed + k"/>
-  <arg name="robot_speed" default="1.0" doc="playback speed factor on the simulated Baxter"/>
+  <arg name="robot_speed" default="1.0" doc="playback speed factor on the robot"/>
   <arg name="drop_unloadable_meshes" default="false" doc="leave out collision meshes that cannot be loaded"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
@@ -48,15 +54,21 @@
     <param name="base_link" value="$(arg base_link)"/>
     <param name="tip_link" value="$(arg tip_link)"/>
   </node>
+  <node if="$(arg execute)" pkg="coactive_executor" type="executor_node" name="coactive_executor" output="screen">
+    <param name="base_link" value="$(arg base_link)"/>
+    <param name="tip_link" value="$(arg tip_link)"/>
+    <param name="held_topic" value="$(arg held_topic)"/>
+    <param name="joint_states_topic" value="$(arg joint_states_topic)"/>
+  </node>
   <node pkg="coactive_markers" type="marker_server_node" name="coactive_markers" output="screen">
     <param name="task_files" value="$(arg task) $(arg more_tasks)"/>
     <param name="profile" value="$(arg profile)"/>
     <param name="num_candidates" value="$(arg num_candidates)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="base_link" value="$(arg base_link)"/>
-    <param if="$(arg simulated_baxter)" name="animate" value="false"/>
-    <param if="$(arg simulated_baxter)" name="robot_namespace" value="baxter_sim"/>
-    <param if="$(arg simulated_baxter)" name="robot_speed" value="$(arg robot_speed)"/>
+    <param if="$(arg execute)" name="animate" value="false"/>
+    <param if="$(arg execute)" name="robot_namespace" value="coactive_executor"/>
+    <param if="$(arg execute)" name="robot_speed" value="$(arg robot_speed)"/>
   </node>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(arg rviz_config) -f $(arg fixed_frame) $(arg rviz_args)"

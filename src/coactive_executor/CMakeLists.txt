@@ -8,13 +8,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp actionlib control_msgs std_srvs coactive_msgs coactive_ros sensor_msgs std_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp actionlib control_msgs std_srvs coactive_msgs coactive_ros sensor_msgs std_msgs
+  coactive_planner)
 find_package(coactive_core REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES coactive_executor_core coactive_executor_ros
   CATKIN_DEPENDS roscpp actionlib control_msgs std_srvs coactive_msgs coactive_ros coactive_core sensor_msgs std_msgs
+                 coactive_planner
 )
 
 # ROS-free core: settings, joint-name mapping, speed scaling, demonstrations as corrections.
@@ -25,7 +27,8 @@ target_link_libraries(coactive_executor_core PUBLIC coactive_core)
 # Glue and node: the FollowJointTrajectory action client behind execute_trajectory / state / cancel.
 add_library(coactive_executor_ros src/ros/executor_ros.cpp)
 target_include_directories(coactive_executor_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(coactive_executor_ros PUBLIC coactive_executor_core coactive_ros ${catkin_LIBRARIES})
+target_link_libraries(coactive_executor_ros PUBLIC coactive_executor_core coactive_ros coactive_planner_server
+  ${catkin_LIBRARIES})
 add_dependencies(coactive_executor_ros ${catkin_EXPORTED_TARGETS})
 add_executable(executor_node src/nodes/executor_node.cpp)
 target_link_libraries(executor_node coactive_executor_ros)

@@ -14,6 +14,7 @@
   <depend>coactive_core</depend>
   <depend>coactive_msgs</depend>
   <depend>coactive_ros</depend>
+  <depend>coactive_planner</depend>
   <depend>roscpp</depend>
   <depend>actionlib</depend>
   <depend>control_msgs</depend>

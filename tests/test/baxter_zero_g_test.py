@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-# Simulated Baxter zero-G through its ROS interface: while it plays the top trajectory, the wrist is grasped, a
-# wrench is applied for one second (forward; the wrist moves along it, within the joint limits, collision-free, and
-# the rest of the motion is deformed with it, shown on ~trajectory), then released: the planner validates the deformation,
-# the learner accepts it as ZERO_G feedback, and the robot finishes along that trajectory, which differs from the
-# shown one on many waypoints and moves the pushed one the way it was pushed; the marker server takes the
+# Simulated Baxter zero-G through the stack's robot interface (executor_node over the FollowJointTrajectory action):
+# while it plays the top trajectory, the wrist is grasped (the executor stops the goal and records), a wrench is
+# applied for one second (forward; the wrist moves along it, within the joint limits, collision-free, and the rest
+# of the motion is deformed with it, shown on the executor's ~trajectory), then released: the planner validates the
+# deformation, the learner accepts it as ZERO_G feedback, and the robot finishes along that trajectory, which differs
+# from the shown one on many waypoints and moves the pushed one the way it was pushed; the marker server takes the
 # correction up. Then the same through the Rviz cuff marker (press, drag, let go).
 import copy
 import math
@@ -47,13 +48,14 @@ class ZeroGTest(unittest.TestCase):
         rospy.init_node('baxter_zero_g_test')
         profile = rospy.get_param('~profile')
         limits = mu.joint_limits(rospy.get_param('/robot_description'))
-        robot = mu.Latest('/baxter_sim/state', ExecutionState, keep_history=True)
+        robot = mu.Latest('/coactive_executor/state', ExecutionState, keep_history=True)
+        arm = mu.Latest('/baxter_sim/state', ExecutionState)  # the simulation itself: collisions
         display = mu.Latest('/coactive_markers/display_state', DisplayState)
         joints = mu.Latest('/joint_states', JointState)
         grasp = rospy.Publisher('/baxter_sim/grasp', Bool, queue_size=10, latch=True)
         wrench_pub = rospy.Publisher('/baxter_sim/wrist_wrench', WrenchStamped, queue_size=10)
 
-        live = mu.Latest('/baxter_sim/trajectory', Trajectory, keep_history=True)
+        live = mu.Latest('/coactive_executor/trajectory', Trajectory, keep_history=True)
         shown = display.wait(lambda d: d.robot_execution_id > 0, 300.0, 'the top trajectory sent to the robot')
         execution = shown.robot_execution_id
         self.assertEqual(shown.top[0].id, shown.executed_trajectory_id)
@@ -83,7 +85,7 @@ class ZeroGTest(unittest.TestCase):
             wrench_pub.publish(wrench)
             s = robot.get()
             self.assertEqual(s.state, S.HELD)
-            self.assertFalse(s.in_collision)
+            self.assertFalse(arm.get().in_collision)
             for name, q in zip(s.joint_names, s.positions):
                 lower, upper = limits[name]
                 self.assertTrue(lower - 1e-9 <= q <= upper + 1e-9, '%s = %f outside [%f, %f]' % (name, q, lower, upper))
@@ -125,8 +127,9 @@ class ZeroGTest(unittest.TestCase):
         self.assertTrue(after_release)
         for s in after_release:
             self.assertLess(distance_to_path(s.positions, corrected), 1e-3, 'off the corrected trajectory')
-        self.assertLess(max(abs(a - b) for a, b in zip(finished.positions,
-                                                        corrected.joint_trajectory.points[-1].positions)), 1e-6)
+        goal = corrected.joint_trajectory.points[-1].positions
+        joints.wait(lambda j: max(abs(j.position[j.name.index(n)] - g) for n, g in zip(corrected.joint_trajectory.joint_names,
+                                                                                   goal)) < 1e-6, 10.0, 'the arm at the goal')
         taken = display.wait(lambda d: d.feedback_count == 1, 60.0, 'the marker server took the correction up')
         self.assertIn(resumed.trajectory_id, [t.id for t in taken.ranked])
 
@@ -150,7 +153,7 @@ class ZeroGTest(unittest.TestCase):
         robot.wait(lambda s: s.tool_pose.position.z - held.tool_pose.position.z > 0.01, 30.0, 'the wrist rising')
         followed = robot.wait_settled(lambda s: s.tool_pose.position.z, 1e-5, 10, 30.0, 'the wrist servo settled')
         self.assertEqual(followed.state, S.HELD)
-        self.assertFalse(followed.in_collision)
+        self.assertFalse(arm.get().in_collision)
         self.assertGreater(followed.tool_pose.position.z - held.tool_pose.position.z, 0.025,
                            'the wrist should follow the dragged cuff up (%.3f m from the target)' %
                            mu.distance(followed.tool_pose.position, target.position))

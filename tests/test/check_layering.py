@@ -21,7 +21,7 @@ ALLOWED = {
     'coactive_planner': {'coactive_core', 'coactive_msgs', 'coactive_ros'},
     'coactive_learner': {'coactive_core', 'coactive_msgs', 'coactive_ros'},
     'coactive_markers': {'coactive_core', 'coactive_msgs', 'coactive_ros'},
-    'coactive_executor': {'coactive_core', 'coactive_msgs', 'coactive_ros'},
+    'coactive_executor': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner'},
     'coactive_sim': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner', 'coactive_learner'},
     'coactive_demo': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner', 'coactive_learner',
                       'coactive_markers', 'coactive_sim'},

@@ -29,9 +29,11 @@ REPO = None
 PROBE_INTERFACE = 'coactive-probe'
 PROBE_ADDRESS = '198.51.100.7'
 # Executable names of the processes that must refuse in each phase (the stack's nodes and robot_state_publisher).
-OWN_NODES = {'planner_node', 'learner_node', 'marker_server_node', 'baxter_sim_node', 'robot_state_publisher'}
+OWN_NODES = {'planner_node', 'learner_node', 'marker_server_node', 'baxter_sim_node', 'executor_node',
+             'robot_state_publisher'}
 ROS_CORE = {'rosmaster', 'rosout', 'roslaunch'}
-SERVICES = ['/coactive_planner/sample_trajectories', '/coactive_learner/rank', '/baxter_sim/execute_trajectory']
+SERVICES = ['/coactive_planner/sample_trajectories', '/coactive_learner/rank',
+            '/coactive_executor/execute_trajectory']
 
 
 def global_ipv4_addresses():

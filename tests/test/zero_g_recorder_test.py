@@ -46,12 +46,12 @@ class Recorder(unittest.TestCase):
         profile = rospy.get_param('~profile')
         scene = coactive.load_task(rospy.get_param('~task'))
         planner, learner = coactive.Planner(), coactive.Learner()
-        state = mu.Latest('/executor/state', ExecutionState, keep_history=True)
+        state = mu.Latest('/coactive_executor/state', ExecutionState, keep_history=True)
         joints = mu.Latest('/joint_states', JointState)
-        held = rospy.Publisher('/baxter_sim/grasp', Bool, queue_size=10, latch=True)
+        held = rospy.Publisher('/baxter_sim/grasp', Bool, queue_size=10, latch=True)  # the hand on the cuff
         wrench = rospy.Publisher('/baxter_sim/wrist_wrench', WrenchStamped, queue_size=10)
-        rospy.wait_for_service('/executor/execute_trajectory', 60)
-        execute = rospy.ServiceProxy('/executor/execute_trajectory', ExecuteTrajectory)
+        rospy.wait_for_service('/coactive_executor/execute_trajectory', 60)
+        execute = rospy.ServiceProxy('/coactive_executor/execute_trajectory', ExecuteTrajectory)
 
         candidates = planner.sample(scene, count=10, seed=3)
         shown = learner.rank(profile, scene, candidates)

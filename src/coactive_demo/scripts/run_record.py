@@ -25,7 +25,7 @@ class Recorder(object):
         rospy.init_node('recorder', disable_signals=True)
         self.display = self.robot = None
         rospy.Subscriber('/coactive_markers/display_state', DisplayState, self._on_display, queue_size=5)
-        rospy.Subscriber('/baxter_sim/state', ExecutionState, self._on_robot, queue_size=100)
+        rospy.Subscriber('/coactive_executor/state', ExecutionState, self._on_robot, queue_size=100)
         self.feedback = rospy.Publisher('/coactive_markers/feedback', InteractiveMarkerFeedback, queue_size=10)
 
     def _on_display(self, msg):
@@ -90,7 +90,8 @@ def main(root):
         before = recorder.film('before')
         print('record: filmed the untrained top trajectory ' + before, flush=True)
         user = subprocess.Popen(['rosrun', 'coactive_demo', 'demo_user_node', '__name:=demo_user',
-                                 '_profile:=careful', '_max_feedbacks:=8', '_robot_namespace:=baxter_sim',
+                                 '_profile:=careful', '_max_feedbacks:=8', '_robot_namespace:=coactive_executor',
+                                 '_hand_namespace:=baxter_sim',
                                  '_base_link:=base', '_tip_link:=right_gripper',
                                  '_results_dir:=' + os.path.join(out, 'training'),
                                  '_title:=make record: training on the filmed task'], env=env)

@@ -56,16 +56,18 @@ Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, d
   std::size_t k = 1;
   while (k + 1 < n && shown.waypoints[k].time <= taken_at) ++k;
   k = std::min(k, n - 2);
+  // The stretch ends at the waypoint (from k on, never the goal) nearest where the person let go: a push along the
+  // path covers the waypoints it passes, a push aside the one or two it replaces.
+  std::size_t end = k;
+  for (std::size_t i = k + 1; i + 1 < n; ++i) {
+    if ((shown.waypoints[i].positions - demonstrated.back()).norm() <
+        (shown.waypoints[end].positions - demonstrated.back()).norm()) {
+      end = i;
+    }
+  }
+  const std::size_t m = end - k + 1;
   const std::vector<double> demo_length = cumulativeLength(demonstrated);
   const double length = demo_length.back();
-  // m: the shown waypoints from k on within the demonstration's length of the configuration it was taken at.
-  std::size_t m = 1;
-  double covered = (shown.waypoints[k].positions - demonstrated.front()).norm();
-  while (k + m < n - 1) {
-    covered += (shown.waypoints[k + m].positions - shown.waypoints[k + m - 1].positions).norm();
-    if (covered > length) break;
-    ++m;
-  }
   DemonstratedCorrection out;
   out.request.span_begin = k - 1;
   out.request.span_end = n - 1;

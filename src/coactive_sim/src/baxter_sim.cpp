@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "coactive_planner/deformation.h"
-
 namespace coactive {
 namespace sim {
 namespace {
@@ -121,11 +119,9 @@ Status BaxterSim::execute(const Scene& scene, const Trajectory& trajectory, doub
   q_ = trajectory_.waypoints.front().positions;
   held_path_.clear();
   retrace_.clear();
-  pending_.reset();
   target_.reset();
   force_.setZero();
   torque_.setZero();
-  corrections_ = 0;
   blocked_ = false;
   in_collision_ = world_->inCollision(q_);
   phase_ = ExecutionPhase::kExecuting;
@@ -229,14 +225,13 @@ void BaxterSim::retrace(double dt) {
 
 Status BaxterSim::grasp() {
   if (phase_ == ExecutionPhase::kHeld) return Status::success("already held");
-  if (phase_ == ExecutionPhase::kValidating || !retrace_.empty()) {
+  if (!retrace_.empty()) {
     return Status::error(StatusCode::kInvalidArgument, std::string("cannot take the wrist while ") +
                                                            executionPhaseName(phase_) +
                                                            (retrace_.empty() ? "" : " (retracing)"));
   }
   resumable_ = phase_ == ExecutionPhase::kExecuting;
   held_path_ = {q_};
-  grasped_before_ = resumable_ ? nextWaypoint() : 0;
   force_.setZero();
   torque_.setZero();
   target_.reset();
@@ -244,108 +239,26 @@ Status BaxterSim::grasp() {
   return Status::success("wrist held: zero-G");
 }
 
-std::optional<WaypointReplacement> BaxterSim::currentReplacement() const {
-  if (phase_ != ExecutionPhase::kHeld || !resumable_ || held_path_.empty() || trajectory_.size() < 3) {
-    return std::nullopt;
-  }
-  if ((q_ - held_path_.front()).cwiseAbs().maxCoeff() < settings_.min_correction) return std::nullopt;
-  // The part already played stays as it was: the target is the waypoint ahead nearest the arm (never the goal),
-  // and the deformation starts at the last waypoint passed.
-  WaypointReplacement replacement;
-  replacement.span_begin = grasped_before_ > 0 ? grasped_before_ - 1 : 0;
-  const std::size_t first = std::max<std::size_t>(replacement.span_begin + 1, 1);
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = first; i + 1 < trajectory_.size(); ++i) {
-    const double d = (trajectory_.waypoints[i].positions - q_).norm();
-    if (d < best) {
-      best = d;
-      replacement.waypoint = i;
-    }
-  }
-  if (!std::isfinite(best)) return std::nullopt;
-  replacement.positions = q_;
-  return replacement;
-}
-
-std::optional<JointPath> BaxterSim::deformedRemainder() const {
-  const std::optional<WaypointReplacement> replacement = currentReplacement();
-  if (!replacement) return std::nullopt;
-  const JointPath path = jointPath(trajectory_);
-  Result<JointPath> h =
-      boundedMinimumJerkDeformation(path, {{replacement->waypoint, replacement->positions}}, replacement->span_begin,
-                                    path.size() - 1, model_.lowerLimits(), model_.upperLimits());
-  if (!h.ok()) return std::nullopt;
-  return addDeformation(path, h.value());
-}
-
-std::optional<WaypointReplacement> BaxterSim::release() {
-  if (phase_ != ExecutionPhase::kHeld) return std::nullopt;
-  const std::optional<WaypointReplacement> replacement = currentReplacement();
+void BaxterSim::release() {
+  if (phase_ != ExecutionPhase::kHeld) return;
   force_.setZero();
   torque_.setZero();
   target_.reset();
-  if (!resumable_) {
-    held_path_.clear();
-    phase_ = ExecutionPhase::kAborted;
-    return std::nullopt;
-  }
-  if (!replacement) {
-    q_ = held_path_.front();
-    held_path_.clear();
+  if (resumable_) {
+    retrace_ = held_path_;  // visited back to front: the last entry is consumed first
+    if (!retrace_.empty()) retrace_.pop_back();
     phase_ = ExecutionPhase::kExecuting;
-    return std::nullopt;
+  } else {
+    phase_ = ExecutionPhase::kAborted;
   }
-  pending_ = replacement;
-  phase_ = ExecutionPhase::kValidating;
-  return replacement;
-}
-
-Status BaxterSim::acceptCorrection(const Trajectory& corrected) {
-  if (phase_ != ExecutionPhase::kValidating || !pending_) {
-    return Status::error(StatusCode::kInvalidArgument, "no correction is being validated");
-  }
-  if (corrected.size() != trajectory_.size()) {
-    return Status::error(StatusCode::kWaypointCountMismatch, "corrected trajectory has " +
-                                                                 std::to_string(corrected.size()) + " waypoints, not " +
-                                                                 std::to_string(trajectory_.size()));
-  }
-  if (corrected.joint_names != trajectory_.joint_names) {
-    return Status::error(StatusCode::kUnknownJoint, "corrected trajectory has other joints");
-  }
-  for (const Waypoint& w : corrected.waypoints) {
-    if (w.positions.size() != model_.dof() || !allFinite(w.positions)) {
-      return Status::error(StatusCode::kNonFinite, "corrected trajectory has a malformed waypoint");
-    }
-  }
-  trajectory_ = corrected;
-  t_ = waypointTime(trajectory_, pending_->waypoint);
-  // The arm continues from where the person left it; the corrected waypoint is that configuration (or, after the
-  // planner's limit clamping, within a hair of it), so playback starts from the arm's pose without a jump.
-  q_ = sampleJoints(trajectory_, t_);
-  pending_.reset();
   held_path_.clear();
-  ++corrections_;
-  in_collision_ = world_->inCollision(q_);
-  phase_ = ExecutionPhase::kExecuting;
-  return Status::success("correction accepted");
-}
-
-void BaxterSim::rejectCorrection() {
-  if (phase_ != ExecutionPhase::kValidating) return;
-  retrace_ = held_path_;  // visited back to front: the last entry is consumed first
-  if (!retrace_.empty()) retrace_.pop_back();
-  pending_.reset();
-  held_path_.clear();
-  phase_ = ExecutionPhase::kExecuting;
 }
 
 void BaxterSim::stop() {
   retrace_.clear();
-  pending_.reset();
   if (phase_ == ExecutionPhase::kHeld) {
     resumable_ = false;
-  } else if (phase_ == ExecutionPhase::kExecuting || phase_ == ExecutionPhase::kValidating) {
-    held_path_.clear();
+  } else if (phase_ == ExecutionPhase::kExecuting) {
     phase_ = ExecutionPhase::kAborted;
   }
 }

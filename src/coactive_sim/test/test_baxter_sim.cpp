@@ -195,93 +195,37 @@ TEST(BaxterSim, FollowsAWristTarget) {
   EXPECT_LT((sim.toolPose().translation() - target.translation()).norm(), 2e-3);
 }
 
-TEST(BaxterSim, ReleaseReplacesTheNearestWaypointAndPlaybackContinuesOnTheCorrection) {
-  BaxterSim sim = makeSim();
-  startAndGrasp(sim, makeScene());
-  sim.setWrench(Eigen::Vector3d(0.0, 0.0, 8.0), Eigen::Vector3d::Zero());
-  run(sim, 0.5);
-  const std::optional<WaypointReplacement> replacement = sim.release();
-  ASSERT_TRUE(replacement.has_value());
-  EXPECT_EQ(sim.phase(), ExecutionPhase::kValidating);
-  // Paused at t = 1.3 s, between waypoints 3 (1.2 s) and 4: the part played stays, the correction moves the
-  // waypoint ahead and deforms the motion from waypoint 3 on.
-  EXPECT_EQ(replacement->waypoint, 4u);
-  EXPECT_EQ(replacement->span_begin, 3u);
-  EXPECT_TRUE(replacement->positions.isApprox(sim.positions()));
-  run(sim, 1.0);  // validating: nothing moves
-  EXPECT_TRUE(replacement->positions.isApprox(sim.positions()));
-
-  Trajectory corrected = sim.trajectory();
-  corrected.id = "straight_zero_g";
-  corrected.waypoints[4].positions = replacement->positions;
-  ASSERT_TRUE(sim.acceptCorrection(corrected).ok());
-  EXPECT_EQ(sim.phase(), ExecutionPhase::kExecuting);
-  EXPECT_TRUE(sim.positions().isApprox(replacement->positions));
-  EXPECT_EQ(sim.trajectory().id, "straight_zero_g");
-  EXPECT_EQ(sim.corrections(), 1);
-  run(sim, 5.0);
-  EXPECT_EQ(sim.phase(), ExecutionPhase::kFinished);
-  EXPECT_TRUE(sim.positions().isApprox(kGoal));
-}
-
-TEST(BaxterSim, WhileHeldTheRestOfTheMotionIsDeformedWithTheWrist) {
-  BaxterSim sim = makeSim();
-  startAndGrasp(sim, makeScene());
-  EXPECT_FALSE(sim.deformedRemainder().has_value()) << "not moved yet";
-  sim.setWrench(Eigen::Vector3d(0.0, 0.0, 8.0), Eigen::Vector3d::Zero());
-  run(sim, 0.5);
-  const std::optional<WaypointReplacement> replacement = sim.currentReplacement();
-  const std::optional<JointPath> remainder = sim.deformedRemainder();
-  ASSERT_TRUE(replacement && remainder);
-  const JointPath shown = jointPath(sim.trajectory());
-  ASSERT_EQ(remainder->size(), shown.size());
-  for (std::size_t i = 0; i <= replacement->span_begin; ++i) EXPECT_EQ((*remainder)[i], shown[i]) << "played " << i;
-  EXPECT_TRUE((*remainder)[replacement->waypoint].isApprox(sim.positions()));
-  EXPECT_EQ(remainder->back(), shown.back());
-  int changed = 0;
-  for (std::size_t i = replacement->waypoint + 1; i + 1 < shown.size(); ++i) {
-    changed += ((*remainder)[i] - shown[i]).norm() > 1e-6 ? 1 : 0;
-  }
-  EXPECT_GT(changed, 0) << "the waypoints after the pushed one follow";
-}
-
-TEST(BaxterSim, RejectedCorrectionRetracesThenFinishesTheOldTrajectory) {
+TEST(BaxterSim, LetGoTheArmRetracesItsHandGuidedPathThenFinishesTheTrajectory) {
   BaxterSim sim = makeSim();
   startAndGrasp(sim, makeScene());
   const Eigen::VectorXd grasped = sim.positions();
   sim.setWrench(Eigen::Vector3d(0.0, 0.0, 8.0), Eigen::Vector3d::Zero());
   run(sim, 0.5);
-  ASSERT_TRUE(sim.release().has_value());
-  sim.rejectCorrection();
+  EXPECT_GT(sim.heldPath().size(), 5u);
+  EXPECT_GT((sim.positions() - grasped).cwiseAbs().maxCoeff(), 1e-2);
+  sim.release();
   EXPECT_EQ(sim.phase(), ExecutionPhase::kExecuting);
+  EXPECT_TRUE(sim.heldPath().empty());
   const double paused = sim.time();
   run(sim, 0.02);
   EXPECT_DOUBLE_EQ(sim.time(), paused);  // retracing first
   run(sim, 2.0);
   EXPECT_GT(sim.time(), paused);
-  EXPECT_EQ(sim.corrections(), 0);
   run(sim, 5.0);
   EXPECT_EQ(sim.phase(), ExecutionPhase::kFinished);
   EXPECT_TRUE(sim.positions().isApprox(kGoal));
   EXPECT_FALSE(grasped.isApprox(kGoal));
 }
 
-TEST(BaxterSim, ReleaseWithoutMovingIsNoCorrection) {
+TEST(BaxterSim, LetGoWithoutMovingPlaybackGoesOnAtOnce) {
   BaxterSim sim = makeSim();
   startAndGrasp(sim, makeScene());
+  const double paused = sim.time();
   run(sim, 0.5);
-  EXPECT_FALSE(sim.release().has_value());
+  sim.release();
   EXPECT_EQ(sim.phase(), ExecutionPhase::kExecuting);
-}
-
-TEST(BaxterSim, AcceptRefusesAMismatchedTrajectory) {
-  BaxterSim sim = makeSim();
-  startAndGrasp(sim, makeScene());
-  sim.setWrench(Eigen::Vector3d(0.0, 0.0, 8.0), Eigen::Vector3d::Zero());
-  run(sim, 0.3);
-  ASSERT_TRUE(sim.release().has_value());
-  EXPECT_EQ(sim.acceptCorrection(makeTrajectory(5)).code, StatusCode::kWaypointCountMismatch);
-  EXPECT_EQ(sim.phase(), ExecutionPhase::kValidating);
+  run(sim, 0.1);
+  EXPECT_GT(sim.time(), paused);
 }
 
 TEST(BaxterSim, AtRestTheWristMovesInZeroGAndNothingResumes) {
@@ -292,9 +236,8 @@ TEST(BaxterSim, AtRestTheWristMovesInZeroGAndNothingResumes) {
   sim.setWrench(Eigen::Vector3d(0.0, 0.0, 8.0), Eigen::Vector3d::Zero());
   run(sim, 0.3);
   EXPECT_GT((sim.positions() - before).cwiseAbs().maxCoeff(), 1e-3);
-  EXPECT_FALSE(sim.currentReplacement().has_value());
   const Eigen::VectorXd moved = sim.positions();
-  EXPECT_FALSE(sim.release().has_value());
+  sim.release();
   EXPECT_EQ(sim.phase(), ExecutionPhase::kAborted);
   EXPECT_EQ(sim.positions(), moved);  // it stays where it was let go
 }
@@ -316,8 +259,10 @@ TEST(BaxterSim, AStoppedPlaybackStaysInZeroGWhileHeldAndDoesNotResume) {
   EXPECT_EQ(sim.phase(), ExecutionPhase::kHeld);
   sim.setWrench(Eigen::Vector3d(0.0, 0.0, 8.0), Eigen::Vector3d::Zero());
   run(sim, 0.3);
-  EXPECT_FALSE(sim.release().has_value());
+  const Eigen::VectorXd moved = sim.positions();
+  sim.release();
   EXPECT_EQ(sim.phase(), ExecutionPhase::kAborted);
+  EXPECT_EQ(sim.positions(), moved);
 }
 
 TEST(BaxterSim, BadRequestsChangeNothing) {

@@ -27,8 +27,11 @@ namespace demo {
 struct DemoUserRosSettings {
   DemoUserSettings user;
   enum class Correction { kZeroG, kInteractive } correction = Correction::kZeroG;
-  std::string robot_namespace = "baxter_sim";  ///< zero-G: the simulated robot
-  std::string results_dir;                     ///< progress.csv, summary.md, stills; empty: write nothing
+  /// zero-G: the robot interface the marker server drives (executor_node), whose ~state tells phases and corrections
+  std::string robot_namespace = "coactive_executor";
+  /// zero-G: the simulated Baxter, whose ~grasp and ~wrist_wrench the person's hand acts on (empty: robot_namespace)
+  std::string hand_namespace = "baxter_sim";
+  std::string results_dir;  ///< progress.csv, summary.md, stills; empty: write nothing
   /// A program and its arguments (space-separated, run without a shell) taking a still; "{file}" in an argument is
   /// the PNG path. Empty: no stills.
   std::string screenshot_command;
@@ -37,6 +40,7 @@ struct DemoUserRosSettings {
 };
 
 /// Reads the private parameters (profile, seed, max_feedbacks, correction: zero_g | interactive, robot_namespace,
+/// hand_namespace,
 /// results_dir, screenshot_command, step_timeout, title, base_link/tip_link for the joint-limit table).
 Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& private_nh);
 

@@ -73,6 +73,7 @@ Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& nh) {
            ros_params::readDouble(nh, "judgement_noise", 0.0, 10.0, &s.user.judgement_noise),
            ros_params::readString(nh, "correction", &correction),
            ros_params::readString(nh, "robot_namespace", &s.robot_namespace),
+           ros_params::readString(nh, "hand_namespace", &s.hand_namespace),
            ros_params::readString(nh, "results_dir", &s.results_dir),
            ros_params::readString(nh, "screenshot_command", &s.screenshot_command),
            ros_params::readDouble(nh, "step_timeout", 1.0, 3600.0, &s.step_timeout),
@@ -122,9 +123,10 @@ DemoUserRos::DemoUserRos(ros::NodeHandle nh, DemoUserRosSettings settings, DemoU
       std::string(marker_names::kServerTopicNamespace) + marker_names::kFeedbackTopicSuffix, 100);
   if (settings_.correction == DemoUserRosSettings::Correction::kZeroG) {
     const std::string& ns = settings_.robot_namespace;
+    const std::string& hand = settings_.hand_namespace.empty() ? ns : settings_.hand_namespace;
     robot_sub_ = nh_.subscribe(ns + "/" + robot_names::kStateTopic, 50, &DemoUserRos::onRobotState, this);
-    grasp_pub_ = nh_.advertise<std_msgs::Bool>(ns + "/grasp", 10);
-    wrench_pub_ = nh_.advertise<geometry_msgs::WrenchStamped>(ns + "/wrist_wrench", 10);
+    grasp_pub_ = nh_.advertise<std_msgs::Bool>(hand + "/grasp", 10);
+    wrench_pub_ = nh_.advertise<geometry_msgs::WrenchStamped>(hand + "/wrist_wrench", 10);
   }
 }
 

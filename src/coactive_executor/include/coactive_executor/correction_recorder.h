@@ -5,9 +5,10 @@
 //
 // The arm was taken at time `taken_at` along the shown trajectory, moving towards waypoint k (the first one later
 // than taken_at). The person's path d_0 .. d_M (d_0 where the arm was taken, d_M where it was let go) replaces the
-// stretch of the shown trajectory it corresponds to: as many waypoints from k on as the shown path covers within the
-// demonstration's joint-space length (at least one, never the goal), m of them. Waypoint k + i (i = 0 .. m-1) gets the
-// demonstrated configuration at (i + 1) / m of the demonstration's length, so the last one is where the person let
+// stretch of the shown trajectory it corresponds to: waypoints k .. e, e the waypoint (from k on, never the goal)
+// nearest d_M in joint space, so a push along the path covers the waypoints it passed and a push aside the one it
+// replaces; m = e - k + 1. Waypoint k + i (i = 0 .. m-1) gets the demonstrated configuration at (i + 1) / m of the
+// demonstration's joint-space length, so waypoint e is exactly where the person let
 // go. The deformation spans from waypoint k - 1 (already passed, kept) to the goal, so the robot leaves the
 // demonstrated stretch smoothly and still ends where the task ends; the planner validates the whole path. The robot
 // finishes along the corrected trajectory from waypoint k + m - 1 (the release configuration).

@@ -21,6 +21,9 @@
 // simulated Baxter reports them, so the marker server takes the correction up). When the planner refuses the
 // correction, or the arm hardly moved, the robot goes back onto the trajectory at the waypoint ahead and finishes it;
 // last_status says why.
+// With a robot model (the node's ~base_link and ~tip_link, robot_description and the robot config), the state
+// carries the tool pose and the waypoint ahead, and while the arm is held the rest of the motion as the correction
+// would deform it is shown on ~trajectory (the deformation of the demonstration so far, a few times a second).
 // Threading: callbacks may run on several spinner threads; one mutex guards the goal, the recorder and the state.
 // The planner and learner calls on release are made without it.
 
@@ -42,6 +45,7 @@
 #include "coactive_core/scene.h"
 #include "coactive_executor/correction_recorder.h"
 #include "coactive_executor/executor.h"
+#include "coactive_planner/robot_model.h"
 #include "coactive_ros/service_client.h"
 
 namespace coactive {
@@ -57,8 +61,10 @@ class ExecutorRos {
  public:
   using Client = actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction>;
 
-  /// `settings` must validate. The action client connects in the background.
-  ExecutorRos(ros::NodeHandle nh, ros::NodeHandle private_nh, ExecutorSettings settings);
+  /// `settings` must validate; `model` (optional) of the chain the trajectories are for. The action client connects
+  /// in the background.
+  ExecutorRos(ros::NodeHandle nh, ros::NodeHandle private_nh, ExecutorSettings settings,
+              std::optional<RobotModel> model = std::nullopt);
 
  private:
   bool onExecute(coactive_msgs::ExecuteTrajectory::Request& req, coactive_msgs::ExecuteTrajectory::Response& res);
@@ -76,6 +82,8 @@ class ExecutorRos {
   /// current execution, with the mutex held.
   Status sendLocked(const Trajectory& trajectory, std::size_t from, double lead);
   void publishLocked();
+  /// The deformation of the demonstration so far on ~trajectory, at most every 0.2 s (with a model).
+  void previewLocked();
 
   ros::NodeHandle nh_, private_nh_;
   ExecutorSettings settings_;
@@ -100,6 +108,8 @@ class ExecutorRos {
   Eigen::VectorXd latest_;                     ///< the arm's latest configuration from the joint states, chain order
   bool held_ = false;
   CorrectionRecorder recorder_;
+  std::optional<RobotModel> model_;
+  ros::WallTime last_preview_;
 };
 
 }  // namespace coactive

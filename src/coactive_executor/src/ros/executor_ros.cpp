@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "coactive_planner/deformation.h"
+#include "coactive_planner/path_tools.h"
 #include "coactive_ros/conversions.h"
 #include "coactive_ros/names.h"
 #include "coactive_ros/ros_params.h"
@@ -85,8 +87,13 @@ Result<ExecutorSettings> loadExecutorSettings(const ros::NodeHandle& nh, const r
   return s;
 }
 
-ExecutorRos::ExecutorRos(ros::NodeHandle nh, ros::NodeHandle private_nh, ExecutorSettings settings)
-    : nh_(std::move(nh)), private_nh_(std::move(private_nh)), settings_(std::move(settings)), services_(nh_) {
+ExecutorRos::ExecutorRos(ros::NodeHandle nh, ros::NodeHandle private_nh, ExecutorSettings settings,
+                         std::optional<RobotModel> model)
+    : nh_(std::move(nh)),
+      private_nh_(std::move(private_nh)),
+      settings_(std::move(settings)),
+      services_(nh_),
+      model_(std::move(model)) {
   client_ = std::make_unique<Client>(nh_, settings_.action, true);
   state_pub_ = private_nh_.advertise<coactive_msgs::ExecutionState>(robot_names::kStateTopic, 10, true);
   trajectory_pub_ = private_nh_.advertise<coactive_msgs::Trajectory>(robot_names::kTrajectoryTopic, 1, true);
@@ -214,7 +221,29 @@ void ExecutorRos::onJointState(const sensor_msgs::JointStateConstPtr& msg) {
   }
   if (!q.allFinite()) return;
   latest_ = q;
+  if (!recorder_.recording()) return;
   recorder_.add(q);
+  state_.positions.assign(q.data(), q.data() + q.size());
+  publishLocked();
+  previewLocked();
+}
+
+void ExecutorRos::previewLocked() {
+  if (!model_ || !scene_ || (ros::WallTime::now() - last_preview_).toSec() < 0.2) return;
+  last_preview_ = ros::WallTime::now();
+  const Result<DemonstratedCorrection> demo =
+      demonstratedCorrection(recorder_.shown(), taken_at_, recorder_.demonstration(), settings_.min_correction);
+  if (!demo.ok()) return;
+  std::vector<DeformationTarget> targets;
+  for (const WaypointTarget& t : demo->request.targets) targets.push_back({t.waypoint, t.joint_positions});
+  const JointPath path = jointPath(recorder_.shown());
+  const Result<JointPath> h = boundedMinimumJerkDeformation(
+      path, targets, demo->request.span_begin, demo->request.span_end, model_->lowerLimits(), model_->upperLimits());
+  if (!h.ok()) return;
+  Trajectory preview = makeTrajectory(*model_, *scene_, addDeformation(path, h.value()), 0.5);
+  preview.id = recorder_.shown().id + "_held";
+  preview.generator = recorder_.shown().generator;
+  trajectory_pub_.publish(conversions::toMsg(preview));
 }
 
 void ExecutorRos::onHeld(const std_msgs::BoolConstPtr& msg) {
@@ -273,6 +302,7 @@ void ExecutorRos::release(std::uint32_t execution) {
   Status resumed;
   if (correction.ok()) {
     shown_ = correction->trajectory;
+    state_.trajectory_id = shown_->id;
     ++state_.corrections;
     state_.corrected = conversions::toMsg(*shown_);
     trajectory_pub_.publish(state_.corrected);
@@ -325,6 +355,9 @@ void ExecutorRos::onDone(std::uint32_t execution, const actionlib::SimpleClientG
   if (state == actionlib::SimpleClientGoalState::SUCCEEDED && code == 0) {
     state_.state = coactive_msgs::ExecutionState::FINISHED;
     state_.progress = 1.0;
+    if (latest_.size() == static_cast<Eigen::Index>(state_.joint_names.size())) {
+      state_.positions.assign(latest_.data(), latest_.data() + latest_.size());  // where the arm ended
+    }
     state_.last_status = statusMsg(Status::success("the controller reached the goal"));
   } else {
     state_.state = coactive_msgs::ExecutionState::ABORTED;
@@ -339,6 +372,13 @@ void ExecutorRos::onDone(std::uint32_t execution, const actionlib::SimpleClientG
 
 void ExecutorRos::publishLocked() {
   state_.header.stamp = ros::Time::now();
+  if (model_ && latest_.size() == model_->dof()) state_.tool_pose = conversions::toMsg(model_->toolPose(latest_));
+  if (shown_) {
+    const double along = state_.time_from_start * speed_;
+    std::size_t ahead = 0;
+    while (ahead + 1 < shown_->size() && shown_->waypoints[ahead].time <= along) ++ahead;
+    state_.next_waypoint = static_cast<std::uint32_t>(ahead);
+  }
   state_pub_.publish(state_);
 }
 

@@ -1,12 +1,11 @@
 #pragma once
 // Simulated Baxter arm: plays back a trajectory and emulates zero-G. While the wrist is held, playback pauses and
 // the arm follows a wrench (or a target pose) applied at the wrist through an admittance law and a damped
-// Jacobian pseudo-inverse, within the joint limits and collision-checked in the planner core's CollisionWorld, and
-// the rest of the motion is deformed with it (the minimum-jerk deformation of deformation.h, from the last waypoint
-// passed to the goal, through the configuration the arm is held at, for the nearest waypoint still ahead). On
-// release that becomes the correction: the caller validates it (the planner's CorrectWaypoint with the same target
-// and span) and either accepts it (playback continues on it from the corrected waypoint) or rejects it (the arm
-// retraces its hand-guided path and playback continues on the old trajectory).
+// Jacobian pseudo-inverse, within the joint limits and collision-checked in the planner core's CollisionWorld. The
+// simulation is the robot only, as a real Baxter in zero-G is: what the person demonstrated becomes a correction in
+// whoever drives the robot (executor_node's recorder, coactive_executor/correction_recorder.h), which stops the
+// playback (stop()) and later sends the corrected motion as a new execution. Let go without such a stop, the arm
+// retraces its hand-guided path and playback goes on where it paused.
 // ROS-free: settings are plain structs, time advances only through step(dt).
 // Threading: not thread-safe; one owner thread calls every method.
 
@@ -46,14 +45,6 @@ struct ZeroGSettings {
 enum class ExecutionPhase : std::uint8_t { kIdle = 0, kExecuting, kHeld, kValidating, kFinished, kAborted };
 const char* executionPhaseName(ExecutionPhase phase);
 
-/// The correction a release produces: waypoint `waypoint` moves to `positions`, and the trajectory is deformed
-/// between `span_begin` (the last waypoint already passed, kept) and its last waypoint.
-struct WaypointReplacement {
-  std::size_t waypoint = 0;
-  Eigen::VectorXd positions;
-  std::size_t span_begin = 0;
-};
-
 class BaxterSim {
  public:
   /// `model` must outlive the sim; `disabled` from DisabledPairs::compute on the same model. The arm starts at
@@ -72,18 +63,13 @@ class BaxterSim {
   /// into zero-G too, with nothing to resume (a real Baxter's cuff works at any time). kInvalidArgument while a
   /// correction is validated or the arm retraces.
   Status grasp();
-  /// The wrist is let go (kHeld -> kValidating). Returns the waypoint replacement, or nothing when the arm moved
-  /// less than min_correction (then playback simply resumes) or there is nothing to resume (then kAborted, the arm
-  /// staying where it was let go).
-  std::optional<WaypointReplacement> release();
-  /// Ends the playback where the arm is (a cancelled action goal): kExecuting / kValidating -> kAborted. While held,
-  /// the arm stays in zero-G with nothing to resume.
+  /// The wrist is let go. A paused playback goes on (kExecuting) after the arm retraced its hand-guided path to
+  /// where it was taken; with nothing to resume (held at rest, or stopped while held) the arm stays where it was let
+  /// go (kAborted).
+  void release();
+  /// Ends the playback where the arm is (a cancelled action goal): kExecuting -> kAborted. While held, the arm stays
+  /// in zero-G with nothing to resume.
   void stop();
-  /// kValidating -> kExecuting on `corrected` from the replaced waypoint. kWaypointCountMismatch / kInvalidArgument
-  /// when it does not fit the trajectory being played (the phase stays kValidating).
-  Status acceptCorrection(const Trajectory& corrected);
-  /// kValidating -> kExecuting: retrace the hand-guided path, then continue the old trajectory where it paused.
-  void rejectCorrection();
 
   /// Wrench at the wrist (tip link origin), base frame; applies while held until changed.
   void setWrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
@@ -100,15 +86,11 @@ class BaxterSim {
   double progress() const;
   /// Index of the waypoint the arm moves towards.
   std::size_t nextWaypoint() const;
-  /// While held: the replacement a release now would give (nullopt while the arm has barely moved).
-  std::optional<WaypointReplacement> currentReplacement() const;
-  /// While held: the joint path of the trajectory deformed through currentReplacement() (the motion the arm would
-  /// finish along), else nullopt.
-  std::optional<JointPath> deformedRemainder() const;
+  /// The configurations passed while held, from the grasp on (empty when not held).
+  const std::vector<Eigen::VectorXd>& heldPath() const { return held_path_; }
   bool inCollision() const { return in_collision_; }
   /// The last admittance step was cut short by a collision or a joint limit.
   bool blocked() const { return blocked_; }
-  int corrections() const { return corrections_; }
   const RobotModel& model() const { return model_; }
 
  private:
@@ -133,13 +115,10 @@ class BaxterSim {
   Eigen::Vector3d torque_ = Eigen::Vector3d::Zero();
   std::optional<Eigen::Isometry3d> target_;
   std::vector<Eigen::VectorXd> held_path_;  ///< configurations passed while held, from the grasp on
-  std::size_t grasped_before_ = 0;          ///< the waypoint the arm was moving towards when it was taken
   std::vector<Eigen::VectorXd> retrace_;    ///< still to visit (back to the grasp configuration)
-  std::optional<WaypointReplacement> pending_;
   bool resumable_ = false;  ///< while held: a playback is paused (false when held at rest or after stop())
   bool in_collision_ = false;
   bool blocked_ = false;
-  int corrections_ = 0;
 };
 
 /// The configuration of `trajectory` at `time` (linear in joint space between waypoints; clamped to the ends). An

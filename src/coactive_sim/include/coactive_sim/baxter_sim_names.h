@@ -7,13 +7,14 @@ namespace coactive {
 namespace baxter_sim_names {
 
 constexpr char kNodeName[] = "baxter_sim";
-// The robot interface it serves on its private handle (execute_trajectory, state, trajectory) is
-// coactive_ros/names.h's robot_names.
+// Its ~state and ~trajectory topics are named as coactive_ros/names.h's robot_names (the stack's robot interface,
+// execute_trajectory, is executor_node's).
 constexpr char kGraspTopic[] = "grasp";               ///< private, std_msgs/Bool: true while the wrist is held
 constexpr char kWrenchTopic[] = "wrist_wrench";       ///< private, geometry_msgs/WrenchStamped at the wrist
 constexpr char kWristTargetTopic[] = "wrist_target";  ///< private, geometry_msgs/PoseStamped wrist target
 constexpr char kCuffServerNamespace[] = "cuff";       ///< private InteractiveMarkerServer namespace (~cuff/update)
 constexpr char kJointStatesTopic[] = "joint_states";  ///< global, sensor_msgs/JointState (every movable joint)
+constexpr char kCuffHeldTopic[] = "cuff_held";        ///< private, latched std_msgs/Bool: the wrist is held
 
 constexpr char kRobotDescriptionParam[] = "robot_description";  ///< global URDF
 constexpr char kBaseLinkParam[] = "base_link";                  ///< private, required

@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "coactive_planner/planner_server.h"
-#include "coactive_ros/bounded_service.h"
 #include "coactive_ros/conversions.h"
 #include "coactive_ros/ros_params.h"
 #include "coactive_sim/baxter_sim_names.h"
@@ -17,8 +16,6 @@ namespace sim {
 namespace {
 
 constexpr char kLogger[] = "coactive.sim.baxter";
-constexpr std::size_t kMaxRequestBytes = 16u << 20;  ///< an ExecuteTrajectory request: one scene and trajectory
-constexpr double kDisplayVelocityScaling = 0.5;      ///< timing of the deformed remainder shown while held
 constexpr char kCuffMarker[] = "cuff";
 constexpr std::uint32_t kHoldEntry = 1;
 constexpr std::uint32_t kLetGoEntry = 2;
@@ -103,7 +100,6 @@ BaxterSimRos::BaxterSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
       private_nh_(private_nh),
       settings_(settings),
       model_(std::move(model)),
-      services_(nh),
       cuff_server_(private_nh_.resolveName(baxter_sim_names::kCuffServerNamespace), "", false) {
   namespace n = baxter_sim_names;
   Eigen::VectorXd initial;
@@ -117,8 +113,8 @@ BaxterSimRos::BaxterSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   joint_pub_ = nh_.advertise<sensor_msgs::JointState>(n::kJointStatesTopic, 10);
   state_pub_ = private_nh_.advertise<coactive_msgs::ExecutionState>(robot_names::kStateTopic, 10, true);
   trajectory_pub_ = private_nh_.advertise<coactive_msgs::Trajectory>(robot_names::kTrajectoryTopic, 1, true);
-  execute_srv_ = advertiseBoundedService<coactive_msgs::ExecuteTrajectory>(
-      private_nh_, robot_names::kExecuteService, kMaxRequestBytes, &BaxterSimRos::onExecute, this);
+  cuff_held_pub_ = private_nh_.advertise<std_msgs::Bool>(n::kCuffHeldTopic, 1, true);
+  cuff_held_pub_.publish(std_msgs::Bool());
   grasp_sub_ = private_nh_.subscribe(n::kGraspTopic, 10, &BaxterSimRos::onGrasp, this);
   wrench_sub_ = private_nh_.subscribe(n::kWrenchTopic, 10, &BaxterSimRos::onWrench, this);
   target_sub_ = private_nh_.subscribe(n::kWristTargetTopic, 10, &BaxterSimRos::onWristTarget, this);
@@ -134,42 +130,6 @@ BaxterSimRos::BaxterSimRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   updateCuffMarker(true);
   ROS_INFO_NAMED(kLogger, "simulated %s: chain %s -> %s, %d joints", model_.name().c_str(), settings_.base_link.c_str(),
                  settings_.tip_link.c_str(), model_.dof());
-}
-
-bool BaxterSimRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& request,
-                             coactive_msgs::ExecuteTrajectory::Response& response) {
-  auto fail = [&](const Status& status) {
-    ROS_WARN_NAMED(kLogger, "execute_trajectory refused: %s", status.toString().c_str());
-    response.status = conversions::toMsg(status);
-    return true;
-  };
-  if (request.profile.empty()) return fail(Status::error(StatusCode::kInvalidArgument, "profile is empty"));
-  Result<Scene> scene = conversions::sceneFromMsg(request.scene);
-  if (!scene.ok()) return fail(scene.status());
-  Result<Trajectory> trajectory = conversions::trajectoryFromMsg(request.trajectory);
-  if (!trajectory.ok()) return fail(trajectory.status());
-  if (trajectory->scene_id != scene->id) {
-    return fail(Status::error(StatusCode::kSceneMismatch, "trajectory.scene_id '" + trajectory->scene_id +
-                                                              "' is not scene.id '" + scene->id + "'"));
-  }
-  const double speed = request.speed == 0.0 ? 1.0 : request.speed;
-  const bool was_playing = playing();
-  const Status status = sim_->execute(scene.value(), trajectory.value(), speed);
-  if (!status.ok()) return fail(status);
-  endServiceExecution(was_playing);
-  abortGoal("replaced by an execute_trajectory request");
-  scene_ = scene.value();
-  profile_ = request.profile;
-  weight_version_ = 0;
-  held_ = grasp_topic_held_ = cuff_held_ = false;
-  response.execution_id = ++execution_id_;
-  response.status = conversions::toMsg(status);
-  last_status_ = response.status;
-  trajectory_pub_.publish(request.trajectory);
-  ROS_INFO_NAMED(kLogger, "execution %u: %s (%zu waypoints, %.1f s) at speed %.2f", execution_id_,
-                 trajectory->id.c_str(), trajectory->size(), trajectory->duration(), speed);
-  publishState();
-  return true;
 }
 
 void BaxterSimRos::onGrasp(const std_msgs::BoolConstPtr& msg) {
@@ -242,6 +202,9 @@ void BaxterSimRos::updateHeld() {
   const bool held = grasp_topic_held_ || cuff_held_;
   if (held == held_) return;
   held_ = held;
+  std_msgs::Bool cuff;
+  cuff.data = held;
+  cuff_held_pub_.publish(cuff);
   if (held) {
     const Status status = sim_->grasp();
     if (status.ok()) {
@@ -256,59 +219,11 @@ void BaxterSimRos::updateHeld() {
 }
 
 void BaxterSimRos::handleRelease() {
-  const Trajectory shown = sim_->trajectory();
-  const std::optional<WaypointReplacement> replacement = sim_->release();
-  if (!replacement) {
-    if (sim_->phase() == ExecutionPhase::kExecuting) ROS_INFO_NAMED(kLogger, "released without moving: resuming");
-    if (sim_->phase() == ExecutionPhase::kAborted)
-      ROS_INFO_NAMED(kLogger, "released: the arm rests where it was let go");
-    return;
-  }
-  if (goal_) {
-    // A goal carries no scene or profile: its sender records corrections. Nobody cancelled it, so it goes on.
-    ROS_INFO_NAMED(kLogger, "released during a FollowJointTrajectory goal: retracing, the goal goes on");
-    sim_->rejectCorrection();
-    return;
-  }
-  publishState();
-  CorrectionRequest request;
-  request.targets = {WaypointTarget::jointPositions(replacement->waypoint, replacement->positions)};
-  request.span_begin = replacement->span_begin;
-  request.span_end = shown.size() - 1;
-  Result<CorrectionResult> correction = services_.correctWaypoints(scene_, shown, request);
-  const std::string how = correction.ok() ? correction->message : "";
-  Result<Trajectory> corrected =
-      correction.ok() ? Result<Trajectory>(std::move(correction->trajectory)) : Result<Trajectory>(correction.status());
-  if (!corrected.ok()) {
-    ROS_WARN_NAMED(kLogger, "zero-G correction of waypoint %zu rejected by the planner: %s; retracing",
-                   replacement->waypoint, corrected.status().toString().c_str());
-    last_status_ = conversions::toMsg(corrected.status());
-    sim_->rejectCorrection();
-    return;
-  }
-  corrected->id = shown.id + "_zero_g_" + std::to_string(sim_->corrections() + 1);
-  corrected->scene_id = scene_.id;
-  const Status accepted = sim_->acceptCorrection(corrected.value());
-  if (!accepted.ok()) {
-    ROS_WARN_NAMED(kLogger, "corrected trajectory does not fit: %s; retracing", accepted.toString().c_str());
-    last_status_ = conversions::toMsg(accepted);
-    sim_->rejectCorrection();
-    return;
-  }
-  trajectory_pub_.publish(conversions::toMsg(corrected.value()));
-  const Result<std::uint64_t> version =
-      services_.submitFeedback(profile_, scene_, shown, corrected.value(), FeedbackType::kZeroG);
-  last_status_ = conversions::toMsg(
-      version.ok() ? Status::success(how + "; learned as weight version " + std::to_string(version.value()))
-                   : version.status());
-  if (version.ok()) {
-    weight_version_ = version.value();
-    ROS_INFO_NAMED(kLogger, "zero-G correction of waypoint %zu learned: weight version %lu; resuming",
-                   replacement->waypoint, static_cast<unsigned long>(weight_version_));
-  } else {
-    ROS_WARN_NAMED(kLogger, "zero-G correction of waypoint %zu validated, but the learner refused it: %s",
-                   replacement->waypoint, version.status().toString().c_str());
-  }
+  const bool resumes = sim_->phase() == ExecutionPhase::kHeld && goal_.has_value();
+  sim_->release();
+  ROS_INFO_NAMED(kLogger, "%s",
+                 resumes ? "wrist let go: retracing the hand-guided path, the goal goes on"
+                         : "wrist let go: the arm rests where it was let go");
 }
 
 void BaxterSimRos::onTimer(const ros::TimerEvent& event) {
@@ -329,24 +244,6 @@ void BaxterSimRos::onTimer(const ros::TimerEvent& event) {
     cuff_ticks_ = 0;
     updateCuffMarker(false);
   }
-  if (sim_->phase() == ExecutionPhase::kHeld && ++preview_ticks_ >= static_cast<int>(settings_.rate / 5.0)) {
-    preview_ticks_ = 0;
-    publishDeformedRemainder();
-  }
-}
-
-bool BaxterSimRos::playing() const {
-  return sim_->phase() == ExecutionPhase::kExecuting || sim_->phase() == ExecutionPhase::kHeld ||
-         sim_->phase() == ExecutionPhase::kValidating;
-}
-
-void BaxterSimRos::endServiceExecution(bool was_playing) {
-  if (goal_ || !was_playing || execution_id_ == 0) return;
-  coactive_msgs::ExecutionState aborted;
-  aborted.header.stamp = ros::Time::now();
-  aborted.state = coactive_msgs::ExecutionState::ABORTED;
-  aborted.execution_id = execution_id_;
-  state_pub_.publish(aborted);
 }
 
 Result<Trajectory> BaxterSimRos::goalTrajectory(const control_msgs::FollowJointTrajectoryGoal& goal) const {
@@ -415,16 +312,11 @@ void BaxterSimRos::onGoal(ActionServer::GoalHandle goal) {
   scene.goal = model_.toolPose(trajectory->waypoints.back().positions);
   scene.held.name = "nothing";
   scene.held.shape = Shape::sphere(0.01);
-  const bool was_playing = playing();
   const Status status = sim_->execute(scene, trajectory.value(), 1.0);
   if (!status.ok()) return refuse(Result::INVALID_GOAL, status.message);
-  endServiceExecution(was_playing);
   abortGoal("replaced by a new goal");
   goal.setAccepted();
   goal_ = goal;
-  scene_ = scene;
-  profile_.clear();
-  weight_version_ = 0;
   ++execution_id_;
   trajectory_pub_.publish(conversions::toMsg(trajectory.value()));
   ROS_INFO_NAMED(kLogger, "FollowJointTrajectory goal: %zu points, %.1f s", trajectory->size(), trajectory->duration());
@@ -476,16 +368,6 @@ void BaxterSimRos::updateGoal() {
   goal_->publishFeedback(feedback);
 }
 
-void BaxterSimRos::publishDeformedRemainder() {
-  // While the wrist is held, the rest of the motion follows it: what the arm would finish along on release.
-  const std::optional<JointPath> path = sim_->deformedRemainder();
-  if (!path) return;
-  Trajectory deformed = makeTrajectory(model_, scene_, *path, kDisplayVelocityScaling);
-  deformed.id = sim_->trajectory().id + "_held";
-  deformed.generator = sim_->trajectory().generator;
-  trajectory_pub_.publish(conversions::toMsg(deformed));
-}
-
 void BaxterSimRos::publishJointStates() {
   sensor_msgs::JointState joints;
   joints.header.stamp = ros::Time::now();
@@ -514,9 +396,6 @@ void BaxterSimRos::publishState() {
   state.positions.assign(q.data(), q.data() + q.size());
   state.tool_pose = conversions::toMsg(sim_->toolPose());
   state.in_collision = sim_->inCollision();
-  state.corrections = static_cast<std::uint32_t>(sim_->corrections());
-  if (sim_->corrections() > 0) state.corrected = conversions::toMsg(sim_->trajectory());
-  state.weight_version = weight_version_;
   state.last_status = last_status_;
   state_pub_.publish(state);
   published_phase_ = sim_->phase();
