@@ -21,6 +21,7 @@
   <depend>std_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>interactive_markers</depend>
+  <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
   <depend>liburdfdom-dev</depend>

@@ -51,7 +51,7 @@ class ZeroGTest(unittest.TestCase):
         robot = mu.Latest('/coactive_executor/state', ExecutionState, keep_history=True)
         arm = mu.Latest('/baxter_sim/state', ExecutionState)  # the simulation itself: collisions
         display = mu.Latest('/coactive_markers/display_state', DisplayState)
-        joints = mu.Latest('/joint_states', JointState)
+        joints = mu.Latest('/joint_states', JointState, keep_history=True)
         grasp = rospy.Publisher('/baxter_sim/grasp', Bool, queue_size=10, latch=True)
         wrench_pub = rospy.Publisher('/baxter_sim/wrist_wrench', WrenchStamped, queue_size=10)
 
@@ -127,9 +127,11 @@ class ZeroGTest(unittest.TestCase):
         self.assertTrue(after_release)
         for s in after_release:
             self.assertLess(distance_to_path(s.positions, corrected), 1e-3, 'off the corrected trajectory')
+        # The arm reached the corrected goal (the marker server may play the next top right after, so look back).
         goal = corrected.joint_trajectory.points[-1].positions
-        joints.wait(lambda j: max(abs(j.position[j.name.index(n)] - g) for n, g in zip(corrected.joint_trajectory.joint_names,
-                                                                                   goal)) < 1e-6, 10.0, 'the arm at the goal')
+        names = corrected.joint_trajectory.joint_names
+        self.assertTrue(any(max(abs(j.position[j.name.index(n)] - g) for n, g in zip(names, goal)) < 1e-6
+                            for j in joints.history()), 'the arm never reached the corrected goal')
         taken = display.wait(lambda d: d.feedback_count == 1, 60.0, 'the marker server took the correction up')
         self.assertIn(resumed.trajectory_id, [t.id for t in taken.ranked])
 
