@@ -169,9 +169,10 @@ bool capsuleOutsideBox(const Bound& capsule, const Bound& box) {
 }
 
 /// fcl::AABB::overlap without the call into the shared library (it dominates the broad phase otherwise).
+/// Without short-circuits: the comparisons are cheaper than the mispredicted branches between them.
 inline bool overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
-  return a.min_.x() <= b.max_.x() && b.min_.x() <= a.max_.x() && a.min_.y() <= b.max_.y() && b.min_.y() <= a.max_.y() &&
-         a.min_.z() <= b.max_.z() && b.min_.z() <= a.max_.z();
+  return (a.min_.x() <= b.max_.x()) & (b.min_.x() <= a.max_.x()) & (a.min_.y() <= b.max_.y()) &
+         (b.min_.y() <= a.max_.y()) & (a.min_.z() <= b.max_.z()) & (b.min_.z() <= a.max_.z());
 }
 
 bool separated(const Bound& x, const Bound& y) {
@@ -301,13 +302,39 @@ struct CollisionWorld::Impl {
     std::string name;
     int frame = -1;  ///< chain frame index for moving bodies, dof for the held object (tool frame)
     Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
-    std::unique_ptr<fcl::CollisionObjectd> object;
+    std::unique_ptr<fcl::CollisionObjectd> object;  ///< its geometry; its transform and box are the initial ones
     Bound bound;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< where the body is now (robot bodies move per check)
+    fcl::AABBd box = fcl::AABBd();                           ///< world box at `pose`
+    bool bound_placed = true;  ///< whether `bound` is at `pose` (placed on first use, most checks never need it)
 
-    void place(const Eigen::Isometry3d& pose) {
-      object->setTransform(pose);
-      object->computeAABB();
-      bound.place(pose);
+    /// Moves the body. The box is what fcl::CollisionObject::computeAABB gives (the same expressions), without
+    /// moving the FCL object: the narrow phase takes geometry and pose (fcl::collide's overload for them).
+    void place(const Eigen::Isometry3d& new_pose) {
+      pose = new_pose;
+      const fcl::CollisionGeometryd& geometry = *object->collisionGeometry();
+      if (pose.linear().isIdentity()) {
+        box = fcl::translate(geometry.aabb_local, pose.translation());
+      } else {
+        const Eigen::Vector3d center = pose * geometry.aabb_center;
+        const Eigen::Vector3d delta = Eigen::Vector3d::Constant(geometry.aabb_radius);
+        box.min_ = center - delta;
+        box.max_ = center + delta;
+      }
+      bound_placed = false;
+    }
+    const Bound& placedBound() {
+      if (!bound_placed) {
+        bound.place(pose);
+        bound_placed = true;
+      }
+      return bound;
+    }
+    bool collides(const Body& other, const fcl::CollisionRequestd& request) const {
+      fcl::CollisionResultd result;
+      fcl::collide(object->collisionGeometry().get(), pose, other.object->collisionGeometry().get(), other.pose,
+                   request, result);
+      return result.isCollision();
     }
   };
   std::vector<Body> bodies;  ///< moving first, then the held object, then the environment
@@ -402,7 +429,9 @@ void CollisionWorld::build() {
   }
   for (std::size_t i = 0; i < impl.bodies.size(); ++i) {
     Impl::Body& body = impl.bodies[i];
-    body.bound.place(body.object->getTransform());
+    body.pose = body.object->getTransform();
+    body.box = body.object->getAABB();
+    body.bound.place(body.pose);
     if (body.kind == BodyKind::kStatic || body.kind == BodyKind::kObject) {
       impl.environment.push_back(static_cast<int>(i));
       impl.environment_boxes.push_back(body.object->getAABB());
@@ -430,34 +459,32 @@ bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
 
   const int robot_bodies = held ? impl.held + 1 : impl.num_moving;
   if (robot_bodies > 0) {
-    fcl::AABBd arm = impl.bodies[0].object->getAABB();
-    for (int k = 1; k < robot_bodies; ++k) arm += impl.bodies[k].object->getAABB();
+    fcl::AABBd arm = impl.bodies[0].box;
+    for (int k = 1; k < robot_bodies; ++k) {  // fcl::AABB::operator+=, inline
+      arm.min_ = arm.min_.cwiseMin(impl.bodies[k].box.min_);
+      arm.max_ = arm.max_.cwiseMax(impl.bodies[k].box.max_);
+    }
     impl.candidates.clear();
     for (std::size_t i = 0; i < impl.environment.size(); ++i) {
       if (overlap(arm, impl.environment_boxes[i])) impl.candidates.push_back(static_cast<int>(i));
     }
     for (int k = 0; k < robot_bodies && !impl.candidates.empty(); ++k) {
-      const Impl::Body& body = impl.bodies[k];
-      const fcl::AABBd& box = body.object->getAABB();
+      Impl::Body& body = impl.bodies[k];
       for (int i : impl.candidates) {
-        if (!overlap(box, impl.environment_boxes[i])) continue;
-        const Impl::Body& other = impl.bodies[impl.environment[i]];
+        if (!overlap(body.box, impl.environment_boxes[i])) continue;
+        Impl::Body& other = impl.bodies[impl.environment[i]];
         if (body.kind == BodyKind::kMoving && other.kind == BodyKind::kStatic &&
             disabled_->staticPair(body.index, other.index)) {
           continue;
         }
-        if (separated(body.bound, other.bound)) continue;
-        fcl::CollisionResultd result;
-        fcl::collide(body.object.get(), other.object.get(), impl.request, result);
-        if (result.isCollision()) return report(body, other);
+        if (separated(body.placedBound(), other.placedBound())) continue;
+        if (body.collides(other, impl.request)) return report(body, other);
       }
     }
   }
-  auto pairCollides = [&](const Impl::Body& a, const Impl::Body& b) {
-    if (!overlap(a.object->getAABB(), b.object->getAABB()) || separated(a.bound, b.bound)) return false;
-    fcl::CollisionResultd result;
-    fcl::collide(a.object.get(), b.object.get(), impl.request, result);
-    return result.isCollision();
+  auto pairCollides = [&](Impl::Body& a, Impl::Body& b) {
+    if (!overlap(a.box, b.box) || separated(a.placedBound(), b.placedBound())) return false;
+    return a.collides(b, impl.request);
   };
   for (const auto& pair : impl.self_pairs) {
     if (pairCollides(impl.bodies[pair.first], impl.bodies[pair.second])) {
@@ -465,13 +492,15 @@ bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
     }
   }
   if (held) {
-    const Impl::Body& held_body = impl.bodies[impl.held];
+    Impl::Body& held_body = impl.bodies[impl.held];
     for (int k : impl.held_pairs) {
       if (pairCollides(held_body, impl.bodies[k])) return report(held_body, impl.bodies[k]);
     }
   }
   return false;
 }
+
+const std::vector<Eigen::Isometry3d>& CollisionWorld::lastFrames() const { return impl_->frames; }
 
 bool CollisionWorld::segmentInCollision(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
                                         Contact* contact, Eigen::VectorXd* where) {

@@ -173,8 +173,10 @@ std::optional<Eigen::VectorXd> trackObject(const RobotModel& model, const Eigen:
   const Eigen::Matrix3d yaw_projection = Eigen::Matrix3d::Identity() - target_axis * target_axis.transpose();
   Eigen::VectorXd q = seed;
   Eigen::Matrix<double, 6, 1> error;
+  std::vector<Eigen::Isometry3d> frames;
   for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
-    const Eigen::Isometry3d tool = model.toolPose(q);
+    model.forwardKinematics(q, &frames);  // once for the pose and the Jacobian
+    const Eigen::Isometry3d tool = model.toolPose(frames);
     const Eigen::Isometry3d object = tool * grasp;
     error.head<3>() = target.translation() - object.translation();
     double angle = 0.0;
@@ -190,7 +192,7 @@ std::optional<Eigen::VectorXd> trackObject(const RobotModel& model, const Eigen:
     }
     if (error.head<3>().norm() < settings.position_tolerance && angle < settings.orientation_tolerance) return q;
 
-    Eigen::MatrixXd jacobian = model.jacobian(q);
+    Eigen::MatrixXd jacobian = model.jacobian(frames);
     const Eigen::Vector3d lever = object.translation() - tool.translation();
     Eigen::Matrix3d skew;
     skew << 0, -lever.z(), lever.y(), lever.z(), 0, -lever.x(), -lever.y(), lever.x(), 0;
@@ -412,8 +414,7 @@ class OptimizedGenerator : public TrajectoryGenerator {
     if (!checkPath(workspace.world, path, task.resolution).ok()) return std::nullopt;
     const GeometricCostWeights weights = GeometricCostWeights::sample(rng);
     CollisionWorld& world = workspace.world;
-    const WaypointCosts costs = geometricCosts(*task.model, *task.scene, weights,
-                                               [&world](const Eigen::VectorXd& q) { return world.inCollision(q); });
+    const WaypointCosts costs = geometricCosts(*task.scene, weights, world);
     const PathAcceptance accept = [&](const JointPath& candidate) {
       return std::chrono::steady_clock::now() < task.deadline && checkPath(world, candidate, task.resolution).ok();
     };

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
 
 #include "coactive_planner/detour.h"
 
@@ -25,18 +28,32 @@ struct SmoothNoise {
     smoothing = r_inverse;
     for (int j = 0; j < m; ++j) smoothing.col(j) /= smoothing.col(j).sum();
   }
-  /// One joint's noise over the interior waypoints, peak standard deviation `sd`: L^-T z with R = L L^T.
-  Eigen::VectorXd draw(double sd, std::mt19937& rng) const {
-    std::normal_distribution<double> normal(0.0, 1.0);
-    Eigen::VectorXd z(llt.matrixL().rows());
+  /// One joint's noise over the interior waypoints, peak standard deviation `sd`: L^-T z with R = L L^T, into
+  /// `noise` (resized; no allocation when it has the size already).
+  void draw(double sd, std::mt19937& rng, Eigen::VectorXd* noise) const {
+    std::normal_distribution<double> normal(0.0, 1.0);  // a fresh one per draw: no normal carried over
+    Eigen::VectorXd& z = *noise;
+    z.resize(llt.matrixL().rows());
     for (Eigen::Index i = 0; i < z.size(); ++i) z[i] = normal(rng);
-    return (sd / peak_sd) * llt.matrixU().solve(z);
+    llt.matrixU().solveInPlace(z);
+    z *= sd / peak_sd;
   }
 
   Eigen::LLT<Eigen::MatrixXd> llt;
   Eigen::MatrixXd smoothing;  ///< R^-1, columns scaled to sum 1
   double peak_sd = 1.0;
 };
+
+/// The SmoothNoise of m interior waypoints, computed once per m for the process (every optimised candidate of a path
+/// length needs the same factorisation). Thread-safe; the result lives as long as the process.
+const SmoothNoise& smoothNoise(int m) {
+  static std::mutex mutex;
+  static std::map<int, std::unique_ptr<const SmoothNoise>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<const SmoothNoise>& entry = cache[m];
+  if (!entry) entry = std::make_unique<const SmoothNoise>(m);
+  return *entry;
+}
 
 void clampToLimits(const RobotModel& model, JointPath* path) {
   const auto& limits = model.limits();
@@ -54,13 +71,14 @@ JointPath stompUpdate(const JointPath& path, const std::vector<std::vector<Eigen
   const int dof = static_cast<int>(path.front().size());
   const std::size_t k = noise.size();
   Eigen::MatrixXd raw = Eigen::MatrixXd::Zero(m, dof);  // interior waypoint x joint
+  std::vector<double> weight(k);
   for (int i = 0; i < m; ++i) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t r = 0; r < k; ++r) {
       lo = std::min(lo, costs[r][i + 1]);
       hi = std::max(hi, costs[r][i + 1]);
     }
-    std::vector<double> weight(k, 1.0);
+    std::fill(weight.begin(), weight.end(), 1.0);
     double total = 0.0;
     for (std::size_t r = 0; r < k; ++r) {
       if (hi > lo) weight[r] = std::exp(-sensitivity * (costs[r][i + 1] - lo) / (hi - lo));
@@ -99,17 +117,20 @@ StompResult stompOptimize(const JointPath& seed, const RobotModel& model, const 
   result.seed_cost = result.cost = costs(seed).sum();
   const int m = static_cast<int>(seed.size()) - 2;
   const int dof = static_cast<int>(seed.front().size());
-  const SmoothNoise smooth(m);
+  const SmoothNoise& smooth = smoothNoise(m);
+  // Buffers of every iteration, refilled in place.
+  std::vector<std::vector<Eigen::VectorXd>> noise(settings.rollouts, std::vector<Eigen::VectorXd>(dof));
+  std::vector<Eigen::VectorXd> rollout_costs(settings.rollouts);
+  std::vector<JointPath> rollouts(settings.rollouts, seed);
   double sd = settings.noise;
   for (int iteration = 0; iteration < settings.iterations; ++iteration, sd *= settings.noise_decay) {
-    std::vector<std::vector<Eigen::VectorXd>> noise(settings.rollouts);
-    std::vector<Eigen::VectorXd> rollout_costs(settings.rollouts);
-    JointPath best_rollout;
+    int best = -1;
     double best_rollout_cost = std::numeric_limits<double>::infinity();
     for (int r = 0; r < settings.rollouts; ++r) {
-      JointPath rollout = result.path;
+      JointPath& rollout = rollouts[r];
+      for (std::size_t i = 0; i < rollout.size(); ++i) rollout[i] = result.path[i];
       for (int j = 0; j < dof; ++j) {
-        noise[r].push_back(smooth.draw(sd, rng));
+        smooth.draw(sd, rng, &noise[r][j]);
         for (int i = 0; i < m; ++i) rollout[i + 1][j] += noise[r][j][i];
       }
       clampToLimits(model, &rollout);
@@ -120,9 +141,11 @@ StompResult stompOptimize(const JointPath& seed, const RobotModel& model, const 
       const double total = rollout_costs[r].sum();
       if (total < best_rollout_cost) {
         best_rollout_cost = total;
-        best_rollout = std::move(rollout);
+        best = r;
       }
     }
+    JointPath best_rollout;
+    if (best >= 0) best_rollout = rollouts[best];
     JointPath update = stompUpdate(result.path, noise, rollout_costs, smooth, settings.sensitivity);
     clampToLimits(model, &update);
     const double update_cost = costs(update).sum();
@@ -165,9 +188,12 @@ GeometricCostWeights GeometricCostWeights::sample(std::mt19937& rng) {
 }
 
 double pointToShapeDistance(const SceneObject& object, const Eigen::Vector3d& point) {
-  const Eigen::Vector3d p = object.pose.inverse() * point;
-  const Eigen::Vector3d& d = object.shape.dimensions;
-  switch (object.shape.type) {
+  return localShapeDistance(object.shape, object.pose.inverse() * point);
+}
+
+double localShapeDistance(const Shape& shape, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d& d = shape.dimensions;
+  switch (shape.type) {
     case Shape::Type::kBox:
       return (p.cwiseAbs() - 0.5 * d).cwiseMax(0.0).norm();
     case Shape::Type::kSphere:
@@ -181,58 +207,142 @@ double pointToShapeDistance(const SceneObject& object, const Eigen::Vector3d& po
   return 0.0;
 }
 
-WaypointCosts geometricCosts(const RobotModel& model, const Scene& scene, const GeometricCostWeights& weights,
-                             std::function<bool(const Eigen::VectorXd&)> in_collision) {
-  std::vector<const SceneObject*> obstacles;
-  for (const SceneObject& o : scene.objects) {
-    if (!o.is_table) obstacles.push_back(&o);
+namespace {
+
+/// The scene data of the geometric costs, computed once per cost function: footprints (convex hulls) and inverse
+/// poses of the objects, so that a waypoint's cost needs no per-query geometry beyond distances.
+class GeometricCostModel {
+ public:
+  GeometricCostModel(const RobotModel& model, const Scene& scene, const GeometricCostWeights& weights)
+      : model_(&model),
+        held_(&scene.held),
+        weights_(weights),
+        footprints_(sceneFootprints(scene)),
+        held_radius_(scene.held.shape.boundingRadius()),
+        goal_(scene.goal.translation()) {
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+      const SceneObject& o = scene.objects[k];
+      if (!o.is_table) {
+        obstacles_.push_back({&o, o.pose.inverse(), o.pose.translation(), o.shape.boundingRadius(), &footprints_[k]});
+      }
+    }
   }
-  const double held_radius = scene.held.shape.boundingRadius();
-  const Eigen::Isometry3d grasp = scene.held.grasp;
-  const Eigen::Vector3d goal = scene.goal.translation();
-  return [&model, &scene, weights, obstacles, held_radius, grasp, goal,
-          in_collision = std::move(in_collision)](const JointPath& path) {
+
+  const Eigen::Isometry3d& grasp() const { return held_->grasp; }
+
+  /// Costs of `path` from the held object's pose (`objects`) and the collision judgement (`colliding`) at every
+  /// waypoint.
+  Eigen::VectorXd costs(const JointPath& path, const std::vector<Eigen::Isometry3d>& objects,
+                        const std::vector<char>& colliding) const {
     Eigen::VectorXd costs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(path.size()));
     if (path.empty()) return costs;
-    std::vector<Eigen::Isometry3d> objects;
-    for (const Eigen::VectorXd& q : path) objects.push_back(model.toolPose(q) * grasp);
     const Eigen::Vector3d start_axis = objects.front().rotation().col(2);
     for (std::size_t i = 0; i < path.size(); ++i) {
-      double c = jointMarginCost(model, path[i]) * weights.joint_margin;
-      const Eigen::Isometry3d& object = objects[i];
-      const Eigen::Vector3d centre = object.translation();
-      const bool near_goal = (centre - goal).norm() < weights.approach_radius;
-      if (near_goal && weights.approach > 0.0 && i + 1 < path.size()) {
-        c += weights.approach * (objects[i + 1].translation() - centre).head<2>().squaredNorm();
-      }
-      const Eigen::Vector2d xy = centre.head<2>();
-      for (const SceneObject* o : obstacles) {
-        if (weights.clearance > 0.0) {
-          const double gap = pointToShapeDistance(*o, centre) - held_radius;
-          c += weights.clearance * std::pow(std::max(0.0, weights.clearance_margin - gap), 2);
-        }
-        if (weights.overhang > 0.0 && shapeTop(*o) < centre.z()) {
-          const double reach = held_radius + weights.clearance_margin - footprintDistance(*o, xy);
-          c += weights.overhang * std::pow(std::max(0.0, reach), 2);
-        }
-      }
-      if (weights.height > 0.0) {
-        const double below = surfaceHeight(scene, xy, held_radius);
-        const double bottom = centre.z() - scene.held.shape.verticalHalfExtent(object.rotation());
-        if (std::isfinite(below))
-          c += weights.height * std::pow(std::max(0.0, bottom - below - weights.height_target), 2);
-      }
-      if (weights.tilt > 0.0 && !near_goal) {
-        c += weights.tilt * std::pow(1.0 - object.rotation().col(2).dot(start_axis), 2);
-      }
-      if (i + 1 < path.size()) c += weights.length * (path[i + 1] - path[i]).squaredNorm();
-      if (i > 0 && i + 1 < path.size()) {
-        c += weights.smoothness * (path[i - 1] - 2.0 * path[i] + path[i + 1]).squaredNorm() * path.size();
-      }
-      if (in_collision && in_collision(path[i])) c += weights.collision;
+      double c = waypointCost(path, objects, i, start_axis);
+      if (colliding[i]) c += weights_.collision;
       costs[static_cast<Eigen::Index>(i)] = c;
     }
     return costs;
+  }
+
+ private:
+  struct Obstacle {
+    const SceneObject* object;
+    Eigen::Isometry3d inverse_pose;
+    Eigen::Vector3d centre;  ///< of a sphere around the shape
+    double radius;
+    const Footprint* footprint;
+  };
+
+  /// True only when the obstacle's shape is farther than `limit` from `point` for certain (a bounding sphere test
+  /// whose slack covers rounding); false: unknown.
+  static bool fartherThan(const Obstacle& obstacle, const Eigen::Vector3d& point, double limit) {
+    constexpr double kSlack = 1e-9;
+    const double reach = obstacle.radius + limit + kSlack;
+    return limit >= 0.0 && (point - obstacle.centre).squaredNorm() > reach * reach;
+  }
+
+  /// Distance from a point (scene frame) to the obstacle's shape: pointToShapeDistance with the inverse pose kept.
+  static double shapeDistance(const Obstacle& obstacle, const Eigen::Vector3d& point) {
+    return localShapeDistance(obstacle.object->shape, obstacle.inverse_pose * point);
+  }
+
+  /// Every cost of waypoint i but the collision cost.
+  double waypointCost(const JointPath& path, const std::vector<Eigen::Isometry3d>& objects, std::size_t i,
+                      const Eigen::Vector3d& start_axis) const {
+    const GeometricCostWeights& w = weights_;
+    double c = jointMarginCost(*model_, path[i]) * w.joint_margin;
+    const Eigen::Isometry3d& object = objects[i];
+    const Eigen::Vector3d centre = object.translation();
+    const bool near_goal = (centre - goal_).norm() < w.approach_radius;
+    if (near_goal && w.approach > 0.0 && i + 1 < path.size()) {
+      c += w.approach * (objects[i + 1].translation() - centre).head<2>().squaredNorm();
+    }
+    const Eigen::Vector2d xy = centre.head<2>();
+    // Beyond `limit` an obstacle's clearance and overhang terms are exactly +0 (c stays as it is), so the bound tests
+    // skip only additions that change nothing.
+    const double limit = held_radius_ + w.clearance_margin;
+    for (const Obstacle& o : obstacles_) {
+      if (w.clearance > 0.0 && !fartherThan(o, centre, limit)) {
+        const double gap = shapeDistance(o, centre) - held_radius_;
+        c += w.clearance * std::pow(std::max(0.0, w.clearance_margin - gap), 2);
+      }
+      if (w.overhang > 0.0 && o.footprint->top() < centre.z() && !o.footprint->fartherThan(xy, limit)) {
+        const double reach = held_radius_ + w.clearance_margin - o.footprint->distance(xy);
+        c += w.overhang * std::pow(std::max(0.0, reach), 2);
+      }
+    }
+    if (w.height > 0.0) {
+      const double below = surfaceHeight(footprints_, xy, held_radius_);
+      const double bottom = centre.z() - held_->shape.verticalHalfExtent(object.rotation());
+      if (std::isfinite(below)) c += w.height * std::pow(std::max(0.0, bottom - below - w.height_target), 2);
+    }
+    if (w.tilt > 0.0 && !near_goal) c += w.tilt * std::pow(1.0 - object.rotation().col(2).dot(start_axis), 2);
+    if (i + 1 < path.size()) c += w.length * (path[i + 1] - path[i]).squaredNorm();
+    if (i > 0 && i + 1 < path.size()) {
+      c += w.smoothness * (path[i - 1] - 2.0 * path[i] + path[i + 1]).squaredNorm() * path.size();
+    }
+    return c;
+  }
+
+  const RobotModel* model_;
+  const HeldObject* held_;
+  GeometricCostWeights weights_;
+  std::vector<Footprint> footprints_;  ///< of every scene object, tables included
+  std::vector<Obstacle> obstacles_;    ///< the non-table objects
+  double held_radius_;
+  Eigen::Vector3d goal_;
+};
+
+}  // namespace
+
+WaypointCosts geometricCosts(const RobotModel& model, const Scene& scene, const GeometricCostWeights& weights,
+                             std::function<bool(const Eigen::VectorXd&)> in_collision) {
+  auto cost_model = std::make_shared<const GeometricCostModel>(model, scene, weights);
+  return [&model, cost_model, in_collision = std::move(in_collision)](const JointPath& path) {
+    std::vector<Eigen::Isometry3d> objects;
+    objects.reserve(path.size());
+    for (const Eigen::VectorXd& q : path) objects.push_back(model.toolPose(q) * cost_model->grasp());
+    std::vector<char> colliding(path.size(), 0);
+    if (in_collision) {
+      for (std::size_t i = 0; i < path.size(); ++i) colliding[i] = in_collision(path[i]) ? 1 : 0;
+    }
+    return cost_model->costs(path, objects, colliding);
+  };
+}
+
+WaypointCosts geometricCosts(const Scene& scene, const GeometricCostWeights& weights, CollisionWorld& world) {
+  const RobotModel& model = world.model();
+  auto cost_model = std::make_shared<const GeometricCostModel>(model, scene, weights);
+  return [&model, &world, cost_model](const JointPath& path) {
+    std::vector<Eigen::Isometry3d> objects;
+    objects.reserve(path.size());
+    std::vector<char> colliding(path.size(), 0);
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      colliding[i] = world.inCollision(path[i]) ? 1 : 0;
+      objects.push_back(model.toolPose(world.lastFrames()) * cost_model->grasp());
+    }
+    return cost_model->costs(path, objects, colliding);
   };
 }
 

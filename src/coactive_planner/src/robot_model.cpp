@@ -575,6 +575,10 @@ Eigen::Isometry3d RobotModel::toolPose(const Eigen::VectorXd& q) const {
   return frame * data_->tip_offset;
 }
 
+Eigen::Isometry3d RobotModel::toolPose(const std::vector<Eigen::Isometry3d>& joint_frames) const {
+  return joint_frames.back() * data_->tip_offset;
+}
+
 ArmPoints RobotModel::armPoints(const Eigen::VectorXd& q) const {
   std::vector<Eigen::Isometry3d> frames;
   forwardKinematics(q, &frames);
@@ -588,6 +592,10 @@ ArmPoints RobotModel::armPoints(const Eigen::VectorXd& q) const {
 Eigen::MatrixXd RobotModel::jacobian(const Eigen::VectorXd& q) const {
   std::vector<Eigen::Isometry3d> frames;
   forwardKinematics(q, &frames);
+  return jacobian(frames);
+}
+
+Eigen::MatrixXd RobotModel::jacobian(const std::vector<Eigen::Isometry3d>& frames) const {
   const Eigen::Vector3d tip = (frames.back() * data_->tip_offset).translation();
   Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(6, dof());
   for (int i = 0; i < dof(); ++i) {
@@ -642,10 +650,12 @@ Result<Eigen::VectorXd> RobotModel::inverseKinematics(const Eigen::Isometry3d& t
   }
   const int rows = settings.position_only ? 3 : 6;
   const double lambda2 = settings.damping * settings.damping;
+  std::vector<Eigen::Isometry3d> frames;
   for (int attempt = 0; attempt < settings.max_attempts; ++attempt) {
     Eigen::VectorXd q = attempt == 0 ? clampToLimits(seed) : randomConfiguration(rng);
     for (int iteration = 0; iteration < settings.max_iterations; ++iteration) {
-      const Eigen::Isometry3d current = toolPose(q);
+      forwardKinematics(q, &frames);
+      const Eigen::Isometry3d current = toolPose(frames);
       Eigen::Matrix<double, 6, 1> error;
       error.head<3>() = target.translation() - current.translation();
       const Eigen::AngleAxisd rotation_error(target.linear() * current.linear().transpose());
@@ -654,7 +664,7 @@ Result<Eigen::VectorXd> RobotModel::inverseKinematics(const Eigen::Isometry3d& t
       const bool orientation_ok = settings.position_only || rotation_error.angle() < settings.orientation_tolerance;
       if (position_ok && orientation_ok) return q;
 
-      const Eigen::MatrixXd jacobian = this->jacobian(q).topRows(rows);
+      const Eigen::MatrixXd jacobian = this->jacobian(frames).topRows(rows);
       const Eigen::MatrixXd jjt = jacobian * jacobian.transpose() + lambda2 * Eigen::MatrixXd::Identity(rows, rows);
       Eigen::VectorXd step = jacobian.transpose() * jjt.ldlt().solve(error.head(rows));
       // Limit the step so that linearisation stays valid far from the target.

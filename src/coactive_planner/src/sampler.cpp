@@ -181,11 +181,21 @@ void acceptRound(const SlotContext& context, std::vector<SlotOutcome>* outcomes,
   state->pending = std::move(retry);
 }
 
-/// Annotated trajectories of the accepted candidates, in slot order, numbered in their ids.
-void addTrajectories(const SlotContext& context, const Scene& scene, const RoundState& state, SampleResult* result) {
+/// Annotated trajectories of the accepted candidates, in slot order, numbered in their ids; timed and annotated on
+/// `threads` threads (each trajectory on its own, so the result does not depend on them).
+void addTrajectories(const SlotContext& context, const Scene& scene, const RoundState& state, int threads,
+                     SampleResult* result) {
+  std::vector<const Candidate*> accepted;
   for (const std::optional<Candidate>& candidate : state.accepted) {
-    if (!candidate) continue;
-    Trajectory trajectory = makeTrajectory(*context.model, scene, candidate->path, context.settings->velocity_scaling);
+    if (candidate) accepted.push_back(&*candidate);
+  }
+  std::vector<Trajectory> made(accepted.size());
+  parallelFor(accepted.size(), threads, [&](std::size_t i, int /*worker*/) {
+    made[i] = makeTrajectory(*context.model, scene, accepted[i]->path, context.settings->velocity_scaling);
+  });
+  for (std::size_t i = 0; i < accepted.size(); ++i) {
+    const Candidate* candidate = accepted[i];
+    Trajectory& trajectory = made[i];
     trajectory.generator = candidate->generator->name();
     trajectory.id = formatId(trajectory.generator, context.seed, result->trajectories.size());
     ++result->stats.per_generator[trajectory.generator];
@@ -325,7 +335,7 @@ SampleResult TrajectorySampler::sample(const Scene& scene, const SampleRequest& 
   for (const auto& workspace : state.workspaces) {
     if (workspace) result.stats.collision_checks += workspace->world.checkCount();
   }
-  addTrajectories(context, scene, state, &result);
+  addTrajectories(context, scene, state, threads, &result);
   result.status = finalStatus(result, count, task, request.time_budget);
   return result;
 }

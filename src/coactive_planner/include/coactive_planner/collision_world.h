@@ -98,6 +98,9 @@ class CollisionWorld {
   /// filling `contact` and `where` (that configuration).
   bool segmentInCollision(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
                           Contact* contact = nullptr, Eigen::VectorXd* where = nullptr);
+  /// Chain frames (RobotModel::forwardKinematics) of the configuration last passed to inCollision, also from
+  /// inside segmentInCollision; empty before the first check.
+  const std::vector<Eigen::Isometry3d>& lastFrames() const;
   /// Enables or disables the held object (e.g. to check the bare arm).
   void setHeldObjectEnabled(bool enabled) { held_enabled_ = enabled && has_held_; }
 

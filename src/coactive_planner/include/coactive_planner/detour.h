@@ -54,6 +54,27 @@ double footprintDistance(const SceneObject& object, const Eigen::Vector2d& xy);
 /// World z of the object's top.
 double shapeTop(const SceneObject& object);
 
+/// An object's footprint and top computed once, for many queries: distance() returns exactly what
+/// footprintDistance returns for the object, top() what shapeTop returns.
+class Footprint {
+ public:
+  explicit Footprint(const SceneObject& object);
+  double distance(const Eigen::Vector2d& xy) const;
+  /// A cheap bound: true only when distance(xy) > `limit` for certain (false: unknown).
+  bool fartherThan(const Eigen::Vector2d& xy, double limit) const;
+  double top() const { return top_; }
+
+ private:
+  bool round_ = false;                 ///< a circle (sphere, upright cylinder) rather than a convex polygon
+  Eigen::Vector2d centre_;             ///< of the circle; the object's (x, y) for a polygon
+  double radius_ = 0.0;                ///< of the circle; for a polygon, of a circle about centre_ containing it
+  std::vector<Eigen::Vector2d> hull_;  ///< counter-clockwise outline of the bounding box's projection
+  double top_ = 0.0;
+};
+
+/// The footprints of every scene object, in scene order.
+std::vector<Footprint> sceneFootprints(const Scene& scene);
+
 /// Radius of the vertical cylinder about the shape's centre that contains it for any rotation about its own z axis,
 /// when that axis points along `axis` (unit, world).
 double horizontalRadius(const Shape& shape, const Eigen::Vector3d& axis);
@@ -61,6 +82,8 @@ double horizontalRadius(const Shape& shape, const Eigen::Vector3d& axis);
 /// Highest top among the scene objects (tables included) whose footprint comes within `radius` of (x, y);
 /// -infinity when none does.
 double surfaceHeight(const Scene& scene, const Eigen::Vector2d& xy, double radius);
+/// The same from the scene's footprints (sceneFootprints), for repeated queries.
+double surfaceHeight(const std::vector<Footprint>& footprints, const Eigen::Vector2d& xy, double radius);
 
 /// A carry around a group of scene objects: the held object is lifted, moved to the first via point beside the
 /// group, along its side to the second, and lowered onto the goal. Both via points and the straight segment between

@@ -79,10 +79,17 @@ struct GeometricCostWeights {
 
 /// The geometric costs of `weights` for paths of `model`'s chain in `scene`, the held object at the tool's grasp.
 /// `in_collision` judges a waypoint's configuration (e.g. CollisionWorld::inCollision).
+/// The scene's geometry is read once, when the costs are made; `model` and `scene` must outlive them.
 WaypointCosts geometricCosts(const RobotModel& model, const Scene& scene, const GeometricCostWeights& weights,
                              std::function<bool(const Eigen::VectorXd&)> in_collision);
+/// The same costs with `world.inCollision` judging every waypoint (world.model()'s chain): each waypoint's forward
+/// kinematics is evaluated once, for the check and the held object's pose, and the costs are exactly those of the
+/// overload above. `world` must outlive the costs, which move it and so must not run concurrently with other uses.
+WaypointCosts geometricCosts(const Scene& scene, const GeometricCostWeights& weights, CollisionWorld& world);
 
 /// Distance from a point (scene frame) to an object's shape (0 inside): exact for boxes, spheres and cylinders.
 double pointToShapeDistance(const SceneObject& object, const Eigen::Vector3d& point);
+/// The same for a point already in the shape's frame.
+double localShapeDistance(const Shape& shape, const Eigen::Vector3d& point);
 
 }  // namespace coactive

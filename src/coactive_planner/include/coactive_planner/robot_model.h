@@ -133,9 +133,13 @@ class RobotModel {
   void forwardKinematics(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>* joint_frames) const;
   /// Tip link pose in the base frame.
   Eigen::Isometry3d toolPose(const Eigen::VectorXd& q) const;
+  /// The same from the frames forwardKinematics gave for q (exactly the same value, without evaluating them again).
+  Eigen::Isometry3d toolPose(const std::vector<Eigen::Isometry3d>& joint_frames) const;
   ArmPoints armPoints(const Eigen::VectorXd& q) const;
   /// Geometric Jacobian of the tip link origin (rows: linear x y z, angular x y z) in the base frame.
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
+  /// The same from the frames forwardKinematics gave for q.
+  Eigen::MatrixXd jacobian(const std::vector<Eigen::Isometry3d>& joint_frames) const;
 
   /// Damped least-squares IK from `seed`, with random restarts drawn from `rng`; the solution lies within the
   /// joint limits. kTargetUnreachable when no attempt converges.
