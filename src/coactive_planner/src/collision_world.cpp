@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "coactive_core/fcl_shapes.h"
@@ -63,14 +64,18 @@ std::unique_ptr<fcl::CollisionObjectd> makeObject(const RobotCollisionGeometry& 
 
 enum class BodyKind { kMoving, kHeld, kStatic, kObject };
 
+/// The exact solid of a primitive's bound, for separating-axis tests (a mesh has none).
+enum class Solid { kNone, kBox, kCylinder, kSphere };
+
 /// Cheap conservative bounds that let most non-colliding pairs skip GJK: every shape lies inside a capsule
 /// (segment + radius) and boxes also keep their exact extents.
 struct Bound {
   Eigen::Vector3d local_a = Eigen::Vector3d::Zero();
   Eigen::Vector3d local_b = Eigen::Vector3d::Zero();
-  double radius = 0.0;
+  double radius = 0.0;  ///< of the capsule; a cylinder's or sphere's own radius
   bool is_box = false;
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  Solid solid = Solid::kNone;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();  ///< a box's half sizes; z: a cylinder's half length
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
@@ -87,6 +92,7 @@ Bound makeBound(const Shape& shape) {
   switch (shape.type) {
     case Shape::Type::kBox: {
       bound.is_box = true;
+      bound.solid = Solid::kBox;
       bound.half = 0.5 * shape.dimensions;
       int axis = 0;
       shape.dimensions.maxCoeff(&axis);
@@ -98,11 +104,14 @@ Bound makeBound(const Shape& shape) {
       break;
     }
     case Shape::Type::kCylinder:
+      bound.solid = Solid::kCylinder;
       bound.local_a.z() = -0.5 * shape.dimensions.y();
       bound.local_b.z() = 0.5 * shape.dimensions.y();
+      bound.half.z() = 0.5 * shape.dimensions.y();
       bound.radius = shape.dimensions.x();
       break;
     case Shape::Type::kSphere:
+      bound.solid = Solid::kSphere;
       bound.radius = shape.dimensions.x();
       break;
   }
@@ -119,9 +128,10 @@ Bound makeBound(const RobotCollisionGeometry& geometry) {
   return bound;
 }
 
-/// Distance between segments [p1, q1] and [p2, q2] (closest points by clamped parameters).
-double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
-                       const Eigen::Vector3d& q2) {
+/// Parameters (s, t) of the closest points p1 + s (q1 - p1) and p2 + t (q2 - p2) of segments [p1, q1] and [p2, q2]
+/// (clamped to the segments).
+Eigen::Vector2d closestParameters(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                                  const Eigen::Vector3d& q2) {
   constexpr double kEpsilon = 1e-12;
   const Eigen::Vector3d d1 = q1 - p1;
   const Eigen::Vector3d d2 = q2 - p2;
@@ -131,7 +141,7 @@ double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, con
   const double f = d2.dot(r);
   double s = 0.0;
   double t = 0.0;
-  if (a <= kEpsilon && e <= kEpsilon) return r.norm();
+  if (a <= kEpsilon && e <= kEpsilon) return {s, t};
   if (a <= kEpsilon) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -152,7 +162,14 @@ double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, con
       }
     }
   }
-  return ((p1 + d1 * s) - (p2 + d2 * t)).norm();
+  return {s, t};
+}
+
+/// Distance between segments [p1, q1] and [p2, q2] (closest points by clamped parameters).
+double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                       const Eigen::Vector3d& q2) {
+  const Eigen::Vector2d st = closestParameters(p1, q1, p2, q2);
+  return ((p1 + (q1 - p1) * st[0]) - (p2 + (q2 - p2) * st[1])).norm();
 }
 
 /// True when the capsule of `capsule` lies entirely outside the box `box` along one of the box's axes.
@@ -175,11 +192,75 @@ inline bool overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
          (b.min_.y() <= a.max_.y()) & (a.min_.z() <= b.max_.z()) & (b.min_.z() <= a.max_.z());
 }
 
+/// Half the width of the solid's projection onto the unit direction n (the solid is centred at its pose).
+double extent(const Bound& bound, const Eigen::Vector3d& n) {
+  const auto axes = bound.pose.linear();
+  switch (bound.solid) {
+    case Solid::kBox:
+      return bound.half.x() * std::abs(axes.col(0).dot(n)) + bound.half.y() * std::abs(axes.col(1).dot(n)) +
+             bound.half.z() * std::abs(axes.col(2).dot(n));
+    case Solid::kCylinder: {
+      const double along = std::abs(axes.col(2).dot(n));
+      return bound.half.z() * along + bound.radius * std::sqrt(std::max(0.0, 1.0 - along * along));
+    }
+    case Solid::kSphere:
+      return bound.radius;
+    case Solid::kNone:
+      break;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+/// True when the solids' projections onto `axis` are more than kMargin apart. The margin (far above rounding
+/// here, and above the tolerances of libccd's MPR, which reports a contact only when its portal holds the origin
+/// of the Minkowski difference) makes such a pair one that FCL's narrow phase reports as free.
+bool separatedAlong(const Bound& x, const Bound& y, const Eigen::Vector3d& axis) {
+  constexpr double kMargin = 1e-4;  // m
+  const double length = axis.norm();
+  if (!(length > 1e-9)) return false;
+  const Eigen::Vector3d n = axis / length;
+  const double gap = std::abs((y.pose.translation() - x.pose.translation()).dot(n)) - extent(x, n) - extent(y, n);
+  return gap > kMargin;
+}
+
+/// Separating-axis tests on the exact primitives (the capsules overestimate cylinder ends and box edges): the
+/// direction between the capsule cores' closest points, the solids' own axes, and their cross products.
+bool solidsSeparated(const Bound& x, const Bound& y) {
+  if (x.solid == Solid::kNone || y.solid == Solid::kNone) return false;
+  const Eigen::Vector2d st = closestParameters(x.a, x.b, y.a, y.b);
+  if (separatedAlong(x, y, (y.a + (y.b - y.a) * st[1]) - (x.a + (x.b - x.a) * st[0]))) return true;
+  auto axesOf = [](const Bound& bound, Eigen::Vector3d* axes) {
+    if (bound.solid == Solid::kSphere) return 0;
+    if (bound.solid == Solid::kCylinder) {
+      axes[0] = bound.pose.linear().col(2);
+      return 1;
+    }
+    for (int i = 0; i < 3; ++i) axes[i] = bound.pose.linear().col(i);
+    return 3;
+  };
+  Eigen::Vector3d x_axes[3], y_axes[3];
+  const int nx = axesOf(x, x_axes);
+  const int ny = axesOf(y, y_axes);
+  for (int i = 0; i < nx; ++i) {
+    if (separatedAlong(x, y, x_axes[i])) return true;
+  }
+  for (int j = 0; j < ny; ++j) {
+    if (separatedAlong(x, y, y_axes[j])) return true;
+  }
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      if (separatedAlong(x, y, x_axes[i].cross(y_axes[j]))) return true;
+    }
+  }
+  return false;
+}
+
+/// True when the pair certainly does not collide: capsule and box bounds, then separating axes of the solids.
 bool separated(const Bound& x, const Bound& y) {
   if (segmentDistance(x.a, x.b, y.a, y.b) > x.radius + y.radius) return true;
   if (y.is_box && capsuleOutsideBox(x, y)) return true;
   if (x.is_box && capsuleOutsideBox(y, x)) return true;
-  return false;
+  return solidsSeparated(x, y);
 }
 
 }  // namespace

@@ -133,14 +133,14 @@ PlanarBox footprintBox(const SceneObject& object, const CorridorFrame& frame) {
 }
 
 double footprintDistance(const SceneObject& object, const Eigen::Vector2d& xy) {
-  return Footprint(object).distance(xy);
+  return ObjectFootprint(object).distance(xy);
 }
 
 double shapeTop(const SceneObject& object) {
   return object.pose.translation().z() + object.shape.verticalHalfExtent(object.pose.linear());
 }
 
-Footprint::Footprint(const SceneObject& object) : top_(shapeTop(object)) {
+ObjectFootprint::ObjectFootprint(const SceneObject& object) : top_(shapeTop(object)) {
   const Shape& shape = object.shape;
   const bool upright = std::abs(object.pose.linear()(2, 2)) >= kUprightCosine;
   round_ = shape.type == Shape::Type::kSphere || (shape.type == Shape::Type::kCylinder && upright);
@@ -156,12 +156,12 @@ Footprint::Footprint(const SceneObject& object) : top_(shapeTop(object)) {
   for (const Eigen::Vector2d& vertex : hull_) radius_ = std::max(radius_, (vertex - centre_).norm());
 }
 
-double Footprint::distance(const Eigen::Vector2d& xy) const {
+double ObjectFootprint::distance(const Eigen::Vector2d& xy) const {
   if (round_) return std::max(0.0, (xy - centre_).norm() - radius_);
   return polygonDistance(hull_, xy);
 }
 
-bool Footprint::fartherThan(const Eigen::Vector2d& xy, double limit) const {
+bool ObjectFootprint::fartherThan(const Eigen::Vector2d& xy, double limit) const {
   // The polygon lies in the circle, so its distance is at least the circle's; the slack covers rounding.
   constexpr double kSlack = 1e-9;
   if (round_ || !(limit >= 0.0)) return false;
@@ -169,8 +169,8 @@ bool Footprint::fartherThan(const Eigen::Vector2d& xy, double limit) const {
   return (xy - centre_).squaredNorm() > reach * reach;
 }
 
-std::vector<Footprint> sceneFootprints(const Scene& scene) {
-  std::vector<Footprint> footprints;
+std::vector<ObjectFootprint> objectFootprints(const Scene& scene) {
+  std::vector<ObjectFootprint> footprints;
   footprints.reserve(scene.objects.size());
   for (const SceneObject& object : scene.objects) footprints.emplace_back(object);
   return footprints;
@@ -190,12 +190,12 @@ double horizontalRadius(const Shape& shape, const Eigen::Vector3d& axis) {
 }
 
 double surfaceHeight(const Scene& scene, const Eigen::Vector2d& xy, double radius) {
-  return surfaceHeight(sceneFootprints(scene), xy, radius);
+  return surfaceHeight(objectFootprints(scene), xy, radius);
 }
 
-double surfaceHeight(const std::vector<Footprint>& footprints, const Eigen::Vector2d& xy, double radius) {
+double surfaceHeight(const std::vector<ObjectFootprint>& footprints, const Eigen::Vector2d& xy, double radius) {
   double top = -std::numeric_limits<double>::infinity();
-  for (const Footprint& footprint : footprints) {
+  for (const ObjectFootprint& footprint : footprints) {
     // Skips exactly the objects that cannot raise the maximum.
     if (!(top < footprint.top()) || footprint.fartherThan(xy, radius)) continue;
     if (footprint.distance(xy) <= radius) top = footprint.top();

@@ -217,7 +217,7 @@ class GeometricCostModel {
       : model_(&model),
         held_(&scene.held),
         weights_(weights),
-        footprints_(sceneFootprints(scene)),
+        footprints_(objectFootprints(scene)),
         held_radius_(scene.held.shape.boundingRadius()),
         goal_(scene.goal.translation()) {
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
@@ -251,7 +251,7 @@ class GeometricCostModel {
     Eigen::Isometry3d inverse_pose;
     Eigen::Vector3d centre;  ///< of a sphere around the shape
     double radius;
-    const Footprint* footprint;
+    const ObjectFootprint* footprint;
   };
 
   /// True only when the obstacle's shape is farther than `limit` from `point` for certain (a bounding sphere test
@@ -308,7 +308,7 @@ class GeometricCostModel {
   const RobotModel* model_;
   const HeldObject* held_;
   GeometricCostWeights weights_;
-  std::vector<Footprint> footprints_;  ///< of every scene object, tables included
+  std::vector<ObjectFootprint> footprints_;  ///< of every scene object, tables included
   std::vector<Obstacle> obstacles_;    ///< the non-table objects
   double held_radius_;
   Eigen::Vector3d goal_;

@@ -56,9 +56,9 @@ double shapeTop(const SceneObject& object);
 
 /// An object's footprint and top computed once, for many queries: distance() returns exactly what
 /// footprintDistance returns for the object, top() what shapeTop returns.
-class Footprint {
+class ObjectFootprint {
  public:
-  explicit Footprint(const SceneObject& object);
+  explicit ObjectFootprint(const SceneObject& object);
   double distance(const Eigen::Vector2d& xy) const;
   /// A cheap bound: true only when distance(xy) > `limit` for certain (false: unknown).
   bool fartherThan(const Eigen::Vector2d& xy, double limit) const;
@@ -73,7 +73,7 @@ class Footprint {
 };
 
 /// The footprints of every scene object, in scene order.
-std::vector<Footprint> sceneFootprints(const Scene& scene);
+std::vector<ObjectFootprint> objectFootprints(const Scene& scene);
 
 /// Radius of the vertical cylinder about the shape's centre that contains it for any rotation about its own z axis,
 /// when that axis points along `axis` (unit, world).
@@ -82,8 +82,8 @@ double horizontalRadius(const Shape& shape, const Eigen::Vector3d& axis);
 /// Highest top among the scene objects (tables included) whose footprint comes within `radius` of (x, y);
 /// -infinity when none does.
 double surfaceHeight(const Scene& scene, const Eigen::Vector2d& xy, double radius);
-/// The same from the scene's footprints (sceneFootprints), for repeated queries.
-double surfaceHeight(const std::vector<Footprint>& footprints, const Eigen::Vector2d& xy, double radius);
+/// The same from the scene's footprints (objectFootprints), for repeated queries.
+double surfaceHeight(const std::vector<ObjectFootprint>& footprints, const Eigen::Vector2d& xy, double radius);
 
 /// A carry around a group of scene objects: the held object is lifted, moved to the first via point beside the
 /// group, along its side to the second, and lowered onto the goal. Both via points and the straight segment between
