@@ -520,7 +520,8 @@ void CollisionWorld::build() {
   }
 }
 
-bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
+// flatten: the body placements and bound tests inline (same arithmetic).
+__attribute__((flatten)) bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
   ++checks_;
   Impl& impl = *impl_;
   model_->forwardKinematics(q, &impl.frames);

@@ -555,7 +555,10 @@ const std::vector<RobotCollisionGeometry>& RobotModel::movingGeometry() const { 
 const std::vector<int>& RobotModel::movingGeometryJoint() const { return data_->moving_joint; }
 const std::vector<RobotCollisionGeometry>& RobotModel::staticGeometry() const { return data_->static_geometry; }
 
-void RobotModel::forwardKinematics(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>* joint_frames) const {
+// flatten: the transform products and joint motions inline here instead of out-of-line calls (same arithmetic);
+// every collision check starts with this.
+__attribute__((flatten)) void RobotModel::forwardKinematics(const Eigen::VectorXd& q,
+                                                            std::vector<Eigen::Isometry3d>* joint_frames) const {
   const int n = dof();
   joint_frames->resize(n);
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
