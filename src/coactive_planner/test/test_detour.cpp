@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "coactive_planner/detour.h"
 #include "coactive_planner/path_tools.h"
@@ -127,6 +128,27 @@ TEST(DetourGeometry, FootprintsAndRadii) {
   for (double tilt : {0.3, 0.9, 1.6}) {
     const Eigen::Isometry3d pose(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()));
     EXPECT_GE(horizontalRadius(cup, pose.linear().col(2)) + 1e-9, heldHorizontalExtent(cup, pose));
+  }
+
+  // Precomputed footprints: the same distances and tops, a bound that never claims too much, the same surfaces.
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const Scene checkout = test::checkoutScene();
+  const std::vector<ObjectFootprint> footprints = objectFootprints(checkout);
+  ASSERT_EQ(footprints.size(), checkout.objects.size());
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector2d xy(coordinate(rng), coordinate(rng));
+    const double radius = 0.1 * (k % 4);
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < footprints.size(); ++i) {
+      const double distance = footprintDistance(checkout.objects[i], xy);
+      ASSERT_EQ(footprints[i].distance(xy), distance);
+      ASSERT_EQ(footprints[i].top(), shapeTop(checkout.objects[i]));
+      if (footprints[i].fartherThan(xy, radius)) ASSERT_GT(distance, radius);
+      if (distance <= radius) top = std::max(top, shapeTop(checkout.objects[i]));
+    }
+    ASSERT_EQ(surfaceHeight(footprints, xy, radius), top);
+    ASSERT_EQ(surfaceHeight(checkout, xy, radius), top);
   }
 
   const CorridorFrame frame(Eigen::Vector3d(0.5, -0.5, 0.0), Eigen::Vector3d(0.5, 0.5, 0.0));

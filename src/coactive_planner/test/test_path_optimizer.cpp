@@ -1,5 +1,6 @@
 // STOMP under geometric costs and the "optimized" generator: the cost goes down, the endpoints stay, every result is
-// valid, runs repeat exactly, and no object attribute changes what is planned.
+// valid, runs repeat exactly, costs on a collision world equal the callback's, and no object attribute changes what
+// is planned.
 #include <gtest/gtest.h>
 
 #include "coactive_planner/path_optimizer.h"
@@ -88,9 +89,33 @@ TEST_F(PathOptimizerTest, StompLowersItsCostKeepsTheEndpointsAndReturnsOnlyValid
 
   // An acceptance that refuses everything keeps the seed: the result never costs more than it.
   std::mt19937 third(9);
-  const StompResult refused = stompOptimize(path, model_, costs, [](const JointPath&) { return false; }, third);
+  const StompResult refused = stompOptimize(
+      path, model_, costs, [](const JointPath&) { return false; }, third);
   EXPECT_EQ(refused.path, path);
   EXPECT_DOUBLE_EQ(refused.cost, refused.seed_cost);
+}
+
+TEST_F(PathOptimizerTest, CostsOnACollisionWorldAreExactlyTheCallbackCosts) {
+  const JointPath path = seed();
+  ASSERT_EQ(path.size(), 30u);
+  CollisionWorld world(model_, planner_.sharedDisabledPairs(), scene_);
+  CollisionWorld other(world);
+  std::mt19937 rng(12);
+  std::normal_distribution<double> noise(0.0, 0.2);
+  for (int k = 0; k < 20; ++k) {
+    const GeometricCostWeights weights = k == 0 ? everyCost() : GeometricCostWeights::sample(rng);
+    const WaypointCosts on_world = geometricCosts(scene_, weights, world);
+    const WaypointCosts by_callback =
+        geometricCosts(model_, scene_, weights, [&](const Eigen::VectorXd& q) { return other.inCollision(q); });
+    JointPath perturbed = path;
+    for (std::size_t i = 1; i + 1 < perturbed.size(); ++i) {
+      for (Eigen::Index j = 0; j < perturbed[i].size(); ++j) perturbed[i][j] += noise(rng);
+      perturbed[i] = model_.clampToLimits(perturbed[i]);
+    }
+    ASSERT_EQ(on_world(path), by_callback(path)) << "weights " << k;
+    ASSERT_EQ(on_world(perturbed), by_callback(perturbed)) << "weights " << k;
+  }
+  EXPECT_EQ(world.checkCount(), other.checkCount());
 }
 
 TEST_F(PathOptimizerTest, PointToShapeDistanceIsExactForThePrimitives) {

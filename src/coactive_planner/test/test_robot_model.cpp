@@ -1,5 +1,6 @@
 // RobotModel on our Baxter and PR2 and on the reference Baxter: FK against the reference and against KDL, Jacobian
-// against finite differences, IK round trips within limits, unloadable meshes refused or dropped, bad inputs.
+// against finite differences, pose and Jacobian from FK frames, IK round trips within limits, unloadable meshes
+// refused or dropped, bad inputs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -174,6 +175,21 @@ TEST(RobotModel, JacobianMatchesFiniteDifferences) {
       }
     }
     EXPECT_LT(max_error, 1e-6);
+  }
+}
+
+TEST(RobotModel, ToolPoseAndJacobianFromFramesAreExactlyThoseFromTheConfiguration) {
+  for (const ChainCase& c : {kBaxterRight, kPr2Right}) {
+    SCOPED_TRACE(c.path);
+    RobotModel model = load(c.path, c.base, c.tip);
+    std::mt19937 rng(8);
+    std::vector<Eigen::Isometry3d> frames;
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::VectorXd q = model.randomConfiguration(rng);
+      model.forwardKinematics(q, &frames);
+      ASSERT_EQ(model.toolPose(frames).matrix(), model.toolPose(q).matrix());
+      ASSERT_EQ(model.jacobian(frames), model.jacobian(q));
+    }
   }
 }
 
