@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "coactive_core/fcl_shapes.h"
@@ -63,14 +64,18 @@ std::unique_ptr<fcl::CollisionObjectd> makeObject(const RobotCollisionGeometry& 
 
 enum class BodyKind { kMoving, kHeld, kStatic, kObject };
 
+/// The exact solid of a primitive's bound, for separating-axis tests (a mesh has none).
+enum class Solid { kNone, kBox, kCylinder, kSphere };
+
 /// Cheap conservative bounds that let most non-colliding pairs skip GJK: every shape lies inside a capsule
 /// (segment + radius) and boxes also keep their exact extents.
 struct Bound {
   Eigen::Vector3d local_a = Eigen::Vector3d::Zero();
   Eigen::Vector3d local_b = Eigen::Vector3d::Zero();
-  double radius = 0.0;
+  double radius = 0.0;  ///< of the capsule; a cylinder's or sphere's own radius
   bool is_box = false;
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  Solid solid = Solid::kNone;
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();  ///< a box's half sizes; z: a cylinder's half length
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
@@ -87,6 +92,7 @@ Bound makeBound(const Shape& shape) {
   switch (shape.type) {
     case Shape::Type::kBox: {
       bound.is_box = true;
+      bound.solid = Solid::kBox;
       bound.half = 0.5 * shape.dimensions;
       int axis = 0;
       shape.dimensions.maxCoeff(&axis);
@@ -98,11 +104,14 @@ Bound makeBound(const Shape& shape) {
       break;
     }
     case Shape::Type::kCylinder:
+      bound.solid = Solid::kCylinder;
       bound.local_a.z() = -0.5 * shape.dimensions.y();
       bound.local_b.z() = 0.5 * shape.dimensions.y();
+      bound.half.z() = 0.5 * shape.dimensions.y();
       bound.radius = shape.dimensions.x();
       break;
     case Shape::Type::kSphere:
+      bound.solid = Solid::kSphere;
       bound.radius = shape.dimensions.x();
       break;
   }
@@ -119,9 +128,10 @@ Bound makeBound(const RobotCollisionGeometry& geometry) {
   return bound;
 }
 
-/// Distance between segments [p1, q1] and [p2, q2] (closest points by clamped parameters).
-double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
-                       const Eigen::Vector3d& q2) {
+/// Parameters (s, t) of the closest points p1 + s (q1 - p1) and p2 + t (q2 - p2) of segments [p1, q1] and [p2, q2]
+/// (clamped to the segments).
+Eigen::Vector2d closestParameters(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                                  const Eigen::Vector3d& q2) {
   constexpr double kEpsilon = 1e-12;
   const Eigen::Vector3d d1 = q1 - p1;
   const Eigen::Vector3d d2 = q2 - p2;
@@ -131,7 +141,7 @@ double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, con
   const double f = d2.dot(r);
   double s = 0.0;
   double t = 0.0;
-  if (a <= kEpsilon && e <= kEpsilon) return r.norm();
+  if (a <= kEpsilon && e <= kEpsilon) return {s, t};
   if (a <= kEpsilon) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -152,7 +162,14 @@ double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, con
       }
     }
   }
-  return ((p1 + d1 * s) - (p2 + d2 * t)).norm();
+  return {s, t};
+}
+
+/// Distance between segments [p1, q1] and [p2, q2] (closest points by clamped parameters).
+double segmentDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                       const Eigen::Vector3d& q2) {
+  const Eigen::Vector2d st = closestParameters(p1, q1, p2, q2);
+  return ((p1 + (q1 - p1) * st[0]) - (p2 + (q2 - p2) * st[1])).norm();
 }
 
 /// True when the capsule of `capsule` lies entirely outside the box `box` along one of the box's axes.
@@ -169,16 +186,81 @@ bool capsuleOutsideBox(const Bound& capsule, const Bound& box) {
 }
 
 /// fcl::AABB::overlap without the call into the shared library (it dominates the broad phase otherwise).
+/// Without short-circuits: the comparisons are cheaper than the mispredicted branches between them.
 inline bool overlap(const fcl::AABBd& a, const fcl::AABBd& b) {
-  return a.min_.x() <= b.max_.x() && b.min_.x() <= a.max_.x() && a.min_.y() <= b.max_.y() && b.min_.y() <= a.max_.y() &&
-         a.min_.z() <= b.max_.z() && b.min_.z() <= a.max_.z();
+  return (a.min_.x() <= b.max_.x()) & (b.min_.x() <= a.max_.x()) & (a.min_.y() <= b.max_.y()) &
+         (b.min_.y() <= a.max_.y()) & (a.min_.z() <= b.max_.z()) & (b.min_.z() <= a.max_.z());
 }
 
+/// Half the width of the solid's projection onto the unit direction n (the solid is centred at its pose).
+double extent(const Bound& bound, const Eigen::Vector3d& n) {
+  const auto axes = bound.pose.linear();
+  switch (bound.solid) {
+    case Solid::kBox:
+      return bound.half.x() * std::abs(axes.col(0).dot(n)) + bound.half.y() * std::abs(axes.col(1).dot(n)) +
+             bound.half.z() * std::abs(axes.col(2).dot(n));
+    case Solid::kCylinder: {
+      const double along = std::abs(axes.col(2).dot(n));
+      return bound.half.z() * along + bound.radius * std::sqrt(std::max(0.0, 1.0 - along * along));
+    }
+    case Solid::kSphere:
+      return bound.radius;
+    case Solid::kNone:
+      break;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+/// True when the solids' projections onto `axis` are more than kMargin apart. The margin (far above rounding
+/// here, and above the tolerances of libccd's MPR, which reports a contact only when its portal holds the origin
+/// of the Minkowski difference) makes such a pair one that FCL's narrow phase reports as free.
+bool separatedAlong(const Bound& x, const Bound& y, const Eigen::Vector3d& axis) {
+  constexpr double kMargin = 1e-4;  // m
+  const double length = axis.norm();
+  if (!(length > 1e-9)) return false;
+  const Eigen::Vector3d n = axis / length;
+  const double gap = std::abs((y.pose.translation() - x.pose.translation()).dot(n)) - extent(x, n) - extent(y, n);
+  return gap > kMargin;
+}
+
+/// Separating-axis tests on the exact primitives (the capsules overestimate cylinder ends and box edges): the
+/// direction between the capsule cores' closest points, the solids' own axes, and their cross products.
+bool solidsSeparated(const Bound& x, const Bound& y) {
+  if (x.solid == Solid::kNone || y.solid == Solid::kNone) return false;
+  const Eigen::Vector2d st = closestParameters(x.a, x.b, y.a, y.b);
+  if (separatedAlong(x, y, (y.a + (y.b - y.a) * st[1]) - (x.a + (x.b - x.a) * st[0]))) return true;
+  auto axesOf = [](const Bound& bound, Eigen::Vector3d* axes) {
+    if (bound.solid == Solid::kSphere) return 0;
+    if (bound.solid == Solid::kCylinder) {
+      axes[0] = bound.pose.linear().col(2);
+      return 1;
+    }
+    for (int i = 0; i < 3; ++i) axes[i] = bound.pose.linear().col(i);
+    return 3;
+  };
+  Eigen::Vector3d x_axes[3], y_axes[3];
+  const int nx = axesOf(x, x_axes);
+  const int ny = axesOf(y, y_axes);
+  for (int i = 0; i < nx; ++i) {
+    if (separatedAlong(x, y, x_axes[i])) return true;
+  }
+  for (int j = 0; j < ny; ++j) {
+    if (separatedAlong(x, y, y_axes[j])) return true;
+  }
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      if (separatedAlong(x, y, x_axes[i].cross(y_axes[j]))) return true;
+    }
+  }
+  return false;
+}
+
+/// True when the pair certainly does not collide: capsule and box bounds, then separating axes of the solids.
 bool separated(const Bound& x, const Bound& y) {
   if (segmentDistance(x.a, x.b, y.a, y.b) > x.radius + y.radius) return true;
   if (y.is_box && capsuleOutsideBox(x, y)) return true;
   if (x.is_box && capsuleOutsideBox(y, x)) return true;
-  return false;
+  return solidsSeparated(x, y);
 }
 
 }  // namespace
@@ -301,13 +383,39 @@ struct CollisionWorld::Impl {
     std::string name;
     int frame = -1;  ///< chain frame index for moving bodies, dof for the held object (tool frame)
     Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
-    std::unique_ptr<fcl::CollisionObjectd> object;
+    std::unique_ptr<fcl::CollisionObjectd> object;  ///< its geometry; its transform and box are the initial ones
     Bound bound;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< where the body is now (robot bodies move per check)
+    fcl::AABBd box = fcl::AABBd();                           ///< world box at `pose`
+    bool bound_placed = true;  ///< whether `bound` is at `pose` (placed on first use, most checks never need it)
 
-    void place(const Eigen::Isometry3d& pose) {
-      object->setTransform(pose);
-      object->computeAABB();
-      bound.place(pose);
+    /// Moves the body. The box is what fcl::CollisionObject::computeAABB gives (the same expressions), without
+    /// moving the FCL object: the narrow phase takes geometry and pose (fcl::collide's overload for them).
+    void place(const Eigen::Isometry3d& new_pose) {
+      pose = new_pose;
+      const fcl::CollisionGeometryd& geometry = *object->collisionGeometry();
+      if (pose.linear().isIdentity()) {
+        box = fcl::translate(geometry.aabb_local, pose.translation());
+      } else {
+        const Eigen::Vector3d center = pose * geometry.aabb_center;
+        const Eigen::Vector3d delta = Eigen::Vector3d::Constant(geometry.aabb_radius);
+        box.min_ = center - delta;
+        box.max_ = center + delta;
+      }
+      bound_placed = false;
+    }
+    const Bound& placedBound() {
+      if (!bound_placed) {
+        bound.place(pose);
+        bound_placed = true;
+      }
+      return bound;
+    }
+    bool collides(const Body& other, const fcl::CollisionRequestd& request) const {
+      fcl::CollisionResultd result;
+      fcl::collide(object->collisionGeometry().get(), pose, other.object->collisionGeometry().get(), other.pose,
+                   request, result);
+      return result.isCollision();
     }
   };
   std::vector<Body> bodies;  ///< moving first, then the held object, then the environment
@@ -402,7 +510,9 @@ void CollisionWorld::build() {
   }
   for (std::size_t i = 0; i < impl.bodies.size(); ++i) {
     Impl::Body& body = impl.bodies[i];
-    body.bound.place(body.object->getTransform());
+    body.pose = body.object->getTransform();
+    body.box = body.object->getAABB();
+    body.bound.place(body.pose);
     if (body.kind == BodyKind::kStatic || body.kind == BodyKind::kObject) {
       impl.environment.push_back(static_cast<int>(i));
       impl.environment_boxes.push_back(body.object->getAABB());
@@ -410,7 +520,8 @@ void CollisionWorld::build() {
   }
 }
 
-bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
+// flatten: the body placements and bound tests inline (same arithmetic).
+__attribute__((flatten)) bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
   ++checks_;
   Impl& impl = *impl_;
   model_->forwardKinematics(q, &impl.frames);
@@ -430,34 +541,32 @@ bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
 
   const int robot_bodies = held ? impl.held + 1 : impl.num_moving;
   if (robot_bodies > 0) {
-    fcl::AABBd arm = impl.bodies[0].object->getAABB();
-    for (int k = 1; k < robot_bodies; ++k) arm += impl.bodies[k].object->getAABB();
+    fcl::AABBd arm = impl.bodies[0].box;
+    for (int k = 1; k < robot_bodies; ++k) {  // fcl::AABB::operator+=, inline
+      arm.min_ = arm.min_.cwiseMin(impl.bodies[k].box.min_);
+      arm.max_ = arm.max_.cwiseMax(impl.bodies[k].box.max_);
+    }
     impl.candidates.clear();
     for (std::size_t i = 0; i < impl.environment.size(); ++i) {
       if (overlap(arm, impl.environment_boxes[i])) impl.candidates.push_back(static_cast<int>(i));
     }
     for (int k = 0; k < robot_bodies && !impl.candidates.empty(); ++k) {
-      const Impl::Body& body = impl.bodies[k];
-      const fcl::AABBd& box = body.object->getAABB();
+      Impl::Body& body = impl.bodies[k];
       for (int i : impl.candidates) {
-        if (!overlap(box, impl.environment_boxes[i])) continue;
-        const Impl::Body& other = impl.bodies[impl.environment[i]];
+        if (!overlap(body.box, impl.environment_boxes[i])) continue;
+        Impl::Body& other = impl.bodies[impl.environment[i]];
         if (body.kind == BodyKind::kMoving && other.kind == BodyKind::kStatic &&
             disabled_->staticPair(body.index, other.index)) {
           continue;
         }
-        if (separated(body.bound, other.bound)) continue;
-        fcl::CollisionResultd result;
-        fcl::collide(body.object.get(), other.object.get(), impl.request, result);
-        if (result.isCollision()) return report(body, other);
+        if (separated(body.placedBound(), other.placedBound())) continue;
+        if (body.collides(other, impl.request)) return report(body, other);
       }
     }
   }
-  auto pairCollides = [&](const Impl::Body& a, const Impl::Body& b) {
-    if (!overlap(a.object->getAABB(), b.object->getAABB()) || separated(a.bound, b.bound)) return false;
-    fcl::CollisionResultd result;
-    fcl::collide(a.object.get(), b.object.get(), impl.request, result);
-    return result.isCollision();
+  auto pairCollides = [&](Impl::Body& a, Impl::Body& b) {
+    if (!overlap(a.box, b.box) || separated(a.placedBound(), b.placedBound())) return false;
+    return a.collides(b, impl.request);
   };
   for (const auto& pair : impl.self_pairs) {
     if (pairCollides(impl.bodies[pair.first], impl.bodies[pair.second])) {
@@ -465,13 +574,15 @@ bool CollisionWorld::inCollision(const Eigen::VectorXd& q, Contact* contact) {
     }
   }
   if (held) {
-    const Impl::Body& held_body = impl.bodies[impl.held];
+    Impl::Body& held_body = impl.bodies[impl.held];
     for (int k : impl.held_pairs) {
       if (pairCollides(held_body, impl.bodies[k])) return report(held_body, impl.bodies[k]);
     }
   }
   return false;
 }
+
+const std::vector<Eigen::Isometry3d>& CollisionWorld::lastFrames() const { return impl_->frames; }
 
 bool CollisionWorld::segmentInCollision(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
                                         Contact* contact, Eigen::VectorXd* where) {
