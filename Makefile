@@ -5,7 +5,11 @@ ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
 WS := $(ROOT)/catkin_ws
 export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 JOBS ?= 2
-CATKIN := cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release -j$(JOBS)
+# Where the system has control_msgs (a ROS distribution's), the build uses it and skips the bundled copy
+# (src/control_msgs; Debian 12 has none, so there it is built).
+SYSTEM_CONTROL_MSGS := $(firstword $(wildcard /opt/ros/*/share/control_msgs/package.xml /usr/share/control_msgs/package.xml))
+CATKIN_FLAGS := $(if $(SYSTEM_CONTROL_MSGS),-DCATKIN_BLACKLIST_PACKAGES=control_msgs,-DCATKIN_BLACKLIST_PACKAGES=)
+CATKIN := cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release $(CATKIN_FLAGS) -j$(JOBS)
 ROSENV := source $(WS)/devel/setup.bash
 
 .PHONY: all deps audit build test bench candidates eval demo record clean

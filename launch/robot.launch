@@ -23,6 +23,8 @@
   <arg name="held_topic" default="/baxter_sim/cuff_held"
        doc="std_msgs/Bool, true while a person holds the arm (the simulated cuff; on a real robot a cuff, a pedal)"/>
   <arg name="joint_states_topic" default="/joint_states" doc="the arm's sensor_msgs/JointState"/>
+  <arg name="propose" default="true"
+       doc="start proposer_node: after each feedback the top 3 are improved under the learned score and shown"/>
   <arg name="rviz" default="true" doc="start Rviz"/>
   <arg name="rviz_config" default="$(dirname)/../rviz/interactive.rviz" doc="Rviz config"/>
   <arg name="rviz_args" default="" doc="extra Rviz arguments, e.g. --fullscreen for offscreen recording"/>
@@ -54,6 +56,11 @@
     <param name="base_link" value="$(arg base_link)"/>
     <param name="tip_link" value="$(arg tip_link)"/>
   </node>
+  <node if="$(arg propose)" pkg="coactive_proposer" type="proposer_node" name="coactive_proposer" output="screen">
+    <param name="base_link" value="$(arg base_link)"/>
+    <param name="tip_link" value="$(arg tip_link)"/>
+    <param name="drop_unloadable_meshes" type="bool" value="$(arg drop_unloadable_meshes)"/>
+  </node>
   <node if="$(arg execute)" pkg="coactive_executor" type="executor_node" name="coactive_executor" output="screen">
     <param name="base_link" value="$(arg base_link)"/>
     <param name="tip_link" value="$(arg tip_link)"/>
@@ -66,6 +73,7 @@
     <param name="num_candidates" value="$(arg num_candidates)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="base_link" value="$(arg base_link)"/>
+    <param if="$(arg propose)" name="propose_seeds" value="3"/>
     <param if="$(arg execute)" name="animate" value="false"/>
     <param if="$(arg execute)" name="robot_namespace" value="coactive_executor"/>
     <param if="$(arg execute)" name="robot_speed" value="$(arg robot_speed)"/>

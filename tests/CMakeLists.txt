@@ -53,7 +53,7 @@ if(CATKIN_ENABLE_TESTING)
   get_filename_component(COACTIVE_TESTS_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(COACTIVE_REPO_REAL_DIR "${COACTIVE_TESTS_REAL_DIR}" DIRECTORY)
   foreach(name markers_feedback baxter_zero_g rviz_render oversized_requests planner_meshes own_robot python_api executor
-               scene_frames zero_g_recorder)
+               scene_frames zero_g_recorder proposer)
     add_rostest(test/${name}.test)
   endforeach()
   add_rostest(test/demo_headless.test)

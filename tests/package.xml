@@ -32,6 +32,7 @@
   <test_depend>actionlib</test_depend>
   <test_depend>std_srvs</test_depend>
   <test_depend>coactive_executor</test_depend>
+  <test_depend>coactive_proposer</test_depend>
   <test_depend>python3-yaml</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rosnode</test_depend>

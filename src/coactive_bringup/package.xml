@@ -25,6 +25,8 @@
   <exec_depend>coactive_markers</exec_depend>
   <exec_depend>coactive_sim</exec_depend>
   <exec_depend>coactive_demo</exec_depend>
+  <exec_depend>coactive_executor</exec_depend>
+  <exec_depend>coactive_proposer</exec_depend>
   <exec_depend>coactive_ros</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>

@@ -29,7 +29,8 @@ catkin_package(
 add_library(coactive_planner_core src/robot_model.cpp src/collision_mesh.cpp
   src/collision_world.cpp src/path_tools.cpp src/joint_space_planner.cpp src/detour.cpp src/generators.cpp
   src/path_optimizer.cpp
-  src/sampler.cpp src/planner.cpp src/planner_correction.cpp src/deformation.cpp src/ompl_logging.cpp)
+  src/sampler.cpp src/planner.cpp src/planner_correction.cpp src/planner_propose.cpp src/deformation.cpp
+  src/ompl_logging.cpp)
 target_include_directories(coactive_planner_core PUBLIC include ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(coactive_planner_core PUBLIC coactive_core_fcl ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARIES}
   Threads::Threads PRIVATE assimp::assimp)
@@ -79,7 +80,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # Collision world, path tools, sampler and planner core (no roscore).
   foreach(planner_test test_collision_world test_collision_mesh test_path_tools test_sampler test_planner test_detour
-                       test_deformation test_path_optimizer)
+                       test_deformation test_path_optimizer test_planner_propose)
     catkin_add_gtest(${planner_test} test/${planner_test}.cpp)
     target_compile_definitions(${planner_test} PRIVATE ${COACTIVE_MODEL_PATHS}
       COACTIVE_PLANNER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")

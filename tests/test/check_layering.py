@@ -23,10 +23,12 @@ ALLOWED = {
     'coactive_markers': {'coactive_core', 'coactive_msgs', 'coactive_ros'},
     'coactive_executor': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner'},
     'coactive_sim': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner', 'coactive_learner'},
+    'coactive_proposer': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner', 'coactive_learner'},
     'coactive_demo': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner', 'coactive_learner',
                       'coactive_markers', 'coactive_sim'},
     'coactive_bringup': {'coactive_core', 'coactive_msgs', 'coactive_ros', 'coactive_planner', 'coactive_learner',
-                         'coactive_markers', 'coactive_sim', 'coactive_demo', 'coactive_executor'},
+                         'coactive_markers', 'coactive_sim', 'coactive_demo', 'coactive_executor',
+                         'coactive_proposer'},
 }
 # Shared libraries a node must not load (ldd, transitively): (node, forbidden library name patterns).
 FORBIDDEN_LINKS = [

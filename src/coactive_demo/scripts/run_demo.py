@@ -62,6 +62,13 @@ def main(root):
                 'feedback can satisfy the person there.\n'
                 '- The person sees three paths (ranks 1-3), so re-rank clicks are click-one-to-replace-top over ranks '
                 '2 and 3 only; when neither looks better they push the wrist (zero-G) towards a better waypoint.\n'
+                '- Planning for the learned preferences: after every feedback (and at the start of a task once the '
+                'profile has learned) proposer_node improves the top 3 under the learned score w . phi; those that '
+                'improve join the candidates (ids ending in `_p`) and everything is re-ranked. The person judges '
+                'them by s*, which the learned score only approximates: a proposal can rank above a trajectory the '
+                'person likes better.\n'
+                '- The robot plays through executor_node and the FollowJointTrajectory action; the executor records '
+                'the zero-G push as the correction.\n'
                 '- Command: `make demo` (launch/demo.launch, fresh learner store, Rviz stills from an offscreen '
                 'display).\n')
     print('demo: done in %.0f s; results in %s (summary.md, progress.csv, learning_curve.png, stills)' %

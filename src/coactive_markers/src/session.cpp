@@ -47,11 +47,42 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   kept_ids_.clear();
   for (std::size_t i = num_sampled; i < candidates_.size(); ++i) kept_ids_.push_back(candidates_[i].id);
   ranking_ = std::move(ranking).value();
+  proposed_ids_.clear();
   correction_.reset();
   preview_.reset();
   feedback_count_ = 0;
   ++revision_;
-  return Status::success("task " + scene.id + ": " + std::to_string(num_sampled) + " sampled candidates" + kept_note);
+  const std::string proposed_note = ranking_.weight_version > 0 ? proposeAndRerank() : "";
+  return Status::success("task " + scene.id + ": " + std::to_string(num_sampled) + " sampled candidates" + kept_note +
+                         proposed_note);
+}
+
+std::string InteractionSession::proposeAndRerank() {
+  if (settings_.propose_seeds <= 0 || !hasTask()) return "";
+  const std::vector<const Trajectory*> best = top(static_cast<std::size_t>(settings_.propose_seeds));
+  std::vector<Trajectory> seeds;
+  for (const Trajectory* t : best) seeds.push_back(*t);
+  Result<std::vector<Trajectory>> proposals = services_.proposeTrajectories(
+      settings_.profile, *scene_, seeds, settings_.sampling.seed + static_cast<std::uint32_t>(feedback_count_));
+  if (!proposals.ok()) return "; no proposals (" + proposals.status().message + ")";
+  if (proposals->empty()) return "; nothing proposed improves on the top " + std::to_string(seeds.size());
+  const std::vector<Trajectory> before = candidates_;
+  const std::vector<std::string> proposed_before = proposed_ids_;
+  std::size_t added = 0;
+  for (Trajectory& t : proposals.value()) {
+    if (!candidates_.empty() && t.size() != candidates_.front().size()) continue;
+    t.id = uniqueId(candidates_, t.id);
+    proposed_ids_.push_back(t.id);
+    candidates_.push_back(std::move(t));
+    ++added;
+  }
+  const Status ranked = rerank();
+  if (!ranked.ok()) {
+    candidates_ = before;
+    proposed_ids_ = proposed_before;
+    return "; proposals not ranked (" + ranked.message + ")";
+  }
+  return "; " + std::to_string(added) + " proposed for the learned preferences";
 }
 
 std::string InteractionSession::addKeptCorrections(const Scene& scene, std::vector<Trajectory>* candidates) {
@@ -201,7 +232,7 @@ Status InteractionSession::afterFeedback(std::uint64_t version, const std::strin
     return Status::error(ranked.code, "feedback accepted (version " + std::to_string(version) +
                                           ") but the re-rank failed: " + ranked.message);
   }
-  return Status::success(kind + " feedback accepted, weight version " + std::to_string(version));
+  return Status::success(kind + " feedback accepted, weight version " + std::to_string(version) + proposeAndRerank());
 }
 
 Status InteractionSession::addExternalCorrection(Trajectory better) {
@@ -220,9 +251,10 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
   correction_.reset();
   preview_.reset();
   ++revision_;
+  const std::string id = candidates_.back().id;
   Status ranked = rerank();
   if (!ranked.ok()) return ranked;
-  return Status::success("external correction " + candidates_.back().id + " added");
+  return Status::success("external correction " + id + " added" + proposeAndRerank());
 }
 
 bool InteractionSession::discardCorrection() {

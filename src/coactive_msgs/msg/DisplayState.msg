@@ -9,6 +9,7 @@ string profile                  # learner profile the feedback goes to
 uint64 weight_version           # learner weight version the shown ranking was made with
 uint32 num_candidates           # size of the candidate set being ranked
 string[] kept_ids               # ids of the candidates that are corrections kept from earlier visits of the task
+string[] proposed_ids           # ids of the candidates proposer_node made for the learned preferences
 Trajectory[] top                # the shown paths in rank order (markers path_rank_1 .. path_rank_3)
 float64[] top_scores            # s(x, y) of each shown path, same order
 Trajectory[] ranked             # every candidate in rank order (ranked[0..2] are the shown paths)

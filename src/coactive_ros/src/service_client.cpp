@@ -1,6 +1,7 @@
 #include "coactive_ros/service_client.h"
 
 #include <coactive_msgs/GetKeptCorrections.h>
+#include <coactive_msgs/ProposeTrajectories.h>
 #include <coactive_msgs/RankTrajectories.h>
 #include <coactive_msgs/ResetWeights.h>
 #include <coactive_msgs/SampleTrajectories.h>
@@ -174,6 +175,20 @@ Result<std::vector<Trajectory>> RosServices::keptCorrections(const std::string& 
   const Status status = call(name, &srv, true);
   if (!status.ok()) return status;
   return trajectoriesFromMsgs(name, srv.response.trajectories);
+}
+
+Result<std::vector<Trajectory>> RosServices::proposeTrajectories(const std::string& profile, const Scene& scene,
+                                                                 const std::vector<Trajectory>& seeds,
+                                                                 std::uint32_t seed) {
+  coactive_msgs::ProposeTrajectories srv;
+  srv.request.profile = profile;
+  srv.request.scene = conversions::toMsg(scene);
+  for (const Trajectory& t : seeds) srv.request.seeds.push_back(conversions::toMsg(t));
+  srv.request.seed = seed;
+  const std::string name = nh_.resolveName(names_.proposer + "/" + proposer_names::kProposeService);
+  const Status status = call(name, &srv, true);
+  if (!status.ok()) return status;
+  return trajectoriesFromMsgs(name, srv.response.proposals);
 }
 
 }  // namespace coactive

@@ -99,6 +99,14 @@ class CoactiveServices {
   virtual Result<std::uint64_t> resetWeights(const std::string& profile) = 0;
   /// GetKeptCorrections: the corrections the profile made in this scene that the learner accepted, newest first.
   virtual Result<std::vector<Trajectory>> keptCorrections(const std::string& profile, const Scene& scene) = 0;
+  /// ProposeTrajectories (proposer_node; optional): `seeds` improved under the profile's learned score, those that
+  /// improved only (possibly none). A stack without a proposer answers kInvalidArgument, as this default does.
+  virtual Result<std::vector<Trajectory>> proposeTrajectories(const std::string& profile, const Scene& scene,
+                                                              const std::vector<Trajectory>& seeds,
+                                                              std::uint32_t seed) {
+    (void)profile, (void)scene, (void)seeds, (void)seed;
+    return Status::error(StatusCode::kInvalidArgument, "no proposer is configured");
+  }
 };
 
 }  // namespace coactive

@@ -70,9 +70,10 @@ class DemoUserRos {
     bool satisfied = false;
     RankingQuality first, last;
     std::string end_reason;
-    bool revisit = false;      ///< the task was worked on earlier in this run
-    std::size_t kept = 0;      ///< corrections kept from earlier visits among the candidates at the start
-    bool kept_on_top = false;  ///< ... and one of them was the top at the start
+    bool revisit = false;          ///< the task was worked on earlier in this run
+    std::size_t kept = 0;          ///< corrections kept from earlier visits among the candidates at the start
+    bool kept_on_top = false;      ///< ... and one of them was the top at the start
+    bool proposed_on_top = false;  ///< the top at the start was a proposal for the learned preferences
   };
 
   /// The summary of a task just shown (first ranking judged, revisit and kept corrections noted); prints it.

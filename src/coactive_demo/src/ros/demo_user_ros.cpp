@@ -343,11 +343,14 @@ DemoUserRos::TaskSummary DemoUserRos::beginTask(const coactive_msgs::DisplayStat
       std::any_of(earlier.begin(), earlier.end(), [&](const TaskSummary& t) { return t.task_id == scene.id; });
   task.kept = d.kept_ids.size();
   task.kept_on_top = std::find(d.kept_ids.begin(), d.kept_ids.end(), ranked.front().id) != d.kept_ids.end();
+  task.proposed_on_top =
+      std::find(d.proposed_ids.begin(), d.proposed_ids.end(), ranked.front().id) != d.proposed_ids.end();
   std::printf(
       "task %u/%u %s%s: %u candidates (%zu kept from earlier visits), top %s%s label %d, nDCG@1 %.2f "
       "nDCG@3 %.2f\n",
       d.task_index + 1, d.task_count, scene.id.c_str(), task.revisit ? " (again)" : "", d.num_candidates, task.kept,
-      ranked.front().id.c_str(), task.kept_on_top ? " (a kept correction)" : "", task.first.top_label,
+      ranked.front().id.c_str(),
+      task.kept_on_top ? " (a kept correction)" : (task.proposed_on_top ? " (a proposal)" : ""), task.first.top_label,
       task.first.ndcg_at_1, task.first.ndcg_at_3);
   std::fflush(stdout);
   screenshot("task" + std::to_string(d.task_index + 1) + "_before.png");
@@ -526,9 +529,10 @@ Status DemoUserRos::writeOutputs(const std::vector<TaskSummary>& tasks, double s
         std::find_if(tasks.begin(), tasks.end(), [&](const TaskSummary& e) { return e.task_id == t.task_id; });
     md << "\nBack at " << t.task_id << " (a fresh sample of candidates): " << t.kept
        << " correction(s) from the earlier visit were kept by the learner and offered again; the top at the start was "
-       << (t.kept_on_top ? "one of them" : "a sampled trajectory") << ", label " << t.first.top_label
-       << " (the first visit started at label " << first->first.top_label << " and ended at " << first->last.top_label
-       << ").\n";
+       << (t.kept_on_top ? "one of them"
+                         : (t.proposed_on_top ? "a proposal for the learned preferences" : "a sampled trajectory"))
+       << ", label " << t.first.top_label << " (the first visit started at label " << first->first.top_label
+       << " and ended at " << first->last.top_label << ").\n";
   }
   md << "\n"
      << tasks.size() << " tasks, " << total << " feedbacks, satisfied on " << satisfied << ", " << fixed(seconds, 1)

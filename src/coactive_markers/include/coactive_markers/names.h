@@ -26,6 +26,7 @@ constexpr char kRobotDescriptionParam[] = "robot_description";  ///< global URDF
 constexpr char kRobotNamespaceParam[] = "robot_namespace";      ///< private: robot node namespace (empty: no robot)
 constexpr char kRobotSpeedParam[] = "robot_speed";              ///< private: playback speed factor on the robot
 constexpr char kPreviewIntervalParam[] = "preview_interval";    ///< private: s between live previews of a drag
+constexpr char kProposeSeedsParam[] = "propose_seeds";  ///< private: top candidates sent to proposer_node (0: none)
 constexpr char kBaseLinkParam[] = "base_link";  ///< private: planning chain base, the frame ~set_scene resolves into
                                                 ///< (empty: the frame of the task shown)
 

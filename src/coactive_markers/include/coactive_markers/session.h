@@ -27,6 +27,10 @@ namespace markers {
 struct SessionSettings {
   std::string profile = "default";
   SamplingSettings sampling;
+  /// Planning for the learned preferences: after every feedback (and at the start of a task the profile has
+  /// learned for) the top `propose_seeds` candidates go to proposer_node, the improved ones join the candidate set
+  /// and everything is re-ranked. 0: no proposals (and no proposer is needed).
+  int propose_seeds = 0;
 };
 
 class InteractionSession {
@@ -67,6 +71,8 @@ class InteractionSession {
   const std::vector<Trajectory>& candidates() const { return candidates_; }
   /// Ids of the candidates that are corrections kept from earlier visits of the task.
   const std::vector<std::string>& keptIds() const { return kept_ids_; }
+  /// Ids of the candidates proposer_node made for the learned preferences, oldest first.
+  const std::vector<std::string>& proposedIds() const { return proposed_ids_; }
   const TrajectoryRanking& ranking() const { return ranking_; }
   /// The k best candidates in rank order (fewer when the set is smaller).
   std::vector<const Trajectory*> top(std::size_t k) const;
@@ -80,6 +86,9 @@ class InteractionSession {
 
  private:
   Status rerank();
+  /// With propose_seeds: proposals for the top candidates join the set and it is re-ranked; returns a note for the
+  /// status message (what was proposed, or why nothing). A failure leaves the ranking as it was.
+  std::string proposeAndRerank();
   /// After a feedback the learner accepted as `version`: counts it, drops any correction, re-ranks.
   Status afterFeedback(std::uint64_t version, const std::string& kind);
   /// Appends the kept corrections of `scene` to `candidates`; returns a note for the status message.
@@ -92,6 +101,7 @@ class InteractionSession {
   std::optional<Scene> scene_;
   std::vector<Trajectory> candidates_;
   std::vector<std::string> kept_ids_;
+  std::vector<std::string> proposed_ids_;
   TrajectoryRanking ranking_;
   /// The correction of the top trajectory through `targets` (kIndexOutOfRange, planner errors).
   Result<Correction> deform(std::vector<WaypointTarget> targets, std::vector<std::size_t> moved) const;

@@ -321,6 +321,7 @@ void MarkerServer::publishDisplayState() {
   state_.corrected_waypoints.clear();
   state_.correction_pending = false;
   state_.kept_ids.clear();
+  state_.proposed_ids.clear();
   if (session_.hasTask()) {
     const Scene& scene = session_.scene();
     state_.header.frame_id = scene.frame_id;
@@ -330,6 +331,7 @@ void MarkerServer::publishDisplayState() {
     state_.weight_version = session_.ranking().weight_version;
     state_.num_candidates = static_cast<std::uint32_t>(session_.candidates().size());
     state_.kept_ids = session_.keptIds();
+    state_.proposed_ids = session_.proposedIds();
     state_.feedback_count = static_cast<std::uint32_t>(session_.feedbackCount());
     const auto& order = session_.ranking().order;
     const auto& scores = session_.ranking().scores;

@@ -68,6 +68,7 @@ Result<MarkerServerSettings> loadMarkerServerSettings(const ros::NodeHandle& nh)
            readDouble(nh, n::kRobotSpeedParam, 0.01, 10.0, &s.robot_speed),
            readDouble(nh, n::kPreviewIntervalParam, 0.0, 10.0, &s.preview_interval),
            readString(nh, n::kBaseLinkParam, &s.base_link),
+           readInt(nh, n::kProposeSeedsParam, 0, 10, &s.session.propose_seeds),
        }) {
     if (!status.ok()) return status;
   }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "coactive_core/status.h"
 #include "coactive_core/trajectory.h"
 #include "coactive_planner/collision_world.h"
+#include "coactive_planner/path_optimizer.h"
 #include "coactive_planner/robot_model.h"
 #include "coactive_planner/sampler.h"
 
@@ -50,6 +52,32 @@ struct CompleteResult {
 struct CorrectResult {
   Status status;
   CorrectionResult correction;
+};
+
+/// A score of whole trajectories, higher is better (Planner::propose).
+using TrajectoryScore = std::function<double(const Trajectory& trajectory)>;
+
+/// Planning for a learned preference: STOMP (path_optimizer.h) over the seed's interior waypoints with the score
+/// as the only cost, spread evenly over the waypoints (so STOMP's per-waypoint weights become weights of whole
+/// rollouts: a cross-entropy step with smooth noise), a smaller noise than the optimized generator's (the seeds are
+/// already good candidates, the proposal should stay recognisably theirs), every accepted update densely
+/// collision-checked and within the limits.
+struct ProposeSettings {
+  StompSettings stomp{10, 8, 0.08, 0.9, 10.0};
+  double time_budget = 0.45;  ///< s for the whole call (every seed); seeds not reached in time give no proposal
+  double min_gain = 1e-9;     ///< a proposal scores more than this above its seed
+};
+
+struct Proposal {
+  Trajectory trajectory;
+  std::size_t seed = 0;  ///< index of the seed it improves
+  double seed_score = 0.0;
+  double score = 0.0;
+};
+
+struct ProposeResult {
+  Status status;
+  std::vector<Proposal> proposals;  ///< in seed order; seeds that did not improve give none
 };
 
 class Planner {
@@ -98,6 +126,16 @@ class Planner {
   /// candidate's problem otherwise); the message says when a fallback was used. The result keeps the waypoint count;
   /// its id is the original id + "_c" + the target indices joined by "+", its generator the original's.
   CorrectResult correct(const Scene& scene, const Trajectory& trajectory, const CorrectionRequest& request) const;
+
+  /// Planning for a learned preference (ProposeSettings): each seed trajectory improved under `score`, a score of
+  /// whole trajectories (higher is better; e.g. the learner's w . phi, which the planner never sees). Checks the
+  /// scene (prepareScene) and the seeds (chain joints, at least 3 waypoints, valid in the scene: kInvalidTrajectory
+  /// naming the seed otherwise). A proposal is returned for every seed whose optimised path scores more than
+  /// min_gain above it within the budget; it is timed, annotated and densely validated like a sampled trajectory,
+  /// its id the seed's + "_p", its generator "proposed". Deterministic in (scene, seeds, seed) while the budget does
+  /// not run out. `score` is called from the calling thread only.
+  ProposeResult propose(const Scene& scene, const std::vector<Trajectory>& seeds, const TrajectoryScore& score,
+                        std::uint32_t seed, const ProposeSettings& settings = {}) const;
   /// One target (waypoint `index`), the whole trajectory as the span, the default time budget.
   CorrectResult correct(const Scene& scene, const Trajectory& trajectory, int index,
                         const WaypointTarget& target) const;

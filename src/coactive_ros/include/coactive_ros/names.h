@@ -34,6 +34,11 @@ constexpr char kHeldObjectTopic[] = "held_object";      ///< private, visualizat
 constexpr char kSetSceneService[] = "set_scene";        ///< private, coactive_msgs/SetScene: show a run-time scene
 }  // namespace marker_names
 
+namespace proposer_names {
+constexpr char kNodeName[] = "coactive_proposer";
+constexpr char kProposeService[] = "propose";  ///< coactive_msgs/ProposeTrajectories
+}  // namespace proposer_names
+
 /// A robot that executes trajectories for the stack (the simulated Baxter), below its namespace.
 namespace robot_names {
 constexpr char kExecuteService[] = "execute_trajectory";  ///< coactive_msgs/ExecuteTrajectory

@@ -22,6 +22,7 @@ namespace coactive {
 struct ServiceNames {
   std::string planner = "coactive_planner";
   std::string learner = "coactive_learner";
+  std::string proposer = "coactive_proposer";
   double wait_timeout = 30.0;  ///< s to wait for a service that does not exist (yet)
 };
 
@@ -41,6 +42,10 @@ class RosServices : public CoactiveServices {
                                             const CorrectionRequest& request) override;
   Result<std::uint64_t> resetWeights(const std::string& profile) override;
   Result<std::vector<Trajectory>> keptCorrections(const std::string& profile, const Scene& scene) override;
+  /// proposer_node's ~propose (read-only: retried like the other queries).
+  Result<std::vector<Trajectory>> proposeTrajectories(const std::string& profile, const Scene& scene,
+                                                      const std::vector<Trajectory>& seeds,
+                                                      std::uint32_t seed) override;
 
   /// The resolved name of a planner or learner service, e.g. "/coactive_planner/sample_trajectories".
   std::string plannerService(const std::string& service) const;

@@ -1,0 +1,74 @@
+// Planner::propose: planning for a learned preference (planner.h, ProposeSettings).
+#include <chrono>
+#include <random>
+
+#include "coactive_planner/path_tools.h"
+#include "coactive_planner/planner.h"
+#include "planner_impl.h"
+
+namespace coactive {
+
+ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>& seeds, const TrajectoryScore& score,
+                               std::uint32_t seed, const ProposeSettings& settings) const {
+  const Impl& impl = *impl_;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(settings.time_budget);
+  ProposeResult result;
+  Result<Scene> prepared = prepareScene(scene, false);
+  if (!prepared.ok()) {
+    result.status = prepared.status();
+    return result;
+  }
+  if (seeds.empty() || !score) {
+    result.status = Status::error(StatusCode::kInvalidArgument, "propose needs seeds and a score");
+    return result;
+  }
+  CollisionWorld world(impl.model, impl.disabled, prepared.value(), impl.settings.collision);
+  std::vector<JointPath> paths;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const std::string what = "seed " + std::to_string(i) + " '" + seeds[i].id + "'";
+    Result<JointPath> path = impl.chainPath(seeds[i], what);
+    Status problem = path.status();
+    if (path.ok() && path->size() < 3)
+      problem = Status::error(StatusCode::kInvalidArgument, what + " has < 3 waypoints");
+    if (problem.ok()) problem = impl.checkGiven(world, path.value(), what);
+    if (!problem.ok()) {
+      result.status = problem;
+      return result;
+    }
+    paths.push_back(std::move(path).value());
+  }
+  const double scaling = impl.settings.sampler.velocity_scaling;
+  const double resolution = impl.settings.sampler.resolution;
+  const auto scoreOf = [&](const JointPath& path) {
+    return score(makeTrajectory(impl.model, prepared.value(), path, scaling));
+  };
+  std::mt19937 rng(seed);
+  for (std::size_t i = 0; i < paths.size() && std::chrono::steady_clock::now() < deadline; ++i) {
+    const double seed_score = scoreOf(paths[i]);
+    const WaypointCosts costs = [&](const JointPath& path) {
+      return Eigen::VectorXd::Constant(static_cast<Eigen::Index>(path.size()),
+                                       -scoreOf(path) / static_cast<double>(path.size()));
+    };
+    const PathAcceptance accept = [&](const JointPath& path) {
+      return std::chrono::steady_clock::now() < deadline && checkPath(world, path, resolution).ok();
+    };
+    const StompResult optimised = stompOptimize(paths[i], impl.model, costs, accept, rng, settings.stomp);
+    if (optimised.accepted_updates == 0) continue;
+    Proposal proposal;
+    proposal.seed = i;
+    proposal.seed_score = seed_score;
+    proposal.trajectory = makeTrajectory(impl.model, prepared.value(), optimised.path, scaling);
+    proposal.score = score(proposal.trajectory);
+    if (!(proposal.score > seed_score + settings.min_gain)) continue;
+    if (!checkTrajectory(world, proposal.trajectory, resolution).ok()) continue;  // timing within the limits too
+    proposal.trajectory.id = seeds[i].id + "_p";
+    proposal.trajectory.scene_id = scene.id;
+    proposal.trajectory.generator = "proposed";
+    result.proposals.push_back(std::move(proposal));
+  }
+  result.status = Status::success(std::to_string(result.proposals.size()) + " of " + std::to_string(seeds.size()) +
+                                  " seeds improved");
+  return result;
+}
+
+}  // namespace coactive

@@ -1,0 +1,101 @@
+// Planning for a learned preference (Planner::propose) with a stand-in score (the learner's w . phi is not visible to
+// the planner): proposals score higher than their seeds, keep the endpoints, are valid trajectories as the
+// sampler makes them, repeat exactly per seed, and bad seeds are refused by name.
+#include <gtest/gtest.h>
+
+#include "coactive_planner/path_tools.h"
+#include "coactive_planner/planner.h"
+#include "planner_test_support.h"
+
+namespace coactive {
+namespace {
+
+/// Prefers carrying the object low: minus its mean height.
+double lowCarry(const Trajectory& t) {
+  double z = 0.0;
+  for (const Waypoint& w : t.waypoints) z += w.object.translation().z();
+  return -z / static_cast<double>(t.waypoints.size());
+}
+
+class ProposeTest : public ::testing::Test {
+ protected:
+  ProposeTest() : model_(test::baxter()), planner_(test::makePlanner(model_)), scene_(test::checkoutScene()) {}
+
+  std::vector<Trajectory> seeds(std::size_t count) {
+    SampleRequest request;
+    request.count = static_cast<std::uint32_t>(count);
+    request.seed = 11;
+    request.time_budget = 60.0;
+    const SampleResult sampled = planner_.sample(scene_, request);
+    EXPECT_EQ(sampled.trajectories.size(), count) << sampled.status.toString();
+    return sampled.trajectories;
+  }
+
+  static ProposeSettings generous() {
+    ProposeSettings settings;
+    settings.time_budget = 60.0;  // no deadline effects in the tests
+    return settings;
+  }
+
+  RobotModel model_;
+  Planner planner_;
+  Scene scene_;
+};
+
+TEST_F(ProposeTest, ProposalsScoreHigherKeepTheEndpointsAndAreValid) {
+  const std::vector<Trajectory> given = seeds(5);
+  const ProposeResult result = planner_.propose(scene_, given, lowCarry, 3, generous());
+  ASSERT_TRUE(result.status.ok()) << result.status.toString();
+  ASSERT_GE(result.proposals.size(), 3u) << result.status.message;
+  for (const Proposal& p : result.proposals) {
+    const Trajectory& seed = given[p.seed];
+    EXPECT_GT(p.score, p.seed_score);
+    EXPECT_DOUBLE_EQ(p.score, lowCarry(p.trajectory));
+    EXPECT_DOUBLE_EQ(p.seed_score, lowCarry(seed));
+    EXPECT_EQ(p.trajectory.waypoints.front().positions, seed.waypoints.front().positions);
+    EXPECT_EQ(p.trajectory.waypoints.back().positions, seed.waypoints.back().positions);
+    EXPECT_EQ(p.trajectory.size(), seed.size());
+    EXPECT_EQ(p.trajectory.id, seed.id + "_p");
+    EXPECT_EQ(p.trajectory.generator, "proposed");
+    // Valid as the planner validates any trajectory: dense collision check and the limits.
+    const CompleteResult check = planner_.complete(scene_, p.trajectory, 0);
+    EXPECT_TRUE(check.status.ok()) << p.trajectory.id << ": " << check.status.toString();
+    EXPECT_FALSE(p.trajectory.waypoints[1].velocities.size() == 0) << "timed like a sampled trajectory";
+  }
+}
+
+TEST_F(ProposeTest, RepeatsExactlyPerSeed) {
+  const std::vector<Trajectory> given = seeds(3);
+  const ProposeResult a = planner_.propose(scene_, given, lowCarry, 9, generous());
+  const ProposeResult b = planner_.propose(scene_, given, lowCarry, 9, generous());
+  ASSERT_EQ(a.proposals.size(), b.proposals.size());
+  for (std::size_t i = 0; i < a.proposals.size(); ++i) {
+    ASSERT_EQ(a.proposals[i].trajectory.size(), b.proposals[i].trajectory.size());
+    for (std::size_t j = 0; j < a.proposals[i].trajectory.size(); ++j) {
+      EXPECT_EQ(a.proposals[i].trajectory.waypoints[j].positions, b.proposals[i].trajectory.waypoints[j].positions);
+    }
+  }
+}
+
+TEST_F(ProposeTest, BadSeedsAreRefusedByName) {
+  std::vector<Trajectory> given = seeds(2);
+  given[1].waypoints[5].positions[1] = 50.0;  // far outside the limits
+  const ProposeResult bad = planner_.propose(scene_, given, lowCarry, 1, generous());
+  EXPECT_EQ(bad.status.code, StatusCode::kInvalidTrajectory);
+  EXPECT_NE(bad.status.message.find("seed 1"), std::string::npos) << bad.status.message;
+  EXPECT_TRUE(bad.proposals.empty());
+  EXPECT_EQ(planner_.propose(scene_, {}, lowCarry, 1).status.code, StatusCode::kInvalidArgument);
+  given.resize(1);
+  given[0].waypoints.resize(2);
+  EXPECT_FALSE(planner_.propose(scene_, given, lowCarry, 1).status.ok());
+}
+
+TEST_F(ProposeTest, AScoreThatCannotImproveGivesNoProposal) {
+  const ProposeResult flat = planner_.propose(
+      scene_, seeds(2), [](const Trajectory&) { return 1.0; }, 1, generous());
+  EXPECT_TRUE(flat.status.ok());
+  EXPECT_TRUE(flat.proposals.empty());
+}
+
+}  // namespace
+}  // namespace coactive
