@@ -5,8 +5,9 @@
   <description>
     executor_node: executes the trajectory a person accepted on a real or simulated arm through its
     control_msgs/FollowJointTrajectory action server (Baxter's joint trajectory action server, PR2's arm controllers,
-    ros_control's joint_trajectory_controller), serving the same execute_trajectory / state interface as the
-    simulated Baxter, with the joint-name mapping and tolerances from the robot config.
+    ros_control's joint_trajectory_controller, the simulated Baxter's), serving the stack's execute_trajectory /
+    state interface, with the joint-name mapping and tolerances from the robot config, and records physical
+    corrections while a held signal is true.
   </description>
   <maintainer email="dev@coactive.invalid">coactive developers</maintainer>
   <license>BSD</license>
