@@ -59,30 +59,42 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
 
 std::string InteractionSession::proposeAndRerank() {
   if (settings_.propose_seeds <= 0 || !hasTask()) return "";
-  const std::vector<const Trajectory*> best = top(static_cast<std::size_t>(settings_.propose_seeds));
+  const auto proposed = [&](const std::string& id) {
+    return std::find(proposed_ids_.begin(), proposed_ids_.end(), id) != proposed_ids_.end();
+  };
+  // Seeds: the best candidates that are not proposals themselves, so proposals never feed on proposals.
   std::vector<Trajectory> seeds;
-  for (const Trajectory* t : best) seeds.push_back(*t);
+  for (std::size_t i = 0; i < ranking_.order.size() && static_cast<int>(seeds.size()) < settings_.propose_seeds; ++i) {
+    const Trajectory& t = candidates_[ranking_.order[i]];
+    if (!proposed(t.id)) seeds.push_back(t);
+  }
+  if (seeds.empty()) return "";
   Result<std::vector<Trajectory>> proposals = services_.proposeTrajectories(
       settings_.profile, *scene_, seeds, settings_.sampling.seed + static_cast<std::uint32_t>(feedback_count_));
   if (!proposals.ok()) return "; no proposals (" + proposals.status().message + ")";
-  if (proposals->empty()) return "; nothing proposed improves on the top " + std::to_string(seeds.size());
+  // The new proposals replace the earlier ones: they say what the robot believes now, and the shown paths stay
+  // as diverse as the sampled seeds they come from.
   const std::vector<Trajectory> before = candidates_;
   const std::vector<std::string> proposed_before = proposed_ids_;
-  std::size_t added = 0;
+  candidates_.erase(
+      std::remove_if(candidates_.begin(), candidates_.end(), [&](const Trajectory& t) { return proposed(t.id); }),
+      candidates_.end());
+  proposed_ids_.clear();
   for (Trajectory& t : proposals.value()) {
     if (!candidates_.empty() && t.size() != candidates_.front().size()) continue;
     t.id = uniqueId(candidates_, t.id);
     proposed_ids_.push_back(t.id);
     candidates_.push_back(std::move(t));
-    ++added;
   }
   const Status ranked = rerank();
   if (!ranked.ok()) {
     candidates_ = before;
     proposed_ids_ = proposed_before;
+    rerank();
     return "; proposals not ranked (" + ranked.message + ")";
   }
-  return "; " + std::to_string(added) + " proposed for the learned preferences";
+  if (proposed_ids_.empty()) return "; nothing proposed improves on the top " + std::to_string(seeds.size());
+  return "; " + std::to_string(proposed_ids_.size()) + " proposed for the learned preferences";
 }
 
 std::string InteractionSession::addKeptCorrections(const Scene& scene, std::vector<Trajectory>* candidates) {

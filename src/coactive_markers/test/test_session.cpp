@@ -87,6 +87,22 @@ class FakeServices : public CoactiveServices {
     return result;
   }
 
+  /// A proposer that lifts each seed by 1 cm per call (improving under the fake score once the weight is positive).
+  Result<std::vector<Trajectory>> proposeTrajectories(const std::string&, const Scene&,
+                                                      const std::vector<Trajectory>& seeds, std::uint32_t) override {
+    propose_seeds.push_back({});
+    for (const Trajectory& t : seeds) propose_seeds.back().push_back(t.id);
+    if (fail_propose) return Status::error(StatusCode::kInternalError, "fake proposer failure");
+    std::vector<Trajectory> out;
+    for (const Trajectory& t : seeds) {
+      Trajectory lifted = t;
+      for (Waypoint& w : lifted.waypoints) w.object.translation().z() += 0.01;
+      lifted.id = t.id + "_p";
+      out.push_back(lifted);
+    }
+    return out;
+  }
+
   static double height(const Trajectory& t) {
     double sum = 0.0;
     for (const auto& w : t.waypoints) sum += w.object.translation().z();
@@ -105,7 +121,8 @@ class FakeServices : public CoactiveServices {
   Eigen::Isometry3d last_tool_pose = Eigen::Isometry3d::Identity();
   std::vector<Trajectory> kept;
   bool fail_sample = false, fail_rank = false, fail_feedback = false, fail_correct = false, broken_order = false;
-  bool fail_kept = false;
+  bool fail_kept = false, fail_propose = false;
+  std::vector<std::vector<std::string>> propose_seeds;  ///< the seed ids of every propose call
 };
 
 class SessionTest : public ::testing::Test {
@@ -152,6 +169,39 @@ TEST_F(SessionTest, PreferSendsRerankWithTopAsShownAndMovesTheClickedUp) {
   // The fake learner's weight turned positive: higher carries now lead, t2 is above t0.
   const auto ids = topIds();
   EXPECT_EQ(std::find(ids.begin(), ids.end(), "t0"), ids.end());
+}
+
+TEST_F(SessionTest, ProposalsForTheLearnedPreferencesJoinAfterFeedbackAndReplaceTheEarlierOnes) {
+  SessionSettings s = settings();
+  s.propose_seeds = 2;
+  InteractionSession session(services_, s);
+  ASSERT_TRUE(session.startTask(scene_, 1).ok());
+  EXPECT_TRUE(services_.propose_seeds.empty()) << "nothing learned yet: no proposals at the start";
+  ASSERT_TRUE(session.prefer(3).ok());  // the fake weight turns positive: higher carries lead
+  ASSERT_EQ(services_.propose_seeds.size(), 1u);
+  EXPECT_EQ(services_.propose_seeds[0].size(), 2u);
+  ASSERT_EQ(session.proposedIds().size(), 2u);
+  EXPECT_EQ(session.candidates().size(), 8u);
+  // The lifted proposals now lead the ranking.
+  EXPECT_NE(std::find(session.proposedIds().begin(), session.proposedIds().end(), session.topTrajectory()->id),
+            session.proposedIds().end());
+  // The next feedback proposes from candidates that are not proposals, and the new proposals replace the old.
+  ASSERT_TRUE(session.prefer(2).ok());
+  ASSERT_EQ(services_.propose_seeds.size(), 2u);
+  for (const std::string& id : services_.propose_seeds[1]) EXPECT_EQ(id.find("_p"), std::string::npos) << id;
+  EXPECT_EQ(session.proposedIds().size(), 2u);
+  EXPECT_EQ(session.candidates().size(), 8u);
+  // A proposer failure keeps the ranking and says so.
+  services_.fail_propose = true;
+  const Status failed = session.prefer(2);
+  ASSERT_TRUE(failed.ok()) << failed.toString();
+  EXPECT_NE(failed.message.find("no proposals"), std::string::npos) << failed.message;
+  EXPECT_EQ(session.ranking().order.size(), session.candidates().size());
+  // At the start of a task the profile has learned for, the robot proposes at once.
+  services_.fail_propose = false;
+  ASSERT_TRUE(session.startTask(scene_, 2).ok());
+  EXPECT_EQ(services_.propose_seeds.size(), 4u);
+  EXPECT_EQ(session.proposedIds().size(), 2u);
 }
 
 TEST_F(SessionTest, PreferOnTopOrHiddenRankSendsNothing) {

@@ -28,8 +28,9 @@ struct SessionSettings {
   std::string profile = "default";
   SamplingSettings sampling;
   /// Planning for the learned preferences: after every feedback (and at the start of a task the profile has
-  /// learned for) the top `propose_seeds` candidates go to proposer_node, the improved ones join the candidate set
-  /// and everything is re-ranked. 0: no proposals (and no proposer is needed).
+  /// learned for) the best `propose_seeds` candidates that are not proposals go to proposer_node; the improved ones
+  /// replace the earlier proposals in the candidate set and everything is re-ranked. 0: no proposals (and no
+  /// proposer is needed).
   int propose_seeds = 0;
 };
 
@@ -71,7 +72,7 @@ class InteractionSession {
   const std::vector<Trajectory>& candidates() const { return candidates_; }
   /// Ids of the candidates that are corrections kept from earlier visits of the task.
   const std::vector<std::string>& keptIds() const { return kept_ids_; }
-  /// Ids of the candidates proposer_node made for the learned preferences, oldest first.
+  /// Ids of the candidates proposer_node made for the learned preferences (the latest proposals only).
   const std::vector<std::string>& proposedIds() const { return proposed_ids_; }
   const TrajectoryRanking& ranking() const { return ranking_; }
   /// The k best candidates in rank order (fewer when the set is smaller).
