@@ -24,7 +24,8 @@
        doc="std_msgs/Bool, true while a person holds the arm (the simulated cuff; on a real robot a cuff, a pedal)"/>
   <arg name="joint_states_topic" default="/joint_states" doc="the arm's sensor_msgs/JointState"/>
   <arg name="propose" default="true"
-       doc="start proposer_node: after each feedback the top 3 are improved under the learned score and shown"/>
+       doc="start proposer_node: after each feedback the top sampled candidate is improved under the learned score and
+            shown beside it (one proposal among the three shown paths keeps them diverse)"/>
   <arg name="rviz" default="true" doc="start Rviz"/>
   <arg name="rviz_config" default="$(dirname)/../rviz/interactive.rviz" doc="Rviz config"/>
   <arg name="rviz_args" default="" doc="extra Rviz arguments, e.g. --fullscreen for offscreen recording"/>
@@ -73,7 +74,7 @@
     <param name="num_candidates" value="$(arg num_candidates)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="base_link" value="$(arg base_link)"/>
-    <param if="$(arg propose)" name="propose_seeds" value="3"/>
+    <param if="$(arg propose)" name="propose_seeds" value="1"/>
     <param if="$(arg execute)" name="animate" value="false"/>
     <param if="$(arg execute)" name="robot_namespace" value="coactive_executor"/>
     <param if="$(arg execute)" name="robot_speed" value="$(arg robot_speed)"/>
