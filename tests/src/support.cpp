@@ -71,6 +71,15 @@ bool waitForService(const std::string& name, double seconds) {
   return ros::service::waitForService(name, ros::Duration(seconds));
 }
 
+bool waitForLearner(double seconds) {
+  namespace n = learner_names;
+  for (const char* service : {n::kRankService, n::kFeedbackService, n::kGetWeightsService, n::kSetWeightsService,
+                              n::kResetWeightsService, n::kRollbackWeightsService, n::kGetKeptCorrectionsService}) {
+    if (!waitForService(learnerService(service), seconds)) return false;
+  }
+  return true;
+}
+
 void removeTemporaryStore(const std::string& dir) {
   if (dir.rfind("/tmp/coactive_", 0) != 0 || dir.find("_store_") == std::string::npos) return;
   std::error_code ec;

@@ -33,14 +33,7 @@ def changed_waypoints(a, b):
 
 def distance_to_path(q, trajectory):
     """Largest-joint distance from configuration q to the nearest straight segment of the trajectory's path."""
-    points = [p.positions for p in trajectory.joint_trajectory.points]
-    best = float('inf')
-    for a, b in zip(points, points[1:]):
-        d = [y - x for x, y in zip(a, b)]
-        length = sum(v * v for v in d)
-        t = 0.0 if length == 0 else max(0.0, min(1.0, sum((qi - ai) * di for qi, ai, di in zip(q, a, d)) / length))
-        best = min(best, max(abs(qi - (ai + t * di)) for qi, ai, di in zip(q, a, d)))
-    return best
+    return mu.distance_to_polyline(q, [p.positions for p in trajectory.joint_trajectory.points])
 
 
 class ZeroGTest(unittest.TestCase):

@@ -47,7 +47,7 @@ class LearnerBadInput : public ::testing::Test {
     ros::NodeHandle pnh("~");
     std::string task_file;
     ASSERT_TRUE(pnh.getParam("task_file", task_file));
-    ASSERT_TRUE(test_support::waitForService(learnerService(n::kRankService), 60.0));
+    ASSERT_TRUE(test_support::waitForLearner(60.0));
     ASSERT_TRUE(ros::param::get(std::string("/") + n::kNodeName + "/" + n::kStoreDirParam, store_dir_));
     scene_ = conversions::toMsg(test_support::loadTask(task_file));
     Scene scene = conversions::sceneFromMsg(scene_).value();

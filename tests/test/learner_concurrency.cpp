@@ -27,7 +27,7 @@ TEST(LearnerConcurrency, FourClientsRankWhileAFifthGivesFeedback) {
   const int calls = pnh.param("calls", 250);
   const int feedbacks = pnh.param("feedbacks", 50);
   const int candidates = pnh.param("candidates", 30);
-  ASSERT_TRUE(test_support::waitForService(learnerService(learner_names::kRankService), 60.0));
+  ASSERT_TRUE(test_support::waitForLearner(60.0));
 
   const Scene scene = test_support::loadTask(task_file);
   coactive_msgs::RankTrajectories rank;

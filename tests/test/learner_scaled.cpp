@@ -26,7 +26,7 @@ TEST(LearnerScaled, FeedbackStepsInFixedFeatureUnitsAndTheStoreRecordsTheRule) {
   ros::NodeHandle pnh("~");
   std::string task_file, store_dir;
   ASSERT_TRUE(pnh.getParam("task_file", task_file));
-  ASSERT_TRUE(test_support::waitForService(learnerService(n::kRankService), 60.0));
+  ASSERT_TRUE(test_support::waitForLearner(60.0));
   const std::string node = std::string("/") + n::kNodeName + "/";
   ASSERT_TRUE(ros::param::get(node + n::kStoreDirParam, store_dir));
   std::vector<double> scales;

@@ -174,3 +174,14 @@ def remove_learner_store():
     """Deletes the running learner's store when it is a temporary one; call it once a test has passed, so that a
     failing test leaves its store for inspection."""
     remove_temporary(rospy.get_param('/coactive_learner/store_dir', ''))
+
+
+def distance_to_polyline(q, points):
+    """Largest-joint distance from configuration q to the nearest straight segment of `points` (configurations)."""
+    best = float('inf')
+    for a, b in zip(points, points[1:]):
+        d = [y - x for x, y in zip(a, b)]
+        length = sum(v * v for v in d)
+        t = 0.0 if length == 0 else max(0.0, min(1.0, sum((qi - ai) * di for qi, ai, di in zip(q, a, d)) / length))
+        best = min(best, max(abs(qi - (ai + t * di)) for qi, ai, di in zip(q, a, d)))
+    return best

@@ -32,7 +32,7 @@ TEST(PlannerLearnerLoop, ReRankFeedbackOnTheRankThreeTrajectoryMovesItToTheTop) 
   const std::string sample_service =
       std::string("/") + planner_names::kNodeName + "/" + planner_names::kSampleTrajectoriesService;
   ASSERT_TRUE(test_support::waitForService(sample_service, 120.0));
-  ASSERT_TRUE(test_support::waitForService(learnerService(learner_names::kRankService), 60.0));
+  ASSERT_TRUE(test_support::waitForLearner(60.0));
 
   coactive_msgs::SampleTrajectories sample;
   sample.request.scene = conversions::toMsg(test_support::loadTask(task_file));

@@ -29,17 +29,6 @@ def chain_positions(msg, names):
     return [msg.position[index[n]] for n in names]
 
 
-def distance_to_polyline(q, path):
-    """Largest-joint distance from q to the nearest straight segment of `path` (a list of configurations)."""
-    best = float('inf')
-    for a, b in zip(path, path[1:]):
-        d = [y - x for x, y in zip(a, b)]
-        length = sum(v * v for v in d)
-        t = 0.0 if length == 0 else max(0.0, min(1.0, sum((qi - ai) * di for qi, ai, di in zip(q, a, d)) / length))
-        best = min(best, max(abs(qi - (ai + t * di)) for qi, ai, di in zip(q, a, d)))
-    return best
-
-
 class Recorder(unittest.TestCase):
     def test_a_held_push_becomes_one_zero_g_correction(self):
         rospy.init_node('zero_g_recorder_test')
@@ -99,7 +88,8 @@ class Recorder(unittest.TestCase):
             type(played)(joint_trajectory=type(played.joint_trajectory)(points=[corrected.joint_trajectory.points[i]])))]
         self.assertGreaterEqual(len(stretch), 1)
         for i in stretch:
-            self.assertLess(distance_to_polyline(points[i], demonstrated), 0.01, 'waypoint %d off the demonstration' % i)
+            self.assertLess(mu.distance_to_polyline(points[i], demonstrated), 0.01,
+                            'waypoint %d off the demonstration' % i)
 
         done = state.wait(lambda s: s.execution_id == execution and s.state in (S.FINISHED, S.ABORTED), 120,
                           'the motion finished')

@@ -30,6 +30,10 @@ std::string learnerService(const char* service);
 /// Waits up to `seconds` for a service; false if it did not appear.
 bool waitForService(const std::string& name, double seconds);
 
+/// Waits up to `seconds` for every service of learner_node (it advertises them one after the other, so a call right
+/// after the first appeared can fail in transport); false if one did not appear.
+bool waitForLearner(double seconds);
+
 /// Deletes a store directory the .test file made under /tmp (name "/tmp/coactive_*_store_*"); others are kept.
 void removeTemporaryStore(const std::string& dir);
 

@@ -78,6 +78,8 @@ class ExecutorRos {
   void release(std::uint32_t execution);
   /// The goal of `trajectory` (chain joints, unscaled times) at `speed`; the status says why not.
   Result<control_msgs::FollowJointTrajectoryGoal> makeGoal(const Trajectory& trajectory, double speed);
+  /// Sends `goal` to the controller; its feedback and result reach onFeedback / onDone for `execution`.
+  void sendGoal(const control_msgs::FollowJointTrajectoryGoal& goal, std::uint32_t execution);
   /// Sends `trajectory` from waypoint `from` on (times rebased so that waypoint `from` is at `lead` s) for the
   /// current execution, with the mutex held.
   Status sendLocked(const Trajectory& trajectory, std::size_t from, double lead);

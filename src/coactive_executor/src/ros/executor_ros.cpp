@@ -179,15 +179,19 @@ bool ExecutorRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& req,
   duration_ = goal->trajectory.points.back().time_from_start.toSec();
   publishLocked();
   trajectory_pub_.publish(req.trajectory);
+  sendGoal(goal.value(), execution);
+  res.status = statusMsg(Status::success());
+  res.execution_id = execution;
+  return true;
+}
+
+void ExecutorRos::sendGoal(const control_msgs::FollowJointTrajectoryGoal& goal, std::uint32_t execution) {
   client_->sendGoal(
-      goal.value(),
+      goal,
       [this, execution](const actionlib::SimpleClientGoalState& s,
                         const control_msgs::FollowJointTrajectoryResultConstPtr& r) { onDone(execution, s, r); },
       Client::SimpleActiveCallback(),
       [this, execution](const control_msgs::FollowJointTrajectoryFeedbackConstPtr& f) { onFeedback(execution, f); });
-  res.status = statusMsg(Status::success());
-  res.execution_id = execution;
-  return true;
 }
 
 Status ExecutorRos::sendLocked(const Trajectory& trajectory, std::size_t from, double lead) {
@@ -200,12 +204,7 @@ Status ExecutorRos::sendLocked(const Trajectory& trajectory, std::size_t from, d
   goal_offset_ = start;
   duration_ = trajectory.waypoints.back().time / speed_;
   const std::uint32_t execution = state_.execution_id;
-  client_->sendGoal(
-      goal.value(),
-      [this, execution](const actionlib::SimpleClientGoalState& s,
-                        const control_msgs::FollowJointTrajectoryResultConstPtr& r) { onDone(execution, s, r); },
-      Client::SimpleActiveCallback(),
-      [this, execution](const control_msgs::FollowJointTrajectoryFeedbackConstPtr& f) { onFeedback(execution, f); });
+  sendGoal(goal.value(), execution);
   return Status::success();
 }
 
