@@ -53,6 +53,7 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(bench_sampler bench/bench_sampler.cpp)
   target_link_libraries(bench_sampler coactive_planner_core benchmark::benchmark)
+  target_include_directories(bench_sampler PRIVATE test)  # the reference checker shared with the tests
   set_target_properties(bench_sampler PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()

@@ -8,6 +8,7 @@
 #include "coactive_core/fcl_shapes.h"
 #include "coactive_planner/collision_world.h"
 #include "coactive_planner/path_tools.h"
+#include "every_pair_checker.h"
 #include "planner_test_support.h"
 
 namespace coactive {
@@ -231,75 +232,6 @@ TEST_F(CollisionWorldTest, CountsChecksAndCopiesAreIndependent) {
   EXPECT_GT(std::count(expected.begin(), expected.end(), 0), 0);
 }
 
-/// Every enabled robot-environment, held-environment, self and held-arm pair of a task through fcl::collide, no
-/// broad phase or bounds: what CollisionWorld must answer.
-class EveryPairThroughFcl {
- public:
-  EveryPairThroughFcl(const RobotModel& model, const DisabledPairs& disabled, const Scene& scene, double margin)
-      : model_(model) {
-    for (const auto& g : model.movingGeometry()) moving_.push_back(object(fclGeometry(g.shape)));
-    for (const auto& g : model.staticGeometry()) environment_.push_back(object(fclGeometry(g.shape), g.origin));
-    for (const auto& o : scene.objects) environment_.push_back(object(fclGeometry(o.shape), o.pose));
-    Shape held = scene.held.shape;  // shrunk by the contact margin as CollisionWorld does
-    auto reduce = [](double size, double amount) { return std::max(size - amount, 0.5 * size); };
-    if (held.type == Shape::Type::kBox) {
-      for (int i = 0; i < 3; ++i) held.dimensions[i] = reduce(held.dimensions[i], 2.0 * margin);
-    } else {
-      held.dimensions.x() = reduce(held.dimensions.x(), margin);
-      held.dimensions.y() = reduce(held.dimensions.y(), 2.0 * margin);
-    }
-    held_ = object(fclGeometry(held));
-    std::vector<Eigen::Isometry3d> frames;
-    const Eigen::VectorXd zero = model.clampToLimits(Eigen::VectorXd::Zero(model.dof()));
-    model.forwardKinematics(zero, &frames);
-    held_origin_ = frames.back().inverse() * model.toolPose(zero) * scene.held.grasp;
-    const int num_moving = static_cast<int>(moving_.size());
-    const int num_static = static_cast<int>(model.staticGeometry().size());
-    for (int a = 0; a < num_moving; ++a) {
-      for (int b = a + 1; b < num_moving; ++b) {
-        if (!disabled.movingPair(a, b)) pairs_.push_back({moving_[a].get(), moving_[b].get()});
-      }
-      for (int e = 0; e < static_cast<int>(environment_.size()); ++e) {
-        if (e >= num_static || !disabled.staticPair(a, e)) pairs_.push_back({moving_[a].get(), environment_[e].get()});
-      }
-      if (model.movingGeometryJoint()[a] != model.dof() - 1) pairs_.push_back({held_.get(), moving_[a].get()});
-    }
-    for (const auto& e : environment_) pairs_.push_back({held_.get(), e.get()});
-    request_.gjk_solver_type = fcl::GST_LIBCCD;
-  }
-
-  bool inCollision(const Eigen::VectorXd& q) {
-    model_.forwardKinematics(q, &frames_);
-    for (std::size_t k = 0; k < moving_.size(); ++k) {
-      moving_[k]->setTransform(frames_[model_.movingGeometryJoint()[k]] * model_.movingGeometry()[k].origin);
-    }
-    held_->setTransform(frames_.back() * held_origin_);
-    for (const auto& [a, b] : pairs_) {
-      fcl::CollisionResultd result;
-      fcl::collide(a, b, request_, result);
-      if (result.isCollision()) return true;
-    }
-    return false;
-  }
-
- private:
-  static std::unique_ptr<fcl::CollisionObjectd> object(std::shared_ptr<fcl::CollisionGeometryd> geometry,
-                                                       const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity()) {
-    return std::make_unique<fcl::CollisionObjectd>(std::move(geometry), pose);
-  }
-
-  const RobotModel& model_;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> moving_;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> environment_;
-  std::unique_ptr<fcl::CollisionObjectd> held_;
-  Eigen::Isometry3d held_origin_ = Eigen::Isometry3d::Identity();
-  std::vector<std::pair<const fcl::CollisionObjectd*, const fcl::CollisionObjectd*>> pairs_;
-  fcl::CollisionRequestd request_;
-  std::vector<Eigen::Isometry3d> frames_;
-};
-
-/// Random configurations and configurations near the start (where links, the cup and the counter are close), on
-/// Baxter in the checkout and the PR2 in the kitchen.
 TEST(CollisionWorldBounds, BroadPhaseAndBoundsGiveTheAnswersOfEveryPairThroughFcl) {
   const Result<RobotModel> pr2 =
       RobotModel::fromUrdfFile(test::repoPath("urdf/pr2.urdf"), "base_link", "r_gripper_tool_frame");
@@ -312,7 +244,7 @@ TEST(CollisionWorldBounds, BroadPhaseAndBoundsGiveTheAnswersOfEveryPairThroughFc
     const CollisionSettings settings;
     auto disabled = std::make_shared<const DisabledPairs>(DisabledPairs::compute(*model, settings));
     CollisionWorld world(*model, disabled, scene, settings);
-    EveryPairThroughFcl reference(*model, *disabled, scene, settings.held_object_margin);
+    EveryPairChecker reference(*model, *disabled, scene, settings.held_object_margin);
     std::mt19937 rng(11);
     std::normal_distribution<double> noise(0.0, 0.3);
     int colliding = 0;

@@ -11,13 +11,15 @@
 // so both plan for the same robot, plus ~max_seeds (10) and ~default_time_budget (0.45 s; at most 5 s).
 // A profile without learned weights (UNKNOWN_PROFILE at the learner, or version 0) gives OK and no proposals: an
 // all-zero score prefers nothing.
-// Threading: one call at a time (the global queue, ros::spin); each call scores on its own thread.
+// Threading: one call at a time (the global queue, ros::spin), scored on that thread with the node's one
+// FeatureExtractor (kept between calls: it holds scratch buffers and FFT plans).
 
 #include <coactive_msgs/ProposeTrajectories.h>
 #include <ros/ros.h>
 
 #include <memory>
 
+#include "coactive_learner/features.h"
 #include "coactive_planner/planner.h"
 
 namespace coactive {
@@ -48,6 +50,7 @@ class ProposerRos {
   ProposerSettings settings_;
   ros::ServiceServer server_;
   ros::ServiceClient weights_client_;
+  FeatureExtractor extractor_;
 };
 
 }  // namespace coactive

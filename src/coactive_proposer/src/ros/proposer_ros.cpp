@@ -89,10 +89,9 @@ Status ProposerRos::answer(const coactive_msgs::ProposeTrajectories::Request& re
   }
   Result<std::shared_ptr<const PreparedScene>> prepared = PreparedScene::make(scene.value());
   if (!prepared.ok()) return prepared.status();
-  FeatureExtractor extractor;
   Eigen::VectorXd phi(kFeatureDim);
   const TrajectoryScore score = [&](const Trajectory& trajectory) {
-    if (!extractor.compute(*prepared.value(), trajectory, phi).ok()) return -std::numeric_limits<double>::infinity();
+    if (!extractor_.compute(*prepared.value(), trajectory, phi).ok()) return -std::numeric_limits<double>::infinity();
     return weight.dot(phi);
   };
   ProposeSettings settings;
