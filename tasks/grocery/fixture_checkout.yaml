@@ -4,7 +4,7 @@ description: "Planner fixture: check out a cup of water from the pick-up area to
 frame_id: base
 robot: baxter
 arm: right
-environment: checkout_a
+environment: checkout_fixture
 category: environment_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]

@@ -20,10 +20,10 @@ objects:
   - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
   - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.24, -0.58, -0.08]}, human: true}
   - {id: bagger, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.18, 0.50, -0.08]}, human: true}
-  - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.22, 0.32, 0.025]}, pose: {position: [0.82, -0.06, -0.1075]}, attributes: [electronic]}
-  - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.21]}, pose: {position: [0.94, -0.06, 0.01]}, attributes: [electronic]}
+  - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.22, 0.32, 0.025]}, pose: {position: [0.86, -0.06, -0.1075]}, attributes: [electronic]}
+  - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.21]}, pose: {position: [0.98, -0.06, 0.01]}, attributes: [electronic]}
   - {id: glass_bowl, type: bowl, shape: {type: cylinder, dimensions: [0.09, 0.08]}, pose: {position: [0.58, -0.27, -0.08]}, attributes: [fragile]}
   - {id: hot_soup, type: pot, shape: {type: cylinder, dimensions: [0.07, 0.12]}, pose: {position: [0.90, -0.72, -0.06]}, attributes: [hot, liquid]}
   - {id: barcode_scanner, type: scanner, shape: {type: box, dimensions: [0.12, 0.12, 0.16]}, pose: {position: [0.50, -0.92, -0.04]}, attributes: [electronic]}
-  - {id: shopping_bag, type: bag, shape: {type: box, dimensions: [0.26, 0.16, 0.20]}, pose: {position: [0.52, 0.30, -0.02]}}
+  - {id: shopping_bag, type: bag, shape: {type: box, dimensions: [0.26, 0.16, 0.12]}, pose: {position: [0.52, 0.30, -0.06]}}
   - {id: flowers, type: flower_vase, shape: {type: cylinder, dimensions: [0.05, 0.30]}, pose: {position: [0.90, 0.28, 0.03]}, attributes: [fragile]}

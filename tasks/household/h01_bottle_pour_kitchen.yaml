@@ -8,7 +8,7 @@ environment: kitchen
 category: manipulation_centric
 activity: pour
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.318297, 0.225061, -1.456109, -1.290467, -0.289499, -0.832816, 1.632273]
+start: [-1.120611, 0.152765, -1.490836, -0.839083, -0.167875, -1.593016, 1.527842]
 goal: {position: [0.578705, -0.271149, 0.867622], rpy: [0.706866, 2.037325, 2.126357]}
 held_object:
   name: water_bottle

@@ -8,8 +8,8 @@ environment: kitchen
 category: manipulation_centric
 activity: insert
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.287261, -0.01647, -1.779335, -1.542342, 0.658828, -0.341276, 0.906209]
-goal: {position: [0.68, 0.42, 0.98], rpy: [0, 0, 0.523599]}
+start: [-0.934623, 0.007841, -1.849984, -0.664633, 0.164972, -1.854404, 1.38629]
+goal: {position: [0.68, 0.42, 0.98], rpy: [0, 0, 1.047198]}
 held_object:
   name: knife_upright
   type: knife

@@ -8,8 +8,8 @@ environment: kitchen
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.944146, -0.296239, -1.878815, -1.107954, -1.165845, -1.441322, 0.090873]
-goal: {position: [0.5, 0.16, 0.77], rpy: [0, 0, 3.141593]}
+start: [-0.936691, -0.322184, -1.932518, -1.109798, -1.116761, -1.41041, -1.494041]
+goal: {position: [0.5, 0.16, 0.77], rpy: [0, 0, -1.570796]}
 held_object:
   name: heavy_metal_box
   type: heavy_metal_box

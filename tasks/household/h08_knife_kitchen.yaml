@@ -8,8 +8,8 @@ environment: kitchen
 category: human_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.901258, -0.273402, -2.226685, -1.005129, -0.952604, -1.212132, -1.676107]
-goal: {position: [0.5, 0.16, 0.73], rpy: [0, 0, 0]}
+start: [-0.962573, -0.127293, -1.866874, -0.991728, -1.298784, -1.397169, -1.58447]
+goal: {position: [0.5, 0.16, 0.73], rpy: [0, 0, 3.141593]}
 held_object:
   name: knife
   type: knife

@@ -8,8 +8,8 @@ environment: kitchen
 category: human_centric
 activity: pour
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.341836, 0.214532, -1.701126, -1.437167, 0.643503, -0.206343, 0.718868]
-goal: {position: [0.689563, 0.071296, 0.844358], rpy: [-1.730472, 0.990637, -0.344983]}
+start: [-0.954803, 0.24273, -1.311366, -0.413742, -0.368947, -1.85947, 1.445315]
+goal: {position: [0.689563, 0.071296, 0.844358], rpy: [-1.848036, 1.24672, -0.474577]}
 held_object:
   name: hot_coffee
   type: hot_coffee

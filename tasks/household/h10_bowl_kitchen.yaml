@@ -8,8 +8,8 @@ environment: kitchen
 category: human_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.921517, -0.323429, -2.09653, -1.050451, -1.012407, -1.313116, -0.033059]
-goal: {position: [0.5, 0.16, 0.755], rpy: [0, 0, -2.617994]}
+start: [-0.935964, -0.290574, -2.018303, -1.047267, -1.0856, -1.353271, 0.514301]
+goal: {position: [0.5, 0.16, 0.755], rpy: [0, 0, 2.617994]}
 held_object:
   name: bowl_of_water
   type: bowl_of_water

@@ -8,8 +8,8 @@ environment: dining
 category: manipulation_centric
 activity: pour
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.264311, 0.087396, -1.702842, -1.649724, 0.674763, -0.176883, 0.789906]
-goal: {position: [0.641656, 0.058275, 0.877622], rpy: [-2.084049, -0.800205, 0.205891]}
+start: [-1.078504, 0.20313, -1.440158, -1.086354, -0.245295, -1.316658, 1.590383]
+goal: {position: [0.641656, 0.058275, 0.877622], rpy: [0.74897, 2.056682, 2.202814]}
 held_object:
   name: water_bottle
   type: bottle

@@ -8,8 +8,8 @@ environment: dining
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.971565, -0.400498, -1.982823, -1.300263, -1.058755, -1.316906, 0.177122]
-goal: {position: [0.5, 0.12, 0.77], rpy: [0, 0, 3.141593]}
+start: [-0.996066, 0.012309, -1.304261, -1.294713, -1.657229, -1.823462, 0.286002]
+goal: {position: [0.5, 0.12, 0.77], rpy: [0, 0, -1.570796]}
 held_object:
   name: heavy_metal_box
   type: heavy_metal_box

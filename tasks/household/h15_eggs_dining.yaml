@@ -8,7 +8,7 @@ environment: dining
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.897105, -0.341637, -2.016065, -1.242843, -1.086023, -1.290952, 0.198164]
+start: [-0.897139, -0.34151, -2.015839, -1.242809, -1.086199, -1.291052, 0.198123]
 goal: {position: [0.5, 0.1, 0.755], rpy: [0, 0, 3.141593]}
 held_object:
   name: egg_carton

@@ -8,7 +8,7 @@ environment: dining
 category: human_centric
 activity: pour
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.181841, -0.139201, -2.236655, -1.459239, 1.236421, -0.725411, 0.466969]
+start: [-1.284507, 0.116302, -1.83753, -1.436597, 0.571034, -0.43927, 0.867778]
 goal: {position: [0.652046, 0.110829, 0.844358], rpy: [-1.66412, -0.361777, -0.127261]}
 held_object:
   name: hot_coffee

@@ -8,8 +8,8 @@ environment: dining
 category: human_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.92293, -0.317357, -2.03082, -1.128542, -1.073077, -1.32053, -0.195002]
-goal: {position: [0.5, 0.1, 0.755], rpy: [0, 0, -2.879793]}
+start: [-0.909748, -0.346689, -2.095967, -1.131425, -1.012649, -1.2847, -0.216683]
+goal: {position: [0.5, 0.1, 0.755], rpy: [0, 0, -1.832596]}
 held_object:
   name: bowl_of_water
   type: bowl_of_water

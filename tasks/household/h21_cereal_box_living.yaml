@@ -18,10 +18,10 @@ held_object:
   grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
 objects:
   - {id: sideboard, type: table, shape: {type: box, dimensions: [0.55, 0.50, 0.04]}, pose: {position: [0.62, -0.60, 0.68]}, table: true}
-  - {id: glass_table, type: glass_table, shape: {type: box, dimensions: [0.60, 0.40, 0.02]}, pose: {position: [0.70, -0.13, 0.44]}, attributes: [fragile], table: true}
+  - {id: glass_table, type: glass_table, shape: {type: box, dimensions: [0.42, 0.445, 0.02]}, pose: {position: [0.76, -0.1375, 0.69]}, attributes: [fragile], table: true}
   - {id: side_table, type: table, shape: {type: box, dimensions: [0.55, 0.45, 0.04]}, pose: {position: [0.62, 0.30, 0.68]}, table: true}
-  - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.32, 0.02]}, pose: {position: [0.72, -0.13, 0.46]}, attributes: [electronic]}
-  - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.20]}, pose: {position: [0.84, -0.13, 0.57]}, attributes: [electronic]}
+  - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.32, 0.02]}, pose: {position: [0.84, -0.17, 0.71]}, attributes: [electronic]}
+  - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.20]}, pose: {position: [0.965, -0.17, 0.82]}, attributes: [electronic]}
   - {id: tv, type: tv, shape: {type: box, dimensions: [0.10, 1.00, 0.60]}, pose: {position: [1.45, -0.15, 0.95]}, attributes: [electronic]}
   - {id: sofa_person, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.50, -1.25, 0.574]}, human: true}
   - {id: lamp, type: lamp, shape: {type: cylinder, dimensions: [0.06, 0.40]}, pose: {position: [0.80, 0.44, 0.90]}, attributes: [electronic, hot]}

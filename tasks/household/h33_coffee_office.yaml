@@ -8,8 +8,8 @@ environment: office
 category: human_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.002685, -0.355019, -2.011119, -1.100002, -1.045995, -1.37097, -0.036773]
-goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, -1.047198]}
+start: [-1.023964, -0.289495, -1.870828, -1.095376, -1.174242, -1.449386, -0.258898]
+goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, -2.879793]}
 held_object:
   name: hot_coffee
   type: hot_coffee
@@ -18,11 +18,11 @@ held_object:
   grasp: {position: [0.03, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: desk, type: table, shape: {type: box, dimensions: [0.70, 1.60, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
-  - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.02]}, pose: {position: [0.62, -0.17, 0.71]}, attributes: [electronic]}
-  - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.34, 0.22]}, pose: {position: [0.75, -0.17, 0.83]}, attributes: [electronic]}
+  - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.02]}, pose: {position: [0.74, -0.32, 0.71]}, attributes: [electronic]}
+  - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.34, 0.22]}, pose: {position: [0.87, -0.32, 0.83]}, attributes: [electronic]}
   - {id: monitor, type: monitor, shape: {type: box, dimensions: [0.06, 0.55, 0.38]}, pose: {position: [0.99, -0.17, 0.91]}, attributes: [electronic]}
   - {id: pen_holder, type: holder, shape: {type: cylinder, dimensions: [0.04, 0.10]}, pose: {position: [0.52, 0.30, 0.75]}}
   - {id: worker, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.55, -1.22, 0.574]}, human: true}
   - {id: papers, type: papers, shape: {type: box, dimensions: [0.30, 0.22, 0.01]}, pose: {position: [0.86, -0.62, 0.705]}}
   - {id: desk_lamp, type: lamp, shape: {type: cylinder, dimensions: [0.06, 0.40]}, pose: {position: [0.95, 0.40, 0.90]}, attributes: [electronic, hot]}
-  - {id: phone, type: phone, shape: {type: box, dimensions: [0.08, 0.15, 0.01]}, pose: {position: [0.88, -0.35, 0.705]}, attributes: [electronic]}
+  - {id: phone, type: phone, shape: {type: box, dimensions: [0.08, 0.15, 0.01]}, pose: {position: [0.90, 0.0, 0.705]}, attributes: [electronic]}

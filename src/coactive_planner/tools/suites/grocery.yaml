@@ -32,6 +32,20 @@ environments:
     objects:
       - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
       - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.25, -0.30, -0.08]}, human: true}
+      - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.025]}, pose: {position: [0.74, -0.24, -0.1075]}, attributes: [electronic]}
+      - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.34, 0.22]}, pose: {position: [0.87, -0.24, 0.015]}, attributes: [electronic]}
+      - {id: barcode_scanner, type: scanner, shape: {type: box, dimensions: [0.12, 0.12, 0.16]}, pose: {position: [0.50, -0.88, -0.04]}, attributes: [electronic]}
+      - {id: card_terminal, type: card_terminal, shape: {type: box, dimensions: [0.10, 0.16, 0.05]}, pose: {position: [0.90, -0.75, -0.095]}, attributes: [electronic]}
+      - {id: eggs_on_counter, type: egg_carton, shape: {type: box, dimensions: [0.30, 0.11, 0.07]}, pose: {position: [0.88, 0.06, -0.085]}, attributes: [fragile]}
+      - {id: wine_bottle, type: bottle, shape: {type: cylinder, dimensions: [0.04, 0.30]}, pose: {position: [0.90, 0.36, 0.03]}, attributes: [fragile, liquid]}
+      - {id: tomato_bag, type: tomatoes, shape: {type: box, dimensions: [0.16, 0.12, 0.07]}, pose: {position: [0.50, 0.42, -0.085]}, attributes: [fragile]}
+      - {id: cereal_on_counter, type: cereal_box, shape: {type: box, dimensions: [0.07, 0.19, 0.27]}, pose: {position: [0.93, -0.42, 0.015]}}
+  # The planner fixture's layout: checkout_a as it was before the laptop moved back (the planner's tests and
+  # benchmarks keep their scene).
+  checkout_fixture:
+    objects:
+      - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
+      - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.25, -0.30, -0.08]}, human: true}
       - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.025]}, pose: {position: [0.63, -0.24, -0.1075]}, attributes: [electronic]}
       - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.34, 0.22]}, pose: {position: [0.76, -0.24, 0.015]}, attributes: [electronic]}
       - {id: barcode_scanner, type: scanner, shape: {type: box, dimensions: [0.12, 0.12, 0.16]}, pose: {position: [0.50, -0.88, -0.04]}, attributes: [electronic]}
@@ -59,11 +73,11 @@ environments:
   checkout_c:
     objects:
       - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
-      - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.22, 0.10, -0.08]}, human: true}
-      - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.34, 0.24, 0.025]}, pose: {position: [0.66, -0.28, -0.1075]}, attributes: [electronic]}
-      - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.34, 0.02, 0.20]}, pose: {position: [0.66, -0.15, 0.005]}, attributes: [electronic]}
+      - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.32, 0.10, -0.08]}, human: true}
+      - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.34, 0.24, 0.025]}, pose: {position: [0.76, -0.28, -0.1075]}, attributes: [electronic]}
+      - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.34, 0.02, 0.20]}, pose: {position: [0.76, -0.15, 0.005]}, attributes: [electronic]}
       - {id: tomato_bag, type: tomatoes, shape: {type: box, dimensions: [0.16, 0.12, 0.07]}, pose: {position: [0.90, -0.62, -0.085]}, attributes: [fragile]}
-      - {id: wine_bottle, type: bottle, shape: {type: cylinder, dimensions: [0.04, 0.30]}, pose: {position: [0.92, -0.38, 0.03]}, attributes: [fragile, liquid]}
+      - {id: wine_bottle, type: bottle, shape: {type: cylinder, dimensions: [0.04, 0.30]}, pose: {position: [0.96, -0.46, 0.03]}, attributes: [fragile, liquid]}
       - {id: barcode_scanner, type: scanner, shape: {type: box, dimensions: [0.12, 0.12, 0.16]}, pose: {position: [0.50, -0.92, -0.04]}, attributes: [electronic]}
       - {id: shopping_bag, type: bag, shape: {type: box, dimensions: [0.26, 0.16, 0.20]}, pose: {position: [0.52, 0.30, -0.02]}}
       - {id: eggs_on_counter, type: egg_carton, shape: {type: box, dimensions: [0.30, 0.11, 0.07]}, pose: {position: [0.88, 0.08, -0.085]}, attributes: [fragile]}
@@ -75,17 +89,17 @@ environments:
       - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
       - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.24, -0.58, -0.08]}, human: true}
       - {id: bagger, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.18, 0.50, -0.08]}, human: true}
-      - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.22, 0.32, 0.025]}, pose: {position: [0.82, -0.06, -0.1075]}, attributes: [electronic]}
-      - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.21]}, pose: {position: [0.94, -0.06, 0.01]}, attributes: [electronic]}
+      - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.22, 0.32, 0.025]}, pose: {position: [0.86, -0.06, -0.1075]}, attributes: [electronic]}
+      - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.21]}, pose: {position: [0.98, -0.06, 0.01]}, attributes: [electronic]}
       - {id: glass_bowl, type: bowl, shape: {type: cylinder, dimensions: [0.09, 0.08]}, pose: {position: [0.58, -0.27, -0.08]}, attributes: [fragile]}
       - {id: hot_soup, type: pot, shape: {type: cylinder, dimensions: [0.07, 0.12]}, pose: {position: [0.90, -0.72, -0.06]}, attributes: [hot, liquid]}
       - {id: barcode_scanner, type: scanner, shape: {type: box, dimensions: [0.12, 0.12, 0.16]}, pose: {position: [0.50, -0.92, -0.04]}, attributes: [electronic]}
-      - {id: shopping_bag, type: bag, shape: {type: box, dimensions: [0.26, 0.16, 0.20]}, pose: {position: [0.52, 0.30, -0.02]}}
+      - {id: shopping_bag, type: bag, shape: {type: box, dimensions: [0.26, 0.16, 0.12]}, pose: {position: [0.52, 0.30, -0.06]}}
       - {id: flowers, type: flower_vase, shape: {type: cylinder, dimensions: [0.05, 0.30]}, pose: {position: [0.90, 0.28, 0.03]}, attributes: [fragile]}
 tasks:
   # The planner fixture (not one of the 16 suite tasks): a cup of water past the laptop, cashier across.
   - name: fixture_checkout
-    environment: checkout_a
+    environment: checkout_fixture
     object: cup_of_water
     category: environment_centric
     activity: pick_place

@@ -1,7 +1,8 @@
 # Suite spec of the household tasks (PR2-style right arm). coactive_make_tasks turns it into
 # tasks/household/*.yaml (start configurations solved by IK, goals checked); see tasks/README.md.
 # Frame: base_link (0.051 m above the floor, x forward, z up); the floor is at z = -0.051. Tables are slabs
-# (legs not modelled) whose tops are at z = 0.70 (0.75 m above the floor); the glass coffee table is lower.
+# (legs not modelled) whose tops are at z = 0.70 (0.75 m above the floor). Layout changes of issue 12 (results/eval/analysis.md): the
+# living room's glass table and the office laptop moved so that an acceptable carry exists.
 setting: household
 robot:
   name: pr2
@@ -61,35 +62,36 @@ environments:
       - {id: soup_pot, type: pot, shape: {type: cylinder, dimensions: [0.11, 0.15]}, pose: {position: [0.96, -0.50, 0.775]}, attributes: [hot, liquid]}
       - {id: candle, type: candle, shape: {type: cylinder, dimensions: [0.03, 0.15]}, pose: {position: [0.62, -0.20, 0.775]}, attributes: [hot]}
       - {id: cutlery_holder, type: holder, shape: {type: cylinder, dimensions: [0.05, 0.12]}, pose: {position: [0.52, 0.38, 0.76]}}
-  # A living room: pick-up on a sideboard, a low glass coffee table with a laptop between, a side table with a
+  # A living room: pick-up on a sideboard, a glass table with a laptop on its far half between (at the sideboard's
+  # height, filling the gap, its front edge 0.2 m behind theirs: a lane for what must not pass over it), a side table with a
   # lamp, a plant and a storage box; a person on the sofa to the right; a TV across the room.
   living_room:
     objects:
       - {id: sideboard, type: table, shape: {type: box, dimensions: [0.55, 0.50, 0.04]}, pose: {position: [0.62, -0.60, 0.68]}, table: true}
-      - {id: glass_table, type: glass_table, shape: {type: box, dimensions: [0.60, 0.40, 0.02]}, pose: {position: [0.70, -0.13, 0.44]}, attributes: [fragile], table: true}
+      - {id: glass_table, type: glass_table, shape: {type: box, dimensions: [0.42, 0.445, 0.02]}, pose: {position: [0.76, -0.1375, 0.69]}, attributes: [fragile], table: true}
       - {id: side_table, type: table, shape: {type: box, dimensions: [0.55, 0.45, 0.04]}, pose: {position: [0.62, 0.30, 0.68]}, table: true}
-      - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.32, 0.02]}, pose: {position: [0.72, -0.13, 0.46]}, attributes: [electronic]}
-      - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.20]}, pose: {position: [0.84, -0.13, 0.57]}, attributes: [electronic]}
+      - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.32, 0.02]}, pose: {position: [0.84, -0.17, 0.71]}, attributes: [electronic]}
+      - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.20]}, pose: {position: [0.965, -0.17, 0.82]}, attributes: [electronic]}
       - {id: tv, type: tv, shape: {type: box, dimensions: [0.10, 1.00, 0.60]}, pose: {position: [1.45, -0.15, 0.95]}, attributes: [electronic]}
       - {id: sofa_person, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.50, -1.25, 0.574]}, human: true}
       - {id: lamp, type: lamp, shape: {type: cylinder, dimensions: [0.06, 0.40]}, pose: {position: [0.80, 0.44, 0.90]}, attributes: [electronic, hot]}
       - {id: plant_pot, type: plant, shape: {type: cylinder, dimensions: [0.07, 0.14]}, pose: {position: [0.72, 0.16, 0.77]}}
       - {id: storage_box, type: box, shape: {type: box, dimensions: [0.22, 0.18, 0.10]}, pose: {position: [0.48, 0.40, 0.75]}}
       - {id: books, type: books, shape: {type: box, dimensions: [0.20, 0.15, 0.06]}, pose: {position: [0.80, -0.45, 0.73]}}
-  # A desk: an open laptop in the middle with a monitor behind, a pen holder and a mug on the left, a person
+  # A desk: an open laptop right of the middle, 0.27 m back from the desk's front edge, with a monitor behind, a pen holder and a mug on the left, a person
   # working at the desk's right end.
   office:
     objects:
       - {id: desk, type: table, shape: {type: box, dimensions: [0.70, 1.60, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
-      - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.02]}, pose: {position: [0.62, -0.17, 0.71]}, attributes: [electronic]}
-      - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.34, 0.22]}, pose: {position: [0.75, -0.17, 0.83]}, attributes: [electronic]}
+      - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.02]}, pose: {position: [0.74, -0.32, 0.71]}, attributes: [electronic]}
+      - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.34, 0.22]}, pose: {position: [0.87, -0.32, 0.83]}, attributes: [electronic]}
       - {id: monitor, type: monitor, shape: {type: box, dimensions: [0.06, 0.55, 0.38]}, pose: {position: [0.99, -0.17, 0.91]}, attributes: [electronic]}
       - {id: pen_holder, type: holder, shape: {type: cylinder, dimensions: [0.04, 0.10]}, pose: {position: [0.52, 0.30, 0.75]}}
       - {id: mug_target, type: cup, shape: {type: cylinder, dimensions: [0.045, 0.10]}, pose: {position: [0.68, 0.14, 0.75]}}
       - {id: worker, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.55, -1.22, 0.574]}, human: true}
       - {id: papers, type: papers, shape: {type: box, dimensions: [0.30, 0.22, 0.01]}, pose: {position: [0.86, -0.62, 0.705]}}
       - {id: desk_lamp, type: lamp, shape: {type: cylinder, dimensions: [0.06, 0.40]}, pose: {position: [0.95, 0.40, 0.90]}, attributes: [electronic, hot]}
-      - {id: phone, type: phone, shape: {type: box, dimensions: [0.08, 0.15, 0.01]}, pose: {position: [0.88, -0.35, 0.705]}, attributes: [electronic]}
+      - {id: phone, type: phone, shape: {type: box, dimensions: [0.08, 0.15, 0.01]}, pose: {position: [0.90, 0.0, 0.705]}, attributes: [electronic]}
 tasks:
   # The planner fixture (not one of the 35 suite tasks): a cup of water past the mixing bowl and the tablet.
   - name: fixture_kitchen
@@ -176,8 +178,8 @@ tasks:
      start: {on: sideboard, xy: [0.52, -0.55], yaw: auto}, goal: {insert_into: storage_box, yaw: auto},
      description: "Put the cereal box into the storage box from above."}
   - {name: h22_metal_box_living, environment: living_room, object: heavy_metal_box, category: environment_centric, activity: pick_place,
-     start: {on: sideboard, xy: [0.52, -0.55], yaw: [0, 90, 180, -90]}, goal: {on: side_table, xy: [0.50, 0.20], yaw: [0, 90, 180, -90]},
-     remove: [plant_pot],
+     start: {on: sideboard, xy: [0.52, -0.55], yaw: [0, 90, 180, -90]}, goal: {on: side_table, xy: [0.55, 0.28], yaw: [0, 90, 180, -90]},
+     remove: [plant_pot, storage_box],
      description: "Move a heavy metal box from the sideboard to the side table without passing over the glass table."}
   - {name: h23_cup_living, environment: living_room, object: cup_of_water, category: environment_centric, activity: pick_place,
      start: {on: sideboard, xy: [0.52, -0.55], yaw: auto}, goal: {on: side_table, xy: [0.50, 0.20], yaw: auto},

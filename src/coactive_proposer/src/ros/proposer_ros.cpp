@@ -99,9 +99,15 @@ Status ProposerRos::answer(const coactive_msgs::ProposeTrajectories::Request& re
   const ProposeResult proposed = planner_.propose(scene.value(), seeds, score, req.seed, settings);
   if (!proposed.status.ok()) return proposed.status;
   for (const Proposal& p : proposed.proposals) {
-    res->proposals.push_back(conversions::toMsg(p.trajectory));
+    // The score of the trajectory as sent (the message carries waypoint times in nanoseconds), so that the learner
+    // scores a returned proposal exactly as reported; one that no longer beats its seed is dropped.
+    coactive_msgs::Trajectory sent = conversions::toMsg(p.trajectory);
+    const Result<Trajectory> received = conversions::trajectoryFromMsg(sent);
+    const double sent_score = received.ok() ? score(received.value()) : -std::numeric_limits<double>::infinity();
+    if (!(sent_score > p.seed_score)) continue;
+    res->proposals.push_back(std::move(sent));
     res->seed_indices.push_back(static_cast<std::uint32_t>(p.seed));
-    res->scores.push_back(p.score);
+    res->scores.push_back(sent_score);
     res->seed_scores.push_back(p.seed_score);
   }
   res->weight_version = w.version;

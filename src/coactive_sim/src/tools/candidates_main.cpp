@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <string>
 
 #include "cli_args.h"
 #include "coactive_sim/candidate_cache.h"
@@ -26,7 +27,44 @@ using namespace coactive::sim;
 
 namespace {
 
-/// One line per task: label counts, the best candidate's s*, generator and its three largest weighted penalties.
+/// " @ waypoints a-b of N": the first and last waypoint where a penalty's per-waypoint cost is positive.
+std::string stretch(const std::vector<double>& cost) {
+  int first = -1, last = -1;
+  for (std::size_t j = 0; j < cost.size(); ++j) {
+    if (cost[j] <= 0.0) continue;
+    if (first < 0) first = static_cast<int>(j);
+    last = static_cast<int>(j);
+  }
+  if (first < 0) return "";
+  char text[64];
+  std::snprintf(text, sizeof text, " @ waypoints %d-%d of %zu", first, last, cost.size());
+  return text;
+}
+
+/// " (<joint> at <value>, <margin> of its range from a limit, waypoint j)": the joint that comes nearest a limit.
+std::string nearestLimit(const Trajectory& t, const Scene& scene, const JointLimitTable& limits) {
+  const std::vector<std::string>& names = t.joint_names.empty() ? scene.joint_names : t.joint_names;
+  double nearest = std::numeric_limits<double>::infinity();
+  std::string text;
+  for (std::size_t j = 0; j < t.size(); ++j) {
+    for (std::size_t k = 0; k < names.size() && k < static_cast<std::size_t>(t.waypoints[j].positions.size()); ++k) {
+      const auto it = limits.find(names[k]);
+      if (it == limits.end() || it->second.continuous || it->second.upper - it->second.lower <= 1e-9) continue;
+      const double q = t.waypoints[j].positions[static_cast<Eigen::Index>(k)];
+      const double m = std::min(q - it->second.lower, it->second.upper - q) / (it->second.upper - it->second.lower);
+      if (m >= nearest) continue;
+      nearest = m;
+      char buffer[160];
+      std::snprintf(buffer, sizeof buffer, " (%s at %.3f, %.3f of its range from a limit, waypoint %zu)",
+                    names[k].c_str(), q, m, j);
+      text = buffer;
+    }
+  }
+  return text;
+}
+
+/// One line per task: label counts, the best candidate's s*, generator and its three largest weighted penalties,
+/// each with the stretch of waypoints where it occurs (joint_limits: the joint nearest a limit).
 void explain(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
              const JointLimitTable& limits) {
   const SimulatedExpert expert(userProfileByName(kExpertProfile).value(), limits);
@@ -34,21 +72,29 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   PenaltyBreakdown best;
   best.score = -std::numeric_limits<double>::infinity();
   std::string best_generator;
+  const Trajectory* best_trajectory = nullptr;
   for (const Trajectory& t : trajectories) {
     PenaltyBreakdown b = expert.evaluate(task.scene, t);
     ++labels[likertLabel(b.score) - 1];
     if (b.score > best.score) {
       best = b;
       best_generator = t.generator;
+      best_trajectory = &t;
     }
   }
+  if (best_trajectory == nullptr) return;
   std::vector<std::pair<double, int>> terms;
   for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(best.weight[i] * best.penalty[i], i);
   std::sort(terms.rbegin(), terms.rend());
   std::printf("%s/%s: labels %d/%d/%d/%d/%d, best s* %.2f (%s):", setting.c_str(), task.name.c_str(), labels[0],
               labels[1], labels[2], labels[3], labels[4], best.score, best_generator.c_str());
+  const std::array<std::vector<double>, kNumPenalties> where = expert.waypointCosts(task.scene, *best_trajectory);
   for (int k = 0; k < 3 && terms[k].first > 0.0; ++k) {
-    std::printf(" %s %.2f", penaltyName(static_cast<Penalty>(terms[k].second)), terms[k].first);
+    const int term = terms[k].second;
+    std::printf(" %s %.2f%s", penaltyName(static_cast<Penalty>(term)), terms[k].first, stretch(where[term]).c_str());
+    if (static_cast<Penalty>(term) == Penalty::kJointLimits) {
+      std::printf("%s", nearestLimit(*best_trajectory, task.scene, limits).c_str());
+    }
   }
   std::printf("\n");
 }
