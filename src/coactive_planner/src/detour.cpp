@@ -292,6 +292,8 @@ std::optional<Detour> sampleDetour(const Scene& scene, const Eigen::Isometry3d& 
   lift.translation().z() += std::max(0.03, detour.height * uniform(rng, 0.5, 1.0));
   Eigen::Isometry3d approach = goal;
   approach.translation().z() += std::max(0.03, detour.height * uniform(rng, 0.5, 1.0));
+  detour.turns_over_goal = uniform(rng, 0.0, 1.0) < settings.turn_over_goal_probability;
+  if (detour.turns_over_goal) approach.linear() = orientation;
   Eigen::Isometry3d via1 = Eigen::Isometry3d::Identity();
   via1.linear() = orientation;
   via1.translation() = frame.toWorld(u1, v, via_z);

@@ -177,11 +177,11 @@ GeometricCostWeights GeometricCostWeights::sample(std::mt19937& rng) {
   w.clearance_margin = 0.05 + 0.20 * unit(rng);
   w.height = maybe(5.0, 50.0);
   w.height_target = 0.03 + 0.12 * unit(rng);
-  w.tilt = maybe(1.0, 10.0);
+  w.tilt = logUniform(1.0, 30.0);
   w.overhang = maybe(20.0, 200.0);
   w.approach = maybe(20.0, 200.0);
   w.approach_radius = 0.1 + 0.15 * unit(rng);
-  w.joint_margin = logUniform(1.0, 10.0);
+  w.joint_margin = logUniform(30.0, 300.0);
   w.length = logUniform(0.05, 0.5);
   w.smoothness = logUniform(0.5, 5.0);
   return w;
@@ -297,7 +297,7 @@ class GeometricCostModel {
       const double bottom = centre.z() - held_->shape.verticalHalfExtent(object.rotation());
       if (std::isfinite(below)) c += w.height * std::pow(std::max(0.0, bottom - below - w.height_target), 2);
     }
-    if (w.tilt > 0.0 && !near_goal) c += w.tilt * std::pow(1.0 - object.rotation().col(2).dot(start_axis), 2);
+    if (w.tilt > 0.0 && !near_goal) c += w.tilt * (1.0 - object.rotation().col(2).dot(start_axis));
     if (i + 1 < path.size()) c += w.length * (path[i + 1] - path[i]).squaredNorm();
     if (i > 0 && i + 1 < path.size()) {
       c += w.smoothness * (path[i - 1] - 2.0 * path[i] + path[i + 1]).squaredNorm() * path.size();
@@ -309,7 +309,7 @@ class GeometricCostModel {
   const HeldObject* held_;
   GeometricCostWeights weights_;
   std::vector<ObjectFootprint> footprints_;  ///< of every scene object, tables included
-  std::vector<Obstacle> obstacles_;    ///< the non-table objects
+  std::vector<Obstacle> obstacles_;          ///< the non-table objects
   double held_radius_;
   Eigen::Vector3d goal_;
 };

@@ -642,6 +642,17 @@ Eigen::VectorXd RobotModel::clampToLimits(const Eigen::VectorXd& q) const {
   return clamped;
 }
 
+double RobotModel::limitMargin(const Eigen::VectorXd& q) const {
+  double margin = 0.5;
+  for (int i = 0; i < dof() && i < q.size(); ++i) {
+    const JointLimits& limits = data_->limits[i];
+    const double range = limits.upper - limits.lower;
+    if (limits.continuous || range <= 1e-9) continue;
+    margin = std::min(margin, std::min(q[i] - limits.lower, limits.upper - q[i]) / range);
+  }
+  return margin;
+}
+
 Result<Eigen::VectorXd> RobotModel::inverseKinematics(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
                                                       std::mt19937& rng, const IkSettings& settings) const {
   if (seed.size() != dof()) {

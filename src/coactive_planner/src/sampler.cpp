@@ -265,20 +265,32 @@ Result<std::vector<Eigen::VectorXd>> TrajectorySampler::goalConfigurations(Colli
   std::mt19937 rng(seed);
   IkSettings ik = settings_.goal_ik;
   ik.max_attempts = 1;
-  std::vector<Eigen::VectorXd> solutions;
+  std::vector<Eigen::VectorXd> found;  // every collision-free solution, in attempt order
   int reached = 0;
   Contact contact;
   for (int attempt = 0; attempt < settings_.goal_ik_attempts; ++attempt) {
-    if (static_cast<int>(solutions.size()) >= settings_.goal_solutions) break;
     const Eigen::VectorXd seed_q = attempt == 0 ? start : model_->randomConfiguration(rng);
     const Result<Eigen::VectorXd> solution = model_->inverseKinematics(goal_tool, seed_q, rng, ik);
     if (!solution.ok()) continue;
     ++reached;
-    if (world.inCollision(solution.value(), &contact)) continue;
+    if (!world.inCollision(solution.value(), &contact)) found.push_back(solution.value());
+  }
+  // The distinct solutions farthest from the joint limits first: a goal at a limit leaves the arm no room, and every
+  // path into it ends in a strained posture.
+  std::vector<double> margin(found.size());
+  std::vector<std::size_t> order(found.size());
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    margin[k] = model_->limitMargin(found[k]);
+    order[k] = k;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return margin[a] > margin[b]; });
+  std::vector<Eigen::VectorXd> solutions;
+  for (std::size_t k : order) {
+    if (static_cast<int>(solutions.size()) >= settings_.goal_solutions) break;
     const bool distinct = std::all_of(solutions.begin(), solutions.end(), [&](const Eigen::VectorXd& other) {
-      return (other - solution.value()).cwiseAbs().maxCoeff() > settings_.goal_solution_separation;
+      return (other - found[k]).cwiseAbs().maxCoeff() > settings_.goal_solution_separation;
     });
-    if (distinct) solutions.push_back(solution.value());
+    if (distinct) solutions.push_back(found[k]);
   }
   if (!solutions.empty()) return solutions;
   const Eigen::Vector3d p = goal_tool.translation();

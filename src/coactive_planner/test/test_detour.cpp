@@ -163,6 +163,7 @@ TEST_F(DetourTest, ViaAroundKeepsTheSampledClearanceFromTheSkirtedObjects) {
   bool low = false;
   bool high = false;
   bool laptop = false;
+  int turns_over_goal = 0;
   for (std::uint32_t seed = 0; seed < 60; ++seed) {
     std::mt19937 rng(seed);
     const std::optional<DetourPlan> plan = planViaAround(task_, rng);
@@ -179,6 +180,14 @@ TEST_F(DetourTest, ViaAroundKeepsTheSampledClearanceFromTheSkirtedObjects) {
     low = low || detour.height < 0.08;
     high = high || detour.height > 0.25;
     for (std::size_t i : detour.skirted) laptop = laptop || scene_.objects[i].id == "laptop";
+    // The approach pose above the goal keeps the via orientation (the object turns on the way down) or has the
+    // goal's orientation already.
+    const Eigen::Matrix3d approach = detour.poses[3].linear();
+    const Eigen::Matrix3d expected =
+        detour.turns_over_goal ? Eigen::Matrix3d(detour.poses[2].linear()) : Eigen::Matrix3d(scene_.goal.linear());
+    EXPECT_TRUE(approach.isApprox(expected, 1e-12));
+    EXPECT_LT((detour.poses[3].translation() - scene_.goal.translation()).head<2>().norm(), 1e-12);
+    turns_over_goal += detour.turns_over_goal ? 1 : 0;
 
     double error1 = 0.0;
     double error2 = 0.0;
@@ -208,6 +217,8 @@ TEST_F(DetourTest, ViaAroundKeepsTheSampledClearanceFromTheSkirtedObjects) {
   EXPECT_GE(displaced, 5) << "some detours leave the straight line by more than 10 cm";
   EXPECT_TRUE(low && high) << "detours both low and high";
   EXPECT_TRUE(laptop) << "some detours skirt the laptop between pick-up and drop-off";
+  EXPECT_GT(turns_over_goal, 0);
+  EXPECT_LT(turns_over_goal, planned);
 }
 
 TEST_F(DetourTest, ViaLowStaysJustAboveTheSurfacesBelow) {

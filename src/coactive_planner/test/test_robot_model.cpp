@@ -281,6 +281,19 @@ TEST(RobotModel, Pr2ContinuousJointsAreContinuous) {
   EXPECT_TRUE(tool.linear().isIdentity(1e-9));
 }
 
+TEST(RobotModel, LimitMarginIsTheNearestLimitAsAFractionOfItsRangeIgnoringContinuousJoints) {
+  RobotModel model = load(kPr2, "base_link", "r_gripper_tool_frame");
+  Eigen::VectorXd q(7);
+  for (int i = 0; i < 7; ++i) q[i] = 0.5 * (model.limits()[i].lower + model.limits()[i].upper);
+  q[4] = q[6] = 100.0;  // continuous joints never count
+  EXPECT_NEAR(model.limitMargin(q), 0.5, 1e-12);
+  const JointLimits& lift = model.limits()[1];
+  q[1] = lift.lower + 0.1 * (lift.upper - lift.lower);
+  EXPECT_NEAR(model.limitMargin(q), 0.1, 1e-12);
+  q[1] = lift.upper;
+  EXPECT_NEAR(model.limitMargin(q), 0.0, 1e-12);
+}
+
 TEST(RobotModel, OurModelsHaveNoLoadWarningsAndPrimitiveGeometry) {
   for (const ChainCase& c : {kBaxterRight, kPr2Right}) {
     RobotModel model = load(c.path, c.base, c.tip);

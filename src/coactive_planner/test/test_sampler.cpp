@@ -187,6 +187,41 @@ TEST_F(SamplerTest, UnreachableOrBlockedGoalIsReported) {
   EXPECT_NE(result.status.message.find("box_on_goal"), std::string::npos) << result.status.message;
 }
 
+TEST_F(SamplerTest, GoalSolutionsAreDistinctAndTheFarthestFromTheJointLimitsFirst) {
+  PlannerSettings settings;
+  const Result<std::shared_ptr<const TrajectorySampler>> made =
+      TrajectorySampler::create(model_, planner_.sharedDisabledPairs(), settings.sampler, settings.collision);
+  ASSERT_TRUE(made.ok()) << made.status().toString();
+  const TrajectorySampler& sampler = *made.value();
+  CollisionWorld world(model_, planner_.sharedDisabledPairs(), scene_);
+  const Eigen::Isometry3d goal_tool = scene_.goal * scene_.held.grasp.inverse();
+  const Result<std::vector<Eigen::VectorXd>> found = sampler.goalConfigurations(world, goal_tool, scene_.start, 7);
+  ASSERT_TRUE(found.ok()) << found.status().toString();
+  const std::vector<Eigen::VectorXd>& goals = found.value();
+  ASSERT_GE(goals.size(), 2u);
+  EXPECT_LE(static_cast<int>(goals.size()), settings.sampler.goal_solutions);
+  for (std::size_t k = 0; k < goals.size(); ++k) {
+    const Eigen::VectorXd& q = goals[k];
+    EXPECT_TRUE(reaches(model_, q, goal_tool)) << k;
+    EXPECT_FALSE(world.inCollision(q)) << k;
+    if (k > 0) EXPECT_GE(model_.limitMargin(goals[k - 1]), model_.limitMargin(q)) << k;
+    for (std::size_t other = 0; other < k; ++other) {
+      EXPECT_GT((q - goals[other]).cwiseAbs().maxCoeff(), settings.sampler.goal_solution_separation);
+    }
+  }
+  // No collision-free solution of the same search is farther from the limits than the first one kept.
+  std::mt19937 rng(7);
+  IkSettings ik = settings.sampler.goal_ik;
+  ik.max_attempts = 1;
+  for (int attempt = 0; attempt < settings.sampler.goal_ik_attempts; ++attempt) {
+    const Eigen::VectorXd seed = attempt == 0 ? scene_.start : model_.randomConfiguration(rng);
+    const Result<Eigen::VectorXd> q = model_.inverseKinematics(goal_tool, seed, rng, ik);
+    if (q.ok() && !world.inCollision(q.value())) {
+      EXPECT_LE(model_.limitMargin(q.value()), model_.limitMargin(goals.front()) + 1e-12);
+    }
+  }
+}
+
 TEST_F(SamplerTest, ExhaustedTimeBudgetReturnsPlanningFailed) {
   SampleRequest request;
   request.count = 10;

@@ -98,6 +98,9 @@ struct Detour {
   int side = 1;                          ///< +1: the group is passed on its +v side, -1: on its -v side
   double height = 0.0;                   ///< m from the held object's bottom to the surface below at the via points
   bool tilted = false;                   ///< the via poses tilt the object (else upright as start and goal allow)
+  /// The approach pose keeps the via orientation: the object turns to the goal's orientation on the way down to the
+  /// goal (else it turns on the way from the via segment to the approach pose).
+  bool turns_over_goal = false;
 };
 
 struct DetourSettings {
@@ -107,7 +110,8 @@ struct DetourSettings {
   double group_probability = 0.3;  ///< skirt the anchor object's direct neighbours with it
   double max_offset = 0.45;        ///< m: farthest the via segment may lie from the straight start-goal line
   double tilt_probability = 0.2;   ///< tilt the object 30-100 degrees at the via poses
-  double nearer_side_probability = 0.7;  ///< pass the group on the side nearer the straight line
+  double nearer_side_probability = 0.7;     ///< pass the group on the side nearer the straight line
+  double turn_over_goal_probability = 0.5;  ///< Detour::turns_over_goal
   /// Heights of the held object's bottom above the surface below at the via points, sampled from one of three
   /// bands with these probabilities: low (2-8 cm), middle (8-25 cm), high (25-45 cm).
   double low_probability = 0.4;

@@ -60,8 +60,9 @@ struct GeometricCostWeights {
   double clearance_margin = 0.1;  ///< m between the held object's bounding sphere and an object's shape
   double height = 0.0;            ///< max(0, height above the surface below - height_target)^2
   double height_target = 0.08;    ///< m from the held object's bottom to the highest surface below it
-  /// (1 - cos angle between the held object's axis and its axis at the start)^2, farther than approach_radius from
-  /// the goal (near the goal the object turns to its goal orientation)
+  /// 1 - cos angle between the held object's axis and its axis at the start, farther than approach_radius from the
+  /// goal (near the goal the object turns to its goal orientation). Not squared: squared, a 30 degree tilt cost
+  /// 0.02 and STOMP's noise tipped held objects over freely.
   double tilt = 0.0;
   double overhang = 0.0;         ///< sum over non-table objects below of (held radius + margin - footprint distance)^2
   double approach = 0.0;         ///< squared horizontal step of the held object within approach_radius of the goal
@@ -71,9 +72,10 @@ struct GeometricCostWeights {
   double smoothness = 0.0;       ///< squared second difference of the joint path
   double collision = 1e3;        ///< per waypoint in collision (the callback's judgement)
 
-  /// Random weights for one candidate: each of clearance, height, tilt, overhang and approach is on with
-  /// probability 0.7, with a log-uniform weight; margins and targets uniform; joint margin, length and smoothness
-  /// always on, smaller.
+  /// Random weights for one candidate: each of clearance, height, overhang and approach is on with probability 0.7,
+  /// with a log-uniform weight; margins and targets uniform; tilt, joint margin, length and smoothness always on,
+  /// log-uniform (tilt over a wide range: 1-30). Tilt is always on because the seeds are upright or turn once: with
+  /// it off, the noise alone tipped the object and such candidates span no trade-off anyone asked for.
   static GeometricCostWeights sample(std::mt19937& rng);
 };
 

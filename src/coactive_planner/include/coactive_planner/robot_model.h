@@ -150,6 +150,9 @@ class RobotModel {
   /// Uniform random configuration within the limits.
   Eigen::VectorXd randomConfiguration(std::mt19937& rng) const;
   Eigen::VectorXd clampToLimits(const Eigen::VectorXd& q) const;
+  /// The smallest distance of a joint of `q` from its nearer limit, as a fraction of the joint's range (0.5: every
+  /// joint in the middle; continuous joints and empty ranges do not count, 0.5 when none counts).
+  double limitMargin(const Eigen::VectorXd& q) const;
 
   /// Collision elements (primitives and meshes) attached to chain joint frames; `attached_joint[k]` is the
   /// forwardKinematics index the k-th geometry moves with.

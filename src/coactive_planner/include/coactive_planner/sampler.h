@@ -51,8 +51,8 @@ struct SamplerSettings {
   double resolution = 0.03;               ///< rad: max joint step of dense collision checks (planning and validation)
   double velocity_scaling = 0.5;          ///< fraction of the URDF velocity limits used for timing
   double min_distance = 0.1;              ///< rad: near-duplicate threshold (mean joint distance per waypoint)
-  int goal_solutions = 4;                 ///< distinct collision-free goal IK solutions wanted
-  int goal_ik_attempts = 24;              ///< IK runs (start seed, then random seeds) to find them
+  int goal_solutions = 4;                 ///< distinct collision-free goal IK solutions kept (farthest from limits)
+  int goal_ik_attempts = 24;              ///< IK runs (start seed, then random seeds), all of them run
   double goal_solution_separation = 0.3;  ///< rad (max joint difference) between kept goal solutions
   int attempts_per_slot = 10;             ///< attempts with the slot's own generator
   int fallback_attempts = 6;              ///< further attempts with fallback_generator
@@ -60,10 +60,12 @@ struct SamplerSettings {
   std::uint64_t max_checks_per_plan = 20000;     ///< an OMPL plan gives up after this many collision checks
   IkSettings goal_ik;                            ///< IK of single poses (goal, via points); random restarts allowed
   IkSettings path_ik = defaultPathIkSettings();  ///< IK of each step along a tool path
-  /// The mix of generators; slots are assigned by smooth weighted round robin in this order.
+  /// The mix of generators; slots are assigned by smooth weighted round robin in this order. The optimized generator
+  /// has about a third of the slots: with a fifth, the motions that only it finds (a pour kept upright away from
+  /// the shoulder's limit, a heavy box around the fragile bowl) were single candidates that a reseed lost.
   std::vector<GeneratorShare> generators = {{"via_upright", 2.0}, {"via_around", 4.0},  {"via_tilted", 2.0},
                                             {"via_low", 2.0},     {"rrt_connect", 2.0}, {"via_rrt", 2.0},
-                                            {"rrt", 1.0},         {"optimized", 4.0}};
+                                            {"rrt", 1.0},         {"optimized", 8.0}};
 };
 
 struct SampleRequest {
@@ -102,7 +104,8 @@ class TrajectorySampler {
   /// "<generator>_s<seed>_<index>"; scene_id is scene.id.
   SampleResult sample(const Scene& scene, const SampleRequest& request) const;
 
-  /// Distinct collision-free IK solutions of `goal_tool` in `world` (seeded, deterministic). kGoalUnreachable,
+  /// Distinct collision-free IK solutions of `goal_tool` in `world` (seeded, deterministic): of every attempt's
+  /// solution, the goal_solutions distinct ones with the largest RobotModel::limitMargin, best first. kGoalUnreachable,
   /// naming the colliding pair when IK succeeded only into collisions.
   Result<std::vector<Eigen::VectorXd>> goalConfigurations(CollisionWorld& world, const Eigen::Isometry3d& goal_tool,
                                                           const Eigen::VectorXd& start, std::uint32_t seed) const;

@@ -165,19 +165,30 @@ TEST_F(PlannerServices, CorrectWaypointMovesItToAReachableToolPose) {
 
 TEST_F(PlannerServices, CorrectWaypointStopsAtContactWhenAsked) {
   // Waypoint 12 pulled 1.5 m straight up, out of the arm's reach: refused as it is; with stop_at_contact the
-  // waypoint goes up as far as stays valid and the message says how far.
+  // waypoint goes up as far as stays valid and the message says how far. A waypoint at the edge of the reach cannot
+  // rise even a tenth of the way (then stop_at_contact refuses too), so the first of the sampled trajectories whose
+  // waypoint 12 can is used; one of three must.
   const coactive_msgs::SampleTrajectories sampled = sample(3, 11);
   ASSERT_EQ(sampled.response.status.code, coactive_msgs::Status::OK) << sampled.response.status.message;
-  const coactive_msgs::Trajectory& original = sampled.response.trajectories.at(0);
   const std::uint32_t j = 12;
-  coactive_msgs::CorrectWaypoint srv = toolPoseCorrection(original, j);
-  srv.request.tool_pose.position.z += 1.5;
-  ASSERT_TRUE(call(planner_names::kCorrectWaypointService, srv));
-  ASSERT_NE(srv.response.status.code, coactive_msgs::Status::OK) << "the test needs a target that is not valid";
-
-  srv.request.stop_at_contact = true;
-  ASSERT_TRUE(call(planner_names::kCorrectWaypointService, srv));
-  ASSERT_EQ(srv.response.status.code, coactive_msgs::Status::OK) << srv.response.status.message;
+  const coactive_msgs::Trajectory* found = nullptr;
+  coactive_msgs::CorrectWaypoint srv;
+  std::string refusals;
+  for (const coactive_msgs::Trajectory& candidate : sampled.response.trajectories) {
+    srv = toolPoseCorrection(candidate, j);
+    srv.request.tool_pose.position.z += 1.5;
+    ASSERT_TRUE(call(planner_names::kCorrectWaypointService, srv));
+    ASSERT_NE(srv.response.status.code, coactive_msgs::Status::OK) << "the test needs a target that is not valid";
+    srv.request.stop_at_contact = true;
+    ASSERT_TRUE(call(planner_names::kCorrectWaypointService, srv));
+    if (srv.response.status.code == coactive_msgs::Status::OK) {
+      found = &candidate;
+      break;
+    }
+    refusals += candidate.id + ": " + srv.response.status.message + "; ";
+  }
+  ASSERT_NE(found, nullptr) << "no sampled trajectory's waypoint 12 rose at all: " << refusals;
+  const coactive_msgs::Trajectory& original = *found;
   EXPECT_EQ(srv.response.status.message.rfind("stopped at contact: waypoint 12 moved ", 0), 0u)
       << srv.response.status.message;
   const double raised = srv.response.trajectory.tool_poses.at(j).position.z - original.tool_poses.at(j).position.z;

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <string>
 
 #include "cli_args.h"
@@ -64,7 +65,8 @@ std::string nearestLimit(const Trajectory& t, const Scene& scene, const JointLim
 }
 
 /// One line per task: label counts, the best candidate's s*, generator and its three largest weighted penalties,
-/// each with the stretch of waypoints where it occurs (joint_limits: the joint nearest a limit).
+/// each with the stretch of waypoints where it occurs (joint_limits: the joint nearest a limit); then the best s* each
+/// generator reached.
 void explain(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
              const JointLimitTable& limits) {
   const SimulatedExpert expert(userProfileByName(kExpertProfile).value(), limits);
@@ -73,9 +75,12 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   best.score = -std::numeric_limits<double>::infinity();
   std::string best_generator;
   const Trajectory* best_trajectory = nullptr;
+  std::map<std::string, double> best_by_generator;
   for (const Trajectory& t : trajectories) {
     PenaltyBreakdown b = expert.evaluate(task.scene, t);
     ++labels[likertLabel(b.score) - 1];
+    auto [entry, fresh] = best_by_generator.emplace(t.generator, b.score);
+    if (!fresh) entry->second = std::max(entry->second, b.score);
     if (b.score > best.score) {
       best = b;
       best_generator = t.generator;
@@ -96,6 +101,8 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
       std::printf("%s", nearestLimit(*best_trajectory, task.scene, limits).c_str());
     }
   }
+  std::printf("; best s* by generator:");
+  for (const auto& [generator, score] : best_by_generator) std::printf(" %s %.2f", generator.c_str(), score);
   std::printf("\n");
 }
 
