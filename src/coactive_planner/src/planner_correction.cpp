@@ -225,7 +225,7 @@ Result<Eigen::VectorXd> Planner::Impl::partialTargetConfiguration(CollisionWorld
   const Eigen::Isometry3d old_tool = model.toolPose(old);
   const Eigen::Quaternion<double> from(old_tool.rotation());
   const Eigen::Quaternion<double> to(target.tool_pose.rotation());
-  for (int k = std::min(max_tenths, 9); k >= 1; --k) {
+  const auto partialAt = [&](int k) {
     const double f = k / 10.0;
     WaypointTarget partial = target;
     if (target.mode == WaypointTarget::Mode::kJointPositions) {
@@ -236,13 +236,25 @@ Result<Eigen::VectorXd> Planner::Impl::partialTargetConfiguration(CollisionWorld
       partial.tool_pose.translation() =
           old_tool.translation() + f * (target.tool_pose.translation() - old_tool.translation());
     }
-    Result<Eigen::VectorXd> q = targetConfiguration(world, path, partial);
+    return targetConfiguration(world, path, partial);
+  };
+  // Bisection on the tenths: `valid` tenths are known to work (0: the shown waypoint), `refused` ones not.
+  int valid = 0;
+  int refused = std::min(max_tenths, 9) + 1;
+  Result<Eigen::VectorXd> best = refusal;
+  while (refused - valid > 1) {
+    const int k = (valid + refused) / 2;
+    Result<Eigen::VectorXd> q = partialAt(k);
     if (q.ok()) {
-      *tenths = k;
-      return q;
+      valid = k;
+      best = std::move(q);
+    } else {
+      refused = k;
     }
   }
-  return refusal;
+  if (valid == 0) return refusal;
+  *tenths = valid;
+  return best;
 }
 
 CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory, int index,

@@ -175,6 +175,7 @@ CorrectionSimulator::Attempts CorrectionSimulator::attempts(const Scene& scene, 
   const Eigen::Isometry3d grasp_inverse = (wp.tool.inverse() * wp.object).inverse();
   auto request = [&](const std::vector<std::pair<std::size_t, Eigen::Isometry3d>>& objects) {
     CorrectionRequest r;
+    r.stop_at_contact = settings_.stop_at_contact;
     for (const auto& [j, object] : objects) r.targets.push_back(WaypointTarget::toolPose(j, object * grasp_inverse));
     return r;
   };

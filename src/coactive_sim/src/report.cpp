@@ -377,7 +377,10 @@ void renderHeader(std::ostream& md, const EvalResults& results, const EvalSettin
      << "; expert label noise rate " << fmt(settings.label_noise, 3) << ".\n"
      << "- Zero-G / interactive corrections (Fig. 8, user study): the `"
      << correctionStyleName(settings.correction.style)
-     << "` style of coactive_sim/correction.h, through the planner's minimum-jerk deformation.\n"
+     << "` style of coactive_sim/correction.h, through the planner's minimum-jerk deformation; "
+     << (settings.correction.stop_at_contact ? "a target out of reach or in collision stops at contact"
+                                             : "a request with a target out of reach or in collision is refused")
+     << " (`--correction-contact " << (settings.correction.stop_at_contact ? "stop" : "refuse") << "`).\n"
      << "- Wall time: " << fmt(context.wall_seconds, 1) << " s for the whole command (" << fmt(results.seconds, 1)
      << " s in the experiments) on " << context.threads << " threads.\n"
      << "- The expert is the simulated user profile `" << kExpertProfile

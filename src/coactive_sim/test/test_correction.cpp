@@ -165,6 +165,30 @@ TEST(Correction, SegmentStyleMovesAwayFromTheHumanAndOffTheHazard) {
   }
 }
 
+TEST(Correction, RequestsStopAtContactUnlessTheFirstProtocolIsAsked) {
+  // Like a hand on the arm or a dragged marker, a correction goes as far as the arm can towards each target; the
+  // first protocol (stop_at_contact false) refuses a request with any unreachable target whole. Both styles.
+  const Scene scene = cupScene();
+  const Trajectory top = tiltedStretch(5, 10);
+  for (CorrectionStyle style : {CorrectionStyle::kSegment, CorrectionStyle::kWorstWaypoint}) {
+    for (bool stop : {true, false}) {
+      CorrectionSettings settings;
+      settings.style = style;
+      settings.stop_at_contact = stop;
+      std::vector<bool> asked;
+      const WaypointCorrector recording = [&](const Trajectory& t, const CorrectionRequest& request) {
+        asked.push_back(request.stop_at_contact);
+        return moveWaypoint(t, request);
+      };
+      std::mt19937 rng(4);
+      CorrectionSimulator(careful(), settings).respond(scene, top, recording, rng);
+      ASSERT_FALSE(asked.empty());
+      EXPECT_EQ(asked, std::vector<bool>(asked.size(), stop)) << correctionStyleName(style);
+    }
+  }
+  EXPECT_TRUE(CorrectionSettings{}.stop_at_contact) << "the default, as the demo and the marker server ask";
+}
+
 TEST(Correction, NothingWhenThePlannerCannotRealiseAnyTarget) {
   CorrectionSettings settings;
   settings.judgement_noise = 0.0;

@@ -115,8 +115,9 @@ class Planner {
   /// tool poses reachable (IK seeded with the old waypoint, then seeds scattered around it, keeping the
   /// collision-free solution nearest the old waypoint: kTargetUnreachable, kInCollision). With
   /// request.stop_at_contact such a target (and one out of the limits) moves its waypoint the largest tenth of the
-  /// way towards it that passes these checks and gives a valid correction instead (each try an equal share of the
-  /// budget), and the message begins "stopped at contact".
+  /// way towards it that passes these checks (found by bisection: the largest when validity ends once along the
+  /// way) and gives a valid correction instead (each try an equal share of the budget), and the message begins
+  /// "stopped at contact".
   /// Then, until the deadline (the request's time budget, else correct_time_budget; kDeadlineExceeded when it
   /// passes): the minimum-jerk deformation over the span through every target, kept between the shown path
   /// and the targets and within the joint limits (boundedMinimumJerkDeformation); when it collides, the same over

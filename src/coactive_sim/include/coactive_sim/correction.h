@@ -19,8 +19,9 @@
 //   line) gets one target per variant: the object turned upright in place; moved max_translation up, down, towards
 //   the straight start-goal line and horizontally away from the nearest human; and random_targets random moves
 //   within max_translation, each upright with probability 1/2.
-// Every variant goes through the WaypointCorrector (the planner); failures are skipped. Every corrected trajectory
-// is perceived once (s* + eps); the best one is the feedback if it beats the perceived top by min_improvement.
+// Every variant goes through the WaypointCorrector (the planner), stopping at contact unless the settings say
+// otherwise; failures are skipped. Every corrected trajectory is perceived once (s* + eps); the best one is the
+// feedback if it beats the perceived top by min_improvement.
 //
 // Thread safety: respond() is const; the corrector is called from the calling thread only.
 
@@ -55,6 +56,11 @@ struct CorrectionSettings {
   double max_translation = 0.15;  ///< m the user moves the tool at most, > 0
   int random_targets = 3;         ///< random targets besides the directed ones, >= 0
   double min_improvement = 0.0;   ///< perceived margin over the top, >= 0
+  /// Every request asks the planner to stop at contact (CorrectionRequest::stop_at_contact): a target out of reach or
+  /// in collision moves its waypoint as far towards it as stays valid, as a hand pushing the arm or a dragged marker
+  /// stops (the demo's person and the marker server ask so too). false: the first protocol, where such a request is
+  /// refused whole.
+  bool stop_at_contact = true;
   bool stop_when_satisfied = false;
   double satisfied_score = -0.10;
 

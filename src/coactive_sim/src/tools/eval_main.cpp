@@ -59,13 +59,14 @@ int main(int argc, char** argv) {
   try {
     const CliArgs args(argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
                        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only",
-                        "--rounds", "--correction-style", "--feature-scales", "--protocols"});
+                        "--rounds", "--correction-style", "--correction-contact", "--feature-scales", "--protocols"});
     if (args.has("--help")) {
-      std::cout << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
-                   "                     [--seeds N] [--threads N] [--rounds N] [--no-corrections]\n"
-                   "                     [--correction-style segment|worst_waypoint]\n"
-                   "                     [--protocols paper,jnd] [--feature-scales FILE] [--write-feature-scales]\n"
-                   "                     [--only table1,generalisation,feedback_types,user_study]\n";
+      std::cout
+          << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
+             "                     [--seeds N] [--threads N] [--rounds N] [--no-corrections]\n"
+             "                     [--correction-style segment|worst_waypoint] [--correction-contact stop|refuse]\n"
+             "                     [--protocols paper,jnd] [--feature-scales FILE] [--write-feature-scales]\n"
+             "                     [--only table1,generalisation,feedback_types,user_study]\n";
       return 0;
     }
     const std::string repo = args.get("--repo", std::filesystem::current_path().string());
@@ -105,6 +106,13 @@ int main(int argc, char** argv) {
     } else {
       throw std::runtime_error("--correction-style must be segment or worst_waypoint, not '" + style + "'");
     }
+    // Whether a correction that cannot reach a target stops at contact (default since issue 11's second round, as
+    // the demo and the marker server ask) or is refused whole (the protocol before it).
+    const std::string contact = args.get("--correction-contact", "stop");
+    if (contact != "stop" && contact != "refuse") {
+      throw std::runtime_error("--correction-contact must be stop or refuse, not '" + contact + "'");
+    }
+    settings.correction.stop_at_contact = contact == "stop";
     if (Status s = settings.validate(); !s.ok()) throw std::runtime_error(s.toString());
 
     Result<std::map<std::string, RobotSpec>> specs =
