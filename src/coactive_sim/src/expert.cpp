@@ -247,7 +247,7 @@ std::vector<const JointLimits*> judgedLimits(const TermInput& in) {
   std::vector<const JointLimits*> limit(names.size(), nullptr);
   for (std::size_t k = 0; k < names.size(); ++k) {
     const auto it = in.limits.find(names[k]);
-    if (it != in.limits.end() && !it->second.continuous && it->second.upper - it->second.lower > 1e-9) {
+    if (it != in.limits.end() && limitsAreJudged(it->second)) {
       limit[k] = &it->second;
     }
   }
@@ -264,9 +264,7 @@ double jointLimitsTerm(const TermInput& in, double w, std::vector<double>* cost)
     double local = 0.0;
     for (std::size_t k = 0; k < limit.size() && k < static_cast<std::size_t>(q.size()); ++k) {
       if (limit[k] == nullptr) continue;
-      const double range = limit[k]->upper - limit[k]->lower;
-      const double m = std::min(q[k] - limit[k]->lower, limit[k]->upper - q[k]) / range;
-      local = std::max(local, (margin - m) / margin);
+      local = std::max(local, (margin - jointLimitMargin(q[k], *limit[k])) / margin);
     }
     worst = std::max(worst, local);
     (*cost)[j] += w * sat(local);
@@ -326,6 +324,12 @@ bool judgeable(const Scene& scene, const Trajectory& trajectory) {
 }  // namespace
 
 const char* penaltyName(Penalty penalty) { return kPenaltyNames[idx(penalty)]; }
+
+bool limitsAreJudged(const JointLimits& limits) { return !limits.continuous && limits.upper - limits.lower > 1e-9; }
+
+double jointLimitMargin(double q, const JointLimits& limits) {
+  return std::min(q - limits.lower, limits.upper - q) / (limits.upper - limits.lower);
+}
 
 JointLimitTable jointLimitTable(const RobotModel& model) {
   JointLimitTable table;

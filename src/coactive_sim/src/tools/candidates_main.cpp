@@ -50,9 +50,9 @@ std::string nearestLimit(const Trajectory& t, const Scene& scene, const JointLim
   for (std::size_t j = 0; j < t.size(); ++j) {
     for (std::size_t k = 0; k < names.size() && k < static_cast<std::size_t>(t.waypoints[j].positions.size()); ++k) {
       const auto it = limits.find(names[k]);
-      if (it == limits.end() || it->second.continuous || it->second.upper - it->second.lower <= 1e-9) continue;
+      if (it == limits.end() || !limitsAreJudged(it->second)) continue;
       const double q = t.waypoints[j].positions[static_cast<Eigen::Index>(k)];
-      const double m = std::min(q - it->second.lower, it->second.upper - q) / (it->second.upper - it->second.lower);
+      const double m = jointLimitMargin(q, it->second);
       if (m >= nearest) continue;
       nearest = m;
       char buffer[160];
