@@ -94,15 +94,12 @@ JointPath stompUpdate(const JointPath& path, const std::vector<std::vector<Eigen
   return next;
 }
 
-/// sum over joints of max(0, 0.1 - distance to the nearer limit / range)^2 (continuous joints do not count).
+/// sum over joints of max(0, 0.1 - jointLimitMargin)^2 (unbounded joints do not count).
 double jointMarginCost(const RobotModel& model, const Eigen::VectorXd& q) {
   double c = 0.0;
   const auto& limits = model.limits();
   for (Eigen::Index j = 0; j < q.size(); ++j) {
-    const JointLimits& l = limits[j];
-    if (l.continuous) continue;
-    const double margin = std::min(q[j] - l.lower, l.upper - q[j]) / (l.upper - l.lower);
-    c += std::pow(std::max(0.0, 0.1 - margin), 2);
+    if (isBounded(limits[j])) c += std::pow(std::max(0.0, 0.1 - jointLimitMargin(q[j], limits[j])), 2);
   }
   return c;
 }

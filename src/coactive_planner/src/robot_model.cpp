@@ -642,13 +642,16 @@ Eigen::VectorXd RobotModel::clampToLimits(const Eigen::VectorXd& q) const {
   return clamped;
 }
 
+bool isBounded(const JointLimits& limits) { return !limits.continuous && limits.upper - limits.lower > 1e-9; }
+
+double jointLimitMargin(double q, const JointLimits& limits) {
+  return std::min(q - limits.lower, limits.upper - q) / (limits.upper - limits.lower);
+}
+
 double RobotModel::limitMargin(const Eigen::VectorXd& q) const {
   double margin = 0.5;
   for (int i = 0; i < dof() && i < q.size(); ++i) {
-    const JointLimits& limits = data_->limits[i];
-    const double range = limits.upper - limits.lower;
-    if (limits.continuous || range <= 1e-9) continue;
-    margin = std::min(margin, std::min(q[i] - limits.lower, limits.upper - q[i]) / range);
+    if (isBounded(data_->limits[i])) margin = std::min(margin, jointLimitMargin(q[i], data_->limits[i]));
   }
   return margin;
 }

@@ -281,6 +281,23 @@ TEST(RobotModel, Pr2ContinuousJointsAreContinuous) {
   EXPECT_TRUE(tool.linear().isIdentity(1e-9));
 }
 
+TEST(RobotModel, JointLimitMarginIsTheNearerLimitAsAFractionOfTheRange) {
+  JointLimits limits;
+  limits.lower = -1.0;
+  limits.upper = 3.0;
+  EXPECT_TRUE(isBounded(limits));
+  EXPECT_DOUBLE_EQ(jointLimitMargin(1.0, limits), 0.5);
+  EXPECT_DOUBLE_EQ(jointLimitMargin(-0.6, limits), 0.1);
+  EXPECT_DOUBLE_EQ(jointLimitMargin(2.6, limits), 0.1);
+  EXPECT_DOUBLE_EQ(jointLimitMargin(3.0, limits), 0.0);
+  JointLimits continuous = limits;
+  continuous.continuous = true;
+  EXPECT_FALSE(isBounded(continuous));
+  JointLimits fixed = limits;
+  fixed.upper = fixed.lower;
+  EXPECT_FALSE(isBounded(fixed));
+}
+
 TEST(RobotModel, LimitMarginIsTheNearestLimitAsAFractionOfItsRangeIgnoringContinuousJoints) {
   RobotModel model = load(kPr2, "base_link", "r_gripper_tool_frame");
   Eigen::VectorXd q(7);

@@ -247,7 +247,7 @@ std::vector<const JointLimits*> judgedLimits(const TermInput& in) {
   std::vector<const JointLimits*> limit(names.size(), nullptr);
   for (std::size_t k = 0; k < names.size(); ++k) {
     const auto it = in.limits.find(names[k]);
-    if (it != in.limits.end() && limitsAreJudged(it->second)) {
+    if (it != in.limits.end() && isBounded(it->second)) {
       limit[k] = &it->second;
     }
   }
@@ -324,12 +324,6 @@ bool judgeable(const Scene& scene, const Trajectory& trajectory) {
 }  // namespace
 
 const char* penaltyName(Penalty penalty) { return kPenaltyNames[idx(penalty)]; }
-
-bool limitsAreJudged(const JointLimits& limits) { return !limits.continuous && limits.upper - limits.lower > 1e-9; }
-
-double jointLimitMargin(double q, const JointLimits& limits) {
-  return std::min(q - limits.lower, limits.upper - q) / (limits.upper - limits.lower);
-}
 
 JointLimitTable jointLimitTable(const RobotModel& model) {
   JointLimitTable table;

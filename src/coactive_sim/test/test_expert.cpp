@@ -91,23 +91,6 @@ const Shape kCup = Shape::cylinder(0.04, 0.10);
 const Eigen::Vector3d kA(0.6, -0.4, 0.10);
 const Eigen::Vector3d kB(0.6, 0.4, 0.10);
 
-TEST(Expert, JointLimitMarginIsTheNearerLimitAsAFractionOfTheRange) {
-  JointLimits limits;
-  limits.lower = -1.0;
-  limits.upper = 3.0;
-  EXPECT_TRUE(limitsAreJudged(limits));
-  EXPECT_DOUBLE_EQ(jointLimitMargin(1.0, limits), 0.5);
-  EXPECT_DOUBLE_EQ(jointLimitMargin(-0.6, limits), 0.1);
-  EXPECT_DOUBLE_EQ(jointLimitMargin(2.6, limits), 0.1);
-  EXPECT_DOUBLE_EQ(jointLimitMargin(3.0, limits), 0.0);
-  JointLimits continuous = limits;
-  continuous.continuous = true;
-  EXPECT_FALSE(limitsAreJudged(continuous));
-  JointLimits fixed = limits;
-  fixed.upper = fixed.lower;
-  EXPECT_FALSE(limitsAreJudged(fixed));
-}
-
 TEST(Expert, TiltedLiquidScoresBelowUpright) {
   const Scene s = scene(kCup, {Attribute::kLiquid});
   const Trajectory up = trajectory(line(kA, kB));

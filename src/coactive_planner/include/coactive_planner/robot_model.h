@@ -29,6 +29,12 @@ struct JointLimits {
   double acceleration = 2.0;
 };
 
+/// Whether a joint's limits bound it: not continuous, with a non-empty range.
+bool isBounded(const JointLimits& limits);
+/// The distance of `q` from the nearer of `limits`, as a fraction of the range (0 at a limit, 0.5 in the middle);
+/// for bounded limits only.
+double jointLimitMargin(double q, const JointLimits& limits);
+
 /// One collision element of the robot: a primitive, or a mesh (collision_mesh.h).
 struct RobotCollisionGeometry {
   std::string link;                                          ///< URDF link it belongs to

@@ -156,10 +156,6 @@ constexpr char kExpertProfile[] = "careful";
 using JointLimitTable = std::map<std::string, JointLimits>;
 /// The chain's limits of `model`, by joint name.
 JointLimitTable jointLimitTable(const RobotModel& model);
-/// Whether the expert judges a joint's limits: known, not continuous, a non-empty range.
-bool limitsAreJudged(const JointLimits& limits);
-/// The distance of `q` from the nearer of `limits`, as a fraction of the range (the m_jk of the joint_limits term).
-double jointLimitMargin(double q, const JointLimits& limits);
 
 /// What s* is made of for one trajectory.
 struct PenaltyBreakdown {

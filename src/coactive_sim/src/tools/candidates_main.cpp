@@ -50,7 +50,7 @@ std::string nearestLimit(const Trajectory& t, const Scene& scene, const JointLim
   for (std::size_t j = 0; j < t.size(); ++j) {
     for (std::size_t k = 0; k < names.size() && k < static_cast<std::size_t>(t.waypoints[j].positions.size()); ++k) {
       const auto it = limits.find(names[k]);
-      if (it == limits.end() || !limitsAreJudged(it->second)) continue;
+      if (it == limits.end() || !isBounded(it->second)) continue;
       const double q = t.waypoints[j].positions[static_cast<Eigen::Index>(k)];
       const double m = jointLimitMargin(q, it->second);
       if (m >= nearest) continue;
@@ -73,7 +73,6 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   std::array<int, 5> labels{};
   PenaltyBreakdown best;
   best.score = -std::numeric_limits<double>::infinity();
-  std::string best_generator;
   const Trajectory* best_trajectory = nullptr;
   std::map<std::string, double> best_by_generator;
   for (const Trajectory& t : trajectories) {
@@ -83,7 +82,6 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
     if (!fresh) entry->second = std::max(entry->second, b.score);
     if (b.score > best.score) {
       best = b;
-      best_generator = t.generator;
       best_trajectory = &t;
     }
   }
@@ -92,7 +90,7 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(best.weight[i] * best.penalty[i], i);
   std::sort(terms.rbegin(), terms.rend());
   std::printf("%s/%s: labels %d/%d/%d/%d/%d, best s* %.2f (%s):", setting.c_str(), task.name.c_str(), labels[0],
-              labels[1], labels[2], labels[3], labels[4], best.score, best_generator.c_str());
+              labels[1], labels[2], labels[3], labels[4], best.score, best_trajectory->generator.c_str());
   const std::array<std::vector<double>, kNumPenalties> where = expert.waypointCosts(task.scene, *best_trajectory);
   for (int k = 0; k < 3 && terms[k].first > 0.0; ++k) {
     const int term = terms[k].second;
