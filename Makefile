@@ -12,7 +12,7 @@ CATKIN_FLAGS := $(if $(SYSTEM_CONTROL_MSGS),-DCATKIN_BLACKLIST_PACKAGES=control_
 CATKIN := cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release $(CATKIN_FLAGS) -j$(JOBS)
 ROSENV := source $(WS)/devel/setup.bash
 
-.PHONY: all deps audit build test bench candidates eval demo record clean
+.PHONY: all deps audit build test bench candidates eval study demo record clean
 
 all: build
 
@@ -50,6 +50,12 @@ eval: build
 	$(ROSENV) && $(WS)/devel/lib/coactive_sim/coactive_candidates --repo $(ROOT) --missing-only
 	$(ROSENV) && $(WS)/devel/lib/coactive_sim/coactive_eval --repo $(ROOT)
 	/usr/bin/python3 $(ROOT)/src/coactive_sim/scripts/plot_eval.py $(ROOT)/results/eval
+
+# The simulated user study online: every user profile teaches every task through planner_node, learner_node and
+# proposer_node (launch/user_study.launch; grocery on Baxter with zero-G, household on the PR2 with interactive
+# corrections); results under results/study/.
+study: build
+	$(ROSENV) && /usr/bin/python3 $(ROOT)/src/coactive_demo/scripts/run_study.py $(ROOT)
 
 # The main job: a simulated person trains the robot through the real interfaces (launch/demo.launch, headless, with
 # Rviz stills from an offscreen display); per-task progress on the terminal, results under results/demo/.

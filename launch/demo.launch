@@ -23,6 +23,8 @@
   <arg name="user_profile" default="careful" doc="coactive_sim user profile whose s* judges"/>
   <arg name="seed" default="1" doc="sampling and judgement seed"/>
   <arg name="max_feedbacks" default="10" doc="feedbacks per task before the person gives up"/>
+  <arg name="browse_pages" default="3" doc="'show other paths' the person asks for per ranking when nothing looks better"/>
+  <arg name="browse_before_correcting" default="false" doc="look at other paths before trying a zero-G push"/>
   <arg name="num_candidates" default="40" doc="trajectories sampled per task"/>
   <arg name="robot_speed" default="2.0" doc="playback speed factor on the simulated Baxter"/>
   <arg name="required" default="true" doc="end the launch when the demo user is done"/>
@@ -43,6 +45,8 @@
     <param name="profile" value="$(arg user_profile)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="max_feedbacks" value="$(arg max_feedbacks)"/>
+    <param name="browse_pages" value="$(arg browse_pages)"/>
+    <param name="browse_before_correcting" value="$(arg browse_before_correcting)"/>
     <param name="correction" value="zero_g"/>
     <param name="robot_namespace" value="coactive_executor"/>
     <param name="hand_namespace" value="baxter_sim"/>

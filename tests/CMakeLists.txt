@@ -57,6 +57,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/${name}.test)
   endforeach()
   add_rostest(test/demo_headless.test)
+  add_rostest(test/user_study.test)
   add_rostest(test/install_space.test ARGS build_dir:=${CMAKE_BINARY_DIR})
   # roslaunch_add_file_check needs the file inside a package; check_launch_files.py runs the same check
   # (roslaunch.rlutil.check_roslaunch) on the real paths.

@@ -4,10 +4,8 @@
 import csv
 import os
 import sys
-import time
 import unittest
 
-import rosnode
 import rospy
 import rostest
 
@@ -20,13 +18,7 @@ class DemoHeadlessTest(unittest.TestCase):
         results = rospy.get_param('~results_dir')
         tasks = rospy.get_param('~tasks')
         summary = os.path.join(results, 'summary.md')
-        deadline = time.time() + 540.0
-        while time.time() < deadline and not os.path.exists(summary):
-            time.sleep(0.5)
-        self.assertTrue(os.path.exists(summary), 'no ' + summary)
-        while time.time() < deadline and '/demo_user' in rosnode.get_node_names():
-            time.sleep(0.5)
-        self.assertNotIn('/demo_user', rosnode.get_node_names(), 'the demo user did not exit')
+        mu.wait_for_outputs(self, summary, '/demo_user', 540.0)
         text = open(summary).read()
         self.assertEqual(text.count('| grocery/'), tasks, text)
         with open(os.path.join(results, 'progress.csv')) as f:

@@ -67,6 +67,28 @@ class MarkerFeedbackTest(unittest.TestCase):
         rospy.loginfo('preferred %s: rank 3 -> %d; old top %s: rank 1 -> %d', clicked, ranks.index(clicked) + 1,
                       old_top, ranks.index(old_top) + 1)
 
+    def test_1a_show_other_paths_pages_down_and_a_click_there_is_feedback_on_that_rank(self):
+        before = self.display.get()
+        frame = before.scene.header.frame_id
+        self.assertEqual(list(before.shown_ranks), [1, 2, 3])
+        self.assertTrue(before.other_paths)
+        self.send(mu.feedback('path_rank_1', F.MENU_SELECT, frame, menu_entry=mu.SHOW_OTHERS))
+        paged = self.wait_handled(before)
+        self.assertEqual(paged.last_status.code, 0, paged.last_status.message)
+        self.assertEqual(list(paged.shown_ranks), [1, 4, 5])
+        self.assertEqual([t.id for t in paged.top], [paged.ranked[r - 1].id for r in (1, 4, 5)])
+        self.assertEqual(paged.feedback_count, before.feedback_count, 'showing other paths is not feedback')
+        self.assertEqual(paged.weight_version, before.weight_version)
+        clicked = paged.top[1].id  # rank 4, on path_rank_2
+        version = mu.latest_weight_version(self.profile)
+        self.send(mu.feedback('path_rank_2', F.MENU_SELECT, frame, menu_entry=mu.PREFER))
+        after = self.wait_handled(paged)
+        self.assertEqual(after.last_status.code, 0, after.last_status.message)
+        self.assertEqual(mu.latest_weight_version(self.profile), version + 1)
+        ranks = [t.id for t in after.ranked]
+        self.assertLess(ranks.index(clicked), ranks.index(paged.top[0].id), 'the rank-4 path must pass the old top')
+        self.assertEqual(list(after.shown_ranks), [1, 2, 3], 'a new ranking shows ranks 1-3 again')
+
     def test_2_drag_shows_a_corrected_valid_trajectory_and_submit_learns(self):
         before = self.display.get()
         frame = before.scene.header.frame_id

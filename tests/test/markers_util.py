@@ -1,11 +1,13 @@
 # Helpers of the marker / simulated-Baxter / Rviz rostests (markers_*, baxter_*, rviz_*): waiting on latched state
 # topics, feedback messages built the way Rviz builds them, learner weight versions, URDF joint limits.
 import math
+import os
 import shutil
 import threading
 import time
 import xml.etree.ElementTree as ElementTree
 
+import rosnode
 import rospy
 from coactive_msgs.msg import DisplayState, ExecutionState
 from coactive_msgs.srv import GetWeights, GetWeightsRequest
@@ -13,7 +15,7 @@ from geometry_msgs.msg import Pose
 from rosgraph_msgs.msg import Log
 from visualization_msgs.msg import InteractiveMarkerFeedback
 
-PREFER, NEXT_TASK, SUBMIT, DISCARD, EXECUTE = 1, 2, 3, 4, 5
+PREFER, NEXT_TASK, SUBMIT, DISCARD, EXECUTE, SHOW_OTHERS = 1, 2, 3, 4, 5, 6
 
 
 class Latest(object):
@@ -162,6 +164,18 @@ def joint_limits(urdf_xml):
 
 def distance(a, b):
     return math.sqrt((a.x - b.x) ** 2 + (a.y - b.y) ** 2 + (a.z - b.z) ** 2)
+
+
+def wait_for_outputs(test, path, node, seconds):
+    """Waits until `path` exists and the node `node` (e.g. '/demo_user') has exited, at most `seconds` in all; fails
+    `test` (a unittest.TestCase) naming what did not happen."""
+    deadline = time.time() + seconds
+    while time.time() < deadline and not os.path.exists(path):
+        time.sleep(0.5)
+    test.assertTrue(os.path.exists(path), 'no ' + path)
+    while time.time() < deadline and node in rosnode.get_node_names():
+        time.sleep(0.5)
+    test.assertNotIn(node, rosnode.get_node_names(), node + ' did not exit')
 
 
 def remove_temporary(path):

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """make demo: runs launch/demo.launch with a fresh learner store and Rviz (record config) on an offscreen display for
 the stills, shows the demo user's per-task progress, plots the learning curve and checks results/demo/.
-Usage: run_demo.py REPO_ROOT"""
+Usage: run_demo.py REPO_ROOT [NAME:=VALUE ...] (demo.launch arguments)"""
 import os
 import re
 import shutil
@@ -10,13 +10,13 @@ import sys
 import tempfile
 import time
 
-PROGRESS = re.compile(r'task \d+/\d+ [^/\s]|  (feedback \d+ \(|satisfied after |gave up after )')
+PROGRESS = re.compile(r'task \d+/\d+ [^/\s]|  (feedback \d+ \(|looks further down \(|satisfied after |gave up after )')
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import coactive_record  # noqa: E402
 
 
-def main(root):
+def main(root, extra):
     out = os.path.join(root, 'results', 'demo')
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
@@ -28,7 +28,7 @@ def main(root):
     env = xvfb.env()
     port = coactive_record.loopback_ros_env(env)
     command = ['roslaunch', '-p', str(port), os.path.join(root, 'launch', 'demo.launch'), 'rviz:=true',
-               'store_dir:=' + store, 'results_dir:=' + out, 'screenshot_command:=' + shot]
+               'store_dir:=' + store, 'results_dir:=' + out, 'screenshot_command:=' + shot] + extra
     log_path = os.path.join(tempfile.gettempdir(), 'coactive_demo_roslaunch_%d.log' % os.getpid())
     print('demo: ' + ' '.join(command[:4]) + ' ... (log: %s)' % log_path, flush=True)
     start = time.time()
@@ -60,8 +60,11 @@ def main(root):
                 '- The default tasks are ones whose candidate sets (40 sampled trajectories) hold a trajectory this '
                 'person accepts; in 3 of the 16 grocery tasks (g11, g12, g14) no sampled candidate reaches label 4, '
                 'so no re-rank feedback can satisfy the person there (results/eval/report.md).\n'
-                '- The person sees three paths (ranks 1-3), so re-rank clicks are click-one-to-replace-top over ranks '
-                '2 and 3 only; when neither looks better they push the wrist (zero-G) towards a better waypoint.\n'
+                '- The person sees three paths (the top and two lower ranks), so re-rank clicks are '
+                'click-one-to-replace-top over the two lower ones; when neither looks better they push the wrist '
+                '(zero-G) towards a better waypoint, and when no push looks better either they ask to see other '
+                'paths (the marker server\'s "show other paths": ranks 4-5, 6-7, 8-9 beside the top; '
+                '`browse_before_correcting:=true` looks before pushing).\n'
                 '- Planning for the learned preferences: after every feedback (and at the start of a task once the '
                 'profile has learned) proposer_node improves the best sampled candidate under the learned score '
                 'w . phi; an improved one replaces the previous proposal (ids ending in `_p`) and everything is '
@@ -78,4 +81,5 @@ def main(root):
 
 
 if __name__ == '__main__':
-    sys.exit(main(os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else '.')))
+    # Further arguments are demo.launch arguments (NAME:=VALUE), e.g. browse_before_correcting:=true.
+    sys.exit(main(os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else '.'), sys.argv[2:]))

@@ -28,6 +28,26 @@ sim::CorrectionSettings correctionSettings(const DemoUserSettings& s) {
 
 }  // namespace
 
+sim::WaypointCorrector handCorrector(CoactiveServices& services, const Scene& scene) {
+  return [&services, &scene](const Trajectory& t, const CorrectionRequest& request) {
+    CorrectionRequest by_hand = request;
+    by_hand.stop_at_contact = true;
+    Result<CorrectionResult> corrected = services.correctWaypoints(scene, t, by_hand);
+    return corrected.ok() ? Result<Trajectory>(std::move(corrected->trajectory))
+                          : Result<Trajectory>(corrected.status());
+  };
+}
+
+PushPreview zeroGPush(const sim::WaypointCorrector& corrector) {
+  return [&corrector](const Trajectory& shown, std::size_t waypoint, const Eigen::Isometry3d& tool) {
+    CorrectionRequest request;
+    request.targets = {WaypointTarget::toolPose(waypoint, tool)};
+    request.span_begin = waypoint - 1;
+    request.span_end = shown.size() - 1;
+    return corrector(shown, request);
+  };
+}
+
 bool visiblyMoved(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
   return (from.translation() - to.translation()).norm() >= kVisibleTranslation ||
          Eigen::AngleAxisd(to.rotation() * from.rotation().transpose()).angle() >= kVisibleRotation;
@@ -39,6 +59,8 @@ const char* decisionName(Decision::Kind kind) {
       return "satisfied";
     case Decision::Kind::kPrefer:
       return "prefer";
+    case Decision::Kind::kShowOthers:
+      return "show_others";
     case Decision::Kind::kCorrect:
       return "correct";
     case Decision::Kind::kGiveUp:
@@ -83,7 +105,7 @@ RankingQuality DemoUser::judge(const Scene& scene, const std::vector<Trajectory>
 }
 
 Decision DemoUser::decide(const Scene& scene, const std::vector<Trajectory>& ranked, int feedbacks,
-                          const sim::WaypointCorrector& corrector, const PushPreview* push) {
+                          const sim::WaypointCorrector& corrector, const PushPreview* push, bool others_available) {
   Decision decision;
   if (ranked.empty()) {
     decision.reason = "nothing is shown";
@@ -112,6 +134,12 @@ Decision DemoUser::decide(const Scene& scene, const std::vector<Trajectory>& ran
     decision.reason = "rank " + std::to_string(decision.rank) + " looks better than the top";
     return decision;
   }
+  const auto showOthers = [&](const std::string& why) {
+    decision.kind = Decision::Kind::kShowOthers;
+    decision.reason = why + "; other paths may";
+    return decision;
+  };
+  if (others_available && settings_.browse_before_correcting) return showOthers("no shown path looks better");
   int targets = 0, failures = 0;
   for (int attempt = 0; attempt < kCorrectionAttempts; ++attempt) {
     const sim::CorrectionResponse correction = correction_.respond(scene, ranked.front(), corrector, rng_);
@@ -145,8 +173,10 @@ Decision DemoUser::decide(const Scene& scene, const std::vector<Trajectory>& ran
     decision.reason = "waypoint " + std::to_string(j) + " of the top should move";
     return decision;
   }
-  decision.reason = "no shown path and no waypoint correction looks better (" + std::to_string(targets) +
-                    " targets tried, " + std::to_string(failures) + " unreachable)";
+  const std::string tried =
+      "(" + std::to_string(targets) + " targets tried, " + std::to_string(failures) + " unreachable)";
+  if (others_available) return showOthers("no shown path and no waypoint correction looks better " + tried);
+  decision.reason = "no shown path and no waypoint correction looks better " + tried;
   return decision;
 }
 

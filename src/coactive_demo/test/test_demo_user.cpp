@@ -1,26 +1,13 @@
 // The demo's simulated person: judging a ranking with s*, and choosing satisfied / prefer / correct / give up.
 #include <gtest/gtest.h>
 
+#include "carry.h"
 #include "coactive_core/testing.h"
 #include "coactive_demo/demo_user.h"
 
 namespace coactive {
 namespace demo {
 namespace {
-
-/// A straight carry of the scene's cup of water beside the laptop, upright or tilted by `tilt` rad about x in the
-/// middle third.
-Trajectory carry(const std::string& id, double tilt) {
-  Trajectory t = testing::makeTrajectory(id, 12, 0.0);
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    Waypoint& w = t.waypoints[i];
-    const double s = static_cast<double>(i) / 11.0;
-    w.object.translation() = Eigen::Vector3d(0.3, 0.3 - 0.6 * s, 0.1);  // clear of the laptop
-    w.object.linear() = Eigen::AngleAxisd((i >= 4 && i <= 7) ? tilt : 0.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    w.tool = w.object * Eigen::Translation3d(0.0, 0.0, -0.08);
-  }
-  return t;
-}
 
 DemoUser makeUser() {
   DemoUserSettings settings;
@@ -84,6 +71,41 @@ TEST(DemoUser, CorrectsTheTopWhenNoShownPathIsBetter) {
   EXPECT_GT(d.waypoint, 0u);
   EXPECT_LT(d.waypoint, 11u);
   EXPECT_EQ(d.corrected.id, "tilted_fixed");
+}
+
+TEST(DemoUser, AsksForOtherPathsWhenNeitherAShownPathNorACorrectionIsBetter) {
+  DemoUser user = makeUser();
+  const std::vector<Trajectory> shown = {carry("tilted", 1.2), carry("worse", 1.5), carry("worst", 1.5)};
+  const Decision look = user.decide(testing::makeScene(), shown, 0, kUnreachable, nullptr, true);
+  EXPECT_EQ(look.kind, Decision::Kind::kShowOthers) << look.reason;
+  // Nothing further to show: the person gives up as before.
+  EXPECT_EQ(user.decide(testing::makeScene(), shown, 0, kUnreachable, nullptr, false).kind, Decision::Kind::kGiveUp);
+  // A better shown path is still clicked first.
+  const Decision click =
+      user.decide(testing::makeScene(), {carry("tilted", 1.2), carry("upright", 0.0)}, 0, kUnreachable, nullptr, true);
+  EXPECT_EQ(click.kind, Decision::Kind::kPrefer);
+}
+
+TEST(DemoUser, CorrectsBeforeBrowsingUnlessToldToBrowseFirst) {
+  const std::vector<Trajectory> shown = {carry("tilted", 1.2), carry("worse", 1.5), carry("worst", 1.5)};
+  int calls = 0;
+  const sim::WaypointCorrector straighten = [&](const Trajectory& t, const CorrectionRequest&) {
+    ++calls;
+    return Result<Trajectory>(carry(t.id + "_fixed", 0.0));
+  };
+  DemoUser fixer = makeUser();
+  EXPECT_EQ(fixer.decide(testing::makeScene(), shown, 0, straighten, nullptr, true).kind, Decision::Kind::kCorrect);
+  EXPECT_GT(calls, 0);
+  DemoUserSettings settings;
+  settings.judgement_noise = 0.0;
+  settings.browse_before_correcting = true;
+  Result<DemoUser> browser = DemoUser::create(settings, {});
+  ASSERT_TRUE(browser.ok());
+  calls = 0;
+  EXPECT_EQ(browser->decide(testing::makeScene(), shown, 0, straighten, nullptr, true).kind,
+            Decision::Kind::kShowOthers);
+  EXPECT_EQ(calls, 0);
+  EXPECT_EQ(browser->decide(testing::makeScene(), shown, 0, straighten, nullptr, false).kind, Decision::Kind::kCorrect);
 }
 
 TEST(DemoUser, AnInvisibleCorrectionIsNoCorrection) {

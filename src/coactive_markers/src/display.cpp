@@ -147,6 +147,8 @@ const char* menuEntryTitle(std::uint32_t id) {
       return "discard correction";
     case kExecuteEntry:
       return "execute on robot";
+    case kShowOthersEntry:
+      return "show other paths";
     default:
       return "?";
   }
@@ -187,15 +189,16 @@ InteractiveMarker correctionMarker(const Scene& scene, const Trajectory& shown, 
 
 }  // namespace
 
-Display buildDisplay(const Scene& scene, const std::vector<const Trajectory*>& top,
-                     const std::optional<Correction>& correction, const DisplaySettings& settings,
-                     const std::optional<Correction>& preview) {
+Display buildDisplay(const Scene& scene, const ShownPaths& shown_paths, const std::optional<Correction>& correction,
+                     const DisplaySettings& settings, const std::optional<Correction>& preview) {
   Display display;
+  const std::vector<const Trajectory*>& top = shown_paths.paths;
   const std::size_t num_paths = std::min<std::size_t>(3, top.size());
   for (std::size_t i = 0; i < num_paths; ++i) {
-    const int rank = static_cast<int>(i) + 1;
+    const int rank = static_cast<int>(i) + 1;  // the slot: path_rank_<rank>
+    const std::size_t label = i < shown_paths.ranks.size() ? shown_paths.ranks[i] : i + 1;
     const Trajectory& trajectory = *top[i];
-    InteractiveMarker marker = baseMarker(scene, pathMarkerName(rank), std::to_string(rank) + ": " + trajectory.id);
+    InteractiveMarker marker = baseMarker(scene, pathMarkerName(rank), std::to_string(label) + ": " + trajectory.id);
     marker.controls.push_back(menuControl({pathLine(trajectory, rankColor(rank), settings.path_width),
                                            waypointDots(trajectory, rankColor(rank), 2.0 * settings.path_width)}));
     MarkerInfo info;
@@ -203,6 +206,7 @@ Display buildDisplay(const Scene& scene, const std::vector<const Trajectory*>& t
     info.rank = rank;
     std::vector<std::uint32_t> entries = {kNextTaskEntry};
     if (rank > 1) entries.insert(entries.begin(), kPreferEntry);
+    if (shown_paths.other_paths) entries.insert(entries.end() - 1, kShowOthersEntry);
     if (rank == 1 && settings.robot_menu) entries.push_back(kExecuteEntry);
     addMenu(&marker, &info, entries);
     display.registry[marker.name] = info;
@@ -266,6 +270,7 @@ Display buildDisplay(const Scene& scene, const std::vector<const Trajectory*>& t
   MarkerInfo info;
   info.kind = MarkerKind::kTaskMenu;
   std::vector<std::uint32_t> entries = {kNextTaskEntry};
+  if (shown_paths.other_paths) entries.push_back(kShowOthersEntry);
   if (correction) entries.insert(entries.end(), {kSubmitCorrectionEntry, kDiscardCorrectionEntry});
   if (settings.robot_menu) entries.push_back(kExecuteEntry);
   addMenu(&menu, &info, entries);

@@ -62,6 +62,7 @@ const char* commandName(const FeedbackCommand& command) {
                                        "discard_correction",
                                        "next_task",
                                        "execute",
+                                       "show_others",
                                        "no_op",
                                        "rejected"};
   return kNames[command.index()];
@@ -99,6 +100,8 @@ FeedbackCommand parseFeedback(const InteractiveMarkerFeedback& f, const MarkerRe
           return DiscardCorrectionCommand{};
         case kExecuteEntry:
           return ExecuteCommand{};
+        case kShowOthersEntry:
+          return ShowOthersCommand{};
         default:
           return reject(f, "menu_entry_id " + std::to_string(f.menu_entry_id) + " has no command");
       }

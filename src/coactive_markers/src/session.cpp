@@ -47,6 +47,7 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   kept_ids_.clear();
   for (std::size_t i = num_sampled; i < candidates_.size(); ++i) kept_ids_.push_back(candidates_[i].id);
   ranking_ = std::move(ranking).value();
+  page_ = 0;
   proposed_ids_.clear();
   correction_.reset();
   preview_.reset();
@@ -137,17 +138,51 @@ Status InteractionSession::rerank() {
   Status valid = checkRanking(ranking.value(), candidates_.size());
   if (!valid.ok()) return valid;
   ranking_ = std::move(ranking).value();
+  page_ = 0;
   ++revision_;
   return Status::success();
 }
 
+std::vector<std::size_t> InteractionSession::shownRanks() const {
+  std::vector<std::size_t> ranks;
+  if (ranking_.order.empty()) return ranks;
+  ranks.push_back(1);
+  for (std::size_t k = 0; k + 1 < kShownPaths; ++k) {
+    const std::size_t rank = 2 + (kShownPaths - 1) * page_ + k;
+    if (rank <= ranking_.order.size()) ranks.push_back(rank);
+  }
+  return ranks;
+}
+
+std::vector<const Trajectory*> InteractionSession::shown() const {
+  std::vector<const Trajectory*> result;
+  for (std::size_t rank : shownRanks()) result.push_back(&candidates_[ranking_.order[rank - 1]]);
+  return result;
+}
+
+bool InteractionSession::hasOtherPaths() const { return 2 + (kShownPaths - 1) * (page_ + 1) <= ranking_.order.size(); }
+
+Status InteractionSession::showOtherPaths() {
+  if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");
+  if (!hasOtherPaths()) {
+    return Status::error(StatusCode::kIndexOutOfRange,
+                         "no other paths: all " + std::to_string(ranking_.order.size()) + " candidates were shown");
+  }
+  ++page_;
+  ++revision_;
+  const std::vector<std::size_t> ranks = shownRanks();
+  return Status::success("showing ranks " + std::to_string(ranks[1]) + ".." + std::to_string(ranks.back()) +
+                         " beside the top");
+}
+
 Status InteractionSession::prefer(int rank) {
   if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");
-  const std::size_t shown_count = std::min<std::size_t>(3, ranking_.order.size());
-  if (rank < 2 || static_cast<std::size_t>(rank) > shown_count) {
-    return Status::error(
-        StatusCode::kIndexOutOfRange,
-        "rank " + std::to_string(rank) + " is not a shown lower rank (2.." + std::to_string(shown_count) + ")");
+  const std::vector<std::size_t> ranks = shownRanks();
+  if (rank < 2 || std::find(ranks.begin() + 1, ranks.end(), static_cast<std::size_t>(rank)) == ranks.end()) {
+    std::string shown_list;
+    for (std::size_t k = 1; k < ranks.size(); ++k) shown_list += (k > 1 ? ", " : "") + std::to_string(ranks[k]);
+    return Status::error(StatusCode::kIndexOutOfRange,
+                         "rank " + std::to_string(rank) + " is not a shown lower rank (" + shown_list + ")");
   }
   const Trajectory& shown = candidates_[ranking_.order[0]];
   const Trajectory& better = candidates_[ranking_.order[rank - 1]];

@@ -77,6 +77,20 @@ TEST_F(DisplayTest, OnlyLowerRanksOfferPrefer) {
   EXPECT_EQ(find(display, "path_rank_3")->menu_entries.at(0).title, "prefer this trajectory");
 }
 
+TEST_F(DisplayTest, ALaterPageIsLabelledWithItsRanksAndOffersShowOtherPaths) {
+  const Display display = buildDisplay(scene_, ShownPaths({&a_, &b_, &c_}, {1, 4, 5}, true), std::nullopt, settings_);
+  EXPECT_EQ(find(display, "path_rank_2")->description, "4: " + b_.id);
+  EXPECT_EQ(find(display, "path_rank_3")->description, "5: " + c_.id);
+  EXPECT_EQ(menuIds(*find(display, "path_rank_1")), (std::vector<std::uint32_t>{kShowOthersEntry, kNextTaskEntry}));
+  EXPECT_EQ(menuIds(*find(display, "path_rank_2")),
+            (std::vector<std::uint32_t>{kPreferEntry, kShowOthersEntry, kNextTaskEntry}));
+  EXPECT_EQ(menuIds(*find(display, kTaskMenuMarker)), (std::vector<std::uint32_t>{kNextTaskEntry, kShowOthersEntry}));
+  EXPECT_EQ(find(display, "path_rank_1")->menu_entries.at(0).title, "show other paths");
+  // The last page: nothing further to show, no entry.
+  const Display last = buildDisplay(scene_, ShownPaths({&a_, &b_}, {1, 6}, false), std::nullopt, settings_);
+  EXPECT_EQ(menuIds(*find(last, "path_rank_1")), (std::vector<std::uint32_t>{kNextTaskEntry}));
+}
+
 TEST_F(DisplayTest, RobotMenuOffersExecuteOnTheTopAndTheTaskMenu) {
   settings_.robot_menu = true;
   const Display display = buildDisplay(scene_, {&a_, &b_, &c_}, std::nullopt, settings_);

@@ -106,6 +106,17 @@ TEST_F(FeedbackTest, ExecuteOnlyWhereOffered) {
   EXPECT_NE(rejection(parseFeedback(menu("path_rank_1", kExecuteEntry), shown_, "base")), "");
 }
 
+TEST_F(FeedbackTest, ShowOtherPathsOnlyWhereOffered) {
+  const MarkerRegistry paged =
+      buildDisplay(scene_, ShownPaths({&a_, &b_, &c_}, {1, 2, 3}, true), std::nullopt, DisplaySettings{}).registry;
+  for (const char* marker : {"path_rank_1", "path_rank_3", kTaskMenuMarker}) {
+    const FeedbackCommand command = parseFeedback(menu(marker, kShowOthersEntry), paged, "base");
+    EXPECT_TRUE(std::holds_alternative<ShowOthersCommand>(command)) << marker;
+    EXPECT_STREQ(commandName(command), "show_others");
+  }
+  EXPECT_NE(rejection(parseFeedback(menu("path_rank_1", kShowOthersEntry), shown_, "base")), "");
+}
+
 TEST_F(FeedbackTest, HarmlessEventsAreNoOps) {
   EXPECT_TRUE(std::holds_alternative<NoOpCommand>(
       parseFeedback(feedback("path_rank_2", InteractiveMarkerFeedback::KEEP_ALIVE), shown_, "base")));

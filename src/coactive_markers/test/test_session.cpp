@@ -211,6 +211,33 @@ TEST_F(SessionTest, PreferOnTopOrHiddenRankSendsNothing) {
   EXPECT_TRUE(services_.feedback.empty());
 }
 
+TEST_F(SessionTest, ShowOtherPathsPagesDownTheRankingBesideTheTop) {
+  ASSERT_TRUE(session_.startTask(scene_, 1).ok());  // 6 candidates, the fake ranks them t0 .. t5
+  EXPECT_EQ(session_.shownRanks(), (std::vector<std::size_t>{1, 2, 3}));
+  EXPECT_TRUE(session_.hasOtherPaths());
+  const std::uint64_t before = session_.revision();
+  ASSERT_TRUE(session_.showOtherPaths().ok());
+  EXPECT_GT(session_.revision(), before);
+  EXPECT_EQ(session_.shownRanks(), (std::vector<std::size_t>{1, 4, 5}));
+  std::vector<std::string> ids;
+  for (const Trajectory* t : session_.shown()) ids.push_back(t->id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"t0", "t3", "t4"}));
+  // Ranks 2-3 are no longer shown, 4 is.
+  EXPECT_EQ(session_.prefer(2).code, StatusCode::kIndexOutOfRange);
+  EXPECT_TRUE(services_.feedback.empty());
+  ASSERT_TRUE(session_.showOtherPaths().ok());
+  EXPECT_EQ(session_.shownRanks(), (std::vector<std::size_t>{1, 6}));  // the last page holds one path
+  EXPECT_FALSE(session_.hasOtherPaths());
+  EXPECT_EQ(session_.showOtherPaths().code, StatusCode::kIndexOutOfRange);
+  EXPECT_EQ(session_.shownRanks(), (std::vector<std::size_t>{1, 6}));
+  // A click on a shown lower rank is re-rank feedback against the top; the new ranking shows ranks 1-3 again.
+  ASSERT_TRUE(session_.prefer(6).ok());
+  ASSERT_EQ(services_.feedback.size(), 1u);
+  EXPECT_EQ(services_.feedback[0].shown, "t0");
+  EXPECT_EQ(services_.feedback[0].better, "t5");
+  EXPECT_EQ(session_.shownRanks(), (std::vector<std::size_t>{1, 2, 3}));
+}
+
 TEST_F(SessionTest, RejectedFeedbackChangesNothing) {
   ASSERT_TRUE(session_.startTask(scene_, 1).ok());
   const auto ids = topIds();

@@ -10,9 +10,11 @@ uint64 weight_version           # learner weight version the shown ranking was m
 uint32 num_candidates           # size of the candidate set being ranked
 string[] kept_ids               # ids of the candidates that are corrections kept from earlier visits of the task
 string[] proposed_ids           # ids of the candidates proposer_node made for the learned preferences
-Trajectory[] top                # the shown paths in rank order (markers path_rank_1 .. path_rank_3)
+Trajectory[] top                # the shown paths (markers path_rank_1 .. path_rank_3): the top, then two lower ranks
 float64[] top_scores            # s(x, y) of each shown path, same order
-Trajectory[] ranked             # every candidate in rank order (ranked[0..2] are the shown paths)
+uint32[] shown_ranks            # 1-based rank of each shown path: 1, 2, 3, or 1 and a later page ("show other paths")
+bool other_paths                # lower ranks beyond the shown ones exist ("show other paths" is in the menus)
+Trajectory[] ranked             # every candidate in rank order (ranked[shown_ranks[k] - 1] is top[k])
 float64[] ranked_scores         # s(x, y) of each, same order
 string[] waypoint_markers       # names of the 6-DoF waypoint markers shown (on the top or the corrected path)
 uint32[] waypoint_indices       # waypoint index of each of those markers, same order

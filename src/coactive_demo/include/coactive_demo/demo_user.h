@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "coactive_core/scene.h"
+#include "coactive_core/services.h"
 #include "coactive_core/status.h"
 #include "coactive_core/trajectory.h"
 #include "coactive_sim/correction.h"
@@ -28,6 +29,9 @@ struct DemoUserSettings {
   double judgement_noise = 0.05;              ///< sd of the perceived s* (coactive_sim FeedbackSettings)
   int max_feedbacks_per_task = 8;             ///< then the person gives up and moves on
   int shown_paths = 3;                        ///< ranks the person can see (path_rank_1 .. 3)
+  /// When no shown path looks better and other paths can be shown: look at them before trying a correction (true),
+  /// or only when no correction looks better either (false: a person who sees what is wrong fixes it first).
+  bool browse_before_correcting = false;
   std::uint32_t seed = 1;
 };
 
@@ -41,9 +45,9 @@ struct RankingQuality {
 };
 
 struct Decision {
-  enum class Kind { kSatisfied, kPrefer, kCorrect, kGiveUp };
+  enum class Kind { kSatisfied, kPrefer, kShowOthers, kCorrect, kGiveUp };
   Kind kind = Kind::kGiveUp;
-  int rank = 0;              ///< kPrefer: the shown rank (2 or 3) that is better than the top
+  int rank = 0;              ///< kPrefer: the shown slot (2 or 3, path_rank_<rank>) that is better than the top
   std::size_t waypoint = 0;  ///< kCorrect: the waypoint the person moves
   Trajectory corrected;      ///< kCorrect: the planner-validated trajectory the person aims for
   std::string reason;        ///< a short human-readable explanation
@@ -54,6 +58,14 @@ const char* decisionName(Decision::Kind kind);
 /// the rest of the motion deformed with it (the simulated Baxter's correction), or why it cannot be done.
 using PushPreview =
     std::function<Result<Trajectory>(const Trajectory& shown, std::size_t waypoint, const Eigen::Isometry3d& tool)>;
+/// A person's hand through the planner (`services`' CorrectWaypoint in `scene`): a target pushed into something or
+/// out of reach moves its waypoint as far as it can go (stop_at_contact) instead of failing. `services` and `scene`
+/// must outlive the returned function.
+sim::WaypointCorrector handCorrector(CoactiveServices& services, const Scene& scene);
+/// A zero-G push through `corrector`: the wrist taken just before the waypoint, the rest of the motion (to the goal)
+/// deformed with it. `corrector` must outlive the returned function.
+PushPreview zeroGPush(const sim::WaypointCorrector& corrector);
+
 /// Waypoints of a correction a person tries to show with one push before looking for another correction.
 constexpr int kPushCandidates = 3;
 
@@ -65,17 +77,21 @@ class DemoUser {
   /// True labels and nDCG of `ranked` (candidates in rank order). Requires a non-empty list.
   RankingQuality judge(const Scene& scene, const std::vector<Trajectory>& ranked) const;
 
-  /// What the person does next on this task after `feedbacks` feedbacks: satisfied (perceived top at or above the
-  /// profile's satisfied score), prefer the first shown lower rank that looks better, or else a waypoint correction
+  /// What the person does next on this task after `feedbacks` feedbacks, looking at `shown` (the shown paths, the top
+  /// first): satisfied (perceived top at or above the profile's satisfied score), prefer the first shown lower path
+  /// that looks better, else a waypoint correction
   /// through `corrector` (the planner) that moves the wrist visibly (up to kCorrectionAttempts rounds); give up
-  /// when nothing better is found or after max_feedbacks_per_task.
+  /// when nothing better is found or after max_feedbacks_per_task. "Nothing better" asks to see other paths (the
+  /// next ranks) instead when `others_available`: before the correction with browse_before_correcting, else after
+  /// it found nothing.
   ///
   /// With `push` (zero-G), a hand shows one place: of the waypoints the correction moved, the person tries the ones
   /// it moved most (up to kPushCandidates), asks `push` what pushing the wrist there to the corrected pose makes of
   /// the rest of the motion, and pushes only where that looks better than the top (perceived s*, as the
   /// correction simulator judges); Decision::corrected is then the push's result.
-  Decision decide(const Scene& scene, const std::vector<Trajectory>& ranked, int feedbacks,
-                  const sim::WaypointCorrector& corrector, const PushPreview* push = nullptr);
+  Decision decide(const Scene& scene, const std::vector<Trajectory>& shown, int feedbacks,
+                  const sim::WaypointCorrector& corrector, const PushPreview* push = nullptr,
+                  bool others_available = false);
 
   const DemoUserSettings& settings() const { return settings_; }
   const sim::SimulatedExpert& expert() const { return expert_; }

@@ -35,13 +35,15 @@ struct DemoUserRosSettings {
   /// A program and its arguments (space-separated, run without a shell) taking a still; "{file}" in an argument is
   /// the PNG path. Empty: no stills.
   std::string screenshot_command;
-  double step_timeout = 60.0;           ///< s to wait for the interface to react to one action
+  double step_timeout = 60.0;  ///< s to wait for the interface to react to one action
+  /// "show other paths" the person asks for per ranking when no shown path looks better, before correcting
+  int browse_pages = 3;
   std::string title = "coactive demo";  ///< heading of summary.md
 };
 
-/// Reads the private parameters (profile, seed, max_feedbacks, correction: zero_g | interactive, robot_namespace,
-/// hand_namespace,
-/// results_dir, screenshot_command, step_timeout, title, base_link/tip_link for the joint-limit table).
+/// Reads the private parameters (profile, seed, max_feedbacks, browse_pages, browse_before_correcting, correction,
+/// robot_namespace, hand_namespace, results_dir, screenshot_command, step_timeout, title, base_link/tip_link for the
+/// joint-limit table).
 Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& private_nh);
 
 /// The arm's joint limits for s* (robot_description with ~base_link / ~tip_link); empty, with a warning, when they
@@ -93,6 +95,11 @@ class DemoUserRos {
   void sendMenu(const std::string& marker, std::uint32_t entry);
   void sendPose(const std::string& marker, std::uint8_t event, const geometry_msgs::Pose& pose);
   Status prefer(int rank);
+  /// "show other paths" on path_rank_1; counts the page.
+  Status showOthers();
+  /// Whether the person may ask for other paths now (the display has more; fewer than browse_pages asked for on this
+  /// ranking; the count restarts with every feedback and task).
+  bool mayShowOthers(const coactive_msgs::DisplayState& d);
   Status nextTask();
   Status correctInteractive(const Decision& decision);
   Status correctZeroG(const Decision& decision);
@@ -109,6 +116,9 @@ class DemoUserRos {
   coactive_msgs::DisplayStateConstPtr display_;
   coactive_msgs::ExecutionStateConstPtr robot_;
   std::vector<Step> steps_;
+  std::string paged_task_;
+  std::uint32_t paged_feedbacks_ = 0;
+  int pages_ = 0;
   std::vector<std::string> stills_;
   ros::WallTime start_;
 };

@@ -30,6 +30,7 @@ using markers::kCorrectedPathMarker;
 using markers::kExecuteEntry;
 using markers::kNextTaskEntry;
 using markers::kPreferEntry;
+using markers::kShowOthersEntry;
 using markers::kSubmitCorrectionEntry;
 using markers::kTaskMenuMarker;
 using markers::pathMarkerName;
@@ -45,19 +46,26 @@ std::string fixed(double value, int digits) {
   return out.str();
 }
 
-std::vector<Trajectory> rankedFrom(const coactive_msgs::DisplayState& display, Status* status) {
-  std::vector<Trajectory> ranked;
-  for (std::size_t i = 0; i < display.ranked.size(); ++i) {
-    Result<Trajectory> t = conversions::trajectoryFromMsg(display.ranked[i]);
+/// The trajectories of `list` (display.ranked or display.top, named `field` in errors).
+std::vector<Trajectory> trajectoriesFrom(const std::vector<coactive_msgs::Trajectory>& list, const char* field,
+                                         Status* status) {
+  std::vector<Trajectory> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Result<Trajectory> t = conversions::trajectoryFromMsg(list[i]);
     if (!t.ok()) {
-      *status = Status::error(t.status().code, "display ranked[" + std::to_string(i) + "]: " + t.status().message);
+      *status = Status::error(t.status().code,
+                              std::string("display ") + field + "[" + std::to_string(i) + "]: " + t.status().message);
       return {};
     }
-    ranked.push_back(std::move(t).value());
+    out.push_back(std::move(t).value());
   }
-  *status = ranked.empty() ? Status::error(StatusCode::kInvalidArgument, "the display shows no trajectories")
-                           : Status::success();
-  return ranked;
+  *status = out.empty() ? Status::error(StatusCode::kInvalidArgument, "the display shows no trajectories")
+                        : Status::success();
+  return out;
+}
+
+std::vector<Trajectory> rankedFrom(const coactive_msgs::DisplayState& display, Status* status) {
+  return trajectoriesFrom(display.ranked, "ranked", status);
 }
 
 }  // namespace
@@ -70,6 +78,8 @@ Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& nh) {
            ros_params::readString(nh, "profile", &s.user.profile),
            ros_params::readInt(nh, "seed", 0, 1 << 30, &seed),
            ros_params::readInt(nh, "max_feedbacks", 1, 100, &s.user.max_feedbacks_per_task),
+           ros_params::readInt(nh, "browse_pages", 0, 100, &s.browse_pages),
+           ros_params::readBool(nh, "browse_before_correcting", &s.user.browse_before_correcting),
            ros_params::readDouble(nh, "judgement_noise", 0.0, 10.0, &s.user.judgement_noise),
            ros_params::readString(nh, "correction", &correction),
            ros_params::readString(nh, "robot_namespace", &s.robot_namespace),
@@ -197,6 +207,29 @@ Status DemoUserRos::prefer(int rank) {
   const auto after = display();
   if (after->feedback_count <= before->feedback_count) return conversions::fromMsg(after->last_status);
   return Status::success("re-rank feedback on rank " + std::to_string(rank));
+}
+
+Status DemoUserRos::showOthers() {
+  const auto before = display();
+  sendMenu(pathMarkerName(1), kShowOthersEntry);
+  const bool reacted =
+      waitFor([&] { return display()->feedback_messages > before->feedback_messages; }, settings_.step_timeout);
+  if (!reacted) return Status::error(StatusCode::kInternalError, "the marker server did not react to the menu");
+  const auto after = display();
+  if (after->last_status.code != 0) return conversions::fromMsg(after->last_status);
+  ++pages_;
+  std::string ranks;
+  for (std::size_t k = 1; k < after->shown_ranks.size(); ++k) ranks += " " + std::to_string(after->shown_ranks[k]);
+  return Status::success("ranks" + ranks + " shown beside the top");
+}
+
+bool DemoUserRos::mayShowOthers(const coactive_msgs::DisplayState& d) {
+  if (d.scene.id != paged_task_ || d.feedback_count != paged_feedbacks_) {  // a new ranking shows ranks 1-3 again
+    paged_task_ = d.scene.id;
+    paged_feedbacks_ = d.feedback_count;
+    pages_ = 0;
+  }
+  return d.other_paths && pages_ < settings_.browse_pages;
 }
 
 Status DemoUserRos::nextTask() {
@@ -365,6 +398,11 @@ Status DemoUserRos::act(const Decision& decision, const Scene& scene, const std:
     if (done.ok()) ++task->rerank;
     return done;
   }
+  if (decision.kind == Decision::Kind::kShowOthers) {
+    const Status done = showOthers();
+    *kind = "other paths: " + done.message;
+    return done;
+  }
   if (settings_.correction == DemoUserRosSettings::Correction::kInteractive) {
     *kind = "interactive";
     const Status done = correctInteractive(decision);
@@ -416,26 +454,14 @@ Status DemoUserRos::run() {
     TaskSummary& task = tasks.back();
     task.last = user_.judge(scene.value(), ranked);
     const int feedbacks = static_cast<int>(d->feedback_count);
-    // The person's hand stops where the arm meets something: a target pushed into the counter moves the waypoint as
-    // far as it can go (the planner's stop_at_contact), instead of failing.
-    const sim::WaypointCorrector corrector = [&](const Trajectory& t, const CorrectionRequest& request) {
-      CorrectionRequest by_hand = request;
-      by_hand.stop_at_contact = true;
-      Result<CorrectionResult> corrected = services_.correctWaypoints(scene.value(), t, by_hand);
-      return corrected.ok() ? Result<Trajectory>(std::move(corrected->trajectory))
-                            : Result<Trajectory>(corrected.status());
-    };
-    // A push: the wrist taken before the waypoint (the robot deforms from the last waypoint passed to the goal).
-    const PushPreview push = [&](const Trajectory& shown, std::size_t waypoint, const Eigen::Isometry3d& tool) {
-      CorrectionRequest request;
-      request.targets = {WaypointTarget::toolPose(waypoint, tool)};
-      request.span_begin = waypoint - 1;
-      request.span_end = shown.size() - 1;
-      return corrector(shown, request);
-    };
+    const sim::WaypointCorrector corrector = handCorrector(services_, scene.value());
+    const PushPreview push = zeroGPush(corrector);
     const bool zero_g = settings_.correction == DemoUserRosSettings::Correction::kZeroG;
-    Decision decision =
-        user_.decide(scene.value(), ranked, feedbacks + task.failed, corrector, zero_g ? &push : nullptr);
+    Status shown_status;
+    const std::vector<Trajectory> shown = trajectoriesFrom(d->top, "top", &shown_status);
+    if (!shown_status.ok()) return shown_status;
+    Decision decision = user_.decide(scene.value(), shown, feedbacks + task.failed, corrector, zero_g ? &push : nullptr,
+                                     mayShowOthers(*d));
     if (failures_in_a_row >= 2 && decision.kind != Decision::Kind::kSatisfied) {
       decision.kind = Decision::Kind::kGiveUp;
       decision.reason = "the interface did not take two feedbacks in a row";
@@ -475,10 +501,13 @@ Status DemoUserRos::run() {
     Status after_status;
     const std::vector<Trajectory> now = rankedFrom(*after, &after_status);
     const RankingQuality q = after_status.ok() ? user_.judge(scene.value(), now) : task.last;
-    std::printf("  feedback %u (%s: %s)%s -> top %s label %d, nDCG@1 %.2f nDCG@3 %.2f, weights v%lu\n",
-                after->feedback_count, kind.c_str(), decision.reason.c_str(),
-                done.ok() ? "" : (" FAILED: " + done.message).c_str(), now.empty() ? "-" : now.front().id.c_str(),
-                q.top_label, q.ndcg_at_1, q.ndcg_at_3, static_cast<unsigned long>(after->weight_version));
+    const std::string what = decision.kind == Decision::Kind::kShowOthers
+                                 ? std::string("  looks further down")
+                                 : "  feedback " + std::to_string(after->feedback_count);
+    std::printf("%s (%s: %s)%s -> top %s label %d, nDCG@1 %.2f nDCG@3 %.2f, weights v%lu\n", what.c_str(), kind.c_str(),
+                decision.reason.c_str(), done.ok() ? "" : (" FAILED: " + done.message).c_str(),
+                now.empty() ? "-" : now.front().id.c_str(), q.top_label, q.ndcg_at_1, q.ndcg_at_3,
+                static_cast<unsigned long>(after->weight_version));
     std::fflush(stdout);
   }
   const double seconds = (ros::WallTime::now() - start_).toSec();

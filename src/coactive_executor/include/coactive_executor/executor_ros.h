@@ -25,6 +25,10 @@
 // carries the tool pose and the waypoint ahead, and while the arm is held the rest of the motion as the correction
 // would deform it is shown on ~trajectory (the deformation of the demonstration so far, a few times a second).
 // Threading: callbacks may run on several spinner threads; one mutex guards the goal, the recorder and the state.
+// The action client is never called with that mutex held: its feedback and result callbacks (on the client's own
+// thread, under its internal lock) take the mutex, so sending or cancelling a goal while holding it deadlocked the
+// node (and the marker server waiting on ~execute). A second mutex, never taken by those callbacks, keeps the calls
+// to the action client in the order their decisions were made.
 // The planner and learner calls on release are made without it.
 
 #include <actionlib/client/simple_action_client.h>
@@ -80,9 +84,10 @@ class ExecutorRos {
   Result<control_msgs::FollowJointTrajectoryGoal> makeGoal(const Trajectory& trajectory, double speed);
   /// Sends `goal` to the controller; its feedback and result reach onFeedback / onDone for `execution`.
   void sendGoal(const control_msgs::FollowJointTrajectoryGoal& goal, std::uint32_t execution);
-  /// Sends `trajectory` from waypoint `from` on (times rebased so that waypoint `from` is at `lead` s) for the
-  /// current execution, with the mutex held.
-  Status sendLocked(const Trajectory& trajectory, std::size_t from, double lead);
+  /// The goal that sends `trajectory` from waypoint `from` on (times rebased so that waypoint `from` is at `lead` s)
+  /// for the current execution, with the mutex held (the caller sends it once the mutex is released).
+  Result<control_msgs::FollowJointTrajectoryGoal> restGoalLocked(const Trajectory& trajectory, std::size_t from,
+                                                                 double lead);
   void publishLocked();
   /// The deformation of the demonstration so far on ~trajectory, at most every 0.2 s (with a model).
   void previewLocked();
@@ -92,6 +97,7 @@ class ExecutorRos {
   std::unique_ptr<Client> client_;
   ros::ServiceServer execute_server_, cancel_server_;
   ros::Publisher state_pub_, trajectory_pub_;
+  std::mutex client_mutex_;  ///< held across a decision and its action-client call; taken before mutex_
   std::mutex mutex_;
   coactive_msgs::ExecutionState state_;
   double duration_ = 0.0;  ///< s, of the trajectory being executed at its speed

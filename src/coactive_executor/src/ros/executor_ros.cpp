@@ -148,7 +148,8 @@ bool ExecutorRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& req,
   // What a correction needs (the planner and the learner take the full trajectory and the scene).
   Result<Scene> scene = conversions::sceneFromMsg(req.scene);
   Result<Trajectory> shown = conversions::trajectoryFromMsg(req.trajectory);
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> in_order(client_mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
   if (state_.state == coactive_msgs::ExecutionState::EXECUTING || state_.state == coactive_msgs::ExecutionState::HELD) {
     state_.state = coactive_msgs::ExecutionState::ABORTED;
     state_.last_status = statusMsg(Status::error(StatusCode::kInternalError, "replaced by a new request"));
@@ -179,6 +180,7 @@ bool ExecutorRos::onExecute(coactive_msgs::ExecuteTrajectory::Request& req,
   duration_ = goal->trajectory.points.back().time_from_start.toSec();
   publishLocked();
   trajectory_pub_.publish(req.trajectory);
+  lock.unlock();
   sendGoal(goal.value(), execution);
   res.status = statusMsg(Status::success());
   res.execution_id = execution;
@@ -194,7 +196,8 @@ void ExecutorRos::sendGoal(const control_msgs::FollowJointTrajectoryGoal& goal, 
       [this, execution](const control_msgs::FollowJointTrajectoryFeedbackConstPtr& f) { onFeedback(execution, f); });
 }
 
-Status ExecutorRos::sendLocked(const Trajectory& trajectory, std::size_t from, double lead) {
+Result<control_msgs::FollowJointTrajectoryGoal> ExecutorRos::restGoalLocked(const Trajectory& trajectory,
+                                                                            std::size_t from, double lead) {
   Trajectory rest = trajectory;
   rest.waypoints.erase(rest.waypoints.begin(), rest.waypoints.begin() + static_cast<std::ptrdiff_t>(from));
   const double start = trajectory.waypoints[from].time - lead * speed_;
@@ -203,9 +206,7 @@ Status ExecutorRos::sendLocked(const Trajectory& trajectory, std::size_t from, d
   if (!goal.ok()) return goal.status();
   goal_offset_ = start;
   duration_ = trajectory.waypoints.back().time / speed_;
-  const std::uint32_t execution = state_.execution_id;
-  sendGoal(goal.value(), execution);
-  return Status::success();
+  return goal;
 }
 
 void ExecutorRos::onJointState(const sensor_msgs::JointStateConstPtr& msg) {
@@ -248,7 +249,8 @@ void ExecutorRos::previewLocked() {
 void ExecutorRos::onHeld(const std_msgs::BoolConstPtr& msg) {
   std::uint32_t released = 0;
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::lock_guard<std::mutex> in_order(client_mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
     if (msg->data == held_) return;
     held_ = msg->data;
     if (held_) {
@@ -257,13 +259,14 @@ void ExecutorRos::onHeld(const std_msgs::BoolConstPtr& msg) {
         ROS_INFO_NAMED(kLogger, "held, but no execution that can be corrected is running: nothing recorded");
         return;
       }
-      client_->cancelGoal();  // the arm stops where it is; the person moves it
       taken_at_ = state_.time_from_start * speed_;
       recorder_.begin(*shown_, taken_at_, latest_);
       state_.state = coactive_msgs::ExecutionState::HELD;
       ROS_INFO_NAMED(kLogger, "execution %u held at %.2f s: recording the demonstration", state_.execution_id,
                      taken_at_);
       publishLocked();
+      lock.unlock();
+      client_->cancelGoal();  // the arm stops where it is; the person moves it
       return;
     }
     if (state_.state != coactive_msgs::ExecutionState::HELD || !recorder_.recording()) return;
@@ -296,9 +299,10 @@ void ExecutorRos::release(std::uint32_t execution) {
     correction->trajectory.scene_id = scene.id;
     version = services_.submitFeedback(profile, scene, shown, correction->trajectory, FeedbackType::kZeroG);
   }
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> in_order(client_mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
   if (execution != state_.execution_id || state_.state != coactive_msgs::ExecutionState::VALIDATING) return;
-  Status resumed;
+  Result<control_msgs::FollowJointTrajectoryGoal> resumed = Status::error(StatusCode::kInternalError, "not resumed");
   if (correction.ok()) {
     shown_ = correction->trajectory;
     state_.trajectory_id = shown_->id;
@@ -309,30 +313,34 @@ void ExecutorRos::release(std::uint32_t execution) {
     state_.last_status = statusMsg(version.ok() ? Status::success(correction->message + "; learned as weight version " +
                                                                   std::to_string(version.value()))
                                                 : version.status());
-    resumed = sendLocked(*shown_, demo->continue_from, 0.0);
+    resumed = restGoalLocked(*shown_, demo->continue_from, 0.0);
   } else {
     // Back onto the trajectory at the waypoint ahead of where the arm was taken, reached in a second.
     state_.last_status = statusMsg(correction.status());
     std::size_t ahead = 1;
     while (ahead + 1 < shown.size() && shown.waypoints[ahead].time <= taken_at_) ++ahead;
-    resumed = sendLocked(shown, std::min(ahead, shown.size() - 1), 1.0);
+    resumed = restGoalLocked(shown, std::min(ahead, shown.size() - 1), 1.0);
   }
   state_.state = resumed.ok() ? coactive_msgs::ExecutionState::EXECUTING : coactive_msgs::ExecutionState::ABORTED;
-  if (!resumed.ok()) state_.last_status = statusMsg(resumed);
+  if (!resumed.ok()) state_.last_status = statusMsg(resumed.status());
   ROS_INFO_NAMED(kLogger, "execution %u released: %s", execution, state_.last_status.message.c_str());
   publishLocked();
+  lock.unlock();
+  if (resumed.ok()) sendGoal(resumed.value(), execution);
 }
 
 bool ExecutorRos::onCancel(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> in_order(client_mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
   if (state_.state != coactive_msgs::ExecutionState::EXECUTING) {
     res.success = false;
     res.message = "nothing is executing";
     return true;
   }
-  client_->cancelGoal();
   res.success = true;
   res.message = "cancel sent for execution " + std::to_string(state_.execution_id);
+  lock.unlock();
+  client_->cancelGoal();
   return true;
 }
 

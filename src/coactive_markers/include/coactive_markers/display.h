@@ -5,15 +5,16 @@
 //
 // Marker names and menu entry ids are the protocol with Rviz (and with any client that publishes
 // visualization_msgs/InteractiveMarkerFeedback the way Rviz does):
-//   path_rank_<k>    k = 1, 2, 3; MENU control; entries kPreferEntry (k > 1 only) and kNextTaskEntry (and
-//                    kExecuteEntry on k = 1 when DisplaySettings::robot_menu)
+//   path_rank_<k>    k = 1, 2, 3 (the shown slots: the top, then two lower ranks, 2-3 or a later page); MENU
+//                    control; entries kPreferEntry (k > 1 only), kShowOthersEntry (while more ranks exist) and
+//                    kNextTaskEntry (and kExecuteEntry on k = 1 when DisplaySettings::robot_menu)
 //   waypoint_<j>     j = waypoint index (two digits); 6-DoF move/rotate controls on the held object's pose at j;
 //                    entries kSubmitCorrectionEntry, kDiscardCorrectionEntry (only while a correction is pending)
 //                    and kNextTaskEntry
 //   corrected_path   only while a correction is pending; entries kSubmitCorrectionEntry, kDiscardCorrectionEntry
 //   preview_path     only while a waypoint is being dragged: the deformation the drag would give; no menu
-//   task_menu        a label above the goal; entries kNextTaskEntry (+ submit/discard while a correction is pending,
-//                    + kExecuteEntry with robot_menu)
+//   task_menu        a label above the goal; entries kNextTaskEntry (+ kShowOthersEntry while more ranks exist,
+//                    + submit/discard while a correction is pending, + kExecuteEntry with robot_menu)
 // buildDisplay() returns the markers together with a MarkerRegistry describing exactly those markers, which is what
 // parseFeedback() checks incoming feedback against.
 
@@ -22,6 +23,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cstdint>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <string>
@@ -42,6 +44,7 @@ enum MenuEntryId : std::uint32_t {
   kSubmitCorrectionEntry = 3,   ///< "submit correction": interactive feedback, better = the corrected path
   kDiscardCorrectionEntry = 4,  ///< "discard correction"
   kExecuteEntry = 5,            ///< "execute on robot": play the top trajectory on the robot (robot_menu only)
+  kShowOthersEntry = 6,         ///< "show other paths": the lower shown paths move on to the next ranks
 };
 /// Title of a menu entry as Rviz shows it.
 const char* menuEntryTitle(std::uint32_t id);
@@ -89,12 +92,24 @@ struct Display {
 /// Interior waypoint indices that get a 6-DoF marker: stride, 2*stride, ... below num_waypoints - 1.
 std::vector<std::size_t> waypointMarkerIndices(std::size_t num_waypoints, int stride);
 
-/// The interactive markers for the top trajectories (rank order, at most three are drawn), an optional pending
-/// correction of top[0] and the live preview of a drag in progress. Waypoint markers sit on the corrected trajectory
-/// while a correction is pending.
-Display buildDisplay(const Scene& scene, const std::vector<const Trajectory*>& top,
-                     const std::optional<Correction>& correction, const DisplaySettings& settings,
-                     const std::optional<Correction>& preview = std::nullopt);
+/// What the paths on show are: the trajectories (the top first, at most three are drawn), their 1-based ranks (the
+/// labels; empty: 1, 2, 3) and whether lower ranks beyond them exist ("show other paths" is offered).
+struct ShownPaths {
+  ShownPaths() = default;
+  ShownPaths(std::initializer_list<const Trajectory*> top) : paths(top) {}  ///< ranks 1, 2, 3; nothing further
+  ShownPaths(std::vector<const Trajectory*> shown, std::vector<std::size_t> shown_ranks, bool others)
+      : paths(std::move(shown)), ranks(std::move(shown_ranks)), other_paths(others) {}
+
+  std::vector<const Trajectory*> paths;
+  std::vector<std::size_t> ranks;
+  bool other_paths = false;
+};
+
+/// The interactive markers for the shown trajectories, an optional pending correction of the top (paths[0]) and the
+/// live preview of a drag in progress. Waypoint markers sit on the corrected trajectory while a correction is
+/// pending.
+Display buildDisplay(const Scene& scene, const ShownPaths& shown, const std::optional<Correction>& correction,
+                     const DisplaySettings& settings, const std::optional<Correction>& preview = std::nullopt);
 
 /// The static scene: a DELETEALL, then one shape per scene object coloured by attribute (namespace "objects"),
 /// labels ("labels") and the held object translucent at its goal ("goal").

@@ -36,6 +36,8 @@ struct PreviewWaypointCommand {
 struct SubmitCorrectionCommand {};
 struct DiscardCorrectionCommand {};
 struct NextTaskCommand {};
+/// "show other paths": the lower shown paths move on to the next ranks.
+struct ShowOthersCommand {};
 /// "execute on robot": play the top trajectory on the robot.
 struct ExecuteCommand {};
 /// Well-formed feedback that needs no action (KEEP_ALIVE, MOUSE_DOWN, clicks on paths).
@@ -49,7 +51,7 @@ struct Rejected {
 
 using FeedbackCommand =
     std::variant<PreferCommand, CorrectWaypointCommand, PreviewWaypointCommand, SubmitCorrectionCommand,
-                 DiscardCorrectionCommand, NextTaskCommand, ExecuteCommand, NoOpCommand, Rejected>;
+                 DiscardCorrectionCommand, NextTaskCommand, ExecuteCommand, ShowOthersCommand, NoOpCommand, Rejected>;
 
 /// Name of the command alternative, e.g. "prefer" or "rejected", for logs.
 const char* commandName(const FeedbackCommand& command);

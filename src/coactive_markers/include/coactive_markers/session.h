@@ -24,6 +24,9 @@
 namespace coactive {
 namespace markers {
 
+/// Paths on show at a time (path_rank_1 .. path_rank_3).
+constexpr std::size_t kShownPaths = 3;
+
 struct SessionSettings {
   std::string profile = "default";
   SamplingSettings sampling;
@@ -44,9 +47,18 @@ class InteractionSession {
   /// the status), and ranks them all; clears any correction and the feedback count. On failure the previous task
   /// stays shown.
   Status startTask(const Scene& scene, std::uint32_t seed);
-  /// Re-rank feedback: the trajectory shown at `rank` (2 .. min(3, candidates)) is better than the top one.
-  /// Discards a pending correction, then re-ranks.
+  /// Re-rank feedback: the trajectory at `rank` (1-based, one of shownRanks() other than the top) is better than the
+  /// top one. Discards a pending correction, then re-ranks (which shows the first page again).
   Status prefer(int rank);
+  /// "Show other paths": the two lower shown paths move on to the next ranks (4-5, then 6-7, ...) beside the top, so
+  /// a person who finds nothing better among the shown ones can look further down the ranking. kIndexOutOfRange
+  /// when every candidate was shown. A new ranking (any feedback, a new task) shows ranks 1-3 again.
+  Status showOtherPaths();
+  bool hasOtherPaths() const;
+  /// The 1-based ranks on show (path_rank_1 .. path_rank_3): the top, then 2-3 or the page showOtherPaths() moved to.
+  std::vector<std::size_t> shownRanks() const;
+  /// The shown trajectories, in the order of shownRanks().
+  std::vector<const Trajectory*> shown() const;
   /// Moves `waypoint` so that the held object's centre lands on `object_pose`, together with every waypoint moved
   /// before in the pending correction (drags accumulate; a waypoint dragged again gets its new pose): the planner
   /// deforms the top trajectory smoothly through all of them and validates it. The preview is dropped.
@@ -112,6 +124,7 @@ class InteractionSession {
   std::optional<Correction> correction_;
   std::optional<Correction> preview_;
   int feedback_count_ = 0;
+  std::size_t page_ = 0;  ///< showOtherPaths() pages of the current ranking
   int correction_serial_ = 0;
   std::uint64_t revision_ = 0;
 };

@@ -240,7 +240,15 @@ void MarkerServer::showPendingPreview() {
 }
 
 Status MarkerServer::execute(const FeedbackCommand& command) {
-  if (const auto* prefer = std::get_if<PreferCommand>(&command)) return session_.prefer(prefer->rank);
+  if (const auto* prefer = std::get_if<PreferCommand>(&command)) {
+    // path_rank_<k> shows the k-th of the session's shown ranks (the top, then 2-3 or a later page).
+    const std::vector<std::size_t> ranks = session_.shownRanks();
+    if (prefer->rank < 1 || static_cast<std::size_t>(prefer->rank) > ranks.size()) {
+      return Status::error(StatusCode::kIndexOutOfRange, "path_rank_" + std::to_string(prefer->rank) + " is not shown");
+    }
+    return session_.prefer(static_cast<int>(ranks[static_cast<std::size_t>(prefer->rank) - 1]));
+  }
+  if (std::holds_alternative<ShowOthersCommand>(command)) return session_.showOtherPaths();
   if (const auto* drag = std::get_if<CorrectWaypointCommand>(&command)) {
     return session_.correctWaypoint(drag->waypoint, drag->object_pose);
   }
@@ -297,7 +305,8 @@ void MarkerServer::onRobotCorrection(const Trajectory& corrected) {
 
 void MarkerServer::redraw() {
   display_ =
-      buildDisplay(session_.scene(), session_.top(3), session_.correction(), settings_.display, session_.preview());
+      buildDisplay(session_.scene(), ShownPaths(session_.shown(), session_.shownRanks(), session_.hasOtherPaths()),
+                   session_.correction(), settings_.display, session_.preview());
   intake_.show(display_.registry, session_.scene().frame_id);
   server_.clear();
   for (const auto& marker : display_.markers) server_.insert(marker);
@@ -340,11 +349,14 @@ void MarkerServer::publishDisplayState() {
     for (std::size_t i = 0; i < order.size(); ++i) {
       state_.ranked.push_back(conversions::toMsg(session_.candidates()[order[i]]));
       state_.ranked_scores.push_back(order[i] < scores.size() ? scores[order[i]] : 0.0);
-      if (i < 3) {
-        state_.top.push_back(state_.ranked.back());
-        state_.top_scores.push_back(state_.ranked_scores.back());
-      }
     }
+    state_.shown_ranks.clear();
+    for (std::size_t rank : session_.shownRanks()) {
+      state_.shown_ranks.push_back(static_cast<std::uint32_t>(rank));
+      state_.top.push_back(state_.ranked[rank - 1]);
+      state_.top_scores.push_back(state_.ranked_scores[rank - 1]);
+    }
+    state_.other_paths = session_.hasOtherPaths();
     for (const auto& [name, info] : display_.registry) {
       if (info.kind != MarkerKind::kWaypoint) continue;
       state_.waypoint_markers.push_back(name);

@@ -68,8 +68,8 @@ std::string nearestLimit(const Trajectory& t, const Scene& scene, const JointLim
 /// each with the stretch of waypoints where it occurs (joint_limits: the joint nearest a limit); then the best s* each
 /// generator reached.
 void explain(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
-             const JointLimitTable& limits) {
-  const SimulatedExpert expert(userProfileByName(kExpertProfile).value(), limits);
+             const UserProfile& profile, const JointLimitTable& limits) {
+  const SimulatedExpert expert(profile, limits);
   std::array<int, 5> labels{};
   PenaltyBreakdown best;
   best.score = -std::numeric_limits<double>::infinity();
@@ -104,17 +104,28 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   std::printf("\n");
 }
 
-/// --diagnose: the best label STOMP under s* reaches from the five candidates s* likes best (one line per task);
-/// true when it reaches 4 or more.
-bool diagnose(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
-              const Planner& planner, const JointLimitTable& limits) {
-  const SimulatedExpert expert(userProfileByName(kExpertProfile).value(), limits);
+struct DiagnosisCount {
+  int diagnosed = 0, acceptable = 0, satisfied = 0;
+};
+
+/// --diagnose: the best label STOMP under the profile's s* reaches from the five candidates s* likes best (one line
+/// per task; "satisfied" when it reaches the profile's satisfied score, the user study's stopping point).
+void diagnose(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
+              const Planner& planner, const UserProfile& profile, const JointLimitTable& limits,
+              DiagnosisCount* count) {
+  const SimulatedExpert expert(profile, limits);
   const SstarDiagnosis d =
       optimiseForExpert(task.scene, trajectories, planner, expert, static_cast<std::uint32_t>(fnv1a(task.name)));
-  std::printf("%s/%s: best label %d (s* %.2f); s*-optimised %d (s* %.2f)%s\n", setting.c_str(), task.name.c_str(),
+  const bool satisfied = d.optimised >= profile.satisfied_score;
+  const std::string verdict = profile.name == kExpertProfile
+                                  ? std::string()
+                                  : (satisfied ? " (satisfies " : " (does not satisfy ") + profile.name + ")";
+  std::printf("%s/%s: best label %d (s* %.2f); s*-optimised %d (s* %.2f)%s%s\n", setting.c_str(), task.name.c_str(),
               likertLabel(d.best_candidate), d.best_candidate, likertLabel(d.optimised), d.optimised,
-              likertLabel(d.optimised) >= 4 ? "" : ": no acceptable motion near the candidates");
-  return likertLabel(d.optimised) >= 4;
+              likertLabel(d.optimised) >= 4 ? "" : ": no acceptable motion near the candidates", verdict.c_str());
+  ++count->diagnosed;
+  if (likertLabel(d.optimised) >= 4) ++count->acceptable;
+  if (satisfied) ++count->satisfied;
 }
 
 }  // namespace
@@ -122,12 +133,13 @@ bool diagnose(const std::string& setting, const TaskInfo& task, const std::vecto
 int main(int argc, char** argv) {
   try {
     const CliArgs args(argc, argv, {"--missing-only", "--explain", "--diagnose", "--help"},
-                       {"--repo", "--cache", "--settings", "--count", "--seed", "--budget", "--task"});
+                       {"--repo", "--cache", "--settings", "--count", "--seed", "--budget", "--task", "--profile"});
     if (args.has("--help")) {
       std::cout
           << "usage: coactive_candidates [--repo DIR] [--cache DIR] [--settings grocery,household] [--count N]\n"
              "                           [--seed S] [--budget SECONDS] [--task NAME] [--missing-only] [--explain]\n"
-             "                           [--diagnose]\n";
+             "                           [--diagnose] [--profile NAME]\n"
+             "  --profile NAME: whose s* --explain and --diagnose use (default: the expert, careful)\n";
       return 0;
     }
     const std::string repo = args.get("--repo", std::filesystem::current_path().string());
@@ -136,7 +148,10 @@ int main(int argc, char** argv) {
         loadRobotSpecs(repo + "/src/coactive_sim/config/robots.yaml", repo);
     if (!specs.ok()) throw std::runtime_error(specs.status().toString());
 
-    int failures = 0, diagnosed = 0, acceptable = 0;
+    Result<UserProfile> profile = userProfileByName(args.get("--profile", kExpertProfile));
+    if (!profile.ok()) throw std::runtime_error(profile.status().toString());
+    int failures = 0;
+    DiagnosisCount count;
     for (const std::string& setting : CliArgs::list(args.get("--settings", "grocery,household"))) {
       Result<std::vector<TaskInfo>> tasks = loadTaskSuite(repo + "/tasks/" + setting);
       if (!tasks.ok()) throw std::runtime_error(tasks.status().toString());
@@ -154,10 +169,10 @@ int main(int argc, char** argv) {
       // --explain and --diagnose of one task's candidate set.
       const auto inspect = [&](const TaskInfo& task, const std::vector<Trajectory>& trajectories) {
         const JointLimitTable& limits = pool.value()->limits(task.scene.robot);
-        if (args.has("--explain")) explain(setting, task, trajectories, limits);
+        if (args.has("--explain")) explain(setting, task, trajectories, profile.value(), limits);
         if (args.has("--diagnose")) {
-          ++diagnosed;
-          if (diagnose(setting, task, trajectories, *pool.value()->planner(task.scene.robot), limits)) ++acceptable;
+          diagnose(setting, task, trajectories, *pool.value()->planner(task.scene.robot), profile.value(), limits,
+                   &count);
         }
         std::fflush(stdout);
       };
@@ -201,7 +216,9 @@ int main(int argc, char** argv) {
       }
     }
     if (args.has("--diagnose")) {
-      std::printf("s*-optimised: %d of %d tasks reach label 4 or more\n", acceptable, diagnosed);
+      std::printf("s*-optimised: %d of %d tasks reach label 4 or more\n", count.acceptable, count.diagnosed);
+      std::printf("s*-optimised: %d of %d tasks reach the satisfied score of %s (s* >= %.2f)\n", count.satisfied,
+                  count.diagnosed, profile->name.c_str(), profile->satisfied_score);
     }
     return failures == 0 ? 0 : 1;
   } catch (const std::exception& e) {
