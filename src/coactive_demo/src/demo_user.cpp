@@ -95,7 +95,10 @@ RankingQuality DemoUser::judge(const Scene& scene, const std::vector<Trajectory>
     const double s = expert_.score(scene, ranked[i]);
     labels.push_back(sim::likertLabel(s));
     order.push_back(static_cast<std::uint32_t>(i));
-    quality.best_score = std::max(quality.best_score, s);
+    if (s > quality.best_score) {
+      quality.best_score = s;
+      quality.best_rank = static_cast<int>(i) + 1;
+    }
     if (i == 0) quality.top_score = s;
   }
   quality.top_label = static_cast<int>(labels.front());

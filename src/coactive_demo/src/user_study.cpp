@@ -4,11 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <random>
 #include <set>
-#include <sstream>
 
 #include "coactive_demo/demo_user.h"
 #include "coactive_markers/session.h"
@@ -52,27 +50,12 @@ struct TaskRun {
   markers::InteractionSession& session;
 };
 
-/// The best s* among the session's candidates, folded into `row`.
-void noteOffered(const DemoUser& user, const markers::InteractionSession& session, StudyTaskRow* row) {
-  for (const Trajectory& t : session.candidates()) {
-    const double s = user.expert().score(session.scene(), t);
-    row->best_label = std::max(row->best_label, sim::likertLabel(s));
-    if (s >= user.expert().profile().satisfied_score) row->satisfiable = true;
-  }
-}
-
-/// 1-based rank of the trajectory the user's true s* likes best (the first of equals).
-int bestRank(const DemoUser& user, const Scene& scene, const std::vector<Trajectory>& ranked) {
-  int best = 0;
-  double best_score = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < ranked.size(); ++i) {
-    const double s = user.expert().score(scene, ranked[i]);
-    if (s > best_score) {
-      best_score = s;
-      best = static_cast<int>(i) + 1;
-    }
-  }
-  return best;
+/// What the user's true s* makes of the current ranking (every candidate), folded into `row`.
+void noteRanking(const RankingQuality& quality, double satisfied_score, StudyTaskRow* row) {
+  row->last_label = quality.top_label;
+  row->best_rank = quality.best_rank;
+  row->best_label = std::max(row->best_label, sim::likertLabel(quality.best_score));
+  if (quality.best_score >= satisfied_score) row->satisfiable = true;
 }
 
 StudyTaskRow runTask(TaskRun run, const Scene& scene, std::uint32_t sampling_seed) {
@@ -96,14 +79,12 @@ StudyTaskRow runTask(TaskRun run, const Scene& scene, std::uint32_t sampling_see
   int failures_in_a_row = 0, pages = 0;
   bool first = true;
   while (true) {
-    noteOffered(run.user, run.session, &row);
     const std::vector<Trajectory> ranked = copies(run.session.top(run.session.candidates().size()));
     const RankingQuality quality = run.user.judge(scene, ranked);
     if (first) row.first_label = quality.top_label;
     first = false;
-    row.last_label = quality.top_label;
+    noteRanking(quality, run.user.expert().profile().satisfied_score, &row);
     row.final_top = ranked.front().id;
-    row.best_rank = bestRank(run.user, scene, ranked);
     const bool others = pages < run.settings.browse_pages && run.session.hasOtherPaths();
     Decision decision = run.user.decide(scene, copies(run.session.shown()), row.rerank + row.corrections + row.failed,
                                         corrector, zero_g ? &push : nullptr, others);

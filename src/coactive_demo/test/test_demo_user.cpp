@@ -31,6 +31,8 @@ TEST(DemoUser, JudgesTheRankingWithTrueLabels) {
   EXPECT_LT(bad.top_label, 5);
   EXPECT_LT(bad.ndcg_at_1, 0.5);
   EXPECT_GT(bad.best_score, bad.top_score);
+  EXPECT_EQ(good.best_rank, 1);
+  EXPECT_EQ(bad.best_rank, 2);
 }
 
 TEST(DemoUser, SatisfiedWithAGoodTop) {

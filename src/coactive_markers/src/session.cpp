@@ -148,7 +148,7 @@ std::vector<std::size_t> InteractionSession::shownRanks() const {
   if (ranking_.order.empty()) return ranks;
   ranks.push_back(1);
   for (std::size_t k = 0; k + 1 < kShownPaths; ++k) {
-    const std::size_t rank = 2 + (kShownPaths - 1) * page_ + k;
+    const std::size_t rank = pageStart(page_) + k;
     if (rank <= ranking_.order.size()) ranks.push_back(rank);
   }
   return ranks;
@@ -160,7 +160,7 @@ std::vector<const Trajectory*> InteractionSession::shown() const {
   return result;
 }
 
-bool InteractionSession::hasOtherPaths() const { return 2 + (kShownPaths - 1) * (page_ + 1) <= ranking_.order.size(); }
+bool InteractionSession::hasOtherPaths() const { return pageStart(page_ + 1) <= ranking_.order.size(); }
 
 Status InteractionSession::showOtherPaths() {
   if (!hasTask()) return Status::error(StatusCode::kInvalidArgument, "no task loaded");

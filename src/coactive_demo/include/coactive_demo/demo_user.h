@@ -40,6 +40,7 @@ struct RankingQuality {
   int top_label = 0;        ///< Likert 1..5 of the top trajectory
   double top_score = 0.0;   ///< s* of the top trajectory
   double best_score = 0.0;  ///< s* of the best candidate
+  int best_rank = 0;        ///< 1-based rank of the best candidate (the first of equals)
   double ndcg_at_1 = 0.0;   ///< over the whole candidate set, labels from s*
   double ndcg_at_3 = 0.0;
 };

@@ -125,6 +125,8 @@ class InteractionSession {
   std::optional<Correction> preview_;
   int feedback_count_ = 0;
   std::size_t page_ = 0;  ///< showOtherPaths() pages of the current ranking
+  /// The first lower rank shown on `page` (2 on page 0, then kShownPaths - 1 further per page).
+  static std::size_t pageStart(std::size_t page) { return 2 + (kShownPaths - 1) * page; }
   int correction_serial_ = 0;
   std::uint64_t revision_ = 0;
 };
