@@ -25,6 +25,7 @@
   <arg name="max_feedbacks" default="10" doc="feedbacks per task before the person gives up"/>
   <arg name="browse_pages" default="3" doc="'show other paths' the person asks for per ranking when nothing looks better"/>
   <arg name="browse_before_correcting" default="false" doc="look at other paths before trying a zero-G push"/>
+  <arg name="protocol" default="paper" doc="how the person judges: paper (any visible improvement) or jnd (by the just-noticeable difference 0.10, confirmed by a second look)"/>
   <arg name="num_candidates" default="40" doc="trajectories sampled per task"/>
   <arg name="robot_speed" default="2.0" doc="playback speed factor on the simulated Baxter"/>
   <arg name="required" default="true" doc="end the launch when the demo user is done"/>
@@ -47,6 +48,7 @@
     <param name="max_feedbacks" value="$(arg max_feedbacks)"/>
     <param name="browse_pages" value="$(arg browse_pages)"/>
     <param name="browse_before_correcting" value="$(arg browse_before_correcting)"/>
+    <param name="protocol" value="$(arg protocol)"/>
     <param name="correction" value="zero_g"/>
     <param name="robot_namespace" value="coactive_executor"/>
     <param name="hand_namespace" value="baxter_sim"/>

@@ -23,6 +23,7 @@
   <arg name="propose_seeds" default="1" doc="candidates proposer_node improves after every feedback (0: none)"/>
   <arg name="browse_pages" default="3" doc="'show other paths' a user asks for per ranking when nothing looks better"/>
   <arg name="browse_before_correcting" default="false" doc="look at other paths before trying a correction"/>
+  <arg name="protocol" default="paper" doc="how a user judges: paper (any visible improvement) or jnd (by the just-noticeable difference 0.10, confirmed by a second look)"/>
   <arg name="title" default="coactive: simulated user study through the nodes" doc="heading of summary.md"/>
   <arg name="required" default="true" doc="end the launch when the study is done"/>
 
@@ -54,6 +55,7 @@
     <param name="propose_seeds" value="$(arg propose_seeds)"/>
     <param name="browse_pages" value="$(arg browse_pages)"/>
     <param name="browse_before_correcting" value="$(arg browse_before_correcting)"/>
+    <param name="protocol" value="$(arg protocol)"/>
     <param name="title" value="$(arg title)"/>
     <param name="base_link" value="$(arg base_link)"/>
     <param name="tip_link" value="$(arg tip_link)"/>

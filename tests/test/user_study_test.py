@@ -37,7 +37,9 @@ class UserStudyTest(unittest.TestCase):
         self.assertEqual(knife['satisfied'], '1', knife)
         if feedbacks:
             self.assertGreater(proposals, 0, 'nothing was proposed for the learned preferences')
-        self.assertIn('| careful | 2 |', open(summary).read())
+        text = open(summary).read()
+        self.assertIn('| careful | 2 |', text)
+        self.assertIn('user protocol paper', text)
         mu.remove_learner_store()
         mu.remove_temporary(results)
 

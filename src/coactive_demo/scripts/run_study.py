@@ -105,13 +105,21 @@ def main():
     seeds = [int(s) for s in args.seeds.split(',')]
     start = time.time()
     means, parts = [], []
-    for setting in args.settings:
-        if not args.report_only:
+    # README.md covers every setting in the directory: the ones run now, and the others' earlier runs as they are.
+    unknown = [s for s in args.settings if s not in SETTINGS]
+    if unknown:
+        print('study: unknown setting(s) %s (known: %s)' % (', '.join(unknown), ', '.join(SETTINGS)))
+        return 2
+    earlier = [s for s in SETTINGS if s not in args.settings and
+               all(os.path.exists(os.path.join(top, s, 'seed_%d' % seed, 'summary.md')) for seed in seeds)]
+    for setting in [s for s in SETTINGS if s in args.settings or s in earlier]:
+        report_only = args.report_only or setting in earlier
+        if not report_only:
             shutil.rmtree(os.path.join(top, setting), ignore_errors=True)
         runs = []
         for seed in seeds:
             out = os.path.join(top, setting, 'seed_%d' % seed)
-            if args.report_only:
+            if report_only:
                 with open(os.path.join(out, 'summary.md')) as f:
                     text = f.read()
             else:

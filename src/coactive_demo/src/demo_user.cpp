@@ -17,12 +17,18 @@ sim::FeedbackSettings rerankSettings(const DemoUserSettings& s, const sim::UserP
   f.max_scan = std::max(1, s.shown_paths - 1);
   f.stop_when_satisfied = true;
   f.satisfied_score = profile.satisfied_score;
-  return f;
+  return sim::protocolSettings(s.protocol, f);
+}
+
+/// The perceived margin a push or correction must beat the top by under the person's protocol.
+double requiredImprovement(const DemoUserSettings& s) {
+  return s.protocol == sim::UserProtocol::kJnd ? sim::kJustNoticeableDifference : 0.0;
 }
 
 sim::CorrectionSettings correctionSettings(const DemoUserSettings& s) {
   sim::CorrectionSettings c;
   c.judgement_noise = s.judgement_noise;
+  c.min_improvement = requiredImprovement(s);
   return c;
 }
 
@@ -39,10 +45,14 @@ sim::WaypointCorrector handCorrector(CoactiveServices& services, const Scene& sc
 }
 
 PushPreview zeroGPush(const sim::WaypointCorrector& corrector) {
-  return [&corrector](const Trajectory& shown, std::size_t waypoint, const Eigen::Isometry3d& tool) {
+  return [&corrector](const Trajectory& shown, const std::vector<WaypointTarget>& targets) {
+    if (targets.empty() || targets.front().waypoint == 0) {
+      return Result<Trajectory>(
+          Status::error(StatusCode::kInvalidArgument, "a push needs targets after the first waypoint"));
+    }
     CorrectionRequest request;
-    request.targets = {WaypointTarget::toolPose(waypoint, tool)};
-    request.span_begin = waypoint - 1;
+    request.targets = targets;
+    request.span_begin = targets.front().waypoint - 1;
     request.span_end = shown.size() - 1;
     return corrector(shown, request);
   };
@@ -190,28 +200,46 @@ double DemoUser::perceived(const Scene& scene, const Trajectory& trajectory) {
 
 bool DemoUser::choosePush(const Scene& scene, const Trajectory& top, const sim::CorrectionResponse& correction,
                           const PushPreview& push, Decision* decision) {
-  // The waypoints the correction moved, farthest first (tool translation), that a push would visibly move.
+  // The interior waypoints the correction moved visibly, in path order, and the farthest moved of them.
+  std::vector<std::size_t> stretch;
   std::vector<std::pair<double, std::size_t>> by_distance;
   for (std::size_t k : correction.moved) {
     if (k == 0 || k + 1 >= top.size() || k >= correction.corrected.size()) continue;
     if (!visiblyMoved(top.waypoints[k].tool, correction.corrected.waypoints[k].tool)) continue;
+    stretch.push_back(k);
     by_distance.emplace_back(
         (correction.corrected.waypoints[k].tool.translation() - top.waypoints[k].tool.translation()).norm(), k);
   }
+  std::sort(stretch.begin(), stretch.end());
+  stretch.erase(std::unique(stretch.begin(), stretch.end()), stretch.end());
   std::sort(by_distance.rbegin(), by_distance.rend());
   if (by_distance.size() > static_cast<std::size_t>(kPushCandidates)) by_distance.resize(kPushCandidates);
-  const double top_seen = perceived(scene, top);
-  double best_seen = top_seen;
-  for (const auto& [distance, k] : by_distance) {
-    Result<Trajectory> pushed = push(top, k, correction.corrected.waypoints[k].tool);
+  // The pushes a person can give: held over the whole stretch, or at one of the places moved most.
+  std::vector<std::vector<std::size_t>> pushes;
+  if (stretch.size() > 1) pushes.push_back(stretch);
+  for (const auto& [distance, k] : by_distance) pushes.push_back({k});
+
+  const double margin = requiredImprovement(settings_);
+  double best_seen = perceived(scene, top) + margin;
+  for (const std::vector<std::size_t>& waypoints : pushes) {
+    std::vector<WaypointTarget> targets;
+    for (std::size_t k : waypoints)
+      targets.push_back(WaypointTarget::toolPose(k, correction.corrected.waypoints[k].tool));
+    Result<Trajectory> pushed = push(top, targets);
     if (!pushed.ok()) continue;
     const double seen = perceived(scene, pushed.value());
     if (seen <= best_seen) continue;
+    // kJnd: a person pushes only where they are sure: a second look at both must show the margin again.
+    if (margin > 0.0 && perceived(scene, pushed.value()) < perceived(scene, top) + margin) continue;
     best_seen = seen;
     decision->kind = Decision::Kind::kCorrect;
-    decision->waypoint = k;
+    decision->waypoint = waypoints.front();
+    decision->push_waypoints = waypoints;
     decision->corrected = std::move(pushed).value();
-    decision->reason = "a push at waypoint " + std::to_string(k) + " of the top makes it better";
+    decision->reason = waypoints.size() > 1
+                           ? "a push held over waypoints " + std::to_string(waypoints.front()) + "-" +
+                                 std::to_string(waypoints.back()) + " of the top makes it better"
+                           : "a push at waypoint " + std::to_string(waypoints.front()) + " of the top makes it better";
   }
   return decision->kind == Decision::Kind::kCorrect;
 }

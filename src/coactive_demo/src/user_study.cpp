@@ -176,6 +176,7 @@ Result<std::vector<StudyTaskRow>> runUserStudy(CoactiveServices& services, const
     user_settings.max_feedbacks_per_task = settings.max_feedbacks;
     user_settings.shown_paths = static_cast<int>(markers::kShownPaths);
     user_settings.browse_before_correcting = settings.browse_before_correcting;
+    user_settings.protocol = settings.protocol;
     user_settings.seed = settings.seed;
     Result<DemoUser> user = DemoUser::create(user_settings, limits);
     if (!user.ok()) return user.status();
@@ -261,9 +262,9 @@ Status writeUserStudy(const std::string& dir, const std::string& title, const Us
      << "; the user sees " << markers::kShownPaths << " paths and clicks a better one; else gives " << correction
      << " and asks to see other paths (up to " << settings.browse_pages << " times per ranking; "
      << (settings.browse_before_correcting ? "before" : "after") << " trying a correction)"
-     << "; gives up when nothing looks better or after " << settings.max_feedbacks << " feedbacks. Seed "
-     << settings.seed << ", judgement noise " << fixed(settings.judgement_noise, 2) << "; " << fixed(seconds, 0)
-     << " s in all.\n\n"
+     << "; gives up when nothing looks better or after " << settings.max_feedbacks << " feedbacks; user protocol "
+     << sim::protocolName(settings.protocol) << ". Seed " << settings.seed << ", judgement noise "
+     << fixed(settings.judgement_noise, 2) << "; " << fixed(seconds, 0) << " s in all.\n\n"
      << "| user | tasks | re-rank / task | corrections / task | refused | satisfied | satisfiable | top label first "
         "-> last | satisfied on a proposal / correction / sample |\n"
      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";

@@ -133,6 +133,82 @@ TEST(DemoUser, AnInvisibleCorrectionIsNoCorrection) {
   EXPECT_TRUE(visiblyMoved(a, b));
 }
 
+// A person who judges by the JND (protocol kJnd) pushes only where the pushed path looks better by 0.10 on s*; the
+// paper's person pushes for any improvement. Noise-free, so the second look sees the same.
+TEST(DemoUser, UnderTheJndProtocolAPushMustBeNoticeablyBetter) {
+  const Scene scene = testing::makeScene();
+  const std::vector<Trajectory> shown = {carry("tilted", 0.6), carry("worse", 1.5), carry("worst", 1.5)};
+  const sim::WaypointCorrector upright = [](const Trajectory& t, const CorrectionRequest&) {
+    return Result<Trajectory>(carry(t.id + "_fixed", 0.0));
+  };
+  const auto decideWith = [&](sim::UserProtocol protocol, double pushed_tilt) {
+    DemoUserSettings settings;
+    settings.judgement_noise = 0.0;
+    settings.protocol = protocol;
+    Result<DemoUser> user = DemoUser::create(settings, {});
+    if (!user.ok()) throw std::runtime_error(user.status().toString());
+    const PushPreview push = [&](const Trajectory& t, const std::vector<WaypointTarget>&) {
+      return Result<Trajectory>(carry(t.id + "_pushed", pushed_tilt));
+    };
+    return user->decide(scene, shown, 0, upright, &push, false);
+  };
+  const DemoUser judge = makeUser();
+  const double top = judge.expert().score(scene, shown.front());
+  const double slight = judge.expert().score(scene, carry("slight", 0.55));
+  ASSERT_GT(slight, top);
+  ASSERT_LT(slight, top + sim::kJustNoticeableDifference);  // better, but by less than the JND
+  ASSERT_GT(judge.expert().score(scene, carry("upright", 0.0)), top + sim::kJustNoticeableDifference);
+
+  EXPECT_EQ(decideWith(sim::UserProtocol::kPaper, 0.55).kind, Decision::Kind::kCorrect);
+  const Decision unsure = decideWith(sim::UserProtocol::kJnd, 0.55);
+  EXPECT_NE(unsure.kind, Decision::Kind::kCorrect) << unsure.reason;
+  const Decision sure = decideWith(sim::UserProtocol::kJnd, 0.0);
+  ASSERT_EQ(sure.kind, Decision::Kind::kCorrect) << sure.reason;
+  EXPECT_EQ(sure.corrected.id, "tilted_pushed");
+}
+
+// A push held over the stretch the correction moved: the wrist is guided through every moved waypoint in order.
+// Here turning the cup upright over the whole tilted stretch (waypoints 4-7) is what fixes it; one place does not.
+TEST(DemoUser, APushIsHeldOverTheStretchWhenThatLooksBest) {
+  DemoUser user = makeUser();
+  const std::vector<Trajectory> shown = {carry("tilted", 0.6), carry("worse", 1.5), carry("worst", 1.5)};
+  const sim::WaypointCorrector upright = [](const Trajectory& t, const CorrectionRequest&) {
+    return Result<Trajectory>(carry(t.id + "_fixed", 0.0));
+  };
+  std::vector<std::vector<std::size_t>> asked;
+  const PushPreview push = [&](const Trajectory& t, const std::vector<WaypointTarget>& targets) {
+    std::vector<std::size_t> waypoints;
+    for (const WaypointTarget& target : targets) waypoints.push_back(target.waypoint);
+    asked.push_back(waypoints);
+    return Result<Trajectory>(carry(t.id + (targets.size() > 1 ? "_held" : "_once"), targets.size() > 1 ? 0.0 : 0.55));
+  };
+  const Decision d = user.decide(testing::makeScene(), shown, 0, upright, &push, false);
+  ASSERT_EQ(d.kind, Decision::Kind::kCorrect) << d.reason;
+  EXPECT_EQ(d.corrected.id, "tilted_held");
+  EXPECT_EQ(d.push_waypoints, (std::vector<std::size_t>{4, 5, 6, 7}));
+  EXPECT_EQ(d.waypoint, 4u);
+  ASSERT_FALSE(asked.empty());
+  EXPECT_EQ(asked.front(), d.push_waypoints);  // the held push first, then single places
+  for (std::size_t i = 1; i < asked.size(); ++i) EXPECT_EQ(asked[i].size(), 1u);
+}
+
+// Under kJnd a shown path must look better by the JND too: a barely better rank 2 is not clicked.
+TEST(DemoUser, UnderTheJndProtocolAClickMustBeNoticeablyBetter) {
+  const Scene scene = testing::makeScene();
+  DemoUserSettings settings;
+  settings.judgement_noise = 0.0;
+  settings.protocol = sim::UserProtocol::kJnd;
+  Result<DemoUser> user = DemoUser::create(settings, {});
+  ASSERT_TRUE(user.ok());
+  const std::vector<Trajectory> barely = {carry("tilted", 0.6), carry("slight", 0.55), carry("worst", 1.5)};
+  EXPECT_NE(user->decide(scene, barely, 0, kUnreachable).kind, Decision::Kind::kPrefer);
+  EXPECT_EQ(makeUser().decide(scene, barely, 0, kUnreachable).kind, Decision::Kind::kPrefer);
+  const Decision clear =
+      user->decide(scene, {carry("tilted", 0.6), carry("upright", 0.0), carry("worst", 1.5)}, 0, kUnreachable);
+  ASSERT_EQ(clear.kind, Decision::Kind::kPrefer) << clear.reason;
+  EXPECT_EQ(clear.rank, 2);
+}
+
 TEST(DemoUser, GivesUpAfterTheFeedbackBudget) {
   DemoUser user = makeUser();
   const Decision d = user.decide(testing::makeScene(), {carry("tilted", 1.2), carry("upright", 0.0)},

@@ -32,6 +32,10 @@ struct DemoUserSettings {
   /// When no shown path looks better and other paths can be shown: look at them before trying a correction (true),
   /// or only when no correction looks better either (false: a person who sees what is wrong fixes it first).
   bool browse_before_correcting = false;
+  /// How the person judges (coactive_sim's user protocols, feedback.h): kPaper clicks or pushes whatever looks
+  /// better by any margin; kJnd only what looks better by the just-noticeable difference (0.10 on s*), confirmed by a
+  /// second look beside the top, for re-rank clicks, pushes and corrections alike.
+  sim::UserProtocol protocol = sim::UserProtocol::kPaper;
   std::uint32_t seed = 1;
 };
 
@@ -49,22 +53,26 @@ struct Decision {
   enum class Kind { kSatisfied, kPrefer, kShowOthers, kCorrect, kGiveUp };
   Kind kind = Kind::kGiveUp;
   int rank = 0;              ///< kPrefer: the shown slot (2 or 3, path_rank_<rank>) that is better than the top
-  std::size_t waypoint = 0;  ///< kCorrect: the waypoint the person moves
-  Trajectory corrected;      ///< kCorrect: the planner-validated trajectory the person aims for
-  std::string reason;        ///< a short human-readable explanation
+  std::size_t waypoint = 0;  ///< kCorrect: the waypoint the person moves (a push: the first one)
+  /// kCorrect with a push: the waypoints the wrist is guided through, in order (waypoint first), to the poses they
+  /// have in `corrected`; one waypoint for a push at one place.
+  std::vector<std::size_t> push_waypoints;
+  Trajectory corrected;  ///< kCorrect: the planner-validated trajectory the person aims for
+  std::string reason;    ///< a short human-readable explanation
 };
 const char* decisionName(Decision::Kind kind);
 
-/// What a zero-G push makes of `shown`: the wrist taken just before `waypoint` and moved to `tool` (scene frame),
-/// the rest of the motion deformed with it (the simulated Baxter's correction), or why it cannot be done.
+/// What a zero-G push makes of `shown`: the wrist taken just before the first target's waypoint and guided through
+/// every target's tool pose (scene frame) in order, the rest of the motion deformed with it (the simulated Baxter's
+/// correction), or why it cannot be done. `targets` are tool-pose targets in increasing waypoint order, at least one.
 using PushPreview =
-    std::function<Result<Trajectory>(const Trajectory& shown, std::size_t waypoint, const Eigen::Isometry3d& tool)>;
+    std::function<Result<Trajectory>(const Trajectory& shown, const std::vector<WaypointTarget>& targets)>;
 /// A person's hand through the planner (`services`' CorrectWaypoint in `scene`): a target pushed into something or
 /// out of reach moves its waypoint as far as it can go (stop_at_contact) instead of failing. `services` and `scene`
 /// must outlive the returned function.
 sim::WaypointCorrector handCorrector(CoactiveServices& services, const Scene& scene);
-/// A zero-G push through `corrector`: the wrist taken just before the waypoint, the rest of the motion (to the goal)
-/// deformed with it. `corrector` must outlive the returned function.
+/// A zero-G push through `corrector`: the wrist taken just before the first target's waypoint, the rest of the motion
+/// (to the goal) deformed through the targets. `corrector` must outlive the returned function.
 PushPreview zeroGPush(const sim::WaypointCorrector& corrector);
 
 /// Waypoints of a correction a person tries to show with one push before looking for another correction.
@@ -86,10 +94,12 @@ class DemoUser {
   /// next ranks) instead when `others_available`: before the correction with browse_before_correcting, else after
   /// it found nothing.
   ///
-  /// With `push` (zero-G), a hand shows one place: of the waypoints the correction moved, the person tries the ones
-  /// it moved most (up to kPushCandidates), asks `push` what pushing the wrist there to the corrected pose makes of
-  /// the rest of the motion, and pushes only where that looks better than the top (perceived s*, as the
-  /// correction simulator judges); Decision::corrected is then the push's result.
+  /// With `push` (zero-G), a hand shows the correction by holding the wrist: either over the whole stretch the
+  /// correction moved (guided through each of its visibly moved target waypoints' corrected poses in order) or at one
+  /// place (each of the up to kPushCandidates waypoints it moved most). The person asks `push` what each makes of the
+  /// rest of the motion and gives the one that looks best, if it looks better than the top (perceived s*, as the
+  /// correction simulator judges; under kJnd by the JND, and again at a second look); Decision::corrected is then
+  /// that push's result and Decision::push_waypoints its waypoints.
   Decision decide(const Scene& scene, const std::vector<Trajectory>& shown, int feedbacks,
                   const sim::WaypointCorrector& corrector, const PushPreview* push = nullptr,
                   bool others_available = false);

@@ -41,7 +41,12 @@ struct DemoUserRosSettings {
   std::string title = "coactive demo";  ///< heading of summary.md
 };
 
-/// Reads the private parameters (profile, seed, max_feedbacks, browse_pages, browse_before_correcting, correction,
+/// Reads the private parameter ~protocol ("paper" or "jnd", coactive_sim's user protocols) into `protocol`, which
+/// keeps its value when the parameter is not set.
+Status readUserProtocol(const ros::NodeHandle& private_nh, sim::UserProtocol* protocol);
+
+/// Reads the private parameters (profile, protocol, seed, max_feedbacks, browse_pages, browse_before_correcting,
+/// correction,
 /// robot_namespace, hand_namespace, results_dir, screenshot_command, step_timeout, title, base_link/tip_link for the
 /// joint-limit table).
 Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& private_nh);

@@ -24,6 +24,7 @@
 #include "coactive_core/services.h"
 #include "coactive_core/status.h"
 #include "coactive_sim/expert.h"
+#include "coactive_sim/feedback.h"
 
 namespace coactive {
 namespace demo {
@@ -38,7 +39,8 @@ struct UserStudySettings {
   /// "Show other paths" (InteractionSession::showOtherPaths) a user asks for, per ranking, when no shown path and no
   /// correction looks better: 3 lets them see ranks 1-9.
   int browse_pages = 3;
-  bool browse_before_correcting = false;  ///< DemoUserSettings::browse_before_correcting
+  bool browse_before_correcting = false;                   ///< DemoUserSettings::browse_before_correcting
+  sim::UserProtocol protocol = sim::UserProtocol::kPaper;  ///< DemoUserSettings::protocol
   double judgement_noise = 0.05;
   std::uint32_t seed = 1;     ///< sampling seed of task k is seed + k; judgement and task order follow it too
   SamplingSettings sampling;  ///< count and time budget of each task's sample

@@ -46,6 +46,7 @@ Status loadSettings(const ros::NodeHandle& nh, demo::UserStudySettings* s, std::
            ros_params::readInt(nh, "propose_seeds", 0, 10, &s->propose_seeds),
            ros_params::readInt(nh, "browse_pages", 0, 100, &s->browse_pages),
            ros_params::readBool(nh, "browse_before_correcting", &s->browse_before_correcting),
+           demo::readUserProtocol(nh, &s->protocol),
            ros_params::readDouble(nh, "judgement_noise", 0.0, 10.0, &s->judgement_noise),
            ros_params::readString(nh, "correction", &correction),
            ros_params::readRequiredString(nh, "results_dir", results_dir),

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "coactive_markers/display.h"
@@ -64,11 +65,37 @@ std::vector<Trajectory> trajectoriesFrom(const std::vector<coactive_msgs::Trajec
   return out;
 }
 
+/// "penalty cost" of the penalty that costs `t` most under `expert` ("no penalty" when none does).
+std::string worstPenalty(const sim::SimulatedExpert& expert, const Scene& scene, const Trajectory& t) {
+  const sim::PenaltyBreakdown b = expert.evaluate(scene, t);
+  int worst = -1;
+  double cost = 0.0;
+  for (int i = 0; i < sim::kNumPenalties; ++i) {
+    if (b.weight[i] * b.penalty[i] > cost) {
+      cost = b.weight[i] * b.penalty[i];
+      worst = i;
+    }
+  }
+  if (worst < 0) return "no penalty";
+  std::ostringstream out;
+  out << sim::penaltyName(static_cast<sim::Penalty>(worst)) << ' ' << std::fixed << std::setprecision(2) << cost;
+  return out.str();
+}
+
 std::vector<Trajectory> rankedFrom(const coactive_msgs::DisplayState& display, Status* status) {
   return trajectoriesFrom(display.ranked, "ranked", status);
 }
 
 }  // namespace
+
+Status readUserProtocol(const ros::NodeHandle& nh, sim::UserProtocol* protocol) {
+  std::string name = sim::protocolName(*protocol);
+  if (Status s = ros_params::readString(nh, "protocol", &name); !s.ok()) return s;
+  const std::optional<sim::UserProtocol> parsed = sim::protocolFromName(name);
+  if (!parsed) return ros_params::badParam(nh, "protocol", "'" + name + "' is not paper or jnd");
+  *protocol = *parsed;
+  return Status::success();
+}
 
 Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& nh) {
   DemoUserRosSettings s;
@@ -76,6 +103,7 @@ Result<DemoUserRosSettings> loadDemoUserSettings(const ros::NodeHandle& nh) {
   std::string correction = "zero_g";
   for (const Status& status : {
            ros_params::readString(nh, "profile", &s.user.profile),
+           readUserProtocol(nh, &s.user.protocol),
            ros_params::readInt(nh, "seed", 0, 1 << 30, &seed),
            ros_params::readInt(nh, "max_feedbacks", 1, 100, &s.user.max_feedbacks_per_task),
            ros_params::readInt(nh, "browse_pages", 0, 100, &s.browse_pages),
@@ -273,8 +301,9 @@ Status DemoUserRos::correctInteractive(const Decision& decision) {
 
 Status DemoUserRos::correctZeroG(const Decision& decision) {
   const auto before = display();
-  const std::size_t j = decision.waypoint;
-  const Eigen::Isometry3d target = decision.corrected.waypoints[j].tool;
+  const std::vector<std::size_t> through =
+      decision.push_waypoints.empty() ? std::vector<std::size_t>{decision.waypoint} : decision.push_waypoints;
+  const std::size_t j = through.front();
   // Play the top on the robot and take the wrist as it approaches waypoint j (the simulated Baxter corrects the
   // waypoint ahead of the arm).
   bool grasped = false;
@@ -301,27 +330,33 @@ Status DemoUserRos::correctZeroG(const Decision& decision) {
   }
   if (!grasped)
     return Status::error(StatusCode::kInternalError, "could not take the wrist near waypoint " + std::to_string(j));
-  // Guide the wrist towards the better pose like a person pushing the cuff, for at most a few seconds.
-  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(6.0);
+  // Guide the wrist through the better poses in order like a person pushing the cuff: past each on the way (within
+  // 3 cm), onto the last one, for at most a few seconds per pose.
   ros::WallRate rate(50.0);
-  while (ros::ok() && ros::WallTime::now() < until) {
-    const Eigen::Isometry3d wrist = conversions::fromMsg(robot()->tool_pose);
-    if ((wrist.translation() - target.translation()).norm() < 0.01 &&
-        Eigen::AngleAxisd(target.rotation() * wrist.rotation().transpose()).angle() < 0.05) {
-      break;
+  for (std::size_t i = 0; i < through.size(); ++i) {
+    const Eigen::Isometry3d target = decision.corrected.waypoints[through[i]].tool;
+    const bool last = i + 1 == through.size();
+    const double reach = last ? 0.01 : 0.03;
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(last ? 6.0 : 3.0);
+    while (ros::ok() && ros::WallTime::now() < until) {
+      const Eigen::Isometry3d wrist = conversions::fromMsg(robot()->tool_pose);
+      if ((wrist.translation() - target.translation()).norm() < reach &&
+          Eigen::AngleAxisd(target.rotation() * wrist.rotation().transpose()).angle() < 0.05) {
+        break;
+      }
+      const auto w = guidingWrench(wrist, target, 150.0, 4.0, 15.0, 2.0);
+      geometry_msgs::WrenchStamped wrench;
+      wrench.header.stamp = ros::Time::now();
+      wrench.header.frame_id = before->scene.header.frame_id;
+      wrench.wrench.force.x = w[0];
+      wrench.wrench.force.y = w[1];
+      wrench.wrench.force.z = w[2];
+      wrench.wrench.torque.x = w[3];
+      wrench.wrench.torque.y = w[4];
+      wrench.wrench.torque.z = w[5];
+      wrench_pub_.publish(wrench);
+      rate.sleep();
     }
-    const auto w = guidingWrench(wrist, target, 150.0, 4.0, 15.0, 2.0);
-    geometry_msgs::WrenchStamped wrench;
-    wrench.header.stamp = ros::Time::now();
-    wrench.header.frame_id = before->scene.header.frame_id;
-    wrench.wrench.force.x = w[0];
-    wrench.wrench.force.y = w[1];
-    wrench.wrench.force.z = w[2];
-    wrench.wrench.torque.x = w[3];
-    wrench.wrench.torque.y = w[4];
-    wrench.wrench.torque.z = w[5];
-    wrench_pub_.publish(wrench);
-    rate.sleep();
   }
   const std::uint32_t corrections = robot()->corrections;
   std_msgs::Bool release;
@@ -420,7 +455,9 @@ Status DemoUserRos::act(const Decision& decision, const Scene& scene, const std:
     const RankingQuality made = user_.judge(scene, {pushed.value()});
     const RankingQuality aimed = user_.judge(scene, {decision.corrected});
     *kind += " of " + shown_id + " (label " + std::to_string(task->last.top_label) + "), the pushed path label " +
-             std::to_string(made.top_label) + ", aimed at label " + std::to_string(aimed.top_label);
+             std::to_string(made.top_label) + " (" + worstPenalty(user_.expert(), scene, pushed.value()) +
+             "), aimed at label " + std::to_string(aimed.top_label) + " (" +
+             worstPenalty(user_.expert(), scene, decision.corrected) + ")";
   }
   return done;
 }
@@ -531,8 +568,9 @@ Status DemoUserRos::writeOutputs(const std::vector<TaskSummary>& tasks, double s
   }
   std::ofstream md(settings_.results_dir + "/summary.md");
   md << "# " << settings_.title << "\n\n"
-     << "A simulated person (coactive_sim profile `" << user_.settings().profile << "`, judgement noise "
-     << user_.settings().judgement_noise << ", seed " << user_.settings().seed
+     << "A simulated person (coactive_sim profile `" << user_.settings().profile << "`, user protocol `"
+     << sim::protocolName(user_.settings().protocol) << "`, judgement noise " << user_.settings().judgement_noise
+     << ", seed " << user_.settings().seed
      << ") trained the robot through the real interfaces: InteractiveMarkerFeedback on the marker server "
         "as Rviz publishes it"
      << (settings_.correction == DemoUserRosSettings::Correction::kZeroG
