@@ -103,7 +103,7 @@ def screenshot(xvfb, path):
 def start_video(xvfb, path, fps=15):
     """Starts recording the screen to an H.264 MP4; stop_video() finishes the file."""
     return subprocess.Popen(
-        ['ffmpeg', '-loglevel', 'error', '-y', '-f', 'x11grab', '-framerate', str(fps), '-video_size',
+        ['ffmpeg', '-loglevel', 'error', '-y', '-f', 'x11grab', '-draw_mouse', '0', '-framerate', str(fps), '-video_size',
          '%dx%d' % (xvfb.width, xvfb.height), '-i', xvfb.display, '-c:v', 'libx264', '-preset', 'ultrafast',
          '-pix_fmt', 'yuv420p', path], stdin=subprocess.PIPE, stdout=subprocess.DEVNULL)
 

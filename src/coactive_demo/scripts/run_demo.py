@@ -23,7 +23,7 @@ def main(root, extra):
     store = tempfile.mkdtemp(prefix='coactive_demo_store_')
     xvfb = coactive_record.Xvfb(1280, 720)
     # One program, no shell (demo_user_node runs it with an argument vector).
-    shot = 'ffmpeg -loglevel error -y -f x11grab -video_size %dx%d -i %s -frames:v 1 {file}' % (
+    shot = 'ffmpeg -loglevel error -y -f x11grab -draw_mouse 0 -video_size %dx%d -i %s -frames:v 1 {file}' % (
         xvfb.width, xvfb.height, xvfb.display)
     env = xvfb.env()
     port = coactive_record.loopback_ros_env(env)

@@ -2,15 +2,43 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace coactive {
 namespace {
 
-/// Cumulative joint-space length along `path`, from 0.
-std::vector<double> cumulativeLength(const std::vector<Eigen::VectorXd>& path) {
+/// Cumulative length along `path`, from 0.
+template <typename Point>
+std::vector<double> cumulativeLength(const std::vector<Point>& path) {
   std::vector<double> s(path.size(), 0.0);
   for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + (path[i] - path[i - 1]).norm();
   return s;
+}
+
+/// How far along each demonstrated sample is, and where waypoints k .. k + m - 1 sit on that measure. Without
+/// `wrist`: the joint-space length, waypoint k + i at (i + 1) / m of it. With it: the wrist's path length, waypoint
+/// k + i at the share of the shown wrist path (from the first demonstrated wrist position through waypoints
+/// k .. k + m - 1) that lies before it.
+std::pair<std::vector<double>, std::vector<double>> stretchPlaces(const Trajectory& shown, std::size_t k, std::size_t m,
+                                                                  const std::vector<Eigen::VectorXd>& demonstrated,
+                                                                  const WristPosition& wrist) {
+  std::vector<double> progress, places(m, 0.0), shown_length;
+  if (wrist) {
+    std::vector<Eigen::Vector3d> demo_wrist, shown_wrist = {wrist(demonstrated.front())};
+    for (const Eigen::VectorXd& q : demonstrated) demo_wrist.push_back(wrist(q));
+    for (std::size_t i = 0; i < m; ++i) shown_wrist.push_back(shown.waypoints[k + i].tool.translation());
+    progress = cumulativeLength(demo_wrist);
+    shown_length = cumulativeLength(shown_wrist);
+  }
+  // A wrist that did not travel, or a shown stretch of no length: by joint-space length.
+  const bool by_wrist = wrist && shown_length.back() > 1e-9 && progress.back() > 1e-6;
+  if (!by_wrist) progress = cumulativeLength(demonstrated);
+  for (std::size_t i = 0; i < m; ++i) {
+    const double share =
+        by_wrist ? shown_length[i + 1] / shown_length.back() : static_cast<double>(i + 1) / static_cast<double>(m);
+    places[i] = share * progress.back();
+  }
+  return {progress, places};
 }
 
 /// The configuration at length `at` along `path` (linear between samples).
@@ -30,7 +58,7 @@ Eigen::VectorXd atLength(const std::vector<Eigen::VectorXd>& path, const std::ve
 
 Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, double taken_at,
                                                       const std::vector<Eigen::VectorXd>& demonstrated,
-                                                      double min_motion) {
+                                                      double min_motion, const WristPosition& wrist) {
   const std::size_t n = shown.size();
   if (n < 3) {
     return Status::error(StatusCode::kInvalidArgument,
@@ -66,15 +94,13 @@ Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, d
     }
   }
   const std::size_t m = end - k + 1;
-  const std::vector<double> demo_length = cumulativeLength(demonstrated);
-  const double length = demo_length.back();
+  const auto [progress, places] = stretchPlaces(shown, k, m, demonstrated, wrist);
   DemonstratedCorrection out;
   out.request.span_begin = k - 1;
   out.request.span_end = n - 1;
   for (std::size_t i = 0; i < m; ++i) {
-    const double at = length * static_cast<double>(i + 1) / static_cast<double>(m);
     out.request.targets.push_back(WaypointTarget::jointPositions(
-        k + i, i + 1 == m ? demonstrated.back() : atLength(demonstrated, demo_length, at)));
+        k + i, i + 1 == m ? demonstrated.back() : atLength(demonstrated, progress, places[i])));
   }
   out.continue_from = k + m - 1;
   return out;
@@ -93,9 +119,9 @@ void CorrectionRecorder::add(const Eigen::VectorXd& q) {
   path_.push_back(q);
 }
 
-Result<DemonstratedCorrection> CorrectionRecorder::finish(double min_motion) {
+Result<DemonstratedCorrection> CorrectionRecorder::finish(double min_motion, const WristPosition& wrist) {
   recording_ = false;
-  return demonstratedCorrection(shown_, taken_at_, path_, min_motion);
+  return demonstratedCorrection(shown_, taken_at_, path_, min_motion, wrist);
 }
 
 }  // namespace coactive

@@ -62,6 +62,44 @@ TEST(DemonstratedCorrection, APushAsideKeepsItsShapeAndEndsWhereTheArmWasLetGo) 
   EXPECT_EQ(c->request.targets.back().joint_positions, demo.back());
 }
 
+// With the wrist's forward kinematics the stretch is read by how far the wrist went, not how far the joints turned:
+// here joint 1 swings 1 rad at the start of the push without moving the wrist (an elbow), then joint 0 carries the
+// wrist on by 0.3. By joint-space length the first two waypoints would both land inside the swing.
+TEST(DemonstratedCorrection, WithTheWristTheStretchFollowsTheWristsProgress) {
+  Trajectory t = shown();
+  for (Waypoint& w : t.waypoints) w.tool.translation() = Eigen::Vector3d(w.positions[0], 0.0, 0.0);
+  std::vector<Eigen::VectorXd> demo;
+  for (int i = 0; i <= 20; ++i) demo.push_back(Eigen::Vector2d(0.35, 0.05 * i));        // the swing
+  for (int i = 1; i <= 30; ++i) demo.push_back(Eigen::Vector2d(0.35 + 0.01 * i, 1.0));  // the wrist moves on
+  const WristPosition wrist = [](const Eigen::VectorXd& q) { return Eigen::Vector3d(q[0], 0.0, 0.0); };
+  const Result<DemonstratedCorrection> by_wrist = demonstratedCorrection(t, 0.35, demo, 1e-3, wrist);
+  const Result<DemonstratedCorrection> by_joints = demonstratedCorrection(t, 0.35, demo);
+  ASSERT_TRUE(by_wrist.ok() && by_joints.ok());
+  ASSERT_EQ(by_wrist->request.targets.size(), 3u);  // released at 0.65: waypoints 4, 5, 6
+  // Shown wrist path from the grasp (0.35) through waypoints 4, 5, 6 (0.4, 0.5, 0.6): shares 1/5, 3/5, 1 of the
+  // demonstration's 0.3 of wrist travel, all after the swing.
+  EXPECT_NEAR(by_wrist->request.targets[0].joint_positions[0], 0.35 + 0.3 / 5.0, 1e-9);
+  EXPECT_NEAR(by_wrist->request.targets[1].joint_positions[0], 0.35 + 0.3 * 3.0 / 5.0, 1e-9);
+  EXPECT_NEAR(by_wrist->request.targets[0].joint_positions[1], 1.0, 1e-9);
+  EXPECT_EQ(by_wrist->request.targets[2].joint_positions, demo.back());
+  // By joint length (1.3 rad in all, a third at 0.433) waypoint 4 sits inside the swing, the wrist not yet moved.
+  EXPECT_NEAR(by_joints->request.targets[0].joint_positions[0], 0.35, 1e-9);
+}
+
+// A push aside read by the wrist: the stretch (waypoints 4, 5) is laid along the wrist's travel, waypoint 4 at the
+// third of it where the shown wrist path puts it (0.05 of 0.15 from the grasp).
+TEST(DemonstratedCorrection, WithTheWristAPushAsideIsLaidAlongTheWristsTravel) {
+  Trajectory t = shown();
+  for (Waypoint& w : t.waypoints) w.tool.translation() = Eigen::Vector3d(w.positions[0], 0.0, 0.0);
+  const WristPosition wrist = [](const Eigen::VectorXd& q) { return Eigen::Vector3d(q[0], q[1], 0.0); };
+  const Result<DemonstratedCorrection> c = demonstratedCorrection(t, 0.35, push(0.2, 0.3), 1e-3, wrist);
+  ASSERT_TRUE(c.ok()) << c.status().toString();
+  ASSERT_EQ(c->request.targets.size(), 2u);  // released at (0.55, 0.3), nearest waypoint 5
+  EXPECT_NEAR(c->request.targets[0].joint_positions[0], 0.35 + 0.2 / 3.0, 1e-9);
+  EXPECT_NEAR(c->request.targets[0].joint_positions[1], 0.1, 1e-9);
+  EXPECT_EQ(c->request.targets[1].joint_positions, push(0.2, 0.3).back());
+}
+
 TEST(DemonstratedCorrection, TheGoalAndTheStartAreNeverTargets) {
   const Result<DemonstratedCorrection> late = demonstratedCorrection(shown(), 0.95, push(3.0, 0.5));
   ASSERT_TRUE(late.ok()) << late.status().toString();

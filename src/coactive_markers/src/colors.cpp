@@ -51,7 +51,11 @@ Rgba attributeSetColor(const AttributeSet& attributes) {
 }
 
 Rgba objectColor(const SceneObject& object) {
-  if (object.is_human) return attributeColor(Attribute::kHuman);
+  if (object.is_human) {
+    Rgba see_through = attributeColor(Attribute::kHuman);
+    see_through.a = kHumanAlpha;
+    return see_through;
+  }
   if (object.is_table && object.attributes.none()) return kTableColor;
   return attributeSetColor(object.attributes);
 }

@@ -206,6 +206,8 @@ TEST(SceneMarkers, ShapesSizedAndColouredByAttribute) {
   EXPECT_DOUBLE_EQ(objects[2]->scale.z, 1.7);
   EXPECT_FLOAT_EQ(objects[1]->color.r, attributeColor(Attribute::kElectronic).r);
   EXPECT_FLOAT_EQ(objects[2]->color.r, attributeColor(Attribute::kHuman).r);
+  EXPECT_LT(objects[2]->color.a, 0.5f);  // people are see-through: they must not hide the scene behind them
+  EXPECT_FLOAT_EQ(objects[0]->color.a, 1.f);
   const Marker& goal = array.markers.back();
   EXPECT_EQ(goal.ns, "goal");
   EXPECT_DOUBLE_EQ(goal.pose.position.x, 0.7);

@@ -8,14 +8,16 @@
 // stretch of the shown trajectory it corresponds to: waypoints k .. e, e the waypoint (from k on, never the goal)
 // nearest d_M in joint space, so a push along the path covers the waypoints it passed and a push aside the one it
 // replaces; m = e - k + 1. Waypoint k + i (i = 0 .. m-1) gets the demonstrated configuration at (i + 1) / m of the
-// demonstration's joint-space length, so waypoint e is exactly where the person let
-// go. The deformation spans from waypoint k - 1 (already passed, kept) to the goal, so the robot leaves the
-// demonstrated stretch smoothly and still ends where the task ends; the planner validates the whole path. The robot
+// demonstration's joint-space length, or, given the robot's forward kinematics (executor_node has them with a robot
+// model), at the share of the wrist's travel that the shown wrist path puts before it; waypoint e is exactly where
+// the person let go. The deformation spans from waypoint k - 1 (already passed, kept) to the goal, so the robot leaves
+// the demonstrated stretch smoothly and still ends where the task ends; the planner validates the whole path. The robot
 // finishes along the corrected trajectory from waypoint k + m - 1 (the release configuration).
 //
 // ROS-free. Thread safety: not thread-safe; one owner (executor_node's recorder, under its mutex).
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -35,9 +37,18 @@ struct DemonstratedCorrection {
 /// along `shown`. kInvalidArgument for a shown trajectory of fewer than 3 waypoints, fewer than two samples, a
 /// sample of another size or not finite, and a demonstration that hardly moved (every joint within `min_motion` rad
 /// of d_0: "moved less than ...").
+///
+/// With `wrist` (the tool position of a configuration, scene frame: the robot's forward kinematics) the waypoints of
+/// the stretch are placed along the demonstration by the wrist's path length instead of the joint-space length, at
+/// the shares the shown wrist path has between them (from where the arm was taken to waypoint e): a person guides
+/// the wrist, and a 7-DoF arm's joints can turn far for a short wrist move (an elbow swinging), which would crowd
+/// the waypoints of a joint-length reading onto that moment. A wrist that did not travel falls back to the joint-space
+/// length. (On the demo's held push over g15's waypoints 5-12 the recorded wrist poses of the stretch are 0.09-0.10 m
+/// from the poses the person guided it through, against 0.12 m by joint length; results/eval/analysis.md.)
+using WristPosition = std::function<Eigen::Vector3d(const Eigen::VectorXd& configuration)>;
 Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, double taken_at,
                                                       const std::vector<Eigen::VectorXd>& demonstrated,
-                                                      double min_motion = 1e-3);
+                                                      double min_motion = 1e-3, const WristPosition& wrist = {});
 
 /// Collects a demonstration: begin() when the arm is taken, add() every joint state while it is held, finish() on
 /// release.
@@ -51,7 +62,7 @@ class CorrectionRecorder {
   const std::vector<Eigen::VectorXd>& demonstration() const { return path_; }
   const Trajectory& shown() const { return shown_; }
   /// Stops recording and returns demonstratedCorrection() of what was recorded.
-  Result<DemonstratedCorrection> finish(double min_motion = 1e-3);
+  Result<DemonstratedCorrection> finish(double min_motion = 1e-3, const WristPosition& wrist = {});
 
  private:
   bool recording_ = false;

@@ -91,6 +91,8 @@ class ExecutorRos {
   void publishLocked();
   /// The deformation of the demonstration so far on ~trajectory, at most every 0.2 s (with a model).
   void previewLocked();
+  /// The arm's tool position by forward kinematics for the recorder (empty without a robot model).
+  WristPosition wristPosition() const;
 
   ros::NodeHandle nh_, private_nh_;
   ExecutorSettings settings_;

@@ -228,11 +228,17 @@ void ExecutorRos::onJointState(const sensor_msgs::JointStateConstPtr& msg) {
   previewLocked();
 }
 
+WristPosition ExecutorRos::wristPosition() const {
+  if (!model_) return {};
+  const RobotModel* model = &*model_;
+  return [model](const Eigen::VectorXd& q) { return model->toolPose(q).translation(); };
+}
+
 void ExecutorRos::previewLocked() {
   if (!model_ || !scene_ || (ros::WallTime::now() - last_preview_).toSec() < 0.2) return;
   last_preview_ = ros::WallTime::now();
-  const Result<DemonstratedCorrection> demo =
-      demonstratedCorrection(recorder_.shown(), taken_at_, recorder_.demonstration(), settings_.min_correction);
+  const Result<DemonstratedCorrection> demo = demonstratedCorrection(
+      recorder_.shown(), taken_at_, recorder_.demonstration(), settings_.min_correction, wristPosition());
   if (!demo.ok()) return;
   std::vector<DeformationTarget> targets;
   for (const WaypointTarget& t : demo->request.targets) targets.push_back({t.waypoint, t.joint_positions});
@@ -285,7 +291,7 @@ void ExecutorRos::release(std::uint32_t execution) {
   Result<DemonstratedCorrection> demo = Status::error(StatusCode::kInternalError, "not recorded");
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    demo = recorder_.finish(settings_.min_correction);
+    demo = recorder_.finish(settings_.min_correction, wristPosition());
     shown = recorder_.shown();
     scene = *scene_;
     profile = profile_;

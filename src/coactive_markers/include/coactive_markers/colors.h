@@ -37,12 +37,15 @@ const std::array<Attribute, kNumAttributes>& attributeColorPriority();
 /// Colour of a set of attributes: the first present in attributeColorPriority(), grey for none.
 Rgba attributeSetColor(const AttributeSet& attributes);
 /// Colour of a scene object: tables wood, people skin, otherwise attributeSetColor().
+/// People are drawn see-through (alpha kHumanAlpha), so that what stands behind them in the camera's view stays
+/// visible; they are tall (1.7 m) beside the counter and would hide much of the scene.
 Rgba objectColor(const SceneObject& object);
 
 constexpr Rgba kCorrectedPathColor{1.f, 0.f, 1.f, 1.f};
 constexpr Rgba kPreviewPathColor{0.f, 0.85f, 0.85f, 1.f};  ///< cyan: the deformation a drag in progress would give
 constexpr Rgba kOldWaypointColor{1.f, 0.f, 0.f, 1.f};
 constexpr Rgba kNewWaypointColor{0.f, 1.f, 0.f, 1.f};
+constexpr float kHumanAlpha = 0.35f;
 constexpr Rgba kTableColor{0.55f, 0.42f, 0.28f, 1.f};
 constexpr Rgba kPlainColor{0.6f, 0.6f, 0.6f, 1.f};
 
