@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 # user_study.launch end to end: user_study_node works through both tasks with the careful user through the real
-# planner, learner and proposer nodes, exits, and writes study.csv (a row per task, labels in range) and summary.md.
+# planner, learner and proposer nodes, exits, and writes study.csv (a row per task, labels in range) and summary.md;
+# a user_study_node given an unknown user protocol exits at once with the parameter named.
 import csv
 import os
+import subprocess
 import sys
 import unittest
 
@@ -13,8 +15,11 @@ import markers_util as mu
 
 
 class UserStudyTest(unittest.TestCase):
-    def test_the_careful_user_teaches_both_tasks_through_the_nodes(self):
+    @classmethod
+    def setUpClass(cls):
         rospy.init_node('user_study_test')
+
+    def test_the_careful_user_teaches_both_tasks_through_the_nodes(self):
         results = rospy.get_param('~results_dir')
         summary = os.path.join(results, 'summary.md')
         mu.wait_for_outputs(self, summary, '/user_study', 270.0)
@@ -42,6 +47,18 @@ class UserStudyTest(unittest.TestCase):
         self.assertIn('user protocol paper', text)
         mu.remove_learner_store()
         mu.remove_temporary(results)
+
+    def test_an_unknown_user_protocol_is_refused_by_name(self):
+        # Bad settings end the node before it waits for any service, with the parameter named.
+        task = os.path.join(rospy.get_param('~tasks_dir'), 'grocery', 'g03_knife_checkout_a.yaml')
+        run = subprocess.run(['rosrun', 'coactive_demo', 'user_study_node', '__name:=user_study_bad_protocol',
+                              '_task_files:=' + task, '_results_dir:=/tmp/coactive_user_study_bad_protocol',
+                              '_protocol:=bogus'], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60)
+        self.assertEqual(run.returncode, 1, run.stdout)
+        text = run.stdout.decode(errors='replace')
+        self.assertIn('user_study_bad_protocol/protocol', text)
+        self.assertIn("'bogus' is not paper or jnd", text)
+        self.assertFalse(os.path.exists('/tmp/coactive_user_study_bad_protocol/summary.md'))
 
 
 if __name__ == '__main__':
