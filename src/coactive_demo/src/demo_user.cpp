@@ -20,9 +20,10 @@ sim::FeedbackSettings rerankSettings(const DemoUserSettings& s, const sim::UserP
   return sim::protocolSettings(s.protocol, f);
 }
 
-/// The perceived margin a push or correction must beat the top by under the person's protocol.
+/// The perceived margin a push or correction must beat the top by under the person's protocol: the protocol's own
+/// re-rank margin (feedback.h's protocolSettings), so clicks and pushes follow one rule.
 double requiredImprovement(const DemoUserSettings& s) {
-  return s.protocol == sim::UserProtocol::kJnd ? sim::kJustNoticeableDifference : 0.0;
+  return sim::protocolSettings(s.protocol, sim::FeedbackSettings()).min_improvement;
 }
 
 sim::CorrectionSettings correctionSettings(const DemoUserSettings& s) {
