@@ -2,43 +2,70 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
+#include <limits>
 
 namespace coactive {
 namespace {
 
-/// Cumulative length along `path`, from 0.
-template <typename Point>
-std::vector<double> cumulativeLength(const std::vector<Point>& path) {
+/// Cumulative joint-space length along `path`, from 0.
+std::vector<double> cumulativeLength(const std::vector<Eigen::VectorXd>& path) {
   std::vector<double> s(path.size(), 0.0);
   for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + (path[i] - path[i - 1]).norm();
   return s;
 }
 
-/// How far along each demonstrated sample is, and where waypoints k .. k + m - 1 sit on that measure. Without
-/// `wrist`: the joint-space length, waypoint k + i at (i + 1) / m of it. With it: the wrist's path length, waypoint
-/// k + i at the share of the shown wrist path (from the first demonstrated wrist position through waypoints
-/// k .. k + m - 1) that lies before it.
-std::pair<std::vector<double>, std::vector<double>> stretchPlaces(const Trajectory& shown, std::size_t k, std::size_t m,
-                                                                  const std::vector<Eigen::VectorXd>& demonstrated,
-                                                                  const WristPosition& wrist) {
-  std::vector<double> progress, places(m, 0.0), shown_length;
-  if (wrist) {
-    std::vector<Eigen::Vector3d> demo_wrist, shown_wrist = {wrist(demonstrated.front())};
-    for (const Eigen::VectorXd& q : demonstrated) demo_wrist.push_back(wrist(q));
-    for (std::size_t i = 0; i < m; ++i) shown_wrist.push_back(shown.waypoints[k + i].tool.translation());
-    progress = cumulativeLength(demo_wrist);
-    shown_length = cumulativeLength(shown_wrist);
+/// The demonstrated samples that stand for waypoints k .. k + m - 2, read along the wrist (the last waypoint is
+/// where the arm was let go). A push is read as the shown stretch carried by an offset that changes as little as
+/// possible from waypoint to waypoint: the samples t_0 <= .. <= t_{m-1} = last minimise
+/// sum_i |(p(t_i) - s_i) - (p(t_{i-1}) - s_{i-1})|^2, p the demonstrated wrist positions and s the shown ones, by
+/// dynamic programming over at most kAlignSamples evenly spaced samples. The first offset is free, so the lift or
+/// the step aside the person made on taking the arm costs nothing; the rest says which moment of the demonstration
+/// reproduces which step of the shown path.
+constexpr std::size_t kAlignSamples = 400;
+
+std::vector<std::size_t> alignedSamples(const Trajectory& shown, std::size_t k, std::size_t m,
+                                        const std::vector<Eigen::VectorXd>& demonstrated, const WristPosition& wrist) {
+  const std::size_t n = demonstrated.size();
+  const std::size_t stride = (n + kAlignSamples - 1) / kAlignSamples;
+  std::vector<std::size_t> candidates;
+  for (std::size_t t = 0; t < n; t += stride) candidates.push_back(t);
+  if (candidates.back() != n - 1) candidates.push_back(n - 1);
+  const std::size_t c = candidates.size();
+  std::vector<Eigen::Vector3d> p;
+  for (std::size_t t : candidates) p.push_back(wrist(demonstrated[t]));
+  // cost[i * c + j]: the best alignment of waypoints k .. k + i with waypoint k + i at candidate j; from[]: its
+  // predecessor's candidate.
+  std::vector<double> cost(m * c, 0.0);
+  std::vector<std::size_t> from(m * c, 0);
+  for (std::size_t i = 1; i < m; ++i) {
+    const Eigen::Vector3d step =
+        shown.waypoints[k + i].tool.translation() - shown.waypoints[k + i - 1].tool.translation();
+    for (std::size_t j = 0; j < c; ++j) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t before = 0; before <= j; ++before) {
+        const double change = (p[j] - p[before] - step).squaredNorm() + cost[(i - 1) * c + before];
+        if (change < best) {
+          best = change;
+          from[i * c + j] = before;
+        }
+      }
+      cost[i * c + j] = best;
+    }
   }
-  // A wrist that did not travel, or a shown stretch of no length: by joint-space length.
-  const bool by_wrist = wrist && shown_length.back() > 1e-9 && progress.back() > 1e-6;
-  if (!by_wrist) progress = cumulativeLength(demonstrated);
-  for (std::size_t i = 0; i < m; ++i) {
-    const double share =
-        by_wrist ? shown_length[i + 1] / shown_length.back() : static_cast<double>(i + 1) / static_cast<double>(m);
-    places[i] = share * progress.back();
+  std::vector<std::size_t> samples(m, n - 1);
+  std::size_t j = c - 1;
+  for (std::size_t i = m - 1; i > 0; --i) {
+    j = from[i * c + j];
+    samples[i - 1] = candidates[j];
   }
-  return {progress, places};
+  return samples;
+}
+
+/// Whether the wrist moved at all (more than 0.1 mm from where the arm was taken) during the demonstration.
+bool wristTravelled(const std::vector<Eigen::VectorXd>& demonstrated, const WristPosition& wrist) {
+  const Eigen::Vector3d first = wrist(demonstrated.front());
+  return std::any_of(demonstrated.begin(), demonstrated.end(),
+                     [&](const Eigen::VectorXd& q) { return (wrist(q) - first).norm() > 1e-4; });
 }
 
 /// The configuration at length `at` along `path` (linear between samples).
@@ -85,22 +112,33 @@ Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, d
   while (k + 1 < n && shown.waypoints[k].time <= taken_at) ++k;
   k = std::min(k, n - 2);
   // The stretch ends at the waypoint (from k on, never the goal) nearest where the person let go: a push along the
-  // path covers the waypoints it passes, a push aside the one or two it replaces.
+  // path covers the waypoints it passes, a push aside the one or two it replaces. Nearest by the wrist when its
+  // position is known (a wrist led round an obstacle is let go beside its waypoint, while the joints may be
+  // nearer another one), else in joint space.
+  auto distance = [&](std::size_t i) {
+    return wrist ? (shown.waypoints[i].tool.translation() - wrist(demonstrated.back())).norm()
+                 : (shown.waypoints[i].positions - demonstrated.back()).norm();
+  };
   std::size_t end = k;
   for (std::size_t i = k + 1; i + 1 < n; ++i) {
-    if ((shown.waypoints[i].positions - demonstrated.back()).norm() <
-        (shown.waypoints[end].positions - demonstrated.back()).norm()) {
-      end = i;
-    }
+    if (distance(i) < distance(end)) end = i;
   }
   const std::size_t m = end - k + 1;
-  const auto [progress, places] = stretchPlaces(shown, k, m, demonstrated, wrist);
   DemonstratedCorrection out;
   out.request.span_begin = k - 1;
   out.request.span_end = n - 1;
-  for (std::size_t i = 0; i < m; ++i) {
-    out.request.targets.push_back(WaypointTarget::jointPositions(
-        k + i, i + 1 == m ? demonstrated.back() : atLength(demonstrated, progress, places[i])));
+  if (wrist && wristTravelled(demonstrated, wrist)) {
+    const std::vector<std::size_t> samples = alignedSamples(shown, k, m, demonstrated, wrist);
+    for (std::size_t i = 0; i < m; ++i) {
+      out.request.targets.push_back(WaypointTarget::jointPositions(k + i, demonstrated[samples[i]]));
+    }
+  } else {
+    const std::vector<double> length = cumulativeLength(demonstrated);
+    for (std::size_t i = 0; i < m; ++i) {
+      const double at = static_cast<double>(i + 1) / static_cast<double>(m) * length.back();
+      out.request.targets.push_back(
+          WaypointTarget::jointPositions(k + i, i + 1 == m ? demonstrated.back() : atLength(demonstrated, length, at)));
+    }
   }
   out.continue_from = k + m - 1;
   return out;

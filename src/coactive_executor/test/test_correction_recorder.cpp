@@ -62,10 +62,10 @@ TEST(DemonstratedCorrection, APushAsideKeepsItsShapeAndEndsWhereTheArmWasLetGo) 
   EXPECT_EQ(c->request.targets.back().joint_positions, demo.back());
 }
 
-// With the wrist's forward kinematics the stretch is read by how far the wrist went, not how far the joints turned:
+// With the wrist's forward kinematics the stretch is read by where the wrist went, not how far the joints turned:
 // here joint 1 swings 1 rad at the start of the push without moving the wrist (an elbow), then joint 0 carries the
 // wrist on by 0.3. By joint-space length the first two waypoints would both land inside the swing.
-TEST(DemonstratedCorrection, WithTheWristTheStretchFollowsTheWristsProgress) {
+TEST(DemonstratedCorrection, WithTheWristTheStretchFollowsWhereTheWristWent) {
   Trajectory t = shown();
   for (Waypoint& w : t.waypoints) w.tool.translation() = Eigen::Vector3d(w.positions[0], 0.0, 0.0);
   std::vector<Eigen::VectorXd> demo;
@@ -75,29 +75,40 @@ TEST(DemonstratedCorrection, WithTheWristTheStretchFollowsTheWristsProgress) {
   const Result<DemonstratedCorrection> by_wrist = demonstratedCorrection(t, 0.35, demo, 1e-3, wrist);
   const Result<DemonstratedCorrection> by_joints = demonstratedCorrection(t, 0.35, demo);
   ASSERT_TRUE(by_wrist.ok() && by_joints.ok());
-  ASSERT_EQ(by_wrist->request.targets.size(), 3u);  // released at 0.65: waypoints 4, 5, 6
-  // Shown wrist path from the grasp (0.35) through waypoints 4, 5, 6 (0.4, 0.5, 0.6): shares 1/5, 3/5, 1 of the
-  // demonstration's 0.3 of wrist travel, all after the swing.
-  EXPECT_NEAR(by_wrist->request.targets[0].joint_positions[0], 0.35 + 0.3 / 5.0, 1e-9);
-  EXPECT_NEAR(by_wrist->request.targets[1].joint_positions[0], 0.35 + 0.3 * 3.0 / 5.0, 1e-9);
+  ASSERT_EQ(by_wrist->request.targets.size(), 3u);  // released at 0.65: waypoints 4, 5, 6 (0.4, 0.5, 0.6)
+  // Let go 0.05 beyond waypoint 6: the stretch carried 0.05 on, so waypoints 4 and 5 at 0.45 and 0.55, both after
+  // the swing.
+  EXPECT_NEAR(by_wrist->request.targets[0].joint_positions[0], 0.45, 1e-9);
+  EXPECT_NEAR(by_wrist->request.targets[1].joint_positions[0], 0.55, 1e-9);
   EXPECT_NEAR(by_wrist->request.targets[0].joint_positions[1], 1.0, 1e-9);
   EXPECT_EQ(by_wrist->request.targets[2].joint_positions, demo.back());
   // By joint length (1.3 rad in all, a third at 0.433) waypoint 4 sits inside the swing, the wrist not yet moved.
   EXPECT_NEAR(by_joints->request.targets[0].joint_positions[0], 0.35, 1e-9);
 }
 
-// A push aside read by the wrist: the stretch (waypoints 4, 5) is laid along the wrist's travel, waypoint 4 at the
-// third of it where the shown wrist path puts it (0.05 of 0.15 from the grasp).
-TEST(DemonstratedCorrection, WithTheWristAPushAsideIsLaidAlongTheWristsTravel) {
+// A person takes the wrist, steps it aside (0.3 across the path) and leads it along the path at that offset, as round
+// an obstacle. Read by the wrist, every waypoint of the stretch lies on the led part at the offset, where the shown
+// one lies along the path. By joint length (or by the share of the wrist's travel) waypoint 4 would land in the step
+// aside, half-way out.
+TEST(DemonstratedCorrection, WithTheWristAStepAsideThenAlongIsReadAsTheStretchCarriedAside) {
   Trajectory t = shown();
   for (Waypoint& w : t.waypoints) w.tool.translation() = Eigen::Vector3d(w.positions[0], 0.0, 0.0);
+  std::vector<Eigen::VectorXd> demo;
+  for (int i = 0; i <= 15; ++i) demo.push_back(Eigen::Vector2d(0.35, 0.02 * i));        // aside
+  for (int i = 1; i <= 25; ++i) demo.push_back(Eigen::Vector2d(0.35 + 0.01 * i, 0.3));  // along, 0.3 aside
   const WristPosition wrist = [](const Eigen::VectorXd& q) { return Eigen::Vector3d(q[0], q[1], 0.0); };
-  const Result<DemonstratedCorrection> c = demonstratedCorrection(t, 0.35, push(0.2, 0.3), 1e-3, wrist);
-  ASSERT_TRUE(c.ok()) << c.status().toString();
-  ASSERT_EQ(c->request.targets.size(), 2u);  // released at (0.55, 0.3), nearest waypoint 5
-  EXPECT_NEAR(c->request.targets[0].joint_positions[0], 0.35 + 0.2 / 3.0, 1e-9);
-  EXPECT_NEAR(c->request.targets[0].joint_positions[1], 0.1, 1e-9);
-  EXPECT_EQ(c->request.targets[1].joint_positions, push(0.2, 0.3).back());
+  const Result<DemonstratedCorrection> c = demonstratedCorrection(t, 0.35, demo, 1e-3, wrist);
+  const Result<DemonstratedCorrection> by_joints = demonstratedCorrection(t, 0.35, demo);
+  ASSERT_TRUE(c.ok() && by_joints.ok()) << c.status().toString();
+  // Let go at (0.6, 0.3): beside waypoint 6, the nearest by the wrist.
+  ASSERT_EQ(c->request.targets.size(), 3u);
+  EXPECT_EQ(c->continue_from, 6u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(c->request.targets[i].joint_positions[0], 0.4 + 0.1 * static_cast<double>(i), 1e-9) << i;
+    EXPECT_NEAR(c->request.targets[i].joint_positions[1], 0.3, 1e-9) << i;
+  }
+  EXPECT_EQ(c->request.targets[2].joint_positions, demo.back());
+  EXPECT_LT(by_joints->request.targets[0].joint_positions[1], 0.29);
 }
 
 TEST(DemonstratedCorrection, TheGoalAndTheStartAreNeverTargets) {

@@ -49,6 +49,7 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   ranking_ = std::move(ranking).value();
   page_ = 0;
   proposed_ids_.clear();
+  corrected_ids_.clear();
   correction_.reset();
   preview_.reset();
   feedback_count_ = 0;
@@ -63,11 +64,17 @@ std::string InteractionSession::proposeAndRerank() {
   const auto proposed = [&](const std::string& id) {
     return std::find(proposed_ids_.begin(), proposed_ids_.end(), id) != proposed_ids_.end();
   };
-  // Seeds: the best candidates that are not proposals themselves, so proposals never feed on proposals.
+  const auto persons = [&](const std::string& id) {
+    return std::find(kept_ids_.begin(), kept_ids_.end(), id) != kept_ids_.end() ||
+           std::find(corrected_ids_.begin(), corrected_ids_.end(), id) != corrected_ids_.end();
+  };
+  // Seeds: the best of the robot's own candidates. Not proposals, so proposals never feed on proposals; not the
+  // person's corrections (this visit's or kept ones), which are shown as the person made them: optimised under a
+  // score that has learned from one push they can drift back over what the person pushed them off.
   std::vector<Trajectory> seeds;
   for (std::size_t i = 0; i < ranking_.order.size() && static_cast<int>(seeds.size()) < settings_.propose_seeds; ++i) {
     const Trajectory& t = candidates_[ranking_.order[i]];
-    if (!proposed(t.id)) seeds.push_back(t);
+    if (!proposed(t.id) && !persons(t.id)) seeds.push_back(t);
   }
   if (seeds.empty()) return "";
   Result<std::vector<Trajectory>> proposals = services_.proposeTrajectories(
@@ -265,6 +272,7 @@ Status InteractionSession::submitCorrection() {
   Result<std::uint64_t> version = services_.submitFeedback(settings_.profile, *scene_, *topTrajectory(),
                                                            correction_->corrected, FeedbackType::kInteractive);
   if (!version.ok()) return version.status();
+  corrected_ids_.push_back(correction_->corrected.id);
   candidates_.push_back(correction_->corrected);
   return afterFeedback(version.value(), "interactive");
 }
@@ -293,6 +301,7 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
                          "the corrected trajectory has " + std::to_string(better.size()) + " waypoints");
   }
   better.id = uniqueId(candidates_, better.id);
+  corrected_ids_.push_back(better.id);
   ++feedback_count_;
   candidates_.push_back(std::move(better));
   correction_.reset();

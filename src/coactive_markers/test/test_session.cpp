@@ -204,6 +204,35 @@ TEST_F(SessionTest, ProposalsForTheLearnedPreferencesJoinAfterFeedbackAndReplace
   EXPECT_EQ(session.proposedIds().size(), 2u);
 }
 
+// The person's corrections are shown as made: proposals start from the robot's own candidates only, even when a
+// correction (this visit's, or one kept from an earlier visit) leads the ranking.
+TEST_F(SessionTest, ProposalsNeverStartFromThePersonsCorrections) {
+  SessionSettings s = settings();
+  s.propose_seeds = 2;
+  InteractionSession session(services_, s);
+  ASSERT_TRUE(session.startTask(scene_, 1).ok());
+  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
+  object.translation() = Eigen::Vector3d(0.5, 0.0, 3.0);  // far higher than every sampled carry
+  ASSERT_TRUE(session.correctWaypoint(6, object).ok());
+  const std::string corrected = session.correction()->corrected.id;
+  ASSERT_TRUE(session.submitCorrection().ok());
+  ASSERT_EQ(session.topTrajectory()->id, corrected) << "the learned (positive) height weight puts it on top";
+  ASSERT_FALSE(services_.propose_seeds.empty());
+  const std::vector<std::string> seeds = services_.propose_seeds.back();
+  EXPECT_EQ(seeds.size(), 2u);
+  EXPECT_EQ(std::find(seeds.begin(), seeds.end(), corrected), seeds.end());
+  // A zero-G correction from the robot, too.
+  Trajectory zero_g = testing::makeTrajectory("t3", 12, 5.0);
+  ASSERT_TRUE(session.addExternalCorrection(zero_g).ok());
+  for (const std::string& id : services_.propose_seeds.back()) EXPECT_NE(id, "t3_2");
+  // Next visit: the submitted one is kept (the fake learner never saw the robot's), and is no seed either.
+  ASSERT_TRUE(session.startTask(scene_, 2).ok());
+  ASSERT_EQ(session.keptIds(), (std::vector<std::string>{corrected}));
+  for (const std::string& id : services_.propose_seeds.back()) {
+    EXPECT_EQ(std::find(session.keptIds().begin(), session.keptIds().end(), id), session.keptIds().end()) << id;
+  }
+}
+
 TEST_F(SessionTest, PreferOnTopOrHiddenRankSendsNothing) {
   ASSERT_TRUE(session_.startTask(scene_, 1).ok());
   EXPECT_EQ(session_.prefer(1).code, StatusCode::kIndexOutOfRange);

@@ -1,6 +1,7 @@
 #include "coactive_sim/correction.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -71,38 +72,88 @@ Eigen::Vector3d capped(const Eigen::Vector3d& v, double cap) {
   return n > cap && n > 0.0 ? Eigen::Vector3d(v * (cap / n)) : v;
 }
 
-/// The shortest horizontal move that takes the held object's footprint at `object` (grown by kAboveMargin) off
-/// every scene object it must not be above or below (the above_hazard pairs), or zero when there is none.
+/// Whether a held object with attributes `held` must not pass above or below a scene object with `a` (the
+/// above_hazard pairs of expert.h).
+bool hazardPair(const AttributeSet& held, const AttributeSet& a) {
+  return (has(held, Attribute::kLiquid) && has(a, Attribute::kElectronic)) ||
+         (has(held, Attribute::kHeavy) && has(a, Attribute::kFragile)) ||
+         (has(held, Attribute::kElectronic) && has(a, Attribute::kLiquid)) ||
+         (has(held, Attribute::kFragile) && has(a, Attribute::kHeavy));
+}
+
+/// The horizontal axis directions a hand pushes along: +x, -x, +y, -y.
+constexpr int kDirections = 4;
+Eigen::Vector3d direction(int d) {
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  v[d / 2] = d % 2 == 0 ? 1.0 : -1.0;
+  return v;
+}
+
+/// How far the held object's footprint at `object` (grown by kAboveMargin) must move along direction `d` to leave
+/// the footprint of `hazard` (1 cm beyond), or 0 when the footprints do not overlap.
+double clearanceAlong(const Aabb& box, const Aabb& hazard, int d) {
+  if (!footprintsOverlap(box, hazard, kAboveMargin)) return 0.0;
+  const int axis = d / 2;
+  return d % 2 == 0 ? hazard.max[axis] - box.min[axis] + kAboveMargin + 0.01
+                    : box.max[axis] - hazard.min[axis] + kAboveMargin + 0.01;
+}
+
+/// The footprints of the scene objects the held object must not be above or below.
+std::vector<Aabb> hazards(const Scene& scene) {
+  std::vector<Aabb> out;
+  for (const SceneObject& o : scene.objects) {
+    if (isFinite(o.pose) && hazardPair(scene.held.attributes, o.attributes)) out.push_back(worldAabb(o.shape, o.pose));
+  }
+  return out;
+}
+
+/// How far the held object at `object` must move along direction `d` to clear every hazard it overlaps.
+double offHazardAlong(const Scene& scene, const Eigen::Isometry3d& object, int d) {
+  const Aabb box = worldAabb(scene.held.shape, object);
+  double length = 0.0;
+  for (const Aabb& hazard : hazards(scene)) length = std::max(length, clearanceAlong(box, hazard, d));
+  return length;
+}
+
+/// The shortest horizontal move that takes the held object's footprint at `object` off every hazard it overlaps
+/// (per hazard its shortest axis move, the longest of those), or zero when there is none: the protocol before
+/// CorrectionSettings::hazard_aside.
 Eigen::Vector3d offHazard(const Scene& scene, const Eigen::Isometry3d& object) {
-  const AttributeSet& held = scene.held.attributes;
   const Aabb box = worldAabb(scene.held.shape, object);
   Eigen::Vector3d move = Eigen::Vector3d::Zero();
-  for (const SceneObject& o : scene.objects) {
-    if (!isFinite(o.pose)) continue;
-    const AttributeSet& a = o.attributes;
-    const bool pair = (has(held, Attribute::kLiquid) && has(a, Attribute::kElectronic)) ||
-                      (has(held, Attribute::kHeavy) && has(a, Attribute::kFragile)) ||
-                      (has(held, Attribute::kElectronic) && has(a, Attribute::kLiquid)) ||
-                      (has(held, Attribute::kFragile) && has(a, Attribute::kHeavy));
-    const Aabb hazard = worldAabb(o.shape, o.pose);
-    if (!pair || !footprintsOverlap(box, hazard, kAboveMargin)) continue;
+  for (const Aabb& hazard : hazards(scene)) {
     Eigen::Vector3d best = Eigen::Vector3d::Zero();
     double best_length = std::numeric_limits<double>::infinity();
-    for (int axis = 0; axis < 2; ++axis) {
-      for (double sign : {-1.0, 1.0}) {
-        // Move along +-axis until the grown footprints no longer overlap (1 cm beyond).
-        const double length = sign > 0 ? hazard.max[axis] - box.min[axis] + kAboveMargin + 0.01
-                                       : box.max[axis] - hazard.min[axis] + kAboveMargin + 0.01;
-        if (length < best_length) {
-          best_length = length;
-          best = Eigen::Vector3d::Zero();
-          best[axis] = sign * length;
-        }
+    for (int d = 0; d < kDirections; ++d) {
+      const double length = clearanceAlong(box, hazard, d);
+      if (length > 0.0 && length < best_length) {
+        best_length = length;
+        best = direction(d) * length;
       }
     }
     if (best.norm() > move.norm()) move = best;
   }
   return move;
+}
+
+/// The side to push a stretch above a hazard to: of +-x and +-y, the one whose longest move off the hazard over
+/// the stretch's waypoints is shortest (a hand pushes the stretch as far as its worst waypoint needs), ties by the
+/// total move, then in direction order.
+int asideDirection(const Scene& scene, const Trajectory& top, const std::vector<std::size_t>& stretch) {
+  int best = 0;
+  std::pair<double, double> best_need{std::numeric_limits<double>::infinity(), 0.0};
+  for (int d = 0; d < kDirections; ++d) {
+    std::pair<double, double> need{0.0, 0.0};
+    for (std::size_t j : stretch) {
+      const double length = offHazardAlong(scene, top.waypoints[j].object, d);
+      need = {std::max(need.first, length), need.second + length};
+    }
+    if (need < best_need) {
+      best_need = need;
+      best = d;
+    }
+  }
+  return best;
 }
 
 /// Penalties a hand can fix by moving the object, in Penalty order.
@@ -140,6 +191,40 @@ Eigen::Isometry3d fixedPose(const Scene& scene, const Trajectory& top, std::size
   }
 }
 
+/// Held-object poses for waypoints, by index.
+using ObjectTargets = std::vector<std::pair<std::size_t, Eigen::Isometry3d>>;
+
+/// The segment style's fix of `penalty` on `top`: up to max_segment_targets waypoints of the stretch where it costs
+/// (evenly spread), each moved by what fixes it there. Above a hazard with hazard_aside the whole stretch goes to one
+/// side, and `other_side` gets the same push to the opposite side; otherwise `other_side` stays empty.
+ObjectTargets segmentFixes(const SimulatedExpert& expert, const CorrectionSettings& settings, const Scene& scene,
+                           const Trajectory& top, const PenaltyBreakdown& breakdown, int penalty,
+                           ObjectTargets* other_side) {
+  const double cap = 2.0 * settings.max_translation;
+  const std::vector<double> cost = expert.waypointCosts(scene, top)[penalty];
+  std::vector<std::size_t> stretch;
+  for (std::size_t j = 1; j + 1 < top.size(); ++j) {
+    if (!cost.empty() && cost[j] > 0.0) stretch.push_back(j);
+  }
+  const std::size_t k = std::min<std::size_t>(stretch.size(), static_cast<std::size_t>(settings.max_segment_targets));
+  const bool aside = penalty == static_cast<int>(Penalty::kAboveHazard) && settings.hazard_aside;
+  const int side = aside ? asideDirection(scene, top, stretch) : 0;
+  ObjectTargets fixes;
+  for (std::size_t t = 0; t < k; ++t) {
+    const std::size_t j = stretch[(2 * t + 1) * stretch.size() / (2 * k)];
+    const Eigen::Isometry3d& object = top.waypoints[j].object;
+    if (!aside) {
+      fixes.emplace_back(j, fixedPose(scene, top, j, static_cast<Penalty>(penalty), cost[j], breakdown.weight[penalty],
+                                      expert.profile(), cap));
+      continue;
+    }
+    for (auto [d, into] : {std::pair{side, &fixes}, std::pair{side ^ 1, other_side}}) {
+      into->emplace_back(j, moved(object, capped(direction(d) * offHazardAlong(scene, object, d), cap)));
+    }
+  }
+  return fixes;
+}
+
 }  // namespace
 
 const char* correctionStyleName(CorrectionStyle style) {
@@ -173,7 +258,7 @@ CorrectionSimulator::Attempts CorrectionSimulator::attempts(const Scene& scene, 
   }
   const Waypoint& wp = top.waypoints[out.waypoint];
   const Eigen::Isometry3d grasp_inverse = (wp.tool.inverse() * wp.object).inverse();
-  auto request = [&](const std::vector<std::pair<std::size_t, Eigen::Isometry3d>>& objects) {
+  auto request = [&](const ObjectTargets& objects) {
     CorrectionRequest r;
     r.stop_at_contact = settings_.stop_at_contact;
     for (const auto& [j, object] : objects) r.targets.push_back(WaypointTarget::toolPose(j, object * grasp_inverse));
@@ -203,24 +288,13 @@ CorrectionSimulator::Attempts CorrectionSimulator::attempts(const Scene& scene, 
     }
   }
   if (out.penalty >= 0) {
-    const std::array<std::vector<double>, kNumPenalties> costs = expert_.waypointCosts(scene, top);
-    const std::vector<double>& cost = costs[out.penalty];
-    std::vector<std::size_t> stretch;
-    for (int j = 1; j + 1 < n; ++j) {
-      if (!cost.empty() && cost[j] > 0.0) stretch.push_back(static_cast<std::size_t>(j));
-    }
-    const std::size_t k =
-        std::min<std::size_t>(stretch.size(), static_cast<std::size_t>(settings_.max_segment_targets));
-    std::vector<std::pair<std::size_t, Eigen::Isometry3d>> fixes;
-    for (std::size_t t = 0; t < k; ++t) {
-      const std::size_t j = stretch[(2 * t + 1) * stretch.size() / (2 * k)];
-      fixes.emplace_back(j, fixedPose(scene, top, j, static_cast<Penalty>(out.penalty), cost[j],
-                                      breakdown.weight[out.penalty], expert_.profile(), 2.0 * step));
-    }
+    ObjectTargets other_side;
+    const ObjectTargets fixes = segmentFixes(expert_, settings_, scene, top, breakdown, out.penalty, &other_side);
     if (!fixes.empty()) {
       out.requests.push_back(request(fixes));
+      if (!other_side.empty()) out.requests.push_back(request(other_side));
       for (double scale : {0.6, 1.4}) {
-        std::vector<std::pair<std::size_t, Eigen::Isometry3d>> scaled = fixes;
+        ObjectTargets scaled = fixes;
         for (auto& [j, object] : scaled) {
           const Eigen::Isometry3d& old = top.waypoints[j].object;
           object.translation() = old.translation() + scale * (object.translation() - old.translation());
@@ -228,7 +302,7 @@ CorrectionSimulator::Attempts CorrectionSimulator::attempts(const Scene& scene, 
         out.requests.push_back(request(scaled));
       }
       for (int r = 0; r < settings_.random_targets; ++r) {
-        std::vector<std::pair<std::size_t, Eigen::Isometry3d>> jittered = fixes;
+        ObjectTargets jittered = fixes;
         for (auto& [j, object] : jittered) object = moved(object, randomOffset(0.3 * step));
         out.requests.push_back(request(jittered));
       }

@@ -380,7 +380,10 @@ void renderHeader(std::ostream& md, const EvalResults& results, const EvalSettin
      << "` style of coactive_sim/correction.h, through the planner's minimum-jerk deformation; "
      << (settings.correction.stop_at_contact ? "a target out of reach or in collision stops at contact"
                                              : "a request with a target out of reach or in collision is refused")
-     << " (`--correction-contact " << (settings.correction.stop_at_contact ? "stop" : "refuse") << "`).\n"
+     << " (`--correction-contact " << (settings.correction.stop_at_contact ? "stop" : "refuse") << "`); "
+     << (settings.correction.hazard_aside ? "a stretch above a hazard is pushed aside as a whole"
+                                          : "each waypoint above a hazard moves by its own shortest move")
+     << " (`--correction-hazard " << (settings.correction.hazard_aside ? "aside" : "edge") << "`).\n"
      << "- Wall time: " << fmt(context.wall_seconds, 1) << " s for the whole command (" << fmt(results.seconds, 1)
      << " s in the experiments) on " << context.threads << " threads.\n"
      << "- The expert is the simulated user profile `" << kExpertProfile

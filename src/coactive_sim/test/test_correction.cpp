@@ -165,6 +165,58 @@ TEST(Correction, SegmentStyleMovesAwayFromTheHumanAndOffTheHazard) {
   }
 }
 
+// A person pushes a stretch off a hazard as a whole, to one side: every moved waypoint goes the same way, across
+// the path, so the carry goes round the laptop instead of stopping at its near edge and leaping to its far edge
+// between two waypoints (what each waypoint's own shortest move made, the rule kept as hazard_aside = false).
+TEST(Correction, AStretchAboveAHazardIsPushedAsideAsAWhole) {
+  Scene cup = cupScene();
+  SceneObject laptop;
+  laptop.id = "laptop";
+  laptop.shape = Shape::box(0.3, 0.3, 0.02);
+  laptop.pose.translation() = Eigen::Vector3d(0.62, 0.0, 0.01);  // a little off the path's line (x = 0.6)
+  laptop.attributes = attrs({Attribute::kElectronic});
+  cup.objects.push_back(laptop);
+  const Trajectory top = carry(-1);  // along +y at x = 0.6
+  CorrectionSettings settings;
+  settings.judgement_noise = 0.0;
+  auto moves = [&](const CorrectionRequest& request) {
+    std::vector<Eigen::Vector3d> out;
+    for (const WaypointTarget& t : request.targets) {
+      out.push_back((t.tool_pose * kGrasp).translation() - top.waypoints[t.waypoint].object.translation());
+    }
+    return out;
+  };
+  std::mt19937 rng(4);
+  const CorrectionSimulator::Attempts aside =
+      CorrectionSimulator(careful(), settings).attempts(cup, top, careful().evaluate(cup, top), rng);
+  ASSERT_EQ(aside.penalty, static_cast<int>(Penalty::kAboveHazard));
+  ASSERT_GE(aside.requests.size(), 2u);
+  // The side that needs less: -x (the laptop's centre lies at larger x), the same for every waypoint.
+  for (const Eigen::Vector3d& m : moves(aside.requests[0])) {
+    EXPECT_LT(m.x(), -0.15);
+    EXPECT_NEAR(m.y(), 0.0, 1e-12);
+    EXPECT_NEAR(m.z(), 0.0, 1e-12);
+  }
+  // The other side is tried too.
+  for (const Eigen::Vector3d& m : moves(aside.requests[1])) EXPECT_GT(m.x(), 0.15);
+  const Trajectory pushed = moveWaypoint(top, aside.requests[0]).value();
+  const int above = static_cast<int>(Penalty::kAboveHazard);
+  for (const WaypointTarget& t : aside.requests[0].targets) {
+    EXPECT_EQ(careful().waypointCosts(cup, pushed)[above][t.waypoint], 0.0) << "waypoint " << t.waypoint;
+  }
+  // The earlier rule: the near half goes back along the path and the far half on.
+  settings.hazard_aside = false;
+  std::mt19937 rng2(4);
+  const CorrectionSimulator::Attempts edge =
+      CorrectionSimulator(careful(), settings).attempts(cup, top, careful().evaluate(cup, top), rng2);
+  bool back = false, on = false;
+  for (const Eigen::Vector3d& m : moves(edge.requests.front())) {
+    back = back || m.y() < -0.05;
+    on = on || m.y() > 0.05;
+  }
+  EXPECT_TRUE(back && on);
+}
+
 TEST(Correction, RequestsStopAtContactUnlessTheFirstProtocolIsAsked) {
   // Like a hand on the arm or a dragged marker, a correction goes as far as the arm can towards each target; the
   // first protocol (stop_at_contact false) refuses a request with any unreachable target whole. Both styles.

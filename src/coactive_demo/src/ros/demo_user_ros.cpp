@@ -541,9 +541,10 @@ Status DemoUserRos::run() {
     const std::string what = decision.kind == Decision::Kind::kShowOthers
                                  ? std::string("  looks further down")
                                  : "  feedback " + std::to_string(after->feedback_count);
-    std::printf("%s (%s: %s)%s -> top %s label %d, nDCG@1 %.2f nDCG@3 %.2f, weights v%lu\n", what.c_str(), kind.c_str(),
-                decision.reason.c_str(), done.ok() ? "" : (" FAILED: " + done.message).c_str(),
-                now.empty() ? "-" : now.front().id.c_str(), q.top_label, q.ndcg_at_1, q.ndcg_at_3,
+    const std::string worst = now.empty() ? "-" : worstPenalty(user_.expert(), scene.value(), now.front());
+    std::printf("%s (%s: %s)%s -> top %s label %d (%s), nDCG@1 %.2f nDCG@3 %.2f, weights v%lu\n", what.c_str(),
+                kind.c_str(), decision.reason.c_str(), done.ok() ? "" : (" FAILED: " + done.message).c_str(),
+                now.empty() ? "-" : now.front().id.c_str(), q.top_label, worst.c_str(), q.ndcg_at_1, q.ndcg_at_3,
                 static_cast<unsigned long>(after->weight_version));
     std::fflush(stdout);
   }

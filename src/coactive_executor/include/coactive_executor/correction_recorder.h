@@ -6,13 +6,14 @@
 // The arm was taken at time `taken_at` along the shown trajectory, moving towards waypoint k (the first one later
 // than taken_at). The person's path d_0 .. d_M (d_0 where the arm was taken, d_M where it was let go) replaces the
 // stretch of the shown trajectory it corresponds to: waypoints k .. e, e the waypoint (from k on, never the goal)
-// nearest d_M in joint space, so a push along the path covers the waypoints it passed and a push aside the one it
-// replaces; m = e - k + 1. Waypoint k + i (i = 0 .. m-1) gets the demonstrated configuration at (i + 1) / m of the
-// demonstration's joint-space length, or, given the robot's forward kinematics (executor_node has them with a robot
-// model), at the share of the wrist's travel that the shown wrist path puts before it; waypoint e is exactly where
-// the person let go. The deformation spans from waypoint k - 1 (already passed, kept) to the goal, so the robot leaves
-// the demonstrated stretch smoothly and still ends where the task ends; the planner validates the whole path. The robot
-// finishes along the corrected trajectory from waypoint k + m - 1 (the release configuration).
+// nearest d_M (by the wrist's position when the forward kinematics are given, else in joint space), so a push along the
+// path covers the waypoints it passed and a push aside the one it replaces; m = e - k + 1. Waypoint e is exactly where
+// the person let go. The others get demonstrated configurations: by default at (i + 1) / m of the demonstration's
+// joint-space length (waypoint k + i); given the robot's forward kinematics (executor_node has them with a robot
+// model), at the moments whose wrist positions reproduce the shown stretch carried by the smoothest offset
+// (demonstratedCorrection below). The deformation spans from waypoint k - 1 (already passed, kept) to the goal, so the
+// robot leaves the demonstrated stretch smoothly and still ends where the task ends; the planner validates the whole
+// path. The robot finishes along the corrected trajectory from waypoint k + m - 1 (the release configuration).
 //
 // ROS-free. Thread safety: not thread-safe; one owner (executor_node's recorder, under its mutex).
 
@@ -38,13 +39,18 @@ struct DemonstratedCorrection {
 /// sample of another size or not finite, and a demonstration that hardly moved (every joint within `min_motion` rad
 /// of d_0: "moved less than ...").
 ///
-/// With `wrist` (the tool position of a configuration, scene frame: the robot's forward kinematics) the waypoints of
-/// the stretch are placed along the demonstration by the wrist's path length instead of the joint-space length, at
-/// the shares the shown wrist path has between them (from where the arm was taken to waypoint e): a person guides
-/// the wrist, and a 7-DoF arm's joints can turn far for a short wrist move (an elbow swinging), which would crowd
-/// the waypoints of a joint-length reading onto that moment. A wrist that did not travel falls back to the joint-space
-/// length. (On the demo's held push over g15's waypoints 5-12 the recorded wrist poses of the stretch are 0.09-0.10 m
-/// from the poses the person guided it through, against 0.12 m by joint length; results/eval/analysis.md.)
+/// With `wrist` (the tool position of a configuration, scene frame: the robot's forward kinematics) the stretch ends
+/// at the waypoint nearest the release by the wrist, and the push is read as the shown stretch carried by an offset
+/// that changes as little as possible from waypoint to waypoint. The demonstrated samples t_k <= .. <= t_e (t_e the
+/// release) that stand for waypoints k .. e minimise sum_i |(p(t_i) - s_i) - (p(t_i-1) - s_i-1)|^2, p the
+/// demonstrated wrist positions and s the shown ones (dynamic programming over at most 400 evenly spaced samples).
+/// The first offset is free, so the lift or the step aside a person makes on taking the arm costs nothing. A person
+/// guides the wrist, and neither the joints' path length (an elbow swinging turns the joints far for a short wrist
+/// move) nor the wrist's (the step aside comes before the first waypoint) says where each waypoint lies. A wrist
+/// that did not travel falls back to the joint-space reading. On the demo's held push round g15's glass bowl
+/// (waypoints 5-12) the recorded tool positions lie 0.025 m from the poses the person guided the wrist through,
+/// against 0.070 m read at the shown path's shares of the wrist's travel and 0.094 m ending the stretch in joint
+/// space (results/eval/analysis.md).
 using WristPosition = std::function<Eigen::Vector3d(const Eigen::VectorXd& configuration)>;
 Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, double taken_at,
                                                       const std::vector<Eigen::VectorXd>& demonstrated,

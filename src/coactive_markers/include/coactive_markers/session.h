@@ -31,9 +31,9 @@ struct SessionSettings {
   std::string profile = "default";
   SamplingSettings sampling;
   /// Planning for the learned preferences: after every feedback (and at the start of a task the profile has
-  /// learned for) the best `propose_seeds` candidates that are not proposals go to proposer_node; the improved ones
-  /// replace the earlier proposals in the candidate set and everything is re-ranked. 0: no proposals (and no
-  /// proposer is needed).
+  /// learned for) the best `propose_seeds` candidates that are neither proposals nor the person's corrections go to
+  /// proposer_node; the improved ones replace the earlier proposals in the candidate set and everything is re-ranked.
+  /// 0: no proposals (and no proposer is needed).
   int propose_seeds = 0;
 };
 
@@ -99,7 +99,8 @@ class InteractionSession {
 
  private:
   Status rerank();
-  /// With propose_seeds: proposals for the top candidates join the set and it is re-ranked; returns a note for the
+  /// With propose_seeds: proposals for the top candidates (the robot's own: not proposals, not the person's
+  /// corrections) join the set and it is re-ranked; returns a note for the
   /// status message (what was proposed, or why nothing). A failure leaves the ranking as it was.
   std::string proposeAndRerank();
   /// After a feedback the learner accepted as `version`: counts it, drops any correction, re-ranks.
@@ -115,6 +116,7 @@ class InteractionSession {
   std::vector<Trajectory> candidates_;
   std::vector<std::string> kept_ids_;
   std::vector<std::string> proposed_ids_;
+  std::vector<std::string> corrected_ids_;  ///< the corrections made during this visit of the task
   TrajectoryRanking ranking_;
   /// The correction of the top trajectory through `targets` (kIndexOutOfRange, planner errors).
   Result<Correction> deform(std::vector<WaypointTarget> targets, std::vector<std::size_t> moved) const;

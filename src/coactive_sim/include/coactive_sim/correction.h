@@ -9,7 +9,8 @@
 //   height, detour), finds the stretch of the motion where it happens (the waypoints where that penalty's
 //   per-waypoint cost is positive, SimulatedExpert::waypointCosts) and moves up to max_segment_targets waypoints of
 //   that stretch together, each by what fixes it there: the object turned upright; moved horizontally away from the
-//   nearest human by the missing clearance; moved horizontally out of the hazard's footprint; lowered onto the
+//   nearest human by the missing clearance; pushed aside off the hazard's footprint, the whole stretch one way
+//   (hazard_aside; the other side is one more variant); lowered onto the
 //   surface below by the excess height; moved towards the straight start-goal line. Each displacement is capped at
 //   max_translation. Variants: that correction scaled by 0.6 and 1.4, and random_targets ones with random offsets
 //   added. One CorrectionRequest per variant (all its waypoints at once). When no fixable penalty is perceived, the
@@ -61,6 +62,12 @@ struct CorrectionSettings {
   /// stops (the demo's person and the marker server ask so too). false: the first protocol, where such a request is
   /// refused whole.
   bool stop_at_contact = true;
+  /// kSegment, above a hazard: the person pushes the whole stretch one way, off the hazard to the side (of +-x,
+  /// +-y) whose largest move over the stretch is least, each waypoint by what it needs along it; the opposite side
+  /// is tried too.
+  /// false: each waypoint by its own shortest move off the footprint (the protocol before 2026-12-21), which sends
+  /// the near half of the stretch back and the far half on, leaping over the hazard between two waypoints.
+  bool hazard_aside = true;
   bool stop_when_satisfied = false;
   double satisfied_score = -0.10;
 

@@ -52,19 +52,48 @@ void setUpFeatureScales(const CliArgs& args, const std::string& repo,
   }
 }
 
+/// The zero-G / interactive correction protocol from --correction-style, --correction-contact and
+/// --correction-hazard (std::runtime_error naming the flag for an unknown value).
+void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction) {
+  const std::string style = args.get("--correction-style", correctionStyleName(CorrectionStyle::kSegment));
+  if (style == correctionStyleName(CorrectionStyle::kSegment)) {
+    correction->style = CorrectionStyle::kSegment;
+  } else if (style == correctionStyleName(CorrectionStyle::kWorstWaypoint)) {
+    correction->style = CorrectionStyle::kWorstWaypoint;
+  } else {
+    throw std::runtime_error("--correction-style must be segment or worst_waypoint, not '" + style + "'");
+  }
+  // Whether a correction that cannot reach a target stops at contact (default since issue 11's second round, as
+  // the demo and the marker server ask) or is refused whole (the protocol before it).
+  const std::string contact = args.get("--correction-contact", "stop");
+  if (contact != "stop" && contact != "refuse") {
+    throw std::runtime_error("--correction-contact must be stop or refuse, not '" + contact + "'");
+  }
+  correction->stop_at_contact = contact == "stop";
+  // How the person pushes a stretch off a hazard: the whole stretch one way (default since 2026-12-21), or each
+  // waypoint by its own shortest move (the protocol before it).
+  const std::string hazard = args.get("--correction-hazard", "aside");
+  if (hazard != "aside" && hazard != "edge") {
+    throw std::runtime_error("--correction-hazard must be aside or edge, not '" + hazard + "'");
+  }
+  correction->hazard_aside = hazard == "aside";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   try {
-    const CliArgs args(argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
-                       {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only",
-                        "--rounds", "--correction-style", "--correction-contact", "--feature-scales", "--protocols"});
+    const CliArgs args(
+        argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
+        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only", "--rounds",
+         "--correction-style", "--correction-contact", "--correction-hazard", "--feature-scales", "--protocols"});
     if (args.has("--help")) {
       std::cout
           << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
              "                     [--seeds N] [--threads N] [--rounds N] [--no-corrections]\n"
              "                     [--correction-style segment|worst_waypoint] [--correction-contact stop|refuse]\n"
+             "                     [--correction-hazard aside|edge]\n"
              "                     [--protocols paper,jnd] [--feature-scales FILE] [--write-feature-scales]\n"
              "                     [--only table1,generalisation,feedback_types,user_study]\n";
       return 0;
@@ -98,21 +127,7 @@ int main(int argc, char** argv) {
         settings.protocols.push_back(*protocol);
       }
     }
-    const std::string style = args.get("--correction-style", correctionStyleName(CorrectionStyle::kSegment));
-    if (style == correctionStyleName(CorrectionStyle::kSegment)) {
-      settings.correction.style = CorrectionStyle::kSegment;
-    } else if (style == correctionStyleName(CorrectionStyle::kWorstWaypoint)) {
-      settings.correction.style = CorrectionStyle::kWorstWaypoint;
-    } else {
-      throw std::runtime_error("--correction-style must be segment or worst_waypoint, not '" + style + "'");
-    }
-    // Whether a correction that cannot reach a target stops at contact (default since issue 11's second round, as
-    // the demo and the marker server ask) or is refused whole (the protocol before it).
-    const std::string contact = args.get("--correction-contact", "stop");
-    if (contact != "stop" && contact != "refuse") {
-      throw std::runtime_error("--correction-contact must be stop or refuse, not '" + contact + "'");
-    }
-    settings.correction.stop_at_contact = contact == "stop";
+    readCorrectionProtocol(args, &settings.correction);
     if (Status s = settings.validate(); !s.ok()) throw std::runtime_error(s.toString());
 
     Result<std::map<std::string, RobotSpec>> specs =
