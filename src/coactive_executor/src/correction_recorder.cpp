@@ -127,6 +127,9 @@ Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, d
   DemonstratedCorrection out;
   out.request.span_begin = k - 1;
   out.request.span_end = n - 1;
+  // A demonstrated configuration can collide where a real arm would have touched: a simulated arm passes through
+  // objects, and a real arm's collision model is padded. Such a waypoint moves as far as stays valid.
+  out.request.stop_at_contact = true;
   if (wrist && wristTravelled(demonstrated, wrist)) {
     const std::vector<std::size_t> samples = alignedSamples(shown, k, m, demonstrated, wrist);
     for (std::size_t i = 0; i < m; ++i) {

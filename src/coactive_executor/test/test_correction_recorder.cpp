@@ -47,6 +47,7 @@ TEST(DemonstratedCorrection, TheStretchLandsOnTheWaypointsItCorrespondsTo) {
   }
   EXPECT_EQ(c->request.targets.back().joint_positions, push(0.3, 0.0).back());
   EXPECT_EQ(c->continue_from, 6u);
+  EXPECT_TRUE(c->request.stop_at_contact) << "a pushed arm stops where it meets something";
 }
 
 TEST(DemonstratedCorrection, APushAsideKeepsItsShapeAndEndsWhereTheArmWasLetGo) {

@@ -14,6 +14,9 @@
 // (demonstratedCorrection below). The deformation spans from waypoint k - 1 (already passed, kept) to the goal, so the
 // robot leaves the demonstrated stretch smoothly and still ends where the task ends; the planner validates the whole
 // path. The robot finishes along the corrected trajectory from waypoint k + m - 1 (the release configuration).
+// The request stops at contact (CorrectionRequest::stop_at_contact): a demonstrated configuration in collision (a
+// simulated arm passes through objects; a real arm's collision model is padded) or beyond the limits moves its
+// waypoint only as far towards it as stays valid, instead of refusing the whole push.
 //
 // ROS-free. Thread safety: not thread-safe; one owner (executor_node's recorder, under its mutex).
 
