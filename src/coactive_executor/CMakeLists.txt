@@ -34,6 +34,17 @@ add_executable(executor_node src/nodes/executor_node.cpp)
 target_link_libraries(executor_node coactive_executor_ros)
 coactive_bind_loopback(executor_node)
 
+# Benchmark (make bench): bench_recorder lands in devel/lib/coactive_executor/, where scripts/run_benchmarks.sh finds
+# it. It reads the robot model from urdf/ with the planner core.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_recorder bench/bench_recorder.cpp)
+  target_link_libraries(bench_recorder coactive_executor_core ${catkin_LIBRARIES} benchmark::benchmark)
+  target_include_directories(bench_recorder PRIVATE ${catkin_INCLUDE_DIRS})
+  set_target_properties(bench_recorder PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_executor test/test_executor.cpp test/test_correction_recorder.cpp)
   target_link_libraries(test_executor coactive_executor_core GTest::gtest_main)

@@ -53,7 +53,8 @@ struct DemonstratedCorrection {
 /// that did not travel falls back to the joint-space reading. On the demo's held push round g15's glass bowl
 /// (waypoints 5-12) the recorded tool positions lie 0.025 m from the poses the person guided the wrist through,
 /// against 0.070 m read at the shown path's shares of the wrist's travel and 0.094 m ending the stretch in joint
-/// space (results/eval/analysis.md).
+/// space (results/eval/analysis.md). Cost: 2.4 ms for 30 waypoints and 1000 joint states with Baxter's forward
+/// kinematics, against 0.03 ms by joint length (`make bench`, bench_recorder).
 using WristPosition = std::function<Eigen::Vector3d(const Eigen::VectorXd& configuration)>;
 Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, double taken_at,
                                                       const std::vector<Eigen::VectorXd>& demonstrated,

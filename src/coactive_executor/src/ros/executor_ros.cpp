@@ -231,7 +231,7 @@ void ExecutorRos::onJointState(const sensor_msgs::JointStateConstPtr& msg) {
 WristPosition ExecutorRos::wristPosition() const {
   if (!model_) return {};
   const RobotModel* model = &*model_;
-  return [model](const Eigen::VectorXd& q) { return model->toolPose(q).translation(); };
+  return [model](const Eigen::VectorXd& q) -> Eigen::Vector3d { return model->toolPose(q).translation(); };
 }
 
 void ExecutorRos::previewLocked() {
