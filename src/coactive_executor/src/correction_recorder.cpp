@@ -115,8 +115,9 @@ Result<DemonstratedCorrection> demonstratedCorrection(const Trajectory& shown, d
   // path covers the waypoints it passes, a push aside the one or two it replaces. Nearest by the wrist when its
   // position is known (a wrist led round an obstacle is let go beside its waypoint, while the joints may be
   // nearer another one), else in joint space.
+  const Eigen::Vector3d released = wrist ? wrist(demonstrated.back()) : Eigen::Vector3d::Zero();
   auto distance = [&](std::size_t i) {
-    return wrist ? (shown.waypoints[i].tool.translation() - wrist(demonstrated.back())).norm()
+    return wrist ? (shown.waypoints[i].tool.translation() - released).norm()
                  : (shown.waypoints[i].positions - demonstrated.back()).norm();
   };
   std::size_t end = k;

@@ -107,11 +107,12 @@ std::vector<Aabb> hazards(const Scene& scene) {
   return out;
 }
 
-/// How far the held object at `object` must move along direction `d` to clear every hazard it overlaps.
-double offHazardAlong(const Scene& scene, const Eigen::Isometry3d& object, int d) {
-  const Aabb box = worldAabb(scene.held.shape, object);
+/// How far the held object (`held` its shape) at `object` must move along direction `d` to clear every one of
+/// `hazards` (hazards(scene)) it overlaps.
+double offHazardAlong(const Shape& held, const std::vector<Aabb>& hazards, const Eigen::Isometry3d& object, int d) {
+  const Aabb box = worldAabb(held, object);
   double length = 0.0;
-  for (const Aabb& hazard : hazards(scene)) length = std::max(length, clearanceAlong(box, hazard, d));
+  for (const Aabb& hazard : hazards) length = std::max(length, clearanceAlong(box, hazard, d));
   return length;
 }
 
@@ -139,13 +140,14 @@ Eigen::Vector3d offHazard(const Scene& scene, const Eigen::Isometry3d& object) {
 /// The side to push a stretch above a hazard to: of +-x and +-y, the one whose longest move off the hazard over
 /// the stretch's waypoints is shortest (a hand pushes the stretch as far as its worst waypoint needs), ties by the
 /// total move, then in direction order.
-int asideDirection(const Scene& scene, const Trajectory& top, const std::vector<std::size_t>& stretch) {
+int asideDirection(const Shape& held, const std::vector<Aabb>& hazards, const Trajectory& top,
+                   const std::vector<std::size_t>& stretch) {
   int best = 0;
   std::pair<double, double> best_need{std::numeric_limits<double>::infinity(), 0.0};
   for (int d = 0; d < kDirections; ++d) {
     std::pair<double, double> need{0.0, 0.0};
     for (std::size_t j : stretch) {
-      const double length = offHazardAlong(scene, top.waypoints[j].object, d);
+      const double length = offHazardAlong(held, hazards, top.waypoints[j].object, d);
       need = {std::max(need.first, length), need.second + length};
     }
     if (need < best_need) {
@@ -208,7 +210,8 @@ ObjectTargets segmentFixes(const SimulatedExpert& expert, const CorrectionSettin
   }
   const std::size_t k = std::min<std::size_t>(stretch.size(), static_cast<std::size_t>(settings.max_segment_targets));
   const bool aside = penalty == static_cast<int>(Penalty::kAboveHazard) && settings.hazard_aside;
-  const int side = aside ? asideDirection(scene, top, stretch) : 0;
+  const std::vector<Aabb> around = aside ? hazards(scene) : std::vector<Aabb>{};
+  const int side = aside ? asideDirection(scene.held.shape, around, top, stretch) : 0;
   ObjectTargets fixes;
   for (std::size_t t = 0; t < k; ++t) {
     const std::size_t j = stretch[(2 * t + 1) * stretch.size() / (2 * k)];
@@ -219,7 +222,8 @@ ObjectTargets segmentFixes(const SimulatedExpert& expert, const CorrectionSettin
       continue;
     }
     for (auto [d, into] : {std::pair{side, &fixes}, std::pair{side ^ 1, other_side}}) {
-      into->emplace_back(j, moved(object, capped(direction(d) * offHazardAlong(scene, object, d), cap)));
+      into->emplace_back(
+          j, moved(object, capped(direction(d) * offHazardAlong(scene.held.shape, around, object, d), cap)));
     }
   }
   return fixes;
