@@ -359,7 +359,8 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
   CollisionWorld world(impl.model, impl.disabled, prepared.value(), impl.settings.collision);
   const Status given = impl.checkGiven(world, path, "trajectory '" + trajectory.id + "'");
   if (!given.ok()) return fail(given);
-  // Targets stopped at contact: request index, the tenths of the way taken, why the whole way was refused.
+  // Targets stopped at contact: request index, the tenths of the way taken (0: held at the shown waypoint), why the
+  // whole way was refused.
   struct Stop {
     std::size_t target = 0;
     int tenths = 0;
@@ -374,36 +375,62 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
     if (!q.ok() && request.stop_at_contact &&
         (code == StatusCode::kInCollision || code == StatusCode::kTargetUnreachable ||
          code == StatusCode::kLimitsViolated)) {
+      // The largest tenth of the way that is valid; held at the shown waypoint when none is.
       Stop stop{i, 0, q.status()};
       q = impl.partialTargetConfiguration(world, path, target, stop.refusal, 9, &stop.tenths);
-      if (q.ok()) stops.push_back(stop);
+      if (!q.ok()) q = path[target.waypoint];
+      stops.push_back(stop);
     }
     if (!q.ok()) return fail(q.status());
     targets.push_back({target.waypoint, q.value()});
   }
-  // With stopped targets, a correction that is not valid is tried again with them moved less far, a tenth at a
-  // time (each try gets an equal share of the budget).
-  int most = 0;
-  for (const Stop& stop : stops) most = std::max(most, stop.tenths);
-  const double share = stops.empty() ? checked->budget : checked->budget / most;
-  Result<CorrectionResult> found = impl.searchCorrection(world, path, targets, checked->first, checked->last, share);
-  for (int cap = most - 1; !found.ok() && cap >= 1; --cap) {
-    for (Stop& stop : stops) {
-      if (stop.tenths <= cap) continue;
-      Result<Eigen::VectorXd> q =
-          impl.partialTargetConfiguration(world, path, request.targets[stop.target], stop.refusal, cap, &stop.tenths);
-      if (!q.ok()) return fail(found.status());
-      targets[stop.target].positions = q.value();
+  const bool all_held = stops.size() == targets.size() &&
+                        std::all_of(stops.begin(), stops.end(), [](const Stop& stop) { return stop.tenths == 0; });
+  if (all_held) return fail(stops.front().refusal);
+  // The push as asked (half the budget), then, with stop_at_contact, when no valid correction reaches the targets,
+  // the whole push less far: every target's joint move scaled to the largest tenth (by bisection, each try an eighth
+  // of the budget) whose deformation, or a narrower one, is valid; no replanned detours in these tries. A hand pushing
+  // a stretch onto the counter stops where it meets it.
+  Result<CorrectionResult> found =
+      impl.searchCorrection(world, path, targets, checked->first, checked->last, checked->budget / 2.0);
+  std::string scaled;  // "; then the whole push 5/10 as far (beyond: ...)"
+  if (!found.ok() && request.stop_at_contact) {
+    const std::vector<DeformationTarget> whole = targets;
+    const auto scaleTo = [&](int tenths) {
+      for (std::size_t i = 0; i < targets.size(); ++i) {
+        const Eigen::VectorXd& old = path[whole[i].index];
+        targets[i].positions = old + (tenths / 10.0) * (whole[i].positions - old);
+      }
+    };
+    Result<CorrectionResult> best = found.status();
+    int valid = 0, refused = 10;
+    while (refused - valid > 1) {
+      const int k = (valid + refused) / 2;
+      scaleTo(k);
+      Result<CorrectionResult> tried =
+          impl.searchCorrection(world, path, targets, checked->first, checked->last, checked->budget / 8.0, false);
+      if (tried.ok()) {
+        valid = k;
+        best = std::move(tried);
+      } else {
+        refused = k;
+      }
     }
-    found = impl.searchCorrection(world, path, targets, checked->first, checked->last, share);
+    if (valid > 0) {
+      scaleTo(valid);
+      scaled = "the whole push " + std::to_string(valid) + "/10 as far (beyond: " + found.status().message + ")";
+      found = std::move(best);
+    }
   }
   if (!found.ok()) return fail(found.status());
   std::string stopped;  // "waypoint 9 moved 7/10 of the way to its target (beyond: ...)"
   for (const Stop& stop : stops) {
-    stopped += (stopped.empty() ? "" : "; ") + std::string("waypoint ") +
-               std::to_string(request.targets[stop.target].waypoint) + " moved " + std::to_string(stop.tenths) +
-               "/10 of the way to its target (beyond: " + stop.refusal.message + ")";
+    const std::string waypoint = "waypoint " + std::to_string(request.targets[stop.target].waypoint);
+    const std::string how = stop.tenths == 0 ? " held at contact"
+                                             : " moved " + std::to_string(stop.tenths) + "/10 of the way to its target";
+    stopped += (stopped.empty() ? "" : "; ") + waypoint + how + " (beyond: " + stop.refusal.message + ")";
   }
+  if (!scaled.empty()) stopped += (stopped.empty() ? "" : "; then ") + scaled;
   CorrectionResult& correction = result.correction;
   correction = std::move(found).value();
   const JointPath corrected = jointPath(correction.trajectory);
@@ -441,7 +468,7 @@ Result<JointPath> Planner::Impl::correctionInput(const Scene& scene, const Traje
 
 Result<CorrectionResult> Planner::Impl::searchCorrection(CollisionWorld& world, const JointPath& path,
                                                          std::vector<DeformationTarget> targets, std::size_t first,
-                                                         std::size_t last, double budget) const {
+                                                         std::size_t last, double budget, bool replan) const {
   std::sort(targets.begin(), targets.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
   const Clock::time_point deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
@@ -478,7 +505,7 @@ Result<CorrectionResult> Planner::Impl::searchCorrection(CollisionWorld& world, 
   std::mt19937 rng(static_cast<std::uint32_t>(targets.front().index) * 2654435761u + 17u);
   const std::size_t n = path.size();
   for (std::size_t margin : {n / 4, n / 2, n}) {
-    if (filter.done()) break;
+    if (filter.done() || !replan) break;
     const std::size_t a = targets.front().index > first + margin ? targets.front().index - margin : first;
     const std::size_t b = std::min(last, targets.back().index + std::max<std::size_t>(margin, 1));
     std::optional<JointPath> replanned =

@@ -33,10 +33,11 @@ struct Planner::Impl {
   /// The chain path of a trajectory to correct, after its size, id and scene checks.
   Result<JointPath> correctionInput(const Scene& scene, const Trajectory& trajectory) const;
   /// The first valid candidate within the smoothness bound, in the order of correct()'s contract (the trajectory
-  /// holds the joint path only; the caller times and annotates it).
+  /// holds the joint path only; the caller times and annotates it). `replan` false: the deformation and its narrower
+  /// spans only, no replanned segments.
   Result<CorrectionResult> searchCorrection(CollisionWorld& world, const JointPath& path,
                                             std::vector<DeformationTarget> targets, std::size_t first, std::size_t last,
-                                            double budget) const;
+                                            double budget, bool replan = true) const;
   /// The chain configuration of one correction target: given joint positions (checked) or IK of a tool pose
   /// seeded with waypoint `target.waypoint` of `path`.
   Result<Eigen::VectorXd> targetConfiguration(CollisionWorld& world, const JointPath& path,

@@ -316,6 +316,16 @@ StraightCarry straightCarry(const RobotModel& model, const Scene& base) {
   return carry;
 }
 
+/// A thin wall beside a straight carry (12 cm along +x from the start's tool, 15 cm aside): the shown path clears
+/// it, a push of waypoint 5 by 24 cm along +x ends beyond it.
+void addWallBeside(const RobotModel& model, StraightCarry* carry) {
+  SceneObject wall;
+  wall.id = "wall";
+  wall.shape = Shape::box(0.02, 0.3, 0.25);
+  wall.pose.translation() = model.toolPose(carry->scene.start).translation() + Eigen::Vector3d(0.12, 0.15, 0.05);
+  carry->scene.objects.push_back(wall);
+}
+
 TEST_F(PlannerTest, CorrectDeformsTheWholeMotionWithinTheSmoothnessBound) {
   const Trajectory original = sampledTrajectory();
   const int j = 12;
@@ -454,17 +464,65 @@ TEST_F(PlannerTest, CorrectStopsAtContactWhenAsked) {
   EXPECT_EQ(direct.status.message.find("stopped at contact"), std::string::npos) << direct.status.message;
 }
 
+TEST_F(PlannerTest, AtContactAWaypointThatCannotMoveIsHeldWhileTheOthersMove) {
+  // Waypoint 7 pushed 2 m down cannot go even a tenth of the way (into the counter, then out of reach): alone it is
+  // refused; pushed together with waypoint 5 (3 cm down, valid), waypoint 7 stays where it was and 5 moves.
+  StraightCarry carry = straightCarry(model_, scene_);
+  const Eigen::Isometry3d shown5 = model_.toolPose(carry.path[5]);
+  const Eigen::Isometry3d shown7 = model_.toolPose(carry.path[7]);
+  CorrectionRequest alone;
+  alone.stop_at_contact = true;
+  alone.targets = {WaypointTarget::toolPose(7, shown7)};
+  alone.targets.front().tool_pose.translation().z() -= 2.0;
+  const CorrectResult refused = planner_->correct(carry.scene, carry.trajectory, alone);
+  ASSERT_FALSE(refused.status.ok()) << "the test needs a target that cannot move at all: " << refused.status.message;
+
+  CorrectionRequest both = alone;
+  both.targets.push_back(WaypointTarget::toolPose(5, shown5));
+  both.targets.back().tool_pose.translation().z() -= 0.03;
+  const CorrectResult held = planner_->correct(carry.scene, carry.trajectory, both);
+  ASSERT_TRUE(held.status.ok()) << held.status.toString();
+  EXPECT_NE(held.status.message.find("waypoint 7 held at contact"), std::string::npos) << held.status.message;
+  const Trajectory& c = held.correction.trajectory;
+  EXPECT_LT((c.waypoints[7].positions - carry.path[7]).cwiseAbs().maxCoeff(), 1e-9) << "held where it was";
+  EXPECT_NEAR(c.waypoints[5].tool.translation().z(), shown5.translation().z() - 0.03, 1e-4) << "the other moved";
+  EXPECT_TRUE(planner_->complete(carry.scene, c, 0).status.ok()) << "and valid";
+
+  both.stop_at_contact = false;
+  EXPECT_FALSE(planner_->correct(carry.scene, carry.trajectory, both).status.ok()) << "the first protocol refuses";
+}
+
+TEST_F(PlannerTest, AtContactAPushWhosePathMeetsAnObstacleStopsBeforeIt) {
+  // Waypoint 5 pushed beyond a wall beside the path: the target itself is free, but every deformation to it cuts
+  // through the wall. Refused without stop_at_contact; with it the whole push goes part of the way, up to the wall.
+  StraightCarry carry = straightCarry(model_, scene_);
+  addWallBeside(model_, &carry);
+  const Eigen::Isometry3d shown = model_.toolPose(carry.path[5]);
+  CorrectionRequest request;
+  request.targets = {WaypointTarget::toolPose(5, shown)};
+  request.targets.front().tool_pose.translation().x() += 0.24;
+  ASSERT_FALSE(planner_->correct(carry.scene, carry.trajectory, request).status.ok());
+
+  request.stop_at_contact = true;
+  const CorrectResult stopped = planner_->correct(carry.scene, carry.trajectory, request);
+  ASSERT_TRUE(stopped.status.ok()) << stopped.status.toString();
+  EXPECT_EQ(stopped.status.message.rfind("stopped at contact: the whole push ", 0), 0u) << stopped.status.message;
+  const double pushed = stopped.correction.trajectory.waypoints[5].tool.translation().x() - shown.translation().x();
+  EXPECT_GT(pushed, 0.02) << "towards the target";
+  EXPECT_LT(pushed, 0.24 - 0.02) << "but not through the wall";
+  EXPECT_TRUE(planner_->complete(carry.scene, stopped.correction.trajectory, 0).status.ok()) << "and valid";
+  const CorrectResult again = planner_->correct(carry.scene, carry.trajectory, request);
+  ASSERT_TRUE(again.status.ok());
+  EXPECT_EQ(again.correction.trajectory.waypoints[5].positions, stopped.correction.trajectory.waypoints[5].positions)
+      << "deterministic";
+}
+
 TEST_F(PlannerTest, CorrectRefusesWhatOnlyAJerkyDetourCouldReach) {
   // Waypoint 5 of a straight carry is pushed beyond a wall beside the path: every deformation cuts through the
   // wall, and a detour around it needs far more jerk than the push alone requires, so nothing is returned.
   StraightCarry carry = straightCarry(model_, scene_);
   ASSERT_TRUE(planner_->complete(carry.scene, carry.trajectory, 0).status.ok());
-  const Eigen::Isometry3d start_tool = model_.toolPose(carry.scene.start);
-  SceneObject wall;
-  wall.id = "wall";
-  wall.shape = Shape::box(0.02, 0.3, 0.25);
-  wall.pose.translation() = start_tool.translation() + Eigen::Vector3d(0.12, 0.15, 0.05);
-  carry.scene.objects.push_back(wall);
+  addWallBeside(model_, &carry);
   ASSERT_TRUE(planner_->complete(carry.scene, carry.trajectory, 0).status.ok()) << "the shown path clears the wall";
   WaypointTarget target;
   target.tool_pose = model_.toolPose(carry.path[5]);

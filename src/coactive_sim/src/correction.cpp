@@ -35,7 +35,7 @@ Status CorrectionSettings::validate() const {
   if (random_targets < 0) return error("random_targets", "must be >= 0");
   if (!std::isfinite(min_improvement) || min_improvement < 0.0) return error("min_improvement", "must be >= 0");
   if (!std::isfinite(satisfied_score)) return error("satisfied_score", "must be finite");
-  if (max_segment_targets < 1) return error("max_segment_targets", "must be >= 1");
+  if (max_segment_targets < 0) return error("max_segment_targets", "must be >= 0");
   return Status::success();
 }
 
@@ -196,9 +196,10 @@ Eigen::Isometry3d fixedPose(const Scene& scene, const Trajectory& top, std::size
 /// Held-object poses for waypoints, by index.
 using ObjectTargets = std::vector<std::pair<std::size_t, Eigen::Isometry3d>>;
 
-/// The segment style's fix of `penalty` on `top`: up to max_segment_targets waypoints of the stretch where it costs
-/// (evenly spread), each moved by what fixes it there. Above a hazard with hazard_aside the whole stretch goes to one
-/// side, and `other_side` gets the same push to the opposite side; otherwise `other_side` stays empty.
+/// The segment style's fix of `penalty` on `top`: the waypoints of the stretch where it costs (every one, or up to
+/// max_segment_targets evenly spread), each moved by what fixes it there. Above a hazard with hazard_aside the whole
+/// stretch goes to one side, and `other_side` gets the same push to the opposite side; otherwise `other_side` stays
+/// empty.
 ObjectTargets segmentFixes(const SimulatedExpert& expert, const CorrectionSettings& settings, const Scene& scene,
                            const Trajectory& top, const PenaltyBreakdown& breakdown, int penalty,
                            ObjectTargets* other_side) {
@@ -208,7 +209,10 @@ ObjectTargets segmentFixes(const SimulatedExpert& expert, const CorrectionSettin
   for (std::size_t j = 1; j + 1 < top.size(); ++j) {
     if (!cost.empty() && cost[j] > 0.0) stretch.push_back(j);
   }
-  const std::size_t k = std::min<std::size_t>(stretch.size(), static_cast<std::size_t>(settings.max_segment_targets));
+  const std::size_t k =
+      settings.max_segment_targets == 0
+          ? stretch.size()
+          : std::min<std::size_t>(stretch.size(), static_cast<std::size_t>(settings.max_segment_targets));
   const bool aside = penalty == static_cast<int>(Penalty::kAboveHazard) && settings.hazard_aside;
   const std::vector<Aabb> around = aside ? hazards(scene) : std::vector<Aabb>{};
   const int side = aside ? asideDirection(scene.held.shape, around, top, stretch) : 0;

@@ -383,7 +383,11 @@ void renderHeader(std::ostream& md, const EvalResults& results, const EvalSettin
      << " (`--correction-contact " << (settings.correction.stop_at_contact ? "stop" : "refuse") << "`); "
      << (settings.correction.hazard_aside ? "a stretch above a hazard is pushed aside as a whole"
                                           : "each waypoint above a hazard moves by its own shortest move")
-     << " (`--correction-hazard " << (settings.correction.hazard_aside ? "aside" : "edge") << "`).\n"
+     << " (`--correction-hazard " << (settings.correction.hazard_aside ? "aside" : "edge") << "`); "
+     << (settings.correction.max_segment_targets == 0
+             ? std::string("every waypoint of the stretch moves")
+             : "at most " + std::to_string(settings.correction.max_segment_targets) + " waypoints of the stretch move")
+     << " (`--correction-targets " << settings.correction.max_segment_targets << "`).\n"
      << "- Wall time: " << fmt(context.wall_seconds, 1) << " s for the whole command (" << fmt(results.seconds, 1)
      << " s in the experiments) on " << context.threads << " threads.\n"
      << "- The expert is the simulated user profile `" << kExpertProfile

@@ -10,6 +10,25 @@
 namespace coactive {
 namespace sim {
 
+EndpointBound endpointBound(const Scene& scene, const Trajectory& any_motion, const SimulatedExpert& expert) {
+  EndpointBound bound;
+  if (any_motion.waypoints.size() < 2) return bound;
+  // The two fixed ends only: the start as the motion has it, the goal exactly as the task asks.
+  Trajectory ends = any_motion;
+  ends.waypoints = {any_motion.waypoints.front(), any_motion.waypoints.back()};
+  ends.waypoints.back().object = scene.goal;
+  const std::array<std::vector<double>, kNumPenalties> costs = expert.waypointCosts(scene, ends);
+  const std::size_t last = 1;
+  for (Penalty p : {Penalty::kTilt, Penalty::kHumanClearance, Penalty::kLiftHeight, Penalty::kJointLimits}) {
+    const std::vector<double>& cost = costs[static_cast<int>(p)];
+    if (cost.size() != ends.waypoints.size()) continue;
+    const double at_goal = p == Penalty::kJointLimits ? 0.0 : cost[last];
+    bound.cost[static_cast<int>(p)] = std::max(cost.front(), at_goal);
+    bound.total += bound.cost[static_cast<int>(p)];
+  }
+  return bound;
+}
+
 SstarDiagnosis optimiseForExpert(const Scene& scene, const std::vector<Trajectory>& candidates, const Planner& planner,
                                  const SimulatedExpert& expert, std::uint32_t rng_seed, int seeds,
                                  const StompSettings& settings) {

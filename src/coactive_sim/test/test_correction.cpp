@@ -118,6 +118,31 @@ TEST(Correction, SegmentStyleFixesTheWholeTiltedStretchAtOnce) {
   EXPECT_STREQ(correctionStyleName(CorrectionStyle::kSegment), "segment");
 }
 
+TEST(Correction, AHeldPushMovesEveryWaypointOfALongStretchUnlessCapped) {
+  // Waypoints 2-16 tilted: with max_segment_targets 0 the person turns all 15 upright; with the default cap (8)
+  // only 8 of them move, and the tilt of the others stays.
+  CorrectionSettings settings;
+  EXPECT_EQ(settings.max_segment_targets, 8);
+  settings.judgement_noise = 0.0;
+  settings.random_targets = 0;
+  settings.max_segment_targets = 0;
+  const Scene scene = cupScene();
+  const Trajectory top = tiltedStretch(2, 16);
+  std::mt19937 rng(4);
+  const CorrectionResponse all = CorrectionSimulator(careful(), settings).respond(scene, top, moveWaypoint, rng);
+  ASSERT_EQ(all.outcome, FeedbackResponse::Outcome::kBetter);
+  EXPECT_EQ(all.moved.size(), 15u);
+  EXPECT_GT(careful().score(scene, all.corrected), -0.1) << "upright all the way";
+
+  settings.max_segment_targets = 8;
+  std::mt19937 rng2(4);
+  const CorrectionResponse capped = CorrectionSimulator(careful(), settings).respond(scene, top, moveWaypoint, rng2);
+  EXPECT_LE(capped.moved.size(), 8u);
+  EXPECT_LT(careful().score(scene, capped.corrected), -0.5) << "the waypoints between stay tilted";
+  settings.max_segment_targets = -1;
+  EXPECT_FALSE(settings.validate().ok());
+}
+
 TEST(Correction, SegmentStyleMovesAwayFromTheHumanAndOffTheHazard) {
   CorrectionSettings settings;
   settings.judgement_noise = 0.0;

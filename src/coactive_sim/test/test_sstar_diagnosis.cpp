@@ -1,6 +1,7 @@
 // The s*-as-cost diagnosis (sstar_diagnosis.h) on a real task: Baxter, the grocery cup checkout, a small sampled
 // candidate set. It never reports less than the best candidate, what it reports is valid and scores what it says,
-// it finds a better motion where the issue-12 run found one, and it is deterministic.
+// it finds a better motion where the issue-12 run found one, and it is deterministic. The endpoint bound is a true
+// bound on every motion, and it sees a person standing at the goal.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,16 +19,29 @@ namespace coactive {
 namespace sim {
 namespace {
 
-TEST(SstarDiagnosis, FindsABetterValidMotionNearTheCandidatesAndIsDeterministic) {
-  const std::string repo = COACTIVE_REPO_DIR;
-  RobotModelOptions options;
-  ASSERT_TRUE(loadRobotConfig(repo + "/urdf/baxter_config.yaml", &options).ok());
-  Result<RobotModel> model = RobotModel::fromUrdfFile(repo + "/urdf/baxter.urdf", "base", "right_gripper", options);
-  ASSERT_TRUE(model.ok()) << model.status().toString();
-  Result<Planner> planner = Planner::create(model.value());
-  ASSERT_TRUE(planner.ok()) << planner.status().toString();
-  Result<Scene> scene = loadSceneFile(repo + "/tasks/grocery/g04_cup_checkout_a.yaml");
-  ASSERT_TRUE(scene.ok()) << scene.status().toString();
+/// Baxter, its planner and the grocery cup checkout (g04), loaded once per test.
+class SstarDiagnosisOnG04 : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string repo = COACTIVE_REPO_DIR;
+    RobotModelOptions options;
+    ASSERT_TRUE(loadRobotConfig(repo + "/urdf/baxter_config.yaml", &options).ok());
+    model_ = RobotModel::fromUrdfFile(repo + "/urdf/baxter.urdf", "base", "right_gripper", options);
+    ASSERT_TRUE(model_.ok()) << model_.status().toString();
+    planner_ = Planner::create(model_.value());
+    ASSERT_TRUE(planner_.ok()) << planner_.status().toString();
+    scene_ = loadSceneFile(repo + "/tasks/grocery/g04_cup_checkout_a.yaml");
+    ASSERT_TRUE(scene_.ok()) << scene_.status().toString();
+  }
+  Result<RobotModel> model_ = Status::error(StatusCode::kInvalidArgument, "not loaded");
+  Result<Planner> planner_ = Status::error(StatusCode::kInvalidArgument, "not loaded");
+  Result<Scene> scene_ = Status::error(StatusCode::kInvalidArgument, "not loaded");
+};
+
+TEST_F(SstarDiagnosisOnG04, FindsABetterValidMotionNearTheCandidatesAndIsDeterministic) {
+  const Result<RobotModel>& model = model_;
+  const Result<Planner>& planner = planner_;
+  const Result<Scene>& scene = scene_;
   SampleRequest request;
   request.count = 12;
   request.seed = 3;
@@ -55,6 +69,55 @@ TEST(SstarDiagnosis, FindsABetterValidMotionNearTheCandidatesAndIsDeterministic)
 
   const SstarDiagnosis none = optimiseForExpert(scene.value(), {}, planner.value(), expert, 7);
   EXPECT_TRUE(none.best.waypoints.empty());
+}
+
+TEST_F(SstarDiagnosisOnG04, TheEndpointBoundHoldsForEveryMotionAndNamesWhatTheLayoutForces) {
+  // A bystander 0.45 m beside the cup's goal: every motion ends within the careful user's 0.40 m of clearance of
+  // them, so human_clearance costs every motion at least what it costs at the goal. The bound is at most every
+  // sampled and every s*-optimised motion's penalty; without the bystander it is what the start and goal cost anyway.
+  const Result<RobotModel>& model = model_;
+  const Result<Planner>& planner = planner_;
+  const Result<Scene>& scene = scene_;
+  const SimulatedExpert expert(userProfileByName(kExpertProfile).value(), jointLimitTable(model.value()));
+  SampleRequest request;
+  request.count = 8;
+  request.seed = 5;
+  StompSettings settings;
+  settings.iterations = 10;
+  settings.rollouts = 6;
+  const int human = static_cast<int>(Penalty::kHumanClearance);
+  double without = 0.0;
+  for (bool bystander : {false, true}) {
+    Scene task = scene.value();
+    if (bystander) {
+      SceneObject person;
+      person.id = "bystander";
+      person.is_human = true;
+      person.shape = Shape::cylinder(0.20, 1.70);
+      person.pose.translation() = task.goal.translation() + Eigen::Vector3d(0.0, -0.45, -0.04);
+      task.objects.push_back(person);
+    }
+    const SampleResult sampled = planner->sample(task, request);
+    ASSERT_FALSE(sampled.trajectories.empty()) << sampled.status.toString();
+    const EndpointBound bound = endpointBound(task, sampled.trajectories.front(), expert);
+    for (const Trajectory& t : sampled.trajectories) {
+      const EndpointBound other = endpointBound(task, t, expert);
+      EXPECT_NEAR(other.total, bound.total, 1e-12) << "every motion shares the start and the goal";
+      EXPECT_LE(expert.score(task, t), -bound.total + 1e-3) << t.id << " (within the goal tolerance)";
+    }
+    const SstarDiagnosis d = optimiseForExpert(task, sampled.trajectories, planner.value(), expert, 3, 2, settings);
+    EXPECT_LE(d.optimised, -bound.total + 1e-3) << "no optimiser gets below it";
+    if (!bystander) {
+      without = bound.total;
+      EXPECT_NEAR(bound.cost[human], 0.0, 1e-12) << "the cashier is far from the ends";
+    } else {
+      EXPECT_GT(bound.cost[human], 0.05) << "the bystander is within the clearance of the goal";
+      EXPECT_GT(bound.total, without + 0.05);
+    }
+  }
+  Trajectory one_waypoint;
+  one_waypoint.waypoints.resize(1);
+  EXPECT_EQ(endpointBound(scene.value(), one_waypoint, expert).total, 0.0);
 }
 
 }  // namespace

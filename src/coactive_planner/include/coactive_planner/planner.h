@@ -116,8 +116,11 @@ class Planner {
   /// collision-free solution nearest the old waypoint: kTargetUnreachable, kInCollision). With
   /// request.stop_at_contact such a target (and one out of the limits) moves its waypoint the largest tenth of the
   /// way towards it that passes these checks (found by bisection: the largest when validity ends once along the
-  /// way) and gives a valid correction instead (each try an equal share of the budget), and the message begins
-  /// "stopped at contact".
+  /// way), or stays at its shown waypoint ("held at contact") when not even a tenth does, as long as another target
+  /// moves; and when no valid correction reaches the targets (within half the budget), the whole push goes less far:
+  /// every target's joint move is scaled to the largest tenth, found by bisection, whose deformation or a narrower
+  /// one is valid (each try an eighth of the budget, no replanned segments). The message then begins "stopped at
+  /// contact" and says how far each target, and the whole push, went.
   /// Then, until the deadline (the request's time budget, else correct_time_budget; kDeadlineExceeded when it
   /// passes): the minimum-jerk deformation over the span through every target, kept between the shown path
   /// and the targets and within the joint limits (boundedMinimumJerkDeformation); when it collides, the same over

@@ -7,14 +7,14 @@
 // - kSegment (default; how people correct): the user perceives which of their penalties costs the top most
 //   (weight * penalty + eps, among the penalties a hand can fix: tilt, human clearance, above a hazard, lift
 //   height, detour), finds the stretch of the motion where it happens (the waypoints where that penalty's
-//   per-waypoint cost is positive, SimulatedExpert::waypointCosts) and moves up to max_segment_targets waypoints of
-//   that stretch together, each by what fixes it there: the object turned upright; moved horizontally away from the
-//   nearest human by the missing clearance; pushed aside off the hazard's footprint, the whole stretch one way
-//   (hazard_aside; the other side is one more variant); lowered onto the
-//   surface below by the excess height; moved towards the straight start-goal line. Each displacement is capped at
-//   max_translation. Variants: that correction scaled by 0.6 and 1.4, and random_targets ones with random offsets
-//   added. One CorrectionRequest per variant (all its waypoints at once). When no fixable penalty is perceived, the
-//   worst-waypoint style below is used.
+//   per-waypoint cost is positive, SimulatedExpert::waypointCosts) and moves the waypoints of that stretch (every
+//   one, or up to max_segment_targets) together, each by what fixes it there: the object turned upright; moved
+//   horizontally away from the nearest human by the missing clearance; pushed aside off the hazard's footprint, the
+//   whole stretch one way (hazard_aside; the other side is one more variant); lowered onto the surface below by the
+//   excess height; moved towards the straight start-goal line. Each displacement is capped at max_translation.
+//   Variants: that correction scaled by 0.6 and 1.4, and random_targets ones with random offsets added. One
+//   CorrectionRequest per variant (all its waypoints at once). When no fixable penalty is perceived, the worst-waypoint
+//   style below is used.
 // - kWorstWaypoint (the first protocol, kept reproducible): the worst interior waypoint by perceived
 //   PenaltyBreakdown::waypoint_cost (or, when every cost is zero, the one farthest from the straight start-goal
 //   line) gets one target per variant: the object turned upright in place; moved max_translation up, down, towards
@@ -52,7 +52,10 @@ const char* correctionStyleName(CorrectionStyle style);
 
 struct CorrectionSettings {
   CorrectionStyle style = CorrectionStyle::kSegment;
-  int max_segment_targets = 8;    ///< kSegment: waypoints of the stretch moved together (evenly spread), >= 1
+  /// kSegment: waypoints of the stretch moved together (evenly spread), >= 0; 0: every waypoint of the stretch (a
+  /// variant, `coactive_eval --correction-targets 0`: it raised the grocery Fig. 8 alpha but made the demo's person
+  /// give up on g15 at seed 2, results/eval/analysis.md).
+  int max_segment_targets = 8;
   double judgement_noise = 0.05;  ///< as FeedbackSettings::judgement_noise, >= 0
   double max_translation = 0.15;  ///< m the user moves the tool at most, > 0
   int random_targets = 3;         ///< random targets besides the directed ones, >= 0

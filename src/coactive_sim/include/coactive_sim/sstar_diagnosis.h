@@ -5,6 +5,7 @@
 // so it is a diagnosis only: its paths are never candidates (coactive_candidates --diagnose prints it).
 // Thread safety: a pure function of its arguments (the planner and expert are only read).
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,19 @@ struct SstarDiagnosis {
 
 /// STOMP under s* from the `seeds` candidates with the highest s* (ties: the earlier), deterministic in
 /// `rng_seed`. `candidates` must not be empty (else both scores are -infinity and `best` is empty).
+/// What every motion of the task must cost under `expert`, whatever path it takes: the penalties that are a maximum
+/// over waypoints (tilt, human_clearance, lift_height: at the start and at the goal; joint_limits: at the start,
+/// since the goal configuration is the IK's choice) evaluated at the fixed ends: the first waypoint of `any_motion`
+/// (the start configuration) and the object at the task's goal pose. Each of those penalties is its worst
+/// waypoint's, so s*(x) <= -total for every motion x of the task (up to the planner's goal tolerance: a motion ends
+/// within it of the goal), and a total above a profile's |satisfied score| proves that profile cannot be satisfied
+/// on this layout.
+struct EndpointBound {
+  double total = 0.0;                        ///< the sum of `cost`
+  std::array<double, kNumPenalties> cost{};  ///< per Penalty: its least weighted value (0 for the others)
+};
+EndpointBound endpointBound(const Scene& scene, const Trajectory& any_motion, const SimulatedExpert& expert);
+
 SstarDiagnosis optimiseForExpert(const Scene& scene, const std::vector<Trajectory>& candidates, const Planner& planner,
                                  const SimulatedExpert& expert, std::uint32_t rng_seed, int seeds = 5,
                                  const StompSettings& settings = {40, 10});

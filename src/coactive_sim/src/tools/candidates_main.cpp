@@ -4,8 +4,10 @@
 // diagnosis of why a task has no acceptable candidate (it reads s*, so it is never part of sampling).
 // `--diagnose` goes further: it optimises the five candidates s* likes best with s* itself as the cost (the
 // planner's STOMP, every accepted path densely valid) and prints the best label that reaches: when even that stays
-// below 4, no motion near the candidates is acceptable and the task's layout is what is wrong. A diagnosis tool
-// only; its paths are never cached or used as candidates.
+// below 4, no motion near the candidates is acceptable and the task's layout is what is wrong. It also prints what
+// every motion must pay at its fixed start and goal (sstar_diagnosis.h, endpointBound): when that alone is below the
+// profile's satisfied score, the task is proved unsatisfiable for that profile. A diagnosis tool only; its paths are
+// never cached or used as candidates.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -105,7 +107,7 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
 }
 
 struct DiagnosisCount {
-  int diagnosed = 0, acceptable = 0, satisfied = 0;
+  int diagnosed = 0, acceptable = 0, satisfied = 0, proved_unsatisfiable = 0;
 };
 
 /// --diagnose: the best label STOMP under the profile's s* reaches from the five candidates s* likes best (one line
@@ -120,12 +122,29 @@ void diagnose(const std::string& setting, const TaskInfo& task, const std::vecto
   const std::string verdict = profile.name == kExpertProfile
                                   ? std::string()
                                   : (satisfied ? " (satisfies " : " (does not satisfy ") + profile.name + ")";
-  std::printf("%s/%s: best label %d (s* %.2f); s*-optimised %d (s* %.2f)%s%s\n", setting.c_str(), task.name.c_str(),
+  // What the layout forces on every motion (a proof, unlike the local search above).
+  const EndpointBound bound = endpointBound(task.scene, trajectories.front(), expert);
+  const bool proved = -bound.total < profile.satisfied_score;
+  std::string forced;
+  char number[32];
+  for (int i = 0; i < kNumPenalties; ++i) {
+    if (bound.cost[i] <= 1e-9) continue;
+    std::snprintf(number, sizeof number, " %.2f", bound.cost[i]);
+    forced += (forced.empty() ? "" : ", ") + std::string(penaltyName(static_cast<Penalty>(i))) + number;
+  }
+  if (!forced.empty()) {
+    std::snprintf(number, sizeof number, "%.2f", bound.total);
+    forced = "; every motion pays at least " + std::string(number) + " at its ends (" + forced + ")" +
+             (proved ? ": proved unsatisfiable for " + profile.name : "");
+  }
+  std::printf("%s/%s: best label %d (s* %.2f); s*-optimised %d (s* %.2f)%s%s%s\n", setting.c_str(), task.name.c_str(),
               likertLabel(d.best_candidate), d.best_candidate, likertLabel(d.optimised), d.optimised,
-              likertLabel(d.optimised) >= 4 ? "" : ": no acceptable motion near the candidates", verdict.c_str());
+              likertLabel(d.optimised) >= 4 ? "" : ": no acceptable motion near the candidates", verdict.c_str(),
+              forced.c_str());
   ++count->diagnosed;
   if (likertLabel(d.optimised) >= 4) ++count->acceptable;
   if (satisfied) ++count->satisfied;
+  if (proved) ++count->proved_unsatisfiable;
 }
 
 }  // namespace
@@ -219,6 +238,8 @@ int main(int argc, char** argv) {
       std::printf("s*-optimised: %d of %d tasks reach label 4 or more\n", count.acceptable, count.diagnosed);
       std::printf("s*-optimised: %d of %d tasks reach the satisfied score of %s (s* >= %.2f)\n", count.satisfied,
                   count.diagnosed, profile->name.c_str(), profile->satisfied_score);
+      std::printf("endpoint bound: %d of %d tasks proved unsatisfiable for %s (the start and goal alone cost more)\n",
+                  count.proved_unsatisfiable, count.diagnosed, profile->name.c_str());
     }
     return failures == 0 ? 0 : 1;
   } catch (const std::exception& e) {

@@ -52,8 +52,8 @@ void setUpFeatureScales(const CliArgs& args, const std::string& repo,
   }
 }
 
-/// The zero-G / interactive correction protocol from --correction-style, --correction-contact and
-/// --correction-hazard (std::runtime_error naming the flag for an unknown value).
+/// The zero-G / interactive correction protocol from --correction-style, --correction-contact,
+/// --correction-hazard and --correction-targets (std::runtime_error naming the flag for an unknown value).
 void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction) {
   const std::string style = args.get("--correction-style", correctionStyleName(CorrectionStyle::kSegment));
   if (style == correctionStyleName(CorrectionStyle::kSegment)) {
@@ -77,6 +77,9 @@ void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction)
     throw std::runtime_error("--correction-hazard must be aside or edge, not '" + hazard + "'");
   }
   correction->hazard_aside = hazard == "aside";
+  // How many waypoints of the stretch the person moves: at most N evenly spread (default 8), or 0: every one.
+  correction->max_segment_targets = args.getInt("--correction-targets", 8);
+  if (correction->max_segment_targets < 0) throw std::runtime_error("--correction-targets must be >= 0");
 }
 
 }  // namespace
@@ -84,16 +87,16 @@ void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction)
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   try {
-    const CliArgs args(
-        argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
-        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only", "--rounds",
-         "--correction-style", "--correction-contact", "--correction-hazard", "--feature-scales", "--protocols"});
+    const CliArgs args(argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
+                       {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only",
+                        "--rounds", "--correction-style", "--correction-contact", "--correction-hazard",
+                        "--correction-targets", "--feature-scales", "--protocols"});
     if (args.has("--help")) {
       std::cout
           << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
              "                     [--seeds N] [--threads N] [--rounds N] [--no-corrections]\n"
              "                     [--correction-style segment|worst_waypoint] [--correction-contact stop|refuse]\n"
-             "                     [--correction-hazard aside|edge]\n"
+             "                     [--correction-hazard aside|edge] [--correction-targets N]\n"
              "                     [--protocols paper,jnd] [--feature-scales FILE] [--write-feature-scales]\n"
              "                     [--only table1,generalisation,feedback_types,user_study]\n";
       return 0;
