@@ -387,12 +387,13 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
   const bool all_held = stops.size() == targets.size() &&
                         std::all_of(stops.begin(), stops.end(), [](const Stop& stop) { return stop.tenths == 0; });
   if (all_held) return fail(stops.front().refusal);
-  // The push as asked (half the budget), then, with stop_at_contact, when no valid correction reaches the targets,
-  // the whole push less far: every target's joint move scaled to the largest tenth (by bisection, each try an eighth
-  // of the budget) whose deformation, or a narrower one, is valid; no replanned detours in these tries. A hand pushing
-  // a stretch onto the counter stops where it meets it.
+  // The push as asked (the whole budget; half of it with stop_at_contact), then, with stop_at_contact, when no valid
+  // correction reaches the targets, the whole push less far: every target's joint move scaled to the largest tenth
+  // (by bisection, each try an eighth of the budget) whose deformation, or a narrower one, is valid; no replanned
+  // detours in these tries. A hand pushing a stretch onto the counter stops where it meets it.
+  const double first_share = request.stop_at_contact ? checked->budget / 2.0 : checked->budget;
   Result<CorrectionResult> found =
-      impl.searchCorrection(world, path, targets, checked->first, checked->last, checked->budget / 2.0);
+      impl.searchCorrection(world, path, targets, checked->first, checked->last, first_share);
   std::string scaled;  // "; then the whole push 5/10 as far (beyond: ...)"
   if (!found.ok() && request.stop_at_contact) {
     const std::vector<DeformationTarget> whole = targets;
