@@ -34,10 +34,7 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture loaded = [] {
     Fixture f;
-    RobotModelOptions options;
-    const Status config = loadRobotConfig(kConfig, &options);
-    Result<RobotModel> model =
-        config.ok() ? RobotModel::fromUrdfFile(kUrdf, "base", "right_gripper", options) : Result<RobotModel>(config);
+    Result<RobotModel> model = loadRobotModel(kUrdf, kConfig, "base", "right_gripper");
     if (!model.ok()) {
       std::cerr << "bench_recorder must run from the repository root: " << model.status().toString() << "\n";
       std::exit(2);

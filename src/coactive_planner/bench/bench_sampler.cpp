@@ -43,10 +43,7 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture loaded = [] {
     Fixture f;
-    RobotModelOptions options;
-    const Status limits = loadRobotConfig(kLimits, &options);
-    Result<RobotModel> model =
-        limits.ok() ? RobotModel::fromUrdfFile(kUrdf, "base", "right_gripper", options) : Result<RobotModel>(limits);
+    Result<RobotModel> model = loadRobotModel(kUrdf, kLimits, "base", "right_gripper");
     Result<Scene> scene = loadSceneFile(kScene);
     if (!model.ok() || !scene.ok()) {
       std::cerr << "bench_sampler must run from the repository root: "

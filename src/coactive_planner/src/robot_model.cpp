@@ -490,6 +490,14 @@ Status loadRobotConfig(const std::string& path, RobotModelOptions* options) {
   return Status::success();
 }
 
+Result<RobotModel> loadRobotModel(const std::string& urdf_path, const std::string& config_path,
+                                  const std::string& base_link, const std::string& tip_link) {
+  RobotModelOptions options;
+  const Status config = loadRobotConfig(config_path, &options);
+  if (!config.ok()) return config;
+  return RobotModel::fromUrdfFile(urdf_path, base_link, tip_link, options);
+}
+
 Result<RobotModel> RobotModel::fromUrdfFile(const std::string& path, const std::string& base_link,
                                             const std::string& tip_link, const RobotModelOptions& options) {
   std::ifstream file(path);

@@ -26,11 +26,7 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture loaded = [] {
     Fixture f;
-    RobotModelOptions options;
-    const Status config = loadRobotConfig("urdf/baxter_config.yaml", &options);
-    Result<RobotModel> model = config.ok()
-                                   ? RobotModel::fromUrdfFile("urdf/baxter.urdf", "base", "right_gripper", options)
-                                   : Result<RobotModel>(config);
+    Result<RobotModel> model = loadRobotModel("urdf/baxter.urdf", "urdf/baxter_config.yaml", "base", "right_gripper");
     Result<Scene> scene = loadSceneFile("tasks/grocery/fixture_checkout.yaml");
     if (!model.ok() || !scene.ok()) {
       std::cerr << "bench_propose must run from the repository root: "

@@ -24,9 +24,7 @@ class SstarDiagnosisOnG04 : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string repo = COACTIVE_REPO_DIR;
-    RobotModelOptions options;
-    ASSERT_TRUE(loadRobotConfig(repo + "/urdf/baxter_config.yaml", &options).ok());
-    model_ = RobotModel::fromUrdfFile(repo + "/urdf/baxter.urdf", "base", "right_gripper", options);
+    model_ = loadRobotModel(repo + "/urdf/baxter.urdf", repo + "/urdf/baxter_config.yaml", "base", "right_gripper");
     ASSERT_TRUE(model_.ok()) << model_.status().toString();
     planner_ = Planner::create(model_.value());
     ASSERT_TRUE(planner_.ok()) << planner_.status().toString();

@@ -177,4 +177,9 @@ class RobotModel {
   std::shared_ptr<const Data> data_;
 };
 
+/// RobotModel::fromUrdfFile with the options of the settings file at `config_path` (loadRobotConfig; its error when
+/// it fails).
+Result<RobotModel> loadRobotModel(const std::string& urdf_path, const std::string& config_path,
+                                  const std::string& base_link, const std::string& tip_link);
+
 }  // namespace coactive
