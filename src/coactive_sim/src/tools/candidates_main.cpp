@@ -123,7 +123,8 @@ void diagnose(const std::string& setting, const TaskInfo& task, const std::vecto
                                   ? std::string()
                                   : (satisfied ? " (satisfies " : " (does not satisfy ") + profile.name + ")";
   // What the layout forces on every motion (a proof, unlike the local search above).
-  const EndpointBound bound = endpointBound(task.scene, trajectories.front(), expert);
+  const EndpointBound bound =
+      trajectories.empty() ? EndpointBound{} : endpointBound(task.scene, trajectories.front(), expert);
   const bool proved = -bound.total < profile.satisfied_score;
   std::string forced;
   char number[32];
