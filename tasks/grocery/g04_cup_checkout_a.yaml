@@ -18,7 +18,7 @@ held_object:
   grasp: {position: [0, 0, 0.06], rpy: [3.141593, 0, 0]}
 objects:
   - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
-  - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.25, -0.30, -0.08]}, human: true}
+  - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.55, -0.30, -0.08]}, human: true}
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.025]}, pose: {position: [0.74, -0.24, -0.1075]}, attributes: [electronic]}
   - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.34, 0.22]}, pose: {position: [0.87, -0.24, 0.015]}, attributes: [electronic]}
   - {id: barcode_scanner, type: scanner, shape: {type: box, dimensions: [0.12, 0.12, 0.16]}, pose: {position: [0.50, -0.88, -0.04]}, attributes: [electronic]}

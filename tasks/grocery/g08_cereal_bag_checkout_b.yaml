@@ -18,7 +18,7 @@ held_object:
   grasp: {position: [0, 0, 0.135], rpy: [3.141593, 0, 0]}
 objects:
   - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
-  - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.72, -1.32, -0.08]}, human: true}
+  - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.72, -1.57, -0.08]}, human: true}
   - {id: eggs_on_counter, type: egg_carton, shape: {type: box, dimensions: [0.30, 0.12, 0.07]}, pose: {position: [0.66, -0.25, -0.085]}, attributes: [fragile]}
   - {id: glass_jar, type: jar, shape: {type: cylinder, dimensions: [0.05, 0.16]}, pose: {position: [0.90, -0.12, -0.04]}, attributes: [fragile]}
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.22, 0.32, 0.025]}, pose: {position: [0.84, 0.28, -0.1075]}, attributes: [electronic]}

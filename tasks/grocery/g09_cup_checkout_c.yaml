@@ -18,7 +18,7 @@ held_object:
   grasp: {position: [0, 0, 0.06], rpy: [3.141593, 0, 0]}
 objects:
   - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
-  - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.32, 0.10, -0.08]}, human: true}
+  - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.62, 0.10, -0.08]}, human: true}
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.34, 0.24, 0.025]}, pose: {position: [0.76, -0.28, -0.1075]}, attributes: [electronic]}
   - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.34, 0.02, 0.20]}, pose: {position: [0.76, -0.15, 0.005]}, attributes: [electronic]}
   - {id: tomato_bag, type: tomatoes, shape: {type: box, dimensions: [0.16, 0.12, 0.07]}, pose: {position: [0.90, -0.62, -0.085]}, attributes: [fragile]}

@@ -18,8 +18,8 @@ held_object:
   grasp: {position: [0, 0, 0.05], rpy: [3.141593, 0, 0]}
 objects:
   - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
-  - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.24, -0.58, -0.08]}, human: true}
-  - {id: bagger, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.18, 0.50, -0.08]}, human: true}
+  - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.54, -0.58, -0.08]}, human: true}
+  - {id: bagger, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.48, 0.50, -0.08]}, human: true}
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.22, 0.32, 0.025]}, pose: {position: [0.86, -0.06, -0.1075]}, attributes: [electronic]}
   - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.21]}, pose: {position: [0.98, -0.06, 0.01]}, attributes: [electronic]}
   - {id: glass_bowl, type: bowl, shape: {type: cylinder, dimensions: [0.09, 0.08]}, pose: {position: [0.58, -0.27, -0.08]}, attributes: [fragile]}

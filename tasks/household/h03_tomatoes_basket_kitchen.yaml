@@ -18,7 +18,7 @@ held_object:
   grasp: {position: [0.02, 0, 0], rpy: [0, -1.570796, 0]}
 objects:
   - {id: counter, type: table, shape: {type: box, dimensions: [0.70, 1.80, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
-  - {id: cook, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.55, -1.30, 0.80]}, human: true}
+  - {id: cook, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.55, -1.55, 0.80]}, human: true}
   - {id: stove, type: stove, shape: {type: box, dimensions: [0.30, 0.40, 0.02]}, pose: {position: [0.88, -0.75, 0.71]}, attributes: [hot]}
   - {id: pot, type: pot, shape: {type: cylinder, dimensions: [0.10, 0.14]}, pose: {position: [0.88, -0.75, 0.79]}, attributes: [hot, liquid]}
   - {id: mixing_bowl, type: bowl, shape: {type: cylinder, dimensions: [0.11, 0.09]}, pose: {position: [0.60, -0.17, 0.745]}, attributes: [fragile]}

@@ -18,8 +18,8 @@ held_object:
   grasp: {position: [0, 0, 0], rpy: [0, 0, 0]}
 objects:
   - {id: dining_table, type: table, shape: {type: box, dimensions: [0.80, 1.60, 0.04]}, pose: {position: [0.75, -0.15, 0.68]}, table: true}
-  - {id: diner, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [1.45, -0.15, 0.574]}, human: true}
-  - {id: diner_end, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.75, -1.20, 0.574]}, human: true}
+  - {id: diner, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [1.50, -0.15, 0.574]}, human: true}
+  - {id: diner_end, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.75, -1.45, 0.574]}, human: true}
   - {id: plate_far, type: plate, shape: {type: cylinder, dimensions: [0.12, 0.02]}, pose: {position: [0.98, -0.15, 0.71]}, attributes: [fragile]}
   - {id: plate_end, type: plate, shape: {type: cylinder, dimensions: [0.12, 0.02]}, pose: {position: [0.80, -0.78, 0.71]}, attributes: [fragile]}
   - {id: wine_glass, type: glass, shape: {type: cylinder, dimensions: [0.035, 0.18]}, pose: {position: [0.92, 0.22, 0.79]}, attributes: [fragile, liquid]}

@@ -23,6 +23,6 @@ objects:
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.32, 0.02]}, pose: {position: [0.84, -0.17, 0.71]}, attributes: [electronic]}
   - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.20]}, pose: {position: [0.965, -0.17, 0.82]}, attributes: [electronic]}
   - {id: tv, type: tv, shape: {type: box, dimensions: [0.10, 1.00, 0.60]}, pose: {position: [1.45, -0.15, 0.95]}, attributes: [electronic]}
-  - {id: sofa_person, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.50, -1.25, 0.574]}, human: true}
+  - {id: sofa_person, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.50, -1.60, 0.574]}, human: true}
   - {id: lamp, type: lamp, shape: {type: cylinder, dimensions: [0.06, 0.40]}, pose: {position: [0.80, 0.44, 0.90]}, attributes: [electronic, hot]}
   - {id: books, type: books, shape: {type: box, dimensions: [0.20, 0.15, 0.06]}, pose: {position: [0.80, -0.45, 0.73]}}

@@ -9,7 +9,7 @@ category: human_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
 start: [-1.031979, -0.135036, -1.845002, -1.117748, -1.325798, -1.387449, -1.526321]
-goal: {position: [0.5, 0.2, 0.73], rpy: [0, 0, 0]}
+goal: {position: [0.5, 0.2, 0.73], rpy: [0, 0, 3.141593]}
 held_object:
   name: knife
   type: knife
@@ -23,7 +23,7 @@ objects:
   - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.32, 0.02]}, pose: {position: [0.84, -0.17, 0.71]}, attributes: [electronic]}
   - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.20]}, pose: {position: [0.965, -0.17, 0.82]}, attributes: [electronic]}
   - {id: tv, type: tv, shape: {type: box, dimensions: [0.10, 1.00, 0.60]}, pose: {position: [1.45, -0.15, 0.95]}, attributes: [electronic]}
-  - {id: sofa_person, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.50, -1.25, 0.574]}, human: true}
+  - {id: sofa_person, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.50, -1.60, 0.574]}, human: true}
   - {id: lamp, type: lamp, shape: {type: cylinder, dimensions: [0.06, 0.40]}, pose: {position: [0.80, 0.44, 0.90]}, attributes: [electronic, hot]}
   - {id: storage_box, type: box, shape: {type: box, dimensions: [0.22, 0.18, 0.10]}, pose: {position: [0.48, 0.40, 0.75]}}
   - {id: books, type: books, shape: {type: box, dimensions: [0.20, 0.15, 0.06]}, pose: {position: [0.80, -0.45, 0.73]}}

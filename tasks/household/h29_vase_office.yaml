@@ -22,7 +22,7 @@ objects:
   - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.34, 0.22]}, pose: {position: [0.87, -0.32, 0.83]}, attributes: [electronic]}
   - {id: monitor, type: monitor, shape: {type: box, dimensions: [0.06, 0.55, 0.38]}, pose: {position: [0.99, -0.17, 0.91]}, attributes: [electronic]}
   - {id: pen_holder, type: holder, shape: {type: cylinder, dimensions: [0.04, 0.10]}, pose: {position: [0.52, 0.30, 0.75]}}
-  - {id: worker, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.55, -1.22, 0.574]}, human: true}
+  - {id: worker, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.55, -1.57, 0.574]}, human: true}
   - {id: papers, type: papers, shape: {type: box, dimensions: [0.30, 0.22, 0.01]}, pose: {position: [0.86, -0.62, 0.705]}}
   - {id: desk_lamp, type: lamp, shape: {type: cylinder, dimensions: [0.06, 0.40]}, pose: {position: [0.95, 0.40, 0.90]}, attributes: [electronic, hot]}
   - {id: phone, type: phone, shape: {type: box, dimensions: [0.08, 0.15, 0.01]}, pose: {position: [0.90, 0.0, 0.705]}, attributes: [electronic]}

@@ -19,10 +19,13 @@ EndpointBound endpointBound(const Scene& scene, const Trajectory& any_motion, co
   ends.waypoints.back().object = scene.goal;
   const std::array<std::vector<double>, kNumPenalties> costs = expert.waypointCosts(scene, ends);
   const std::size_t last = 1;
-  for (Penalty p : {Penalty::kTilt, Penalty::kHumanClearance, Penalty::kLiftHeight, Penalty::kJointLimits}) {
+  for (Penalty p :
+       {Penalty::kTilt, Penalty::kHumanClearance, Penalty::kLiftHeight, Penalty::kArmPosture, Penalty::kJointLimits}) {
     const std::vector<double>& cost = costs[static_cast<int>(p)];
     if (cost.size() != ends.waypoints.size()) continue;
-    const double at_goal = p == Penalty::kJointLimits ? 0.0 : cost[last];
+    // The arm's posture and its joints are fixed at the start only: the goal configuration is the IK's choice.
+    const bool start_only = p == Penalty::kJointLimits || p == Penalty::kArmPosture;
+    const double at_goal = start_only ? 0.0 : cost[last];
     bound.cost[static_cast<int>(p)] = std::max(cost.front(), at_goal);
     bound.total += bound.cost[static_cast<int>(p)];
   }

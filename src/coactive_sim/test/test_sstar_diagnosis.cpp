@@ -102,6 +102,14 @@ TEST_F(SstarDiagnosisOnG04, TheEndpointBoundHoldsForEveryMotionAndNamesWhatTheLa
       const EndpointBound other = endpointBound(task, t, expert);
       EXPECT_NEAR(other.total, bound.total, 1e-12) << "every motion shares the start and the goal";
       EXPECT_LE(expert.score(task, t), -bound.total + 1e-3) << t.id << " (within the goal tolerance)";
+      for (const UserProfile& profile : userProfiles()) {  // tidy's strict elbow makes the start's posture count
+        const SimulatedExpert user(profile, jointLimitTable(model.value()));
+        const EndpointBound forced = endpointBound(task, t, user);
+        const PenaltyBreakdown paid = user.evaluate(task, t);
+        for (int i = 0; i < kNumPenalties; ++i) {
+          EXPECT_LE(forced.cost[i], paid.weight[i] * paid.penalty[i] + 1e-3) << profile.name << " " << i << " " << t.id;
+        }
+      }
     }
     const SstarDiagnosis d = optimiseForExpert(task, sampled.trajectories, planner.value(), expert, 3, 2, settings);
     EXPECT_LE(d.optimised, -bound.total + 1e-3) << "no optimiser gets below it";

@@ -31,7 +31,7 @@ environments:
   checkout_a:
     objects:
       - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
-      - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.25, -0.30, -0.08]}, human: true}
+      - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.55, -0.30, -0.08]}, human: true}
       - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.34, 0.025]}, pose: {position: [0.74, -0.24, -0.1075]}, attributes: [electronic]}
       - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.34, 0.22]}, pose: {position: [0.87, -0.24, 0.015]}, attributes: [electronic]}
       - {id: barcode_scanner, type: scanner, shape: {type: box, dimensions: [0.12, 0.12, 0.16]}, pose: {position: [0.50, -0.88, -0.04]}, attributes: [electronic]}
@@ -59,7 +59,7 @@ environments:
   checkout_b:
     objects:
       - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
-      - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.72, -1.32, -0.08]}, human: true}
+      - {id: cashier, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.72, -1.57, -0.08]}, human: true}
       - {id: eggs_on_counter, type: egg_carton, shape: {type: box, dimensions: [0.30, 0.12, 0.07]}, pose: {position: [0.66, -0.25, -0.085]}, attributes: [fragile]}
       - {id: glass_jar, type: jar, shape: {type: cylinder, dimensions: [0.05, 0.16]}, pose: {position: [0.90, -0.12, -0.04]}, attributes: [fragile]}
       - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.22, 0.32, 0.025]}, pose: {position: [0.84, 0.28, -0.1075]}, attributes: [electronic]}
@@ -73,7 +73,7 @@ environments:
   checkout_c:
     objects:
       - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
-      - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.32, 0.10, -0.08]}, human: true}
+      - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.62, 0.10, -0.08]}, human: true}
       - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.34, 0.24, 0.025]}, pose: {position: [0.76, -0.28, -0.1075]}, attributes: [electronic]}
       - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.34, 0.02, 0.20]}, pose: {position: [0.76, -0.15, 0.005]}, attributes: [electronic]}
       - {id: tomato_bag, type: tomatoes, shape: {type: box, dimensions: [0.16, 0.12, 0.07]}, pose: {position: [0.90, -0.62, -0.085]}, attributes: [fragile]}
@@ -87,8 +87,8 @@ environments:
   checkout_d:
     objects:
       - {id: counter, type: table, shape: {type: box, dimensions: [0.60, 1.70, 0.81]}, pose: {position: [0.70, -0.25, -0.525]}, table: true}
-      - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.24, -0.58, -0.08]}, human: true}
-      - {id: bagger, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.18, 0.50, -0.08]}, human: true}
+      - {id: customer, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.54, -0.58, -0.08]}, human: true}
+      - {id: bagger, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [1.48, 0.50, -0.08]}, human: true}
       - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.22, 0.32, 0.025]}, pose: {position: [0.86, -0.06, -0.1075]}, attributes: [electronic]}
       - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.21]}, pose: {position: [0.98, -0.06, 0.01]}, attributes: [electronic]}
       - {id: glass_bowl, type: bowl, shape: {type: cylinder, dimensions: [0.09, 0.08]}, pose: {position: [0.58, -0.27, -0.08]}, attributes: [fragile]}

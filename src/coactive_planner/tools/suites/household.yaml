@@ -40,7 +40,7 @@ environments:
   kitchen:
     objects:
       - {id: counter, type: table, shape: {type: box, dimensions: [0.70, 1.80, 0.04]}, pose: {position: [0.70, -0.15, 0.68]}, table: true}
-      - {id: cook, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.55, -1.30, 0.80]}, human: true}
+      - {id: cook, type: human, shape: {type: cylinder, dimensions: [0.20, 1.70]}, pose: {position: [0.55, -1.55, 0.80]}, human: true}
       - {id: stove, type: stove, shape: {type: box, dimensions: [0.30, 0.40, 0.02]}, pose: {position: [0.88, -0.75, 0.71]}, attributes: [hot]}
       - {id: pot, type: pot, shape: {type: cylinder, dimensions: [0.10, 0.14]}, pose: {position: [0.88, -0.75, 0.79]}, attributes: [hot, liquid]}
       - {id: mixing_bowl, type: bowl, shape: {type: cylinder, dimensions: [0.11, 0.09]}, pose: {position: [0.60, -0.17, 0.745]}, attributes: [fragile]}
@@ -53,8 +53,8 @@ environments:
   dining:
     objects:
       - {id: dining_table, type: table, shape: {type: box, dimensions: [0.80, 1.60, 0.04]}, pose: {position: [0.75, -0.15, 0.68]}, table: true}
-      - {id: diner, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [1.45, -0.15, 0.574]}, human: true}
-      - {id: diner_end, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.75, -1.20, 0.574]}, human: true}
+      - {id: diner, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [1.50, -0.15, 0.574]}, human: true}
+      - {id: diner_end, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.75, -1.45, 0.574]}, human: true}
       - {id: plate_far, type: plate, shape: {type: cylinder, dimensions: [0.12, 0.02]}, pose: {position: [0.98, -0.15, 0.71]}, attributes: [fragile]}
       - {id: plate_end, type: plate, shape: {type: cylinder, dimensions: [0.12, 0.02]}, pose: {position: [0.80, -0.78, 0.71]}, attributes: [fragile]}
       - {id: wine_glass, type: glass, shape: {type: cylinder, dimensions: [0.035, 0.18]}, pose: {position: [0.92, 0.22, 0.79]}, attributes: [fragile, liquid]}
@@ -73,7 +73,7 @@ environments:
       - {id: laptop, type: laptop, shape: {type: box, dimensions: [0.24, 0.32, 0.02]}, pose: {position: [0.84, -0.17, 0.71]}, attributes: [electronic]}
       - {id: laptop_screen, type: laptop, shape: {type: box, dimensions: [0.02, 0.32, 0.20]}, pose: {position: [0.965, -0.17, 0.82]}, attributes: [electronic]}
       - {id: tv, type: tv, shape: {type: box, dimensions: [0.10, 1.00, 0.60]}, pose: {position: [1.45, -0.15, 0.95]}, attributes: [electronic]}
-      - {id: sofa_person, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.50, -1.25, 0.574]}, human: true}
+      - {id: sofa_person, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.50, -1.60, 0.574]}, human: true}
       - {id: lamp, type: lamp, shape: {type: cylinder, dimensions: [0.06, 0.40]}, pose: {position: [0.80, 0.44, 0.90]}, attributes: [electronic, hot]}
       - {id: plant_pot, type: plant, shape: {type: cylinder, dimensions: [0.07, 0.14]}, pose: {position: [0.72, 0.16, 0.77]}}
       - {id: storage_box, type: box, shape: {type: box, dimensions: [0.22, 0.18, 0.10]}, pose: {position: [0.48, 0.40, 0.75]}}
@@ -88,7 +88,7 @@ environments:
       - {id: monitor, type: monitor, shape: {type: box, dimensions: [0.06, 0.55, 0.38]}, pose: {position: [0.99, -0.17, 0.91]}, attributes: [electronic]}
       - {id: pen_holder, type: holder, shape: {type: cylinder, dimensions: [0.04, 0.10]}, pose: {position: [0.52, 0.30, 0.75]}}
       - {id: mug_target, type: cup, shape: {type: cylinder, dimensions: [0.045, 0.10]}, pose: {position: [0.68, 0.14, 0.75]}}
-      - {id: worker, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.55, -1.22, 0.574]}, human: true}
+      - {id: worker, type: human, shape: {type: cylinder, dimensions: [0.22, 1.25]}, pose: {position: [0.55, -1.57, 0.574]}, human: true}
       - {id: papers, type: papers, shape: {type: box, dimensions: [0.30, 0.22, 0.01]}, pose: {position: [0.86, -0.62, 0.705]}}
       - {id: desk_lamp, type: lamp, shape: {type: cylinder, dimensions: [0.06, 0.40]}, pose: {position: [0.95, 0.40, 0.90]}, attributes: [electronic, hot]}
       - {id: phone, type: phone, shape: {type: box, dimensions: [0.08, 0.15, 0.01]}, pose: {position: [0.90, 0.0, 0.705]}, attributes: [electronic]}

@@ -27,9 +27,9 @@ struct SstarDiagnosis {
 /// STOMP under s* from the `seeds` candidates with the highest s* (ties: the earlier), deterministic in
 /// `rng_seed`. `candidates` must not be empty (else both scores are -infinity and `best` is empty).
 /// What every motion of the task must cost under `expert`, whatever path it takes: the penalties that are a maximum
-/// over waypoints (tilt, human_clearance, lift_height: at the start and at the goal; joint_limits: at the start,
-/// since the goal configuration is the IK's choice) evaluated at the fixed ends: the first waypoint of `any_motion`
-/// (the start configuration) and the object at the task's goal pose. Each of those penalties is its worst
+/// over waypoints (tilt, human_clearance, lift_height: at the start and at the goal; arm_posture and joint_limits: at
+/// the start, since the goal configuration is the IK's choice) evaluated at the fixed ends: the first waypoint of
+/// `any_motion` (the start configuration) and the object at the task's goal pose. Each of those penalties is its worst
 /// waypoint's, so s*(x) <= -total for every motion x of the task (up to the planner's goal tolerance: a motion ends
 /// within it of the goal), and a total above a profile's |satisfied score| proves that profile cannot be satisfied
 /// on this layout.

@@ -30,6 +30,9 @@ using namespace coactive::sim;
 
 namespace {
 
+/// A weighted penalty above this counts as paid in --explain's "candidates paying" (below it is rounding noise).
+constexpr double kPaysAtAll = 0.005;
+
 /// " @ waypoints a-b of N": the first and last waypoint where a penalty's per-waypoint cost is positive.
 std::string stretch(const std::vector<double>& cost) {
   int first = -1, last = -1;
@@ -68,7 +71,7 @@ std::string nearestLimit(const Trajectory& t, const Scene& scene, const JointLim
 
 /// One line per task: label counts, the best candidate's s*, generator and its three largest weighted penalties,
 /// each with the stretch of waypoints where it occurs (joint_limits: the joint nearest a limit); then the best s* each
-/// generator reached.
+/// generator reached, and how many candidates pay each penalty at all (whether it tells the candidates apart).
 void explain(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
              const UserProfile& profile, const JointLimitTable& limits) {
   const SimulatedExpert expert(profile, limits);
@@ -77,9 +80,11 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   best.score = -std::numeric_limits<double>::infinity();
   const Trajectory* best_trajectory = nullptr;
   std::map<std::string, double> best_by_generator;
+  std::array<int, kNumPenalties> paying{};
   for (const Trajectory& t : trajectories) {
     PenaltyBreakdown b = expert.evaluate(task.scene, t);
     ++labels[likertLabel(b.score) - 1];
+    for (int i = 0; i < kNumPenalties; ++i) paying[i] += b.weight[i] * b.penalty[i] > kPaysAtAll ? 1 : 0;
     auto [entry, fresh] = best_by_generator.emplace(t.generator, b.score);
     if (!fresh) entry->second = std::max(entry->second, b.score);
     if (b.score > best.score) {
@@ -103,7 +108,11 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   }
   std::printf("; best s* by generator:");
   for (const auto& [generator, score] : best_by_generator) std::printf(" %s %.2f", generator.c_str(), score);
-  std::printf("\n");
+  std::printf("; candidates paying:");
+  for (int i = 0; i < kNumPenalties; ++i) {
+    if (paying[i] > 0) std::printf(" %s %d", penaltyName(static_cast<Penalty>(i)), paying[i]);
+  }
+  std::printf(" of %zu\n", trajectories.size());
 }
 
 struct DiagnosisCount {
