@@ -1,6 +1,7 @@
 #include "coactive_markers/session.h"
 
 #include <algorithm>
+#include <map>
 
 namespace coactive {
 namespace markers {
@@ -49,6 +50,8 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   ranking_ = std::move(ranking).value();
   page_ = 0;
   proposed_ids_.clear();
+  proposal_seeds_.clear();
+  passed_over_seeds_.clear();
   corrected_ids_.clear();
   correction_.reset();
   preview_.reset();
@@ -68,13 +71,18 @@ std::string InteractionSession::proposeAndRerank() {
     return std::find(kept_ids_.begin(), kept_ids_.end(), id) != kept_ids_.end() ||
            std::find(corrected_ids_.begin(), corrected_ids_.end(), id) != corrected_ids_.end();
   };
+  const auto passed_over = [&](const std::string& id) {
+    return std::find(passed_over_seeds_.begin(), passed_over_seeds_.end(), id) != passed_over_seeds_.end();
+  };
   // Seeds: the best of the robot's own candidates. Not proposals, so proposals never feed on proposals; not the
   // person's corrections (this visit's or kept ones), which are shown as the person made them: optimised under a
-  // score that has learned from one push they can drift back over what the person pushed them off.
+  // score that has learned from one push they can drift back over what the person pushed them off. Not a seed whose
+  // proposal the person passed over: optimised again under the updated weights, it finds what they still like and
+  // comes back on top however often the person says it is worse.
   std::vector<Trajectory> seeds;
   for (std::size_t i = 0; i < ranking_.order.size() && static_cast<int>(seeds.size()) < settings_.propose_seeds; ++i) {
     const Trajectory& t = candidates_[ranking_.order[i]];
-    if (!proposed(t.id) && !persons(t.id)) seeds.push_back(t);
+    if (!proposed(t.id) && !persons(t.id) && !passed_over(t.id)) seeds.push_back(t);
   }
   if (seeds.empty()) return "";
   Result<std::vector<Trajectory>> proposals = services_.proposeTrajectories(
@@ -84,25 +92,45 @@ std::string InteractionSession::proposeAndRerank() {
   // as diverse as the sampled seeds they come from.
   const std::vector<Trajectory> before = candidates_;
   const std::vector<std::string> proposed_before = proposed_ids_;
+  const std::map<std::string, std::string> seeds_before = proposal_seeds_;
   candidates_.erase(
       std::remove_if(candidates_.begin(), candidates_.end(), [&](const Trajectory& t) { return proposed(t.id); }),
       candidates_.end());
   proposed_ids_.clear();
+  proposal_seeds_.clear();
   for (Trajectory& t : proposals.value()) {
     if (!candidates_.empty() && t.size() != candidates_.front().size()) continue;
+    const std::string seed_id = proposalSeed(seeds, t.id);
     t.id = uniqueId(candidates_, t.id);
     proposed_ids_.push_back(t.id);
+    if (!seed_id.empty()) proposal_seeds_[t.id] = seed_id;
     candidates_.push_back(std::move(t));
   }
   const Status ranked = rerank();
   if (!ranked.ok()) {
     candidates_ = before;
     proposed_ids_ = proposed_before;
+    proposal_seeds_ = seeds_before;
     rerank();
     return "; proposals not ranked (" + ranked.message + ")";
   }
   if (proposed_ids_.empty()) return "; nothing proposed improves on the top " + std::to_string(seeds.size());
   return "; " + std::to_string(proposed_ids_.size()) + " proposed for the learned preferences";
+}
+
+std::string InteractionSession::proposalSeed(const std::vector<Trajectory>& seeds, const std::string& proposal_id) {
+  for (const Trajectory& seed : seeds) {
+    if (proposal_id == seed.id + kProposalIdSuffix) return seed.id;
+  }
+  return "";
+}
+
+void InteractionSession::passOverShownProposal() {
+  const auto it = proposal_seeds_.find(topTrajectory()->id);
+  if (it != proposal_seeds_.end() &&
+      std::find(passed_over_seeds_.begin(), passed_over_seeds_.end(), it->second) == passed_over_seeds_.end()) {
+    passed_over_seeds_.push_back(it->second);
+  }
 }
 
 std::string InteractionSession::addKeptCorrections(const Scene& scene, std::vector<Trajectory>* candidates) {
@@ -196,6 +224,7 @@ Status InteractionSession::prefer(int rank) {
   Result<std::uint64_t> version =
       services_.submitFeedback(settings_.profile, *scene_, shown, better, FeedbackType::kRerank);
   if (!version.ok()) return version.status();
+  passOverShownProposal();
   return afterFeedback(version.value(), "re-rank");
 }
 
@@ -272,6 +301,7 @@ Status InteractionSession::submitCorrection() {
   Result<std::uint64_t> version = services_.submitFeedback(settings_.profile, *scene_, *topTrajectory(),
                                                            correction_->corrected, FeedbackType::kInteractive);
   if (!version.ok()) return version.status();
+  passOverShownProposal();
   corrected_ids_.push_back(correction_->corrected.id);
   candidates_.push_back(correction_->corrected);
   return afterFeedback(version.value(), "interactive");
@@ -300,6 +330,7 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
     return Status::error(StatusCode::kWaypointCountMismatch,
                          "the corrected trajectory has " + std::to_string(better.size()) + " waypoints");
   }
+  passOverShownProposal();  // the push was on the top shown
   better.id = uniqueId(candidates_, better.id);
   corrected_ids_.push_back(better.id);
   ++feedback_count_;

@@ -204,6 +204,38 @@ TEST_F(SessionTest, ProposalsForTheLearnedPreferencesJoinAfterFeedbackAndReplace
   EXPECT_EQ(session.proposedIds().size(), 2u);
 }
 
+// A proposal the person clicked past or corrected is not made again from its seed during the visit: optimised
+// under the updated weights it would come back on top however often the person said it is worse.
+TEST_F(SessionTest, ASeedWhoseProposalThePersonPassedOverSeedsNoFurtherProposalThisVisit) {
+  SessionSettings s = settings();
+  s.propose_seeds = 1;
+  InteractionSession session(services_, s);
+  ASSERT_TRUE(session.startTask(scene_, 1).ok());
+  ASSERT_TRUE(session.prefer(3).ok());  // the fake weight turns positive: the highest carry leads, and is proposed
+  ASSERT_EQ(services_.propose_seeds.size(), 1u);
+  const std::string first_seed = services_.propose_seeds[0].at(0);
+  ASSERT_EQ(session.topTrajectory()->id, first_seed + "_p") << "its lifted proposal leads";
+  ASSERT_TRUE(session.prefer(2).ok());  // the person clicks past that proposal
+  ASSERT_EQ(services_.propose_seeds.size(), 2u);
+  const std::string second_seed = services_.propose_seeds[1].at(0);
+  EXPECT_NE(second_seed, first_seed);
+  EXPECT_NE(session.topTrajectory()->id, first_seed + "_p");
+  // The seed itself is still a candidate, ranked like any other (here above the second seed's proposal).
+  EXPECT_EQ(session.topTrajectory()->id, first_seed);
+  // A new visit starts afresh: the same seed is proposed at once, and its proposal leads.
+  ASSERT_TRUE(session.startTask(scene_, 1).ok());
+  ASSERT_EQ(services_.propose_seeds.size(), 3u);
+  EXPECT_EQ(services_.propose_seeds[2].at(0), first_seed);
+  ASSERT_EQ(session.topTrajectory()->id, first_seed + "_p");
+  // A correction of the proposal on top passes its seed over too.
+  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
+  object.translation() = Eigen::Vector3d(0.5, 0.0, 0.1);
+  ASSERT_TRUE(session.correctWaypoint(6, object).ok());
+  ASSERT_TRUE(session.submitCorrection().ok());
+  ASSERT_EQ(services_.propose_seeds.size(), 4u);
+  EXPECT_NE(services_.propose_seeds[3].at(0), first_seed);
+}
+
 // The person's corrections are shown as made: proposals start from the robot's own candidates only, even when a
 // correction (this visit's, or one kept from an earlier visit) leads the ranking.
 TEST_F(SessionTest, ProposalsNeverStartFromThePersonsCorrections) {

@@ -61,7 +61,7 @@ ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>
     proposal.score = score(proposal.trajectory);
     if (!(proposal.score > seed_score + settings.min_gain)) continue;
     if (!checkTrajectory(world, proposal.trajectory, resolution).ok()) continue;  // timing within the limits too
-    proposal.trajectory.id = seeds[i].id + "_p";
+    proposal.trajectory.id = seeds[i].id + kProposalIdSuffix;
     proposal.trajectory.scene_id = scene.id;
     proposal.trajectory.generator = "proposed";
     result.proposals.push_back(std::move(proposal));

@@ -8,8 +8,8 @@
 namespace coactive {
 
 struct Waypoint {
-  double time = 0.0;                                         ///< seconds from start
-  Eigen::VectorXd positions;                                 ///< joint positions, chain order
+  double time = 0.0;          ///< seconds from start
+  Eigen::VectorXd positions;  ///< joint positions, chain order
   /// rad/s and rad/s^2 per joint, chain order, as the planner's timing set them (empty when not known, e.g. a
   /// trajectory read back from a cache that keeps positions and times only).
   Eigen::VectorXd velocities;
@@ -31,6 +31,9 @@ struct Trajectory {
   std::size_t size() const { return waypoints.size(); }
   double duration() const { return waypoints.empty() ? 0.0 : waypoints.back().time; }
 };
+
+/// A proposal for the learned preferences (Planner::propose) has its seed's id followed by this.
+constexpr char kProposalIdSuffix[] = "_p";
 
 /// Joint-space path length (sum of Euclidean joint steps).
 double jointPathLength(const Trajectory& trajectory);

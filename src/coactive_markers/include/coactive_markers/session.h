@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,7 +34,9 @@ struct SessionSettings {
   /// Planning for the learned preferences: after every feedback (and at the start of a task the profile has
   /// learned for) the best `propose_seeds` candidates that are neither proposals nor the person's corrections go to
   /// proposer_node; the improved ones replace the earlier proposals in the candidate set and everything is re-ranked.
-  /// 0: no proposals (and no proposer is needed).
+  /// A seed whose proposal was the top when the person gave feedback (clicked past it or corrected it) is not sent
+  /// again during the visit: optimised under the updated weights it would come back on top however often the
+  /// person said it is worse. 0: no proposals (and no proposer is needed).
   int propose_seeds = 0;
 };
 
@@ -103,6 +106,10 @@ class InteractionSession {
   /// corrections) join the set and it is re-ranked; returns a note for the
   /// status message (what was proposed, or why nothing). A failure leaves the ranking as it was.
   std::string proposeAndRerank();
+  /// When the top shown is a proposal, its seed seeds no further proposal this visit (the person passed it over).
+  void passOverShownProposal();
+  /// The id among `seeds` that `proposal_id` was proposed from ("" when none).
+  static std::string proposalSeed(const std::vector<Trajectory>& seeds, const std::string& proposal_id);
   /// After a feedback the learner accepted as `version`: counts it, drops any correction, re-ranks.
   Status afterFeedback(std::uint64_t version, const std::string& kind);
   /// Appends the kept corrections of `scene` to `candidates`; returns a note for the status message.
@@ -116,7 +123,9 @@ class InteractionSession {
   std::vector<Trajectory> candidates_;
   std::vector<std::string> kept_ids_;
   std::vector<std::string> proposed_ids_;
-  std::vector<std::string> corrected_ids_;  ///< the corrections made during this visit of the task
+  std::map<std::string, std::string> proposal_seeds_;  ///< proposal id -> the id of the seed it was proposed from
+  std::vector<std::string> passed_over_seeds_;         ///< seeds whose proposal was on top when feedback came
+  std::vector<std::string> corrected_ids_;             ///< the corrections made during this visit of the task
   TrajectoryRanking ranking_;
   /// The correction of the top trajectory through `targets` (kIndexOutOfRange, planner errors).
   Result<Correction> deform(std::vector<WaypointTarget> targets, std::vector<std::size_t> moved) const;

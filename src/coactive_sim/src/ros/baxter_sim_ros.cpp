@@ -268,7 +268,9 @@ Result<Trajectory> BaxterSimRos::goalTrajectory(const control_msgs::FollowJointT
   out.id = "follow_joint_trajectory";
   out.scene_id = out.id;
   out.joint_names = chain;
-  if (in.points.front().time_from_start.toSec() > 0.0) out.waypoints.push_back({0.0, sim_->positions()});
+  Waypoint now;  // where the arm is, at time 0
+  now.positions = sim_->positions();
+  if (in.points.front().time_from_start.toSec() > 0.0) out.waypoints.push_back(now);
   double last = 0.0;
   for (std::size_t p = 0; p < in.points.size(); ++p) {
     const trajectory_msgs::JointTrajectoryPoint& point = in.points[p];
@@ -285,7 +287,7 @@ Result<Trajectory> BaxterSimRos::goalTrajectory(const control_msgs::FollowJointT
     out.waypoints.push_back(w);
     last = t;
   }
-  if (out.waypoints.size() == 1) out.waypoints.insert(out.waypoints.begin(), {0.0, sim_->positions()});
+  if (out.waypoints.size() == 1) out.waypoints.insert(out.waypoints.begin(), now);
   return out;
 }
 
