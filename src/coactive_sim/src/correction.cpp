@@ -286,7 +286,7 @@ CorrectionSimulator::Attempts CorrectionSimulator::attempts(const Scene& scene, 
     // The penalty the user perceives as costing most, among those a hand can fix.
     double most = 0.0;
     for (int i = 0; i < kNumPenalties; ++i) {
-      const double cost = breakdown.weight[i] * breakdown.penalty[i];
+      const double cost = breakdown.cost(i);
       if (!fixable(static_cast<Penalty>(i)) || cost <= 0.0) continue;
       const double perceived = judgement.perceive(cost, rng);
       if (perceived > most) {

@@ -369,7 +369,7 @@ PenaltyBreakdown SimulatedExpert::evaluate(const Scene& scene, const Trajectory&
     for (int i = 0; i < kNumPenalties; ++i) out.penalty[i] = out.weight[i] > 0.0 ? 1.0 : 0.0;
   }
   double s = 0.0;
-  for (int i = 0; i < kNumPenalties; ++i) s -= out.weight[i] * out.penalty[i];
+  for (int i = 0; i < kNumPenalties; ++i) s -= out.cost(i);
   out.score = s;
   return out;
 }

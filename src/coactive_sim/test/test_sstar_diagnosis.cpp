@@ -107,7 +107,7 @@ TEST_F(SstarDiagnosisOnG04, TheEndpointBoundHoldsForEveryMotionAndNamesWhatTheLa
         const EndpointBound forced = endpointBound(task, t, user);
         const PenaltyBreakdown paid = user.evaluate(task, t);
         for (int i = 0; i < kNumPenalties; ++i) {
-          EXPECT_LE(forced.cost[i], paid.weight[i] * paid.penalty[i] + 1e-3) << profile.name << " " << i << " " << t.id;
+          EXPECT_LE(forced.cost[i], paid.cost(i) + 1e-3) << profile.name << " " << i << " " << t.id;
         }
       }
     }

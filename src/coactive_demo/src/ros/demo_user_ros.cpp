@@ -71,8 +71,8 @@ std::string worstPenalty(const sim::SimulatedExpert& expert, const Scene& scene,
   int worst = -1;
   double cost = 0.0;
   for (int i = 0; i < sim::kNumPenalties; ++i) {
-    if (b.weight[i] * b.penalty[i] > cost) {
-      cost = b.weight[i] * b.penalty[i];
+    if (b.cost(i) > cost) {
+      cost = b.cost(i);
       worst = i;
     }
   }

@@ -164,6 +164,9 @@ struct PenaltyBreakdown {
   double score = 0.0;                           ///< s* = -sum weight * penalty
   /// Weighted local badness per waypoint (same terms, per-waypoint form); used to find the worst waypoint.
   std::vector<double> waypoint_cost;
+
+  /// What penalty i costs s*: weight[i] * penalty[i].
+  double cost(int i) const { return weight[static_cast<std::size_t>(i)] * penalty[static_cast<std::size_t>(i)]; }
 };
 
 /// The hidden score of one user profile.

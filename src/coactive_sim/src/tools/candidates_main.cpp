@@ -84,7 +84,7 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   for (const Trajectory& t : trajectories) {
     PenaltyBreakdown b = expert.evaluate(task.scene, t);
     ++labels[likertLabel(b.score) - 1];
-    for (int i = 0; i < kNumPenalties; ++i) paying[i] += b.weight[i] * b.penalty[i] > kPaysAtAll ? 1 : 0;
+    for (int i = 0; i < kNumPenalties; ++i) paying[i] += b.cost(i) > kPaysAtAll ? 1 : 0;
     auto [entry, fresh] = best_by_generator.emplace(t.generator, b.score);
     if (!fresh) entry->second = std::max(entry->second, b.score);
     if (b.score > best.score) {
@@ -94,7 +94,7 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   }
   if (best_trajectory == nullptr) return;
   std::vector<std::pair<double, int>> terms;
-  for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(best.weight[i] * best.penalty[i], i);
+  for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(best.cost(i), i);
   std::sort(terms.rbegin(), terms.rend());
   std::printf("%s/%s: labels %d/%d/%d/%d/%d, best s* %.2f (%s):", setting.c_str(), task.name.c_str(), labels[0],
               labels[1], labels[2], labels[3], labels[4], best.score, best_trajectory->generator.c_str());
