@@ -220,7 +220,7 @@ Result<Eigen::VectorXd> Planner::Impl::targetConfiguration(CollisionWorld& world
 
 Result<Eigen::VectorXd> Planner::Impl::partialTargetConfiguration(CollisionWorld& world, const JointPath& path,
                                                                   const WaypointTarget& target, const Status& refusal,
-                                                                  int max_tenths, int* tenths) const {
+                                                                  int* tenths) const {
   const Eigen::VectorXd& old = path[target.waypoint];
   const Eigen::Isometry3d old_tool = model.toolPose(old);
   const Eigen::Quaternion<double> from(old_tool.rotation());
@@ -240,7 +240,7 @@ Result<Eigen::VectorXd> Planner::Impl::partialTargetConfiguration(CollisionWorld
   };
   // Bisection on the tenths: `valid` tenths are known to work (0: the shown waypoint), `refused` ones not.
   int valid = 0;
-  int refused = std::min(max_tenths, 9) + 1;
+  int refused = 10;  // the whole way was refused
   Result<Eigen::VectorXd> best = refusal;
   while (refused - valid > 1) {
     const int k = (valid + refused) / 2;
@@ -377,7 +377,7 @@ CorrectResult Planner::correct(const Scene& scene, const Trajectory& trajectory,
          code == StatusCode::kLimitsViolated)) {
       // The largest tenth of the way that is valid; held at the shown waypoint when none is.
       Stop stop{i, 0, q.status()};
-      q = impl.partialTargetConfiguration(world, path, target, stop.refusal, 9, &stop.tenths);
+      q = impl.partialTargetConfiguration(world, path, target, stop.refusal, &stop.tenths);
       if (!q.ok()) q = path[target.waypoint];
       stops.push_back(stop);
     }

@@ -43,14 +43,14 @@ struct Planner::Impl {
   Result<Eigen::VectorXd> targetConfiguration(CollisionWorld& world, const JointPath& path,
                                               const WaypointTarget& target) const;
   /// For a target targetConfiguration refused (it collides, is out of reach or out of the limits): the
-  /// configuration of a tenth of the way (at most `max_tenths`) from the shown waypoint towards it that is valid
+  /// configuration of a tenth of the way (1-9) from the shown waypoint towards it that is valid
   /// (tool poses interpolated, orientation by slerp; joint positions linearly), with `*tenths` set to it; the
   /// refusal when none is found. The tenth is found by bisection between the shown waypoint (valid) and the refused
   /// target, so it is the largest valid tenth when validity ends once along the way (a push into one obstacle, or
   /// beyond the reach) — four tries instead of up to nine, each an IK search with restarts.
   Result<Eigen::VectorXd> partialTargetConfiguration(CollisionWorld& world, const JointPath& path,
                                                      const WaypointTarget& target, const Status& refusal,
-                                                     int max_tenths, int* tenths) const;
+                                                     int* tenths) const;
 };
 
 /// "a, b, c".

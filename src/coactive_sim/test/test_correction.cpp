@@ -77,6 +77,12 @@ Trajectory tiltedStretch(int from, int to) {
 
 SimulatedExpert careful() { return SimulatedExpert(userProfileByName("careful").value()); }
 
+/// The careful user's response to `top` in the cup scene, with the moves applied as asked and a fresh rng (seed 4).
+CorrectionResponse respondInCupScene(const CorrectionSettings& settings, const Trajectory& top) {
+  std::mt19937 rng(4);
+  return CorrectionSimulator(careful(), settings).respond(cupScene(), top, moveWaypoint, rng);
+}
+
 TEST(Correction, FixesTheTiltedWaypoint) {
   CorrectionSettings settings;
   settings.judgement_noise = 0.0;
@@ -97,10 +103,8 @@ TEST(Correction, FixesTheTiltedWaypoint) {
 TEST(Correction, SegmentStyleFixesTheWholeTiltedStretchAtOnce) {
   CorrectionSettings settings;
   settings.judgement_noise = 0.0;
-  const Scene scene = cupScene();
   const Trajectory top = tiltedStretch(5, 10);
-  std::mt19937 rng(4);
-  const CorrectionResponse r = CorrectionSimulator(careful(), settings).respond(scene, top, moveWaypoint, rng);
+  const CorrectionResponse r = respondInCupScene(settings, top);
   ASSERT_EQ(r.outcome, FeedbackResponse::Outcome::kBetter);
   EXPECT_EQ(r.penalty, static_cast<int>(Penalty::kTilt));
   EXPECT_EQ(r.moved.size(), 6u) << "the whole stretch together";
@@ -111,8 +115,7 @@ TEST(Correction, SegmentStyleFixesTheWholeTiltedStretchAtOnce) {
   }
   // The first protocol moves one waypoint per attempt.
   settings.style = CorrectionStyle::kWorstWaypoint;
-  std::mt19937 rng2(4);
-  const CorrectionResponse one = CorrectionSimulator(careful(), settings).respond(scene, top, moveWaypoint, rng2);
+  const CorrectionResponse one = respondInCupScene(settings, top);
   EXPECT_EQ(one.penalty, -1);
   EXPECT_LE(one.moved.size(), 1u);
   EXPECT_STREQ(correctionStyleName(CorrectionStyle::kSegment), "segment");
@@ -128,15 +131,13 @@ TEST(Correction, AHeldPushMovesEveryWaypointOfALongStretchUnlessCapped) {
   settings.max_segment_targets = 0;
   const Scene scene = cupScene();
   const Trajectory top = tiltedStretch(2, 16);
-  std::mt19937 rng(4);
-  const CorrectionResponse all = CorrectionSimulator(careful(), settings).respond(scene, top, moveWaypoint, rng);
+  const CorrectionResponse all = respondInCupScene(settings, top);
   ASSERT_EQ(all.outcome, FeedbackResponse::Outcome::kBetter);
   EXPECT_EQ(all.moved.size(), 15u);
   EXPECT_GT(careful().score(scene, all.corrected), -0.1) << "upright all the way";
 
   settings.max_segment_targets = 8;
-  std::mt19937 rng2(4);
-  const CorrectionResponse capped = CorrectionSimulator(careful(), settings).respond(scene, top, moveWaypoint, rng2);
+  const CorrectionResponse capped = respondInCupScene(settings, top);
   EXPECT_LE(capped.moved.size(), 8u);
   EXPECT_LT(careful().score(scene, capped.corrected), -0.5) << "the waypoints between stay tilted";
   settings.max_segment_targets = -1;

@@ -77,8 +77,9 @@ void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction)
     throw std::runtime_error("--correction-hazard must be aside or edge, not '" + hazard + "'");
   }
   correction->hazard_aside = hazard == "aside";
-  // How many waypoints of the stretch the person moves: at most N evenly spread (default 8), or 0: every one.
-  correction->max_segment_targets = args.getInt("--correction-targets", 8);
+  // How many waypoints of the stretch the person moves: at most N evenly spread (CorrectionSettings' default unless
+  // given), or 0: every one.
+  correction->max_segment_targets = args.getInt("--correction-targets", correction->max_segment_targets);
   if (correction->max_segment_targets < 0) throw std::runtime_error("--correction-targets must be >= 0");
 }
 
