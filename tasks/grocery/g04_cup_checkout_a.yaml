@@ -8,8 +8,8 @@ environment: checkout_a
 category: environment_centric
 activity: pick_place
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
-start: [1.233134, -0.61095, 0.342432, 1.506814, -0.41645, 0.747648, -0.08411]
-goal: {position: [0.66, -0.62, -0.04], rpy: [0, 0, -2.094395]}
+start: [1.198544, -0.597786, 0.395221, 1.504794, -0.479589, 0.761093, -0.305078]
+goal: {position: [0.66, -0.62, -0.04], rpy: [0, 0, -1.832596]}
 held_object:
   name: cup_of_water
   type: cup

@@ -8,8 +8,8 @@ environment: kitchen
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.950179, -0.271107, -1.827786, -1.106521, -1.212342, -1.471599, 0.103099]
-goal: {position: [0.52, 0.16, 0.77], rpy: [0, 0, 3.141593]}
+start: [-0.95716, -0.232913, -1.752004, -1.104808, -1.281388, -1.517821, -0.40493]
+goal: {position: [0.52, 0.16, 0.77], rpy: [0, 0, -2.617994]}
 held_object:
   name: cup_of_water
   type: cup

@@ -8,7 +8,7 @@ environment: kitchen
 category: manipulation_centric
 activity: insert
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.845685, -0.460898, -2.342803, -1.139829, -0.767552, -1.179015, -0.064167]
+start: [-0.966469, -0.094873, -1.556791, -1.113855, -1.491738, -1.625131, 0.1502]
 goal: {position: [0.5, 0.34, 0.855], rpy: [0, 0, 0]}
 held_object:
   name: tomatoes

@@ -8,7 +8,7 @@ environment: kitchen
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.875826, -0.352199, -2.088264, -1.161438, -1.019787, -1.277973, 0.108168]
+start: [-0.928673, -0.166406, -1.719141, -1.149158, -1.357959, -1.505546, 0.201118]
 goal: {position: [0.5, 0.16, 0.755], rpy: [0, 0, 3.141593]}
 held_object:
   name: egg_carton

@@ -8,8 +8,8 @@ environment: kitchen
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [0.09383, -0.366878, -1.903549, -1.334175, -1.126316, -1.356843, -0.777204]
-goal: {position: [0.55, -0.55, 0.77], rpy: [0, 0, -1.047198]}
+start: [0.070518, -0.251616, -1.715213, -1.328536, -1.291244, -1.495139, -0.986086]
+goal: {position: [0.55, -0.55, 0.77], rpy: [0, 0, -0.785398]}
 held_object:
   name: cup_of_water
   type: cup

@@ -8,7 +8,7 @@ environment: kitchen
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.936691, -0.322184, -1.932518, -1.109798, -1.116761, -1.41041, -1.494041]
+start: [-0.953863, -0.252666, -1.79097, -1.105605, -1.245882, -1.493869, -1.459744]
 goal: {position: [0.5, 0.16, 0.77], rpy: [0, 0, -1.570796]}
 held_object:
   name: heavy_metal_box

@@ -8,7 +8,7 @@ environment: dining
 category: manipulation_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.912859, -0.356076, -1.556793, -1.085905, -1.258787, -1.745806, -0.320453]
+start: [-0.91058, -0.309173, -1.466738, -1.08663, -1.33949, -1.802136, 0.742922]
 goal: {position: [0.5, 0.1, 0.83], rpy: [0, 0, -2.879793]}
 held_object:
   name: flower_vase

@@ -8,8 +8,8 @@ environment: dining
 category: manipulation_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.957241, -0.360675, -1.991381, -1.356839, -1.108328, -1.267879, -0.273725]
-goal: {position: [0.52, 0.12, 0.755], rpy: [0, 0, -2.617994]}
+start: [-0.987802, -0.253062, -1.812178, -1.349346, -1.26664, -1.399168, 0.304323]
+goal: {position: [0.52, 0.12, 0.755], rpy: [0, 0, 3.141593]}
 held_object:
   name: bowl
   type: bowl

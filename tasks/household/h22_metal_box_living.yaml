@@ -8,7 +8,7 @@ environment: living_room
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.996967, -0.357319, -1.939459, -1.229773, -1.102046, -1.368228, -1.453826]
+start: [-1.020289, -0.259714, -1.761824, -1.224188, -1.260877, -1.485344, -1.405276]
 goal: {position: [0.55, 0.28, 0.77], rpy: [0, 0, -1.570796]}
 held_object:
   name: heavy_metal_box

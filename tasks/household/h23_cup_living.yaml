@@ -8,8 +8,8 @@ environment: living_room
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.00679, -0.323936, -1.877053, -1.227458, -1.157932, -1.408099, -0.1257]
-goal: {position: [0.5, 0.2, 0.77], rpy: [0, 0, -2.879793]}
+start: [-1.028971, -0.147454, -1.569321, -1.222037, -1.432596, -1.622398, 0.720345]
+goal: {position: [0.5, 0.2, 0.77], rpy: [0, 0, 2.617994]}
 held_object:
   name: cup_of_water
   type: cup

@@ -8,7 +8,7 @@ environment: living_room
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.988575, -0.349862, -1.994126, -1.242477, -1.088047, -1.313184, 0.114234]
+start: [-1.02533, -0.19911, -1.72221, -1.233746, -1.332328, -1.496604, 0.184372]
 goal: {position: [0.5, 0.2, 0.76], rpy: [0, 0, 3.141593]}
 held_object:
   name: tomatoes

@@ -8,7 +8,7 @@ environment: office
 category: manipulation_centric
 activity: insert
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.932331, -0.37868, -1.915532, -1.077301, -1.073799, -1.469211, 0.052472]
+start: [-0.956763, -0.20484, -1.561042, -1.071514, -1.394903, -1.676755, -0.136697]
 goal: {position: [0.52, 0.3, 0.885], rpy: [0, 0, -2.617994]}
 held_object:
   name: pen

@@ -8,8 +8,8 @@ environment: office
 category: environment_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.999145, -0.350481, -1.926505, -1.22926, -1.113655, -1.376382, 0.382919]
-goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, 2.879793]}
+start: [-1.012081, -0.302486, -1.837903, -1.226232, -1.192928, -1.433845, 0.146979]
+goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, 3.141593]}
 held_object:
   name: cup_of_water
   type: cup

@@ -8,7 +8,7 @@ environment: office
 category: human_centric
 activity: pick_place
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-1.023964, -0.289495, -1.870828, -1.095376, -1.174242, -1.449386, -0.258898]
+start: [-1.038359, -0.211188, -1.713289, -1.091553, -1.31799, -1.54424, -0.227109]
 goal: {position: [0.5, 0.1, 0.77], rpy: [0, 0, -2.879793]}
 held_object:
   name: hot_coffee

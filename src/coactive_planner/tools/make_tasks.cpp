@@ -252,8 +252,13 @@ std::string render(const Suite& suite, const TaskText& task, const std::vector<s
 /// Seeds of the sampler's goal search that every written goal must pass (the task-file test uses the same).
 const std::vector<std::uint32_t> kGoalSeeds = {1, 2, 3, 4, 5};
 
-/// Penalty for joints within 0.15 rad of a limit, and for continuous joints beyond +-2 rad: planners treat them
-/// as [-pi, pi], so a path that turns one past +-pi has to go the long way round.
+/// Fraction of a joint's range a start keeps from its limits where the IK allows (results/eval/analysis.md, "the arm
+/// picks things up away from its joint limits"): 0.15 rad alone is 0.08 of the PR2 shoulder lift's range.
+constexpr double kStartRangeMargin = 0.15;
+
+/// Penalty (rad) for joints within 0.15 rad or kStartRangeMargin of their range of a limit, whichever is more, and
+/// for continuous joints beyond +-2 rad: planners treat them as [-pi, pi], so a path that turns one past +-pi has to
+/// go the long way round.
 double limitPenalty(const RobotModel& model, const Eigen::VectorXd& q) {
   double penalty = 0.0;
   for (int i = 0; i < model.dof(); ++i) {
@@ -263,7 +268,7 @@ double limitPenalty(const RobotModel& model, const Eigen::VectorXd& q) {
       continue;
     }
     const double margin = std::min(q[i] - limits.lower, limits.upper - q[i]);
-    penalty += std::max(0.0, 0.15 - margin);
+    penalty += std::max(0.0, std::max(0.15, kStartRangeMargin * (limits.upper - limits.lower)) - margin);
   }
   return penalty;
 }
