@@ -239,6 +239,95 @@ const char* correctionStyleName(CorrectionStyle style) {
   return style == CorrectionStyle::kSegment ? "segment" : "worst_waypoint";
 }
 
+namespace {
+
+/// The inverse of the grasp (the held object in the tool frame) as waypoint `j` of `top` has it.
+Eigen::Isometry3d graspInverse(const Trajectory& top, std::size_t j) {
+  const Waypoint& wp = top.waypoints[j];
+  return (wp.tool.inverse() * wp.object).inverse();
+}
+
+/// Tool-pose targets of `objects` (held object poses by waypoint).
+CorrectionRequest targetsRequest(const Eigen::Isometry3d& grasp_inverse, const ObjectTargets& objects,
+                                 bool stop_at_contact) {
+  CorrectionRequest r;
+  r.stop_at_contact = stop_at_contact;
+  for (const auto& [j, object] : objects) r.targets.push_back(WaypointTarget::toolPose(j, object * grasp_inverse));
+  return r;
+}
+
+/// A random offset within `radius` (uniform in the ball). One pair of distributions serves a whole stage (the normal
+/// one keeps a second value between calls), as it always did, so that a protocol's draws repeat.
+Eigen::Vector3d randomOffset(double radius, std::normal_distribution<double>& gauss,
+                             std::uniform_real_distribution<double>& unit, std::mt19937& rng) {
+  Eigen::Vector3d direction(gauss(rng), gauss(rng), gauss(rng));
+  if (direction.norm() < 1e-9) direction = Eigen::Vector3d::UnitZ();
+  const double length = radius * std::cbrt(unit(rng));
+  return Eigen::Vector3d(direction.normalized() * length);
+}
+
+}  // namespace
+
+std::vector<CorrectionRequest> CorrectionSimulator::segmentRequests(const Scene& scene, const Trajectory& top,
+                                                                    const PenaltyBreakdown& breakdown, int penalty,
+                                                                    std::size_t waypoint, std::mt19937& rng) const {
+  const Eigen::Isometry3d grasp_inverse = graspInverse(top, waypoint);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<CorrectionRequest> requests;
+  ObjectTargets other_side;
+  const ObjectTargets fixes = segmentFixes(expert_, settings_, scene, top, breakdown, penalty, &other_side);
+  if (fixes.empty()) return requests;
+  requests.push_back(targetsRequest(grasp_inverse, fixes, settings_.stop_at_contact));
+  if (!other_side.empty()) requests.push_back(targetsRequest(grasp_inverse, other_side, settings_.stop_at_contact));
+  for (double scale : {0.6, 1.4}) {
+    ObjectTargets scaled = fixes;
+    for (auto& [j, object] : scaled) {
+      const Eigen::Isometry3d& old = top.waypoints[j].object;
+      object.translation() = old.translation() + scale * (object.translation() - old.translation());
+    }
+    requests.push_back(targetsRequest(grasp_inverse, scaled, settings_.stop_at_contact));
+  }
+  for (int r = 0; r < settings_.random_targets; ++r) {
+    ObjectTargets jittered = fixes;
+    for (auto& [j, object] : jittered) {
+      object = moved(object, randomOffset(0.3 * settings_.max_translation, gauss, unit, rng));
+    }
+    requests.push_back(targetsRequest(grasp_inverse, jittered, settings_.stop_at_contact));
+  }
+  return requests;
+}
+
+std::vector<CorrectionRequest> CorrectionSimulator::waypointRequests(const Scene& scene, const Trajectory& top,
+                                                                     std::size_t waypoint, std::mt19937& rng) const {
+  const Eigen::Isometry3d& object = top.waypoints[waypoint].object;
+  const double step = settings_.max_translation;
+  std::vector<Eigen::Isometry3d> objects = {uprightPose(object), moved(object, Eigen::Vector3d(0.0, 0.0, step)),
+                                            moved(object, Eigen::Vector3d(0.0, 0.0, -step))};
+  const Eigen::Vector3d to_line = lineOffset(top, object.translation());
+  if (to_line.norm() > 1e-6) objects.push_back(moved(object, to_line.normalized() * std::min(step, to_line.norm())));
+  double human_distance = 0.0;
+  const SceneObject* human = nearestHuman(scene, object.translation(), &human_distance);
+  if (human != nullptr && human_distance > 1e-6) {
+    Eigen::Vector3d away = object.translation() - human->pose.translation();
+    away.z() = 0.0;
+    objects.push_back(moved(object, away.normalized() * step));
+  }
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < settings_.random_targets; ++k) {
+    Eigen::Isometry3d target = moved(object, randomOffset(step, gauss, unit, rng));
+    if (unit(rng) < 0.5) target = uprightPose(target);
+    objects.push_back(target);
+  }
+  const Eigen::Isometry3d grasp_inverse = graspInverse(top, waypoint);
+  std::vector<CorrectionRequest> requests;
+  for (const Eigen::Isometry3d& target : objects) {
+    requests.push_back(targetsRequest(grasp_inverse, {{waypoint, target}}, settings_.stop_at_contact));
+  }
+  return requests;
+}
+
 CorrectionSimulator::Attempts CorrectionSimulator::attempts(const Scene& scene, const Trajectory& top,
                                                             const PenaltyBreakdown& breakdown,
                                                             std::mt19937& rng) const {
@@ -264,80 +353,31 @@ CorrectionSimulator::Attempts CorrectionSimulator::attempts(const Scene& scene, 
       }
     }
   }
-  const Waypoint& wp = top.waypoints[out.waypoint];
-  const Eigen::Isometry3d grasp_inverse = (wp.tool.inverse() * wp.object).inverse();
-  auto request = [&](const ObjectTargets& objects) {
-    CorrectionRequest r;
-    r.stop_at_contact = settings_.stop_at_contact;
-    for (const auto& [j, object] : objects) r.targets.push_back(WaypointTarget::toolPose(j, object * grasp_inverse));
-    return r;
-  };
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double step = settings_.max_translation;
-  auto randomOffset = [&](double radius) {
-    Eigen::Vector3d direction(gauss(rng), gauss(rng), gauss(rng));
-    if (direction.norm() < 1e-9) direction = Eigen::Vector3d::UnitZ();
-    const double length = radius * std::cbrt(unit(rng));
-    return Eigen::Vector3d(direction.normalized() * length);
-  };
-
+  // The penalties a hand can fix that the user perceives as costing something, costliest first (ties in penalty
+  // order); each is perceived once.
+  std::vector<std::pair<double, int>> perceived;
   if (settings_.style == CorrectionStyle::kSegment) {
-    // The penalty the user perceives as costing most, among those a hand can fix.
-    double most = 0.0;
     for (int i = 0; i < kNumPenalties; ++i) {
       const double cost = breakdown.cost(i);
       if (!fixable(static_cast<Penalty>(i)) || cost <= 0.0) continue;
-      const double perceived = judgement.perceive(cost, rng);
-      if (perceived > most) {
-        most = perceived;
-        out.penalty = i;
-      }
+      const double p = judgement.perceive(cost, rng);
+      if (p > 0.0) perceived.emplace_back(p, i);
     }
+    std::stable_sort(perceived.begin(), perceived.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
   }
-  if (out.penalty >= 0) {
-    ObjectTargets other_side;
-    const ObjectTargets fixes = segmentFixes(expert_, settings_, scene, top, breakdown, out.penalty, &other_side);
-    if (!fixes.empty()) {
-      out.requests.push_back(request(fixes));
-      if (!other_side.empty()) out.requests.push_back(request(other_side));
-      for (double scale : {0.6, 1.4}) {
-        ObjectTargets scaled = fixes;
-        for (auto& [j, object] : scaled) {
-          const Eigen::Isometry3d& old = top.waypoints[j].object;
-          object.translation() = old.translation() + scale * (object.translation() - old.translation());
-        }
-        out.requests.push_back(request(scaled));
-      }
-      for (int r = 0; r < settings_.random_targets; ++r) {
-        ObjectTargets jittered = fixes;
-        for (auto& [j, object] : jittered) object = moved(object, randomOffset(0.3 * step));
-        out.requests.push_back(request(jittered));
-      }
-      return out;
-    }
-    out.penalty = -1;
+  // Without next_penalty only the costliest is tried; when it has nothing to move, the worst-waypoint moves.
+  const std::size_t considered = settings_.next_penalty ? perceived.size() : std::min<std::size_t>(1, perceived.size());
+  for (std::size_t k = 0; k < considered; ++k) {
+    std::vector<CorrectionRequest> requests =
+        segmentRequests(scene, top, breakdown, perceived[k].second, static_cast<std::size_t>(out.waypoint), rng);
+    if (requests.empty()) continue;
+    out.requests = std::move(requests);
+    out.penalty = perceived[k].second;
+    for (std::size_t later = k + 1; later < considered; ++later) out.next_penalties.push_back(perceived[later].second);
+    return out;
   }
-
-  // One target at the worst waypoint (the first protocol, and the fallback of the segment style).
-  const std::size_t w = static_cast<std::size_t>(out.waypoint);
-  std::vector<Eigen::Isometry3d> objects = {uprightPose(wp.object), moved(wp.object, Eigen::Vector3d(0.0, 0.0, step)),
-                                            moved(wp.object, Eigen::Vector3d(0.0, 0.0, -step))};
-  const Eigen::Vector3d to_line = lineOffset(top, wp.object.translation());
-  if (to_line.norm() > 1e-6) objects.push_back(moved(wp.object, to_line.normalized() * std::min(step, to_line.norm())));
-  double human_distance = 0.0;
-  const SceneObject* human = nearestHuman(scene, wp.object.translation(), &human_distance);
-  if (human != nullptr && human_distance > 1e-6) {
-    Eigen::Vector3d away = wp.object.translation() - human->pose.translation();
-    away.z() = 0.0;
-    objects.push_back(moved(wp.object, away.normalized() * step));
-  }
-  for (int k = 0; k < settings_.random_targets; ++k) {
-    Eigen::Isometry3d target = moved(wp.object, randomOffset(step));
-    if (unit(rng) < 0.5) target = uprightPose(target);
-    objects.push_back(target);
-  }
-  for (const Eigen::Isometry3d& object : objects) out.requests.push_back(request({{w, object}}));
+  out.requests = waypointRequests(scene, top, static_cast<std::size_t>(out.waypoint), rng);
   return out;
 }
 
@@ -356,22 +396,34 @@ CorrectionResponse CorrectionSimulator::respond(const Scene& scene, const Trajec
   response.waypoint = tries.waypoint;
   response.penalty = tries.penalty;
   double best_score = top_score + settings_.min_improvement;
-  for (const CorrectionRequest& request : tries.requests) {
-    ++response.targets;
-    Result<Trajectory> corrected = corrector(top, request);
-    if (!corrected.ok()) {
-      ++response.corrector_failures;
-      continue;
+  // Tries every request of a stage and keeps the best that looks better than the top (and than the kept one).
+  const auto tryStage = [&](const std::vector<CorrectionRequest>& requests) {
+    for (const CorrectionRequest& request : requests) {
+      ++response.targets;
+      Result<Trajectory> corrected = corrector(top, request);
+      if (!corrected.ok()) {
+        ++response.corrector_failures;
+        continue;
+      }
+      const double s = judgement.perceive(expert_.score(scene, corrected.value()), rng);
+      if (s > best_score) {
+        best_score = s;
+        response.outcome = FeedbackResponse::Outcome::kBetter;
+        response.corrected = std::move(corrected).value();
+        response.moved.clear();
+        for (const WaypointTarget& t : request.targets) response.moved.push_back(t.waypoint);
+      }
     }
-    const double s = judgement.perceive(expert_.score(scene, corrected.value()), rng);
-    if (s > best_score) {
-      best_score = s;
-      response.outcome = FeedbackResponse::Outcome::kBetter;
-      response.corrected = std::move(corrected).value();
-      response.moved.clear();
-      for (const WaypointTarget& t : request.targets) response.moved.push_back(t.waypoint);
+    return response.outcome == FeedbackResponse::Outcome::kBetter;
+  };
+  if (tryStage(tries.requests) || !settings_.next_penalty || tries.penalty < 0) return response;
+  for (int penalty : tries.next_penalties) {
+    if (tryStage(segmentRequests(scene, top, breakdown, penalty, static_cast<std::size_t>(tries.waypoint), rng))) {
+      response.penalty = penalty;
+      return response;
     }
   }
+  if (tryStage(waypointRequests(scene, top, static_cast<std::size_t>(tries.waypoint), rng))) response.penalty = -1;
   return response;
 }
 

@@ -387,7 +387,12 @@ void renderHeader(std::ostream& md, const EvalResults& results, const EvalSettin
      << (settings.correction.max_segment_targets == 0
              ? std::string("every waypoint of the stretch moves")
              : "at most " + std::to_string(settings.correction.max_segment_targets) + " waypoints of the stretch move")
-     << " (`--correction-targets " << settings.correction.max_segment_targets << "`).\n"
+     << " (`--correction-targets " << settings.correction.max_segment_targets << "`); "
+     << (settings.correction.next_penalty
+             ? "when no variant of the costliest penalty's fix looks better, the next penalty's, then the worst "
+               "waypoint's moves are tried"
+             : "when no variant of the costliest penalty's fix looks better, there is no feedback")
+     << " (`--correction-fallback " << (settings.correction.next_penalty ? "next" : "none") << "`).\n"
      << "- Wall time: " << fmt(context.wall_seconds, 1) << " s for the whole command (" << fmt(results.seconds, 1)
      << " s in the experiments) on " << context.threads << " threads.\n"
      << "- The expert is the simulated user profile `" << kExpertProfile

@@ -243,6 +243,71 @@ TEST(Correction, AStretchAboveAHazardIsPushedAsideAsAWhole) {
   EXPECT_TRUE(back && on);
 }
 
+// A person whose push off the hazard does not look better (here nothing sideways can move: a stand-in planner that
+// refuses any horizontal move) goes on to what they dislike next, the tilt, instead of giving no feedback; the first
+// stage is the same either way, and with next_penalty off (the protocol before) the round gives nothing.
+TEST(Correction, WhenTheCostliestFixDoesNotHelpThePersonTriesTheNextPenalty) {
+  Scene cup = cupScene();
+  SceneObject laptop;
+  laptop.id = "laptop";
+  laptop.shape = Shape::box(0.3, 0.9, 0.02);  // under the whole carry
+  laptop.pose.translation() = Eigen::Vector3d(0.6, 0.0, 0.01);
+  laptop.attributes = attrs({Attribute::kElectronic});
+  cup.objects.push_back(laptop);
+  Trajectory top = carry(-1);
+  for (int j = 6; j <= 9; ++j) {  // tilted 30 degrees: costs less than the hazard, which covers the whole carry
+    Waypoint& w = top.waypoints[j];
+    w.object.linear() = Eigen::AngleAxisd(30.0 * kPi / 180.0, Eigen::Vector3d::UnitX()).matrix();
+    w.tool = w.object * kGrasp.inverse();
+  }
+  const PenaltyBreakdown before = careful().evaluate(cup, top);
+  ASSERT_GT(before.cost(static_cast<int>(Penalty::kAboveHazard)), before.cost(static_cast<int>(Penalty::kTilt)));
+  ASSERT_GT(before.cost(static_cast<int>(Penalty::kTilt)), 0.0);
+  const WaypointCorrector no_sideways = [&](const Trajectory& t, const CorrectionRequest& request) {
+    for (const WaypointTarget& target : request.targets) {
+      Eigen::Vector3d move =
+          (target.tool_pose * kGrasp).translation() - t.waypoints[target.waypoint].object.translation();
+      move.z() = 0.0;
+      if (move.norm() > 0.01) return Result<Trajectory>(Status::error(StatusCode::kInCollision, "blocked sideways"));
+    }
+    return moveWaypoint(t, request);
+  };
+  CorrectionSettings settings;
+  settings.judgement_noise = 0.0;
+  ASSERT_TRUE(settings.next_penalty) << "the default";
+  std::mt19937 rng(4);
+  const CorrectionResponse next = CorrectionSimulator(careful(), settings).respond(cup, top, no_sideways, rng);
+  ASSERT_EQ(next.outcome, FeedbackResponse::Outcome::kBetter);
+  EXPECT_EQ(next.penalty, static_cast<int>(Penalty::kTilt));
+  EXPECT_GT(next.corrector_failures, 0) << "the pushes aside were tried first";
+  EXPECT_GT(careful().score(cup, next.corrected), before.score);
+  for (int j = 6; j <= 9; ++j) {
+    EXPECT_LT(std::acos(next.corrected.waypoints[j].object.linear()(2, 2)), 10.0 * kPi / 180.0) << "waypoint " << j;
+  }
+
+  CorrectionSettings one_stage = settings;
+  one_stage.next_penalty = false;
+  std::mt19937 rng2(4);
+  const CorrectionResponse none = CorrectionSimulator(careful(), one_stage).respond(cup, top, no_sideways, rng2);
+  EXPECT_EQ(none.outcome, FeedbackResponse::Outcome::kNoBetter);
+  EXPECT_EQ(none.penalty, static_cast<int>(Penalty::kAboveHazard));
+  EXPECT_EQ(none.corrector_failures, none.targets) << "only the pushes aside";
+
+  // The first stage is the same request for request either way.
+  std::mt19937 a(4), b(4);
+  const CorrectionSimulator::Attempts first = CorrectionSimulator(careful(), settings).attempts(cup, top, before, a);
+  const CorrectionSimulator::Attempts old = CorrectionSimulator(careful(), one_stage).attempts(cup, top, before, b);
+  ASSERT_EQ(first.requests.size(), old.requests.size());
+  for (std::size_t r = 0; r < first.requests.size(); ++r) {
+    ASSERT_EQ(first.requests[r].targets.size(), old.requests[r].targets.size());
+    for (std::size_t t = 0; t < first.requests[r].targets.size(); ++t) {
+      EXPECT_TRUE(first.requests[r].targets[t].tool_pose.isApprox(old.requests[r].targets[t].tool_pose, 0.0));
+    }
+  }
+  EXPECT_EQ(first.next_penalties, std::vector<int>{static_cast<int>(Penalty::kTilt)});
+  EXPECT_TRUE(old.next_penalties.empty());
+}
+
 TEST(Correction, RequestsStopAtContactUnlessTheFirstProtocolIsAsked) {
   // Like a hand on the arm or a dragged marker, a correction goes as far as the arm can towards each target; the
   // first protocol (stop_at_contact false) refuses a request with any unreachable target whole. Both styles.

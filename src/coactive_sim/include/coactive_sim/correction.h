@@ -14,7 +14,9 @@
 //   excess height; moved towards the straight start-goal line. Each displacement is capped at max_translation.
 //   Variants: that correction scaled by 0.6 and 1.4, and random_targets ones with random offsets added. One
 //   CorrectionRequest per variant (all its waypoints at once). When no fixable penalty is perceived, the worst-waypoint
-//   style below is used.
+//   style below is used. With next_penalty (default), a user none of whose variants looks better than the top tries
+//   the next fixable penalty they perceive, in the order of their perceptions, then the worst-waypoint moves; the
+//   first of these stages with a variant that looks better gives the feedback.
 // - kWorstWaypoint (the first protocol, kept reproducible): the worst interior waypoint by perceived
 //   PenaltyBreakdown::waypoint_cost (or, when every cost is zero, the one farthest from the straight start-goal
 //   line) gets one target per variant: the object turned upright in place; moved max_translation up, down, towards
@@ -71,6 +73,10 @@ struct CorrectionSettings {
   /// false: each waypoint by its own shortest move off the footprint (the protocol before 2026-12-21), which sends
   /// the near half of the stretch back and the far half on, leaping over the hazard between two waypoints.
   bool hazard_aside = true;
+  /// kSegment: when no variant of the costliest penalty's fix looks better than the top, go on to the next penalty
+  /// perceived, then to the worst-waypoint moves (`coactive_eval --correction-fallback next`, default since
+  /// 2026-12-21's fifth session). false: one stage only (`none`, the protocol before), whose random draws it repeats.
+  bool next_penalty = true;
   bool stop_when_satisfied = false;
   double satisfied_score = -0.10;
 
@@ -83,9 +89,11 @@ struct CorrectionResponse {
   Trajectory corrected;            ///< the feedback trajectory (kBetter only)
   int waypoint = -1;               ///< the (worst) waypoint the user moved
   std::vector<std::size_t> moved;  ///< every waypoint the kept correction moved
-  int penalty = -1;                ///< kSegment: the Penalty the user fixed; -1 for the worst-waypoint style
-  int targets = 0;                 ///< tool poses sent to the corrector
-  int corrector_failures = 0;      ///< of those, how many the planner could not realise
+  /// kSegment: the Penalty whose fix the user kept (or, without a kept one, first tried); -1 for the worst-waypoint
+  /// moves
+  int penalty = -1;
+  int targets = 0;             ///< tool poses sent to the corrector
+  int corrector_failures = 0;  ///< of those, how many the planner could not realise
 };
 
 class CorrectionSimulator {
@@ -99,9 +107,12 @@ class CorrectionSimulator {
   /// The variants a user would try (each a request of tool-pose targets), with the worst waypoint and the penalty
   /// fixed; public for the tests.
   struct Attempts {
-    std::vector<CorrectionRequest> requests;
+    std::vector<CorrectionRequest> requests;  ///< the first stage's
     int waypoint = -1;
-    int penalty = -1;
+    int penalty = -1;  ///< the first stage's; -1 for the worst-waypoint moves
+    /// next_penalty: the penalties perceived after `penalty`, in order, whose stages respond() tries when no request
+    /// before looks better; the worst-waypoint moves come after them (when `penalty` >= 0).
+    std::vector<int> next_penalties;
   };
   Attempts attempts(const Scene& scene, const Trajectory& top, const PenaltyBreakdown& breakdown,
                     std::mt19937& rng) const;
@@ -110,6 +121,16 @@ class CorrectionSimulator {
   const CorrectionSettings& settings() const { return settings_; }
 
  private:
+  /// The fix of `penalty` over its stretch and its variants, one request each (empty when nothing there moves); the
+  /// grasp is read at `waypoint`.
+  std::vector<CorrectionRequest> segmentRequests(const Scene& scene, const Trajectory& top,
+                                                 const PenaltyBreakdown& breakdown, int penalty, std::size_t waypoint,
+                                                 std::mt19937& rng) const;
+  /// One target at `waypoint` per move: upright, up, down, towards the start-goal line, away from the nearest
+  /// human, and random_targets random ones.
+  std::vector<CorrectionRequest> waypointRequests(const Scene& scene, const Trajectory& top, std::size_t waypoint,
+                                                  std::mt19937& rng) const;
+
   SimulatedExpert expert_;
   CorrectionSettings settings_;
 };

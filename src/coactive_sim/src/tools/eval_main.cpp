@@ -53,7 +53,8 @@ void setUpFeatureScales(const CliArgs& args, const std::string& repo,
 }
 
 /// The zero-G / interactive correction protocol from --correction-style, --correction-contact,
-/// --correction-hazard and --correction-targets (std::runtime_error naming the flag for an unknown value).
+/// --correction-hazard, --correction-targets and --correction-fallback (std::runtime_error naming the flag for an
+/// unknown value).
 void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction) {
   const std::string style = args.get("--correction-style", correctionStyleName(CorrectionStyle::kSegment));
   if (style == correctionStyleName(CorrectionStyle::kSegment)) {
@@ -81,6 +82,13 @@ void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction)
   // given), or 0: every one.
   correction->max_segment_targets = args.getInt("--correction-targets", correction->max_segment_targets);
   if (correction->max_segment_targets < 0) throw std::runtime_error("--correction-targets must be >= 0");
+  // When no variant of the costliest penalty's fix looks better: the next penalty, then the worst-waypoint moves
+  // (default since 2026-12-21's fifth session), or no feedback (the protocol before it).
+  const std::string fallback = args.get("--correction-fallback", "next");
+  if (fallback != "next" && fallback != "none") {
+    throw std::runtime_error("--correction-fallback must be next or none, not '" + fallback + "'");
+  }
+  correction->next_penalty = fallback == "next";
 }
 
 }  // namespace
@@ -91,13 +99,14 @@ int main(int argc, char** argv) {
     const CliArgs args(argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
                        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only",
                         "--rounds", "--correction-style", "--correction-contact", "--correction-hazard",
-                        "--correction-targets", "--feature-scales", "--protocols"});
+                        "--correction-targets", "--correction-fallback", "--feature-scales", "--protocols"});
     if (args.has("--help")) {
       std::cout
           << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
              "                     [--seeds N] [--threads N] [--rounds N] [--no-corrections]\n"
              "                     [--correction-style segment|worst_waypoint] [--correction-contact stop|refuse]\n"
              "                     [--correction-hazard aside|edge] [--correction-targets N]\n"
+             "                     [--correction-fallback next|none]\n"
              "                     [--protocols paper,jnd] [--feature-scales FILE] [--write-feature-scales]\n"
              "                     [--only table1,generalisation,feedback_types,user_study]\n";
       return 0;
