@@ -8,8 +8,8 @@ environment: kitchen
 category: manipulation_centric
 activity: pour
 joint_names: [r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint]
-start: [-0.071835, -0.118815, -1.991394, -1.082568, 0.360447, -1.427066, 1.260217]
-goal: {position: [0.562161, -0.048916, 0.876173], rpy: [1.927829, -0.207203, 0.226296]}
+start: [-1.261809, 0.28185, -1.199214, -1.117735, -0.427174, -1.548389, 1.76391]
+goal: {position: [0.553422, -0.287998, 0.876173], rpy: [-1.921966, 0.107249, -0.415157]}
 held_object:
   name: cereal_box
   type: cereal_box

@@ -107,7 +107,7 @@ tasks:
      start: {on: counter, xy: [0.52, -0.55], yaw: auto}, goal: {pour_into: mixing_bowl, tilt_deg: 110, yaw: auto},
      description: "Pour water from a bottle into the mixing bowl; tilt it steadily only over the bowl."}
   - {name: h02_cereal_pour_kitchen, grasp: side, environment: kitchen, object: cereal_box, category: manipulation_centric, activity: pour,
-     start: {on: counter, xy: [0.50, 0.15], yaw: auto}, goal: {pour_into: mixing_bowl, tilt_deg: 110, yaw: auto},
+     start: {on: counter, xy: [0.45, -0.55], yaw: auto}, goal: {pour_into: mixing_bowl, tilt_deg: 110, yaw: auto},
      description: "Pour cereal from the box into the mixing bowl."}
   - {name: h03_tomatoes_basket_kitchen, environment: kitchen, object: tomatoes, category: manipulation_centric, activity: insert,
      start: {on: counter, xy: [0.55, -0.55], yaw: [0, 90, 180, -90]}, goal: {insert_into: fruit_basket, yaw: [0, 90, 180, -90]},
