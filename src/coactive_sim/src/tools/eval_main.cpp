@@ -96,14 +96,15 @@ void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction)
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   try {
-    const CliArgs args(argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
-                       {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only",
-                        "--rounds", "--correction-style", "--correction-contact", "--correction-hazard",
-                        "--correction-targets", "--correction-fallback", "--feature-scales", "--protocols"});
+    const CliArgs args(
+        argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
+        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only", "--rounds",
+         "--correction-seeds", "--correction-style", "--correction-contact", "--correction-hazard",
+         "--correction-targets", "--correction-fallback", "--feature-scales", "--protocols"});
     if (args.has("--help")) {
       std::cout
           << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
-             "                     [--seeds N] [--threads N] [--rounds N] [--no-corrections]\n"
+             "                     [--seeds N] [--threads N] [--rounds N] [--correction-seeds N] [--no-corrections]\n"
              "                     [--correction-style segment|worst_waypoint] [--correction-contact stop|refuse]\n"
              "                     [--correction-hazard aside|edge] [--correction-targets N]\n"
              "                     [--correction-fallback next|none]\n"
@@ -119,6 +120,8 @@ int main(int argc, char** argv) {
     EvalSettings settings;
     settings.threads = args.getInt("--threads", 2);
     settings.rounds = args.getInt("--rounds", settings.rounds);
+    // Fig. 8's zero-G / interactive curve uses the first N seeds (1 by default: each round calls the planner).
+    settings.correction_seeds = args.getInt("--correction-seeds", settings.correction_seeds);
     const int seeds = args.getInt("--seeds", static_cast<int>(settings.seeds.size()));
     settings.seeds.clear();
     for (int s = 1; s <= seeds; ++s) settings.seeds.push_back(static_cast<std::uint32_t>(s));
