@@ -52,6 +52,17 @@ void setUpFeatureScales(const CliArgs& args, const std::string& repo,
   }
 }
 
+/// A flag that takes one of two words: true for `on`, false for `off`, `current` when absent (std::runtime_error
+/// naming the flag for any other word).
+bool twoWayFlag(const CliArgs& args, const std::string& flag, const std::string& on, const std::string& off,
+                bool current) {
+  const std::string value = args.get(flag, current ? on : off);
+  if (value != on && value != off) {
+    throw std::runtime_error(flag + " must be " + on + " or " + off + ", not '" + value + "'");
+  }
+  return value == on;
+}
+
 /// The zero-G / interactive correction protocol from --correction-style, --correction-contact,
 /// --correction-hazard, --correction-targets and --correction-fallback (std::runtime_error naming the flag for an
 /// unknown value).
@@ -66,29 +77,17 @@ void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction)
   }
   // Whether a correction that cannot reach a target stops at contact (default since issue 11's second round, as
   // the demo and the marker server ask) or is refused whole (the protocol before it).
-  const std::string contact = args.get("--correction-contact", "stop");
-  if (contact != "stop" && contact != "refuse") {
-    throw std::runtime_error("--correction-contact must be stop or refuse, not '" + contact + "'");
-  }
-  correction->stop_at_contact = contact == "stop";
+  correction->stop_at_contact = twoWayFlag(args, "--correction-contact", "stop", "refuse", correction->stop_at_contact);
   // How the person pushes a stretch off a hazard: the whole stretch one way (default since 2026-12-21), or each
   // waypoint by its own shortest move (the protocol before it).
-  const std::string hazard = args.get("--correction-hazard", "aside");
-  if (hazard != "aside" && hazard != "edge") {
-    throw std::runtime_error("--correction-hazard must be aside or edge, not '" + hazard + "'");
-  }
-  correction->hazard_aside = hazard == "aside";
+  correction->hazard_aside = twoWayFlag(args, "--correction-hazard", "aside", "edge", correction->hazard_aside);
   // How many waypoints of the stretch the person moves: at most N evenly spread (CorrectionSettings' default unless
   // given), or 0: every one.
   correction->max_segment_targets = args.getInt("--correction-targets", correction->max_segment_targets);
   if (correction->max_segment_targets < 0) throw std::runtime_error("--correction-targets must be >= 0");
   // When no variant of the costliest penalty's fix looks better: the next penalty, then the worst-waypoint moves
   // (default since 2026-12-21's fifth session), or no feedback (the protocol before it).
-  const std::string fallback = args.get("--correction-fallback", "next");
-  if (fallback != "next" && fallback != "none") {
-    throw std::runtime_error("--correction-fallback must be next or none, not '" + fallback + "'");
-  }
-  correction->next_penalty = fallback == "next";
+  correction->next_penalty = twoWayFlag(args, "--correction-fallback", "next", "none", correction->next_penalty);
 }
 
 }  // namespace
