@@ -2,15 +2,16 @@
 """rostest: proposer_node's ~propose. A profile that has learned nothing gets no proposals; after re-rank feedback
 the proposals for the top three score higher than their seeds, both by the node's w . phi and by the learner's own
 rank service, keep the seeds' endpoints, and pass the planner's dense validation (complete_trajectory); empty
-profiles, too many or no seeds and a seed outside the joint limits are refused by name, and the node answers again
-afterwards."""
+profiles, too many or no seeds, a seed outside the joint limits and held waypoints that are no interior ones (or
+not one list per seed) are refused by name, and the node answers again afterwards; held waypoints come back exactly
+as sent."""
 import copy
 import sys
 import unittest
 
 import rospy
 import rostest
-from coactive_msgs.msg import Status
+from coactive_msgs.msg import HeldWaypoints, Status
 from coactive_msgs.srv import CompleteTrajectory, CompleteTrajectoryRequest, ProposeTrajectories, \
     ProposeTrajectoriesRequest
 
@@ -30,8 +31,9 @@ class Proposer(unittest.TestCase):
         cls.scene = coactive.load_task(rospy.get_param('~task'))
         cls.candidates = cls.planner.sample(cls.scene, count=30, seed=4)
 
-    def ask(self, seeds, profile=PROFILE, seed=1):
-        return self.propose(ProposeTrajectoriesRequest(profile=profile, scene=self.scene, seeds=seeds, seed=seed))
+    def ask(self, seeds, profile=PROFILE, seed=1, held=()):
+        return self.propose(ProposeTrajectoriesRequest(profile=profile, scene=self.scene, seeds=seeds, seed=seed,
+                                                       held=[HeldWaypoints(indices=list(h)) for h in held]))
 
     def top(self, k):
         ranking = self.learner.rank(PROFILE, self.scene, self.candidates)
@@ -82,6 +84,25 @@ class Proposer(unittest.TestCase):
         self.assertIn('seed 1', refused.status.message)
         self.assertEqual(len(refused.proposals), 0)
         self.assertEqual(self.ask(self.top(2)).status.code, Status.OK)
+        mismatched = self.ask(self.top(2), held=[[5]])
+        self.assertEqual(mismatched.status.code, Status.INVALID_ARGUMENT, mismatched.status.message)
+        self.assertIn('held', mismatched.status.message)
+        endpoint = self.ask(self.top(1), held=[[0]])
+        self.assertEqual(endpoint.status.code, Status.INVALID_ARGUMENT, endpoint.status.message)
+        self.assertIn('held waypoint 0', endpoint.status.message)
+
+    def test_4_held_waypoints_stay_as_they_are(self):
+        # A refinement of a person's correction: the waypoints they moved come back exactly as sent.
+        seeds = self.top(3)
+        response = self.ask(seeds, held=[[8, 9], [12], []])
+        self.assertEqual(response.status.code, Status.OK, response.status.message)
+        self.assertGreater(len(response.proposals), 0, response.status.message)
+        held = {0: [8, 9], 1: [12], 2: []}
+        for proposal, index in zip(response.proposals, response.seed_indices):
+            for k in held[index]:
+                self.assertEqual(list(proposal.joint_trajectory.points[k].positions),
+                                 list(seeds[index].joint_trajectory.points[k].positions),
+                                 '%s moved held waypoint %d' % (proposal.id, k))
 
 
 if __name__ == '__main__':

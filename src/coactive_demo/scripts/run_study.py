@@ -69,7 +69,8 @@ def run_setting(root, setting, out, seed, extra):
 
 def mean_table(setting, runs):
     """Per profile, the mean over the runs of: re-rank and correction feedbacks per task, satisfied and satisfiable
-    shares (min-max of the satisfied share over the runs)."""
+    shares (min-max of the satisfied share over the runs); and over all runs, the corrections after which the top's
+    label was lower than before."""
     by_profile = {}
     for rows in runs:
         per = {}
@@ -79,15 +80,17 @@ def mean_table(setting, runs):
             n = float(len(rs))
             by_profile.setdefault(profile, []).append((
                 sum(int(r['rerank']) for r in rs) / n, sum(int(r['corrections']) for r in rs) / n,
-                sum(int(r['satisfied']) for r in rs) / n, sum(int(r['satisfiable']) for r in rs) / n))
-    lines = ['| %s user | re-rank / task | corrections / task | satisfied (min-max over runs) | satisfiable |' % setting,
-             '| --- | --- | --- | --- | --- |']
+                sum(int(r['satisfied']) for r in rs) / n, sum(int(r['satisfiable']) for r in rs) / n,
+                sum(int(r['corrections_lowered']) for r in rs), sum(int(r['corrections']) for r in rs)))
+    lines = ['| %s user | re-rank / task | corrections / task | satisfied (min-max over runs) | satisfiable | '
+             'corrections that lowered the top (all runs) |' % setting,
+             '| --- | --- | --- | --- | --- | --- |']
     for profile, values in by_profile.items():
         k = float(len(values))
         sat = [v[2] for v in values]
-        lines.append('| %s | %.1f | %.1f | %.2f (%.2f-%.2f) | %.2f |' % (
+        lines.append('| %s | %.1f | %.1f | %.2f (%.2f-%.2f) | %.2f | %d of %d |' % (
             profile, sum(v[0] for v in values) / k, sum(v[1] for v in values) / k, sum(sat) / k, min(sat), max(sat),
-            sum(v[3] for v in values) / k))
+            sum(v[3] for v in values) / k, sum(v[4] for v in values), sum(v[5] for v in values)))
     return '\n'.join(lines) + '\n'
 
 

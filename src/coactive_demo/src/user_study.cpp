@@ -77,12 +77,18 @@ StudyTaskRow runTask(TaskRun run, const Scene& scene, std::uint32_t sampling_see
   const PushPreview push = zeroGPush(corrector);
   const bool zero_g = run.settings.correction == UserStudySettings::Correction::kZeroG;
   int failures_in_a_row = 0, pages = 0;
+  int label_before_correction = 0;  // the top's label before the last accepted correction; 0: none pending
   bool first = true;
   while (true) {
     const std::vector<Trajectory> ranked = copies(run.session.top(run.session.candidates().size()));
     const RankingQuality quality = run.user.judge(scene, ranked);
     if (first) row.first_label = quality.top_label;
     first = false;
+    if (label_before_correction > 0) {
+      row.corrections_lowered += quality.top_label < label_before_correction ? 1 : 0;
+      row.corrections_raised += quality.top_label > label_before_correction ? 1 : 0;
+      label_before_correction = 0;
+    }
     noteRanking(quality, run.user.expert().profile().satisfied_score, &row);
     row.final_top = ranked.front().id;
     const bool others = pages < run.settings.browse_pages && run.session.hasOtherPaths();
@@ -111,6 +117,7 @@ StudyTaskRow runTask(TaskRun run, const Scene& scene, std::uint32_t sampling_see
     }
     pages = 0;  // a new ranking shows ranks 1-3 again
     ++(decision.kind == Decision::Kind::kPrefer ? row.rerank : row.corrections);
+    if (decision.kind == Decision::Kind::kCorrect) label_before_correction = quality.top_label;
     noteProposals();
   }
   const std::vector<std::string>& latest = run.session.proposedIds();
@@ -201,7 +208,7 @@ Result<std::vector<StudyTaskRow>> runUserStudy(CoactiveServices& services, const
 namespace {
 
 struct ProfileSummary {
-  int tasks = 0, satisfied = 0, satisfiable = 0, rerank = 0, corrections = 0, failed = 0;
+  int tasks = 0, satisfied = 0, satisfiable = 0, rerank = 0, corrections = 0, failed = 0, lowered = 0, raised = 0;
   double first_label = 0.0, last_label = 0.0, seconds = 0.0;
   std::map<std::string, int> origin_when_satisfied;
 };
@@ -226,14 +233,15 @@ Status writeUserStudy(const std::string& dir, const std::string& title, const Us
   std::ofstream csv(dir + "/study.csv");
   if (!csv) return Status::error(StatusCode::kInternalError, "cannot write " + dir + "/study.csv");
   csv << "profile,task,order,rerank,corrections,failed,satisfied,first_label,last_label,best_label,satisfiable,"
-         "best_rank,pages,final_top,final_origin,proposals,seconds,end_reason\n";
+         "best_rank,pages,final_top,final_origin,proposals,corrections_lowered,corrections_raised,seconds,end_reason\n";
   std::vector<std::string> profiles;
   std::map<std::string, ProfileSummary> by_profile;
   for (const StudyTaskRow& r : rows) {
     csv << r.profile << ',' << r.task << ',' << r.order << ',' << r.rerank << ',' << r.corrections << ',' << r.failed
         << ',' << (r.satisfied ? 1 : 0) << ',' << r.first_label << ',' << r.last_label << ',' << r.best_label << ','
         << (r.satisfiable ? 1 : 0) << ',' << r.best_rank << ',' << r.pages << ',' << csvField(r.final_top) << ','
-        << r.final_origin << ',' << r.proposals << ',' << fixed(r.seconds, 2) << ',' << csvField(r.end_reason) << '\n';
+        << r.final_origin << ',' << r.proposals << ',' << r.corrections_lowered << ',' << r.corrections_raised << ','
+        << fixed(r.seconds, 2) << ',' << csvField(r.end_reason) << '\n';
     if (!by_profile.count(r.profile)) profiles.push_back(r.profile);
     ProfileSummary& p = by_profile[r.profile];
     ++p.tasks;
@@ -242,6 +250,8 @@ Status writeUserStudy(const std::string& dir, const std::string& title, const Us
     p.rerank += r.rerank;
     p.corrections += r.corrections;
     p.failed += r.failed;
+    p.lowered += r.corrections_lowered;
+    p.raised += r.corrections_raised;
     p.first_label += r.first_label;
     p.last_label += r.last_label;
     p.seconds += r.seconds;
@@ -266,8 +276,8 @@ Status writeUserStudy(const std::string& dir, const std::string& title, const Us
      << sim::protocolName(settings.protocol) << ". Seed " << settings.seed << ", judgement noise "
      << fixed(settings.judgement_noise, 2) << "; " << fixed(seconds, 0) << " s in all.\n\n"
      << "| user | tasks | re-rank / task | corrections / task | refused | satisfied | satisfiable | top label first "
-        "-> last | satisfied on a proposal / correction / sample |\n"
-     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "-> last | satisfied on a proposal / correction / sample | corrections that lowered / raised the top |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const std::string& name : profiles) {
     const ProfileSummary& p = by_profile[name];
     const double n = std::max(1, p.tasks);
@@ -278,12 +288,14 @@ Status writeUserStudy(const std::string& dir, const std::string& title, const Us
     md << "| " << name << " | " << p.tasks << " | " << fixed(p.rerank / n, 1) << " | " << fixed(p.corrections / n, 1)
        << " | " << p.failed << " | " << fixed(p.satisfied / n, 2) << " | " << fixed(p.satisfiable / n, 2) << " | "
        << fixed(p.first_label / n, 1) << " -> " << fixed(p.last_label / n, 1) << " | " << origin("proposed") << " / "
-       << origin("corrected") << " / " << origin("sampled") << " |\n";
+       << origin("corrected") << " / " << origin("sampled") << " | " << p.lowered << " / " << p.raised << " |\n";
   }
   md << "\nThe paper's users took about 3 re-rank and 2 zero-G feedbacks per task (Jain et al. 2013, Table 2). "
         "`satisfiable`: the share of tasks on which some trajectory the user was offered (sampled, kept, proposed or "
         "corrected) reached the user's satisfied score by the true s*; no ranking can satisfy the user on the "
-        "others. Labels are the user's own Likert labels of s*. Per task: study.csv.\n";
+        "others. Labels are the user's own Likert labels of s*. `corrections that lowered / raised the top`: accepted "
+        "corrections after which the top's label was lower / higher than before (the rest left it the same). Per "
+        "task: study.csv.\n";
   if (!md) return Status::error(StatusCode::kInternalError, "writing " + dir + "/summary.md failed");
   return Status::success();
 }

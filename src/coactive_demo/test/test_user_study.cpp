@@ -64,7 +64,9 @@ class TiltServices : public CoactiveServices {
     return std::vector<Trajectory>{};
   }
   Result<std::vector<Trajectory>> proposeTrajectories(const std::string& profile, const Scene& scene,
-                                                      const std::vector<Trajectory>& seeds, std::uint32_t) override {
+                                                      const std::vector<Trajectory>& seeds,
+                                                      const std::vector<std::vector<std::size_t>>&,
+                                                      std::uint32_t) override {
     ++proposals;
     std::vector<Trajectory> out;
     if (weight[profile] <= 0.0) return out;

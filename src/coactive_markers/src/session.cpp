@@ -52,7 +52,7 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   proposed_ids_.clear();
   proposal_seeds_.clear();
   passed_over_seeds_.clear();
-  corrected_ids_.clear();
+  corrections_.clear();
   correction_.reset();
   preview_.reset();
   feedback_count_ = 0;
@@ -67,26 +67,12 @@ std::string InteractionSession::proposeAndRerank() {
   const auto proposed = [&](const std::string& id) {
     return std::find(proposed_ids_.begin(), proposed_ids_.end(), id) != proposed_ids_.end();
   };
-  const auto persons = [&](const std::string& id) {
-    return std::find(kept_ids_.begin(), kept_ids_.end(), id) != kept_ids_.end() ||
-           std::find(corrected_ids_.begin(), corrected_ids_.end(), id) != corrected_ids_.end();
-  };
-  const auto passed_over = [&](const std::string& id) {
-    return std::find(passed_over_seeds_.begin(), passed_over_seeds_.end(), id) != passed_over_seeds_.end();
-  };
-  // Seeds: the best of the robot's own candidates. Not proposals, so proposals never feed on proposals; not the
-  // person's corrections (this visit's or kept ones), which are shown as the person made them: optimised under a
-  // score that has learned from one push they can drift back over what the person pushed them off. Not a seed whose
-  // proposal the person passed over: optimised again under the updated weights, it finds what they still like and
-  // comes back on top however often the person says it is worse.
   std::vector<Trajectory> seeds;
-  for (std::size_t i = 0; i < ranking_.order.size() && static_cast<int>(seeds.size()) < settings_.propose_seeds; ++i) {
-    const Trajectory& t = candidates_[ranking_.order[i]];
-    if (!proposed(t.id) && !persons(t.id) && !passed_over(t.id)) seeds.push_back(t);
-  }
+  std::vector<std::vector<std::size_t>> held;
+  proposalSeeds(&seeds, &held);
   if (seeds.empty()) return "";
   Result<std::vector<Trajectory>> proposals = services_.proposeTrajectories(
-      settings_.profile, *scene_, seeds, settings_.sampling.seed + static_cast<std::uint32_t>(feedback_count_));
+      settings_.profile, *scene_, seeds, held, settings_.sampling.seed + static_cast<std::uint32_t>(feedback_count_));
   if (!proposals.ok()) return "; no proposals (" + proposals.status().message + ")";
   // The new proposals replace the earlier ones: they say what the robot believes now, and the shown paths stay
   // as diverse as the sampled seeds they come from.
@@ -116,6 +102,56 @@ std::string InteractionSession::proposeAndRerank() {
   }
   if (proposed_ids_.empty()) return "; nothing proposed improves on the top " + std::to_string(seeds.size());
   return "; " + std::to_string(proposed_ids_.size()) + " proposed for the learned preferences";
+}
+
+void InteractionSession::proposalSeeds(std::vector<Trajectory>* seeds,
+                                       std::vector<std::vector<std::size_t>>* held) const {
+  const auto listed = [](const std::vector<std::string>& ids, const std::string& id) {
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+  };
+  const auto candidate = [&](const std::string& id) -> const Trajectory* {
+    for (const Trajectory& t : candidates_) {
+      if (t.id == id) return &t;
+    }
+    return nullptr;
+  };
+  // The person's corrections of this visit first: refined with what they moved held.
+  for (auto it = corrections_.rbegin(); it != corrections_.rend(); ++it) {
+    if (static_cast<int>(seeds->size()) >= settings_.propose_seeds) break;
+    const Trajectory* t = candidate(it->id);
+    if (t == nullptr || listed(passed_over_seeds_, it->id)) continue;
+    seeds->push_back(*t);
+    held->push_back(it->held);
+  }
+  if (!seeds->empty()) return;
+  // Otherwise the best of the robot's own candidates. Not proposals, so proposals never feed on proposals; not the
+  // person's corrections (kept ones, and this visit's whose refinement they passed over), which are shown as the
+  // person made them. Not a seed whose proposal the person passed over: optimised again under the updated weights,
+  // it finds what they still like and comes back on top however often the person says it is worse.
+  const auto persons = [&](const std::string& id) {
+    return listed(kept_ids_, id) ||
+           std::any_of(corrections_.begin(), corrections_.end(), [&](const VisitCorrection& c) { return c.id == id; });
+  };
+  for (std::size_t i = 0; i < ranking_.order.size() && static_cast<int>(seeds->size()) < settings_.propose_seeds; ++i) {
+    const Trajectory& t = candidates_[ranking_.order[i]];
+    if (!listed(proposed_ids_, t.id) && !persons(t.id) && !listed(passed_over_seeds_, t.id)) seeds->push_back(t);
+  }
+  held->clear();  // none held: the robot's own candidates are free to change
+}
+
+std::vector<std::size_t> InteractionSession::farthestMoved(const Trajectory& better) const {
+  const Trajectory& top = *topTrajectory();
+  std::size_t farthest = 0;
+  double distance = 0.0;
+  for (std::size_t i = 1; i + 1 < better.size() && i + 1 < top.size(); ++i) {
+    const double d = (better.waypoints[i].object.translation() - top.waypoints[i].object.translation()).norm();
+    if (d > distance) {
+      distance = d;
+      farthest = i;
+    }
+  }
+  if (farthest == 0) return {};
+  return {farthest};
 }
 
 std::string InteractionSession::proposalSeed(const std::vector<Trajectory>& seeds, const std::string& proposal_id) {
@@ -302,7 +338,7 @@ Status InteractionSession::submitCorrection() {
                                                            correction_->corrected, FeedbackType::kInteractive);
   if (!version.ok()) return version.status();
   passOverShownProposal();
-  corrected_ids_.push_back(correction_->corrected.id);
+  corrections_.push_back({correction_->corrected.id, correction_->moved});
   candidates_.push_back(correction_->corrected);
   return afterFeedback(version.value(), "interactive");
 }
@@ -332,7 +368,7 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
   }
   passOverShownProposal();  // the push was on the top shown
   better.id = uniqueId(candidates_, better.id);
-  corrected_ids_.push_back(better.id);
+  corrections_.push_back({better.id, farthestMoved(better)});
   ++feedback_count_;
   candidates_.push_back(std::move(better));
   correction_.reset();

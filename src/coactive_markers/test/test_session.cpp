@@ -89,7 +89,10 @@ class FakeServices : public CoactiveServices {
 
   /// A proposer that lifts each seed by 1 cm per call (improving under the fake score once the weight is positive).
   Result<std::vector<Trajectory>> proposeTrajectories(const std::string&, const Scene&,
-                                                      const std::vector<Trajectory>& seeds, std::uint32_t) override {
+                                                      const std::vector<Trajectory>& seeds,
+                                                      const std::vector<std::vector<std::size_t>>& held,
+                                                      std::uint32_t) override {
+    propose_held.push_back(held);
     propose_seeds.push_back({});
     for (const Trajectory& t : seeds) propose_seeds.back().push_back(t.id);
     if (fail_propose) return Status::error(StatusCode::kInternalError, "fake proposer failure");
@@ -122,7 +125,8 @@ class FakeServices : public CoactiveServices {
   std::vector<Trajectory> kept;
   bool fail_sample = false, fail_rank = false, fail_feedback = false, fail_correct = false, broken_order = false;
   bool fail_kept = false, fail_propose = false;
-  std::vector<std::vector<std::string>> propose_seeds;  ///< the seed ids of every propose call
+  std::vector<std::vector<std::string>> propose_seeds;              ///< the seed ids of every propose call
+  std::vector<std::vector<std::vector<std::size_t>>> propose_held;  ///< the held waypoints of every propose call
 };
 
 class SessionTest : public ::testing::Test {
@@ -236,9 +240,10 @@ TEST_F(SessionTest, ASeedWhoseProposalThePersonPassedOverSeedsNoFurtherProposalT
   EXPECT_NE(services_.propose_seeds[3].at(0), first_seed);
 }
 
-// The person's corrections are shown as made: proposals start from the robot's own candidates only, even when a
-// correction (this visit's, or one kept from an earlier visit) leads the ranking.
-TEST_F(SessionTest, ProposalsNeverStartFromThePersonsCorrections) {
+// After the person corrects, the robot refines their corrections, newest first, with the waypoints they moved held
+// (the dragged ones; for a zero-G push the one pushed farthest), and nothing else, until the person passes the
+// refinement over. Corrections kept from earlier visits are shown as made and seed nothing.
+TEST_F(SessionTest, AfterACorrectionTheRobotRefinesItWithWhatThePersonMovedHeld) {
   SessionSettings s = settings();
   s.propose_seeds = 2;
   InteractionSession session(services_, s);
@@ -248,21 +253,38 @@ TEST_F(SessionTest, ProposalsNeverStartFromThePersonsCorrections) {
   ASSERT_TRUE(session.correctWaypoint(6, object).ok());
   const std::string corrected = session.correction()->corrected.id;
   ASSERT_TRUE(session.submitCorrection().ok());
-  ASSERT_EQ(session.topTrajectory()->id, corrected) << "the learned (positive) height weight puts it on top";
   ASSERT_FALSE(services_.propose_seeds.empty());
-  const std::vector<std::string> seeds = services_.propose_seeds.back();
-  EXPECT_EQ(seeds.size(), 2u);
-  EXPECT_EQ(std::find(seeds.begin(), seeds.end(), corrected), seeds.end());
-  // A zero-G correction from the robot, too.
-  Trajectory zero_g = testing::makeTrajectory("t3", 12, 5.0);
+  EXPECT_EQ(services_.propose_seeds.back(), (std::vector<std::string>{corrected}));
+  EXPECT_EQ(services_.propose_held.back(), (std::vector<std::vector<std::size_t>>{{6}}));
+  ASSERT_EQ(session.topTrajectory()->id, corrected + "_p") << "the lifted refinement of the correction leads";
+  // A zero-G push on that refinement: the push is refined with the waypoint pushed farthest held; the first
+  // correction, whose refinement the person pushed away from, seeds nothing more this visit.
+  Trajectory zero_g = *session.topTrajectory();
+  zero_g.id = "pushed";
+  zero_g.waypoints[4].object.translation().z() += 0.3;
+  zero_g.waypoints[5].object.translation().z() += 0.1;
   ASSERT_TRUE(session.addExternalCorrection(zero_g).ok());
-  for (const std::string& id : services_.propose_seeds.back()) EXPECT_NE(id, "t3_2");
-  // Next visit: the submitted one is kept (the fake learner never saw the robot's), and is no seed either.
+  EXPECT_EQ(services_.propose_seeds.back(), (std::vector<std::string>{"pushed"}));
+  EXPECT_EQ(services_.propose_held.back(), (std::vector<std::vector<std::size_t>>{{4}}));
+  // The person clicks past the push's refinement too: with no correction left to refine, the robot's own
+  // candidates seed again, with nothing held.
+  ASSERT_EQ(session.topTrajectory()->id, "pushed_p");
+  ASSERT_TRUE(session.prefer(2).ok());
+  const std::vector<std::string> own = services_.propose_seeds.back();
+  EXPECT_EQ(own.size(), 2u);
+  for (const std::string& id : own) {
+    EXPECT_TRUE(id != "pushed" && id != corrected && id.find("_p") == std::string::npos) << id;
+  }
+  EXPECT_TRUE(services_.propose_held.back().empty());
+  // Next visit: the submitted correction is kept (the fake learner never saw the robot's), and is no seed; the
+  // robot's own candidates are, with nothing held.
   ASSERT_TRUE(session.startTask(scene_, 2).ok());
   ASSERT_EQ(session.keptIds(), (std::vector<std::string>{corrected}));
+  EXPECT_EQ(services_.propose_seeds.back().size(), 2u);
   for (const std::string& id : services_.propose_seeds.back()) {
     EXPECT_EQ(std::find(session.keptIds().begin(), session.keptIds().end(), id), session.keptIds().end()) << id;
   }
+  EXPECT_TRUE(services_.propose_held.back().empty());
 }
 
 TEST_F(SessionTest, PreferOnTopOrHiddenRankSendsNothing) {

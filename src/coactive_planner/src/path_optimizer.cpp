@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "coactive_planner/detour.h"
 
@@ -25,6 +26,7 @@ struct SmoothNoise {
     llt.compute(r);
     const Eigen::MatrixXd r_inverse = llt.solve(Eigen::MatrixXd::Identity(m, m));
     peak_sd = std::sqrt(r_inverse.diagonal().maxCoeff());
+    covariance = r_inverse;
     smoothing = r_inverse;
     for (int j = 0; j < m; ++j) smoothing.col(j) /= smoothing.col(j).sum();
   }
@@ -40,7 +42,8 @@ struct SmoothNoise {
   }
 
   Eigen::LLT<Eigen::MatrixXd> llt;
-  Eigen::MatrixXd smoothing;  ///< R^-1, columns scaled to sum 1
+  Eigen::MatrixXd covariance;  ///< R^-1
+  Eigen::MatrixXd smoothing;   ///< R^-1, columns scaled to sum 1
   double peak_sd = 1.0;
 };
 
@@ -55,6 +58,44 @@ const SmoothNoise& smoothNoise(int m) {
   return *entry;
 }
 
+/// The interior rows (path index - 1) of `held` that lie inside the path of m interior waypoints, sorted, unique.
+std::vector<int> heldRows(const std::vector<std::size_t>& held, int m) {
+  std::vector<int> rows;
+  for (std::size_t index : held) {
+    if (index >= 1 && index <= static_cast<std::size_t>(m)) rows.push_back(static_cast<int>(index) - 1);
+  }
+  std::sort(rows.begin(), rows.end());
+  rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+  return rows;
+}
+
+/// Smooth noise and updates held at zero on some interior rows H: P = I - C_:H C_HH^-1 S_H for the noise
+/// covariance C = R^-1, so P v is v conditioned on being 0 at H (the smooth noise given that the held waypoints do not
+/// move); the rows H are then set to exactly 0 (P leaves rounding errors there).
+struct Hold {
+  Hold(const SmoothNoise& smooth, std::vector<int> held_rows) : rows(std::move(held_rows)) {
+    const Eigen::Index m = smooth.covariance.rows();
+    const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
+    Eigen::MatrixXd c_h(m, k), c_hh(k, k);
+    for (Eigen::Index a = 0; a < k; ++a) {
+      c_h.col(a) = smooth.covariance.col(rows[a]);
+      for (Eigen::Index b = 0; b < k; ++b) c_hh(b, a) = smooth.covariance(rows[b], rows[a]);
+    }
+    const Eigen::MatrixXd gain = c_h * c_hh.ldlt().solve(Eigen::MatrixXd::Identity(k, k));
+    projection = Eigen::MatrixXd::Identity(m, m);
+    for (Eigen::Index a = 0; a < k; ++a) projection.col(rows[a]) -= gain.col(a);
+  }
+  /// `values` (interior rows x any columns) held.
+  template <typename Matrix>
+  void apply(Matrix* values) const {
+    *values = projection * *values;
+    for (int row : rows) values->row(row).setZero();
+  }
+
+  std::vector<int> rows;
+  Eigen::MatrixXd projection;
+};
+
 void clampToLimits(const RobotModel& model, JointPath* path) {
   const auto& limits = model.limits();
   for (std::size_t i = 1; i + 1 < path->size(); ++i) {
@@ -64,9 +105,10 @@ void clampToLimits(const RobotModel& model, JointPath* path) {
 }
 
 /// The STOMP update from the rollouts' noise and per-waypoint costs: per waypoint, the noise weighted by
-/// exp(-h * normalised cost), then smoothed.
+/// exp(-h * normalised cost), then smoothed (and, with a `hold` projection, kept at zero on the held waypoints).
 JointPath stompUpdate(const JointPath& path, const std::vector<std::vector<Eigen::VectorXd>>& noise,
-                      const std::vector<Eigen::VectorXd>& costs, const SmoothNoise& smooth, double sensitivity) {
+                      const std::vector<Eigen::VectorXd>& costs, const SmoothNoise& smooth, double sensitivity,
+                      const Hold* hold) {
   const int m = static_cast<int>(path.size()) - 2;
   const int dof = static_cast<int>(path.front().size());
   const std::size_t k = noise.size();
@@ -88,7 +130,8 @@ JointPath stompUpdate(const JointPath& path, const std::vector<std::vector<Eigen
       for (int j = 0; j < dof; ++j) raw(i, j) += weight[r] / total * noise[r][j][i];
     }
   }
-  const Eigen::MatrixXd step = smooth.smoothing * raw;
+  Eigen::MatrixXd step = smooth.smoothing * raw;
+  if (hold != nullptr) hold->apply(&step);
   JointPath next = path;
   for (int i = 0; i < m; ++i) next[i + 1] += step.row(i).transpose();
   return next;
@@ -115,6 +158,10 @@ StompResult stompOptimize(const JointPath& seed, const RobotModel& model, const 
   const int m = static_cast<int>(seed.size()) - 2;
   const int dof = static_cast<int>(seed.front().size());
   const SmoothNoise& smooth = smoothNoise(m);
+  const std::vector<int> held_rows = heldRows(settings.held_waypoints, m);
+  const std::optional<Hold> hold =
+      held_rows.empty() ? std::nullopt : std::optional<Hold>(std::in_place, smooth, held_rows);
+  const Hold* hold_or_null = hold ? &*hold : nullptr;
   // Buffers of every iteration, refilled in place.
   std::vector<std::vector<Eigen::VectorXd>> noise(settings.rollouts, std::vector<Eigen::VectorXd>(dof));
   std::vector<Eigen::VectorXd> rollout_costs(settings.rollouts);
@@ -128,6 +175,7 @@ StompResult stompOptimize(const JointPath& seed, const RobotModel& model, const 
       for (std::size_t i = 0; i < rollout.size(); ++i) rollout[i] = result.path[i];
       for (int j = 0; j < dof; ++j) {
         smooth.draw(sd, rng, &noise[r][j]);
+        if (hold_or_null != nullptr) hold_or_null->apply(&noise[r][j]);
         for (int i = 0; i < m; ++i) rollout[i + 1][j] += noise[r][j][i];
       }
       clampToLimits(model, &rollout);
@@ -143,7 +191,7 @@ StompResult stompOptimize(const JointPath& seed, const RobotModel& model, const 
     }
     JointPath best_rollout;
     if (best >= 0) best_rollout = rollouts[best];
-    JointPath update = stompUpdate(result.path, noise, rollout_costs, smooth, settings.sensitivity);
+    JointPath update = stompUpdate(result.path, noise, rollout_costs, smooth, settings.sensitivity, hold_or_null);
     clampToLimits(model, &update);
     const double update_cost = costs(update).sum();
     // The better of the update and the best rollout, if it improves on the path and may replace it.

@@ -7,6 +7,21 @@
 #include "planner_impl.h"
 
 namespace coactive {
+namespace {
+
+/// kInvalidArgument unless every held index is an interior waypoint of `path`.
+Status checkHeld(const std::vector<std::size_t>& held, const JointPath& path, const std::string& what) {
+  for (std::size_t index : held) {
+    if (index == 0 || index + 1 >= path.size()) {
+      return Status::error(StatusCode::kInvalidArgument, what + ": held waypoint " + std::to_string(index) +
+                                                             " is not an interior waypoint (1 .. " +
+                                                             std::to_string(path.size() - 2) + ")");
+    }
+  }
+  return Status::success();
+}
+
+}  // namespace
 
 ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>& seeds, const TrajectoryScore& score,
                                std::uint32_t seed, const ProposeSettings& settings) const {
@@ -22,6 +37,12 @@ ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>
     result.status = Status::error(StatusCode::kInvalidArgument, "propose needs seeds and a score");
     return result;
   }
+  if (!settings.held_waypoints.empty() && settings.held_waypoints.size() != seeds.size()) {
+    result.status = Status::error(StatusCode::kInvalidArgument,
+                                  "held_waypoints has " + std::to_string(settings.held_waypoints.size()) +
+                                      " lists for " + std::to_string(seeds.size()) + " seeds (give none or one each)");
+    return result;
+  }
   CollisionWorld world(impl.model, impl.disabled, prepared.value(), impl.settings.collision);
   std::vector<JointPath> paths;
   for (std::size_t i = 0; i < seeds.size(); ++i) {
@@ -31,6 +52,8 @@ ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>
     if (path.ok() && path->size() < 3)
       problem = Status::error(StatusCode::kInvalidArgument, what + " has < 3 waypoints");
     if (problem.ok()) problem = impl.checkGiven(world, path.value(), what);
+    if (problem.ok() && !settings.held_waypoints.empty())
+      problem = checkHeld(settings.held_waypoints[i], path.value(), what);
     if (!problem.ok()) {
       result.status = problem;
       return result;
@@ -52,7 +75,9 @@ ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>
     const PathAcceptance accept = [&](const JointPath& path) {
       return std::chrono::steady_clock::now() < deadline && checkPath(world, path, resolution).ok();
     };
-    const StompResult optimised = stompOptimize(paths[i], impl.model, costs, accept, rng, settings.stomp);
+    StompSettings stomp = settings.stomp;
+    if (!settings.held_waypoints.empty()) stomp.held_waypoints = settings.held_waypoints[i];
+    const StompResult optimised = stompOptimize(paths[i], impl.model, costs, accept, rng, stomp);
     if (optimised.accepted_updates == 0) continue;
     Proposal proposal;
     proposal.seed = i;

@@ -1,7 +1,9 @@
 // Planning for a learned preference (Planner::propose) with a stand-in score (the learner's w . phi is not visible to
 // the planner): proposals score higher than their seeds, keep the endpoints, are valid trajectories as the
-// sampler makes them, repeat exactly per seed, and bad seeds are refused by name.
+// sampler makes them, repeat exactly per seed, keep held waypoints exactly, and bad seeds are refused by name.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "coactive_planner/path_tools.h"
 #include "coactive_planner/planner.h"
@@ -88,6 +90,46 @@ TEST_F(ProposeTest, BadSeedsAreRefusedByName) {
   given.resize(1);
   given[0].waypoints.resize(2);
   EXPECT_FALSE(planner_.propose(scene_, given, lowCarry, 1).status.ok());
+}
+
+// A refinement of a person's correction keeps what they moved: the held waypoints stay exactly where they were, the
+// rest still improves, and the path stays smooth around them (no kink where the noise is held at zero).
+TEST_F(ProposeTest, HeldWaypointsStayExactlyAndTheRestImproves) {
+  const std::vector<Trajectory> given = seeds(2);
+  ProposeSettings settings = generous();
+  settings.held_waypoints = {{10, 11}, {}};
+  const ProposeResult result = planner_.propose(scene_, given, lowCarry, 4, settings);
+  ASSERT_TRUE(result.status.ok()) << result.status.toString();
+  bool held_seed_improved = false;
+  for (const Proposal& p : result.proposals) {
+    EXPECT_GT(p.score, p.seed_score);
+    if (p.seed != 0) continue;
+    held_seed_improved = true;
+    const Trajectory& seed = given[0];
+    EXPECT_EQ(p.trajectory.waypoints[10].positions, seed.waypoints[10].positions);
+    EXPECT_EQ(p.trajectory.waypoints[11].positions, seed.waypoints[11].positions);
+    double moved = 0.0, largest_step = 0.0, seed_largest_step = 0.0;
+    for (std::size_t i = 1; i + 1 < seed.size(); ++i) {
+      moved = std::max(moved, (p.trajectory.waypoints[i].positions - seed.waypoints[i].positions).norm());
+      largest_step = std::max(largest_step,
+                              (p.trajectory.waypoints[i + 1].positions - p.trajectory.waypoints[i].positions).norm());
+      seed_largest_step =
+          std::max(seed_largest_step, (seed.waypoints[i + 1].positions - seed.waypoints[i].positions).norm());
+    }
+    EXPECT_GT(moved, 0.01) << "the other waypoints moved";
+    EXPECT_LT(largest_step, 2.0 * seed_largest_step + 0.05) << "no jump next to the held waypoints";
+  }
+  EXPECT_TRUE(held_seed_improved) << result.status.message;
+  std::vector<Trajectory> one = {given[0]};
+  ProposeSettings bad = generous();
+  bad.held_waypoints = {{0}};
+  EXPECT_EQ(planner_.propose(scene_, one, lowCarry, 4, bad).status.code, StatusCode::kInvalidArgument);
+  bad.held_waypoints = {{given[0].size() - 1}};
+  EXPECT_EQ(planner_.propose(scene_, one, lowCarry, 4, bad).status.code, StatusCode::kInvalidArgument);
+  bad.held_waypoints = {{5}, {6}};
+  const ProposeResult mismatched = planner_.propose(scene_, one, lowCarry, 4, bad);
+  EXPECT_EQ(mismatched.status.code, StatusCode::kInvalidArgument);
+  EXPECT_NE(mismatched.status.message.find("held_waypoints"), std::string::npos) << mismatched.status.message;
 }
 
 TEST_F(ProposeTest, AScoreThatCannotImproveGivesNoProposal) {

@@ -179,11 +179,16 @@ Result<std::vector<Trajectory>> RosServices::keptCorrections(const std::string& 
 
 Result<std::vector<Trajectory>> RosServices::proposeTrajectories(const std::string& profile, const Scene& scene,
                                                                  const std::vector<Trajectory>& seeds,
+                                                                 const std::vector<std::vector<std::size_t>>& held,
                                                                  std::uint32_t seed) {
   coactive_msgs::ProposeTrajectories srv;
   srv.request.profile = profile;
   srv.request.scene = conversions::toMsg(scene);
   for (const Trajectory& t : seeds) srv.request.seeds.push_back(conversions::toMsg(t));
+  for (const std::vector<std::size_t>& list : held) {
+    srv.request.held.emplace_back();
+    srv.request.held.back().indices.assign(list.begin(), list.end());
+  }
   srv.request.seed = seed;
   const std::string name = nh_.resolveName(names_.proposer + "/" + proposer_names::kProposeService);
   const Status status = call(name, &srv, true);

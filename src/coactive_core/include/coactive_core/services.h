@@ -100,11 +100,13 @@ class CoactiveServices {
   /// GetKeptCorrections: the corrections the profile made in this scene that the learner accepted, newest first.
   virtual Result<std::vector<Trajectory>> keptCorrections(const std::string& profile, const Scene& scene) = 0;
   /// ProposeTrajectories (proposer_node; optional): `seeds` improved under the profile's learned score, those that
-  /// improved only (possibly none). A stack without a proposer answers kInvalidArgument, as this default does.
+  /// improved only (possibly none). `held` is empty or has one list per seed: waypoints of that seed that stay as
+  /// they are. A stack without a proposer answers kInvalidArgument, as this default does.
   virtual Result<std::vector<Trajectory>> proposeTrajectories(const std::string& profile, const Scene& scene,
                                                               const std::vector<Trajectory>& seeds,
+                                                              const std::vector<std::vector<std::size_t>>& held,
                                                               std::uint32_t seed) {
-    (void)profile, (void)scene, (void)seeds, (void)seed;
+    (void)profile, (void)scene, (void)seeds, (void)held, (void)seed;
     return Status::error(StatusCode::kInvalidArgument, "no proposer is configured");
   }
 };

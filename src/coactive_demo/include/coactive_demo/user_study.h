@@ -67,6 +67,9 @@ struct StudyTaskRow {
   std::string final_top;     ///< id of the top at the end
   std::string final_origin;  ///< "sampled", "proposed" or "corrected" (this or an earlier visit)
   int proposals = 0;         ///< proposals that joined the set on this task
+  /// Corrections after which the top's label (the user's true s*) was lower than before the correction, and higher:
+  /// a correction that sticks shows what the person made, or something better, on top.
+  int corrections_lowered = 0, corrections_raised = 0;
   std::string end_reason;
   double seconds = 0.0;
 };

@@ -36,7 +36,12 @@ struct SessionSettings {
   /// proposer_node; the improved ones replace the earlier proposals in the candidate set and everything is re-ranked.
   /// A seed whose proposal was the top when the person gave feedback (clicked past it or corrected it) is not sent
   /// again during the visit: optimised under the updated weights it would come back on top however often the
-  /// person said it is worse. 0: no proposals (and no proposer is needed).
+  /// person said it is worse. Once the person has corrected during the visit, the seeds are their corrections
+  /// instead (newest first, those not passed over), each with the waypoints they moved held (the dragged ones; for
+  /// a zero-G push, the one pushed farthest), and the robot's own candidates seed nothing until none is left:
+  /// right after a push the learned score has learned from one correction, and a proposal optimised from elsewhere
+  /// can outscore the person's motion while being what they pushed the arm away from.
+  /// 0: no proposals (and no proposer is needed).
   int propose_seeds = 0;
 };
 
@@ -102,10 +107,14 @@ class InteractionSession {
 
  private:
   Status rerank();
-  /// With propose_seeds: proposals for the top candidates (the robot's own: not proposals, not the person's
-  /// corrections) join the set and it is re-ranked; returns a note for the
-  /// status message (what was proposed, or why nothing). A failure leaves the ranking as it was.
+  /// With propose_seeds: proposals for the seeds (SessionSettings::propose_seeds) join the set and it is re-ranked;
+  /// returns a note for the status message (what was proposed, or why nothing). A failure leaves the ranking as it
+  /// was.
   std::string proposeAndRerank();
+  /// The seeds of the next proposals and, for each, the waypoints that stay (SessionSettings::propose_seeds).
+  void proposalSeeds(std::vector<Trajectory>* seeds, std::vector<std::vector<std::size_t>>* held) const;
+  /// The interior waypoint of `better` whose held object moved farthest from the top's (none when none moved).
+  std::vector<std::size_t> farthestMoved(const Trajectory& better) const;
   /// When the top shown is a proposal, its seed seeds no further proposal this visit (the person passed it over).
   void passOverShownProposal();
   /// The id among `seeds` that `proposal_id` was proposed from ("" when none).
@@ -125,7 +134,12 @@ class InteractionSession {
   std::vector<std::string> proposed_ids_;
   std::map<std::string, std::string> proposal_seeds_;  ///< proposal id -> the id of the seed it was proposed from
   std::vector<std::string> passed_over_seeds_;         ///< seeds whose proposal was on top when feedback came
-  std::vector<std::string> corrected_ids_;             ///< the corrections made during this visit of the task
+  /// A correction made during this visit of the task, and the waypoints a refinement of it keeps.
+  struct VisitCorrection {
+    std::string id;
+    std::vector<std::size_t> held;
+  };
+  std::vector<VisitCorrection> corrections_;  ///< in the order made
   TrajectoryRanking ranking_;
   /// The correction of the top trajectory through `targets` (kIndexOutOfRange, planner errors).
   Result<Correction> deform(std::vector<WaypointTarget> targets, std::vector<std::size_t> moved) const;

@@ -39,6 +39,9 @@ struct StompSettings {
   double noise = 0.2;
   double noise_decay = 0.93;  ///< noise multiplier per iteration
   double sensitivity = 10.0;  ///< h of the exp(-h * normalised cost) weights
+  /// Path indices of interior waypoints that stay as they are, like the start and goal (e.g. where a person pushed
+  /// the arm): the noise is conditioned on being zero there, so it stays smooth around them. Others are ignored.
+  std::vector<std::size_t> held_waypoints = {};
 };
 
 struct StompResult {
@@ -48,7 +51,8 @@ struct StompResult {
   int accepted_updates = 0;
 };
 
-/// Optimises the interior waypoints of `seed` (first and last stay); waypoints are clamped into the joint limits.
+/// Optimises the interior waypoints of `seed` (first, last and settings.held_waypoints stay); waypoints are clamped
+/// into the joint limits.
 /// `seed` needs at least three waypoints (else it is returned unchanged).
 StompResult stompOptimize(const JointPath& seed, const RobotModel& model, const WaypointCosts& costs,
                           const PathAcceptance& accept, std::mt19937& rng, const StompSettings& settings = {});

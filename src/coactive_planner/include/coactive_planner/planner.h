@@ -66,6 +66,10 @@ struct ProposeSettings {
   StompSettings stomp{10, 8, 0.08, 0.9, 10.0};
   double time_budget = 0.45;  ///< s for the whole call (every seed); seeds not reached in time give no proposal
   double min_gain = 1e-9;     ///< a proposal scores more than this above its seed
+  /// Empty, or one list per seed (same order): interior waypoint indices of that seed that stay exactly as they are
+  /// (StompSettings::held_waypoints; e.g. where the person pushed the arm, so that a refinement of their
+  /// correction keeps what they showed). An index outside the interior is kInvalidArgument.
+  std::vector<std::vector<std::size_t>> held_waypoints;
 };
 
 struct Proposal {
@@ -134,10 +138,10 @@ class Planner {
   /// Planning for a learned preference (ProposeSettings): each seed trajectory improved under `score`, a score of
   /// whole trajectories (higher is better; e.g. the learner's w . phi, which the planner never sees). Checks the
   /// scene (prepareScene) and the seeds (chain joints, at least 3 waypoints, valid in the scene: kInvalidTrajectory
-  /// naming the seed otherwise). A proposal is returned for every seed whose optimised path scores more than
-  /// min_gain above it within the budget; it is timed, annotated and densely validated like a sampled trajectory,
-  /// its id the seed's + "_p", its generator "proposed". Deterministic in (scene, seeds, seed) while the budget does
-  /// not run out. `score` is called from the calling thread only.
+  /// naming the seed otherwise) and settings.held_waypoints. A proposal is returned for every seed whose optimised path
+  /// scores more than min_gain above it within the budget; it is timed, annotated and densely validated like a sampled
+  /// trajectory, its id the seed's + "_p", its generator "proposed". Deterministic in (scene, seeds, seed) while the
+  /// budget does not run out. `score` is called from the calling thread only.
   ProposeResult propose(const Scene& scene, const std::vector<Trajectory>& seeds, const TrajectoryScore& score,
                         std::uint32_t seed, const ProposeSettings& settings = {}) const;
   /// One target (waypoint `index`), the whole trajectory as the span, the default time budget.

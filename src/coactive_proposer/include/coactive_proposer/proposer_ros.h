@@ -1,6 +1,7 @@
 #pragma once
 // proposer_node: planning for the learned preferences (coactive_msgs/ProposeTrajectories on ~propose). A request
-// names a profile, a scene and seed trajectories (the marker server sends the top of its ranking); the node reads
+// names a profile, a scene and seed trajectories (the marker server sends the top of its ranking, or the person's
+// correction with the waypoints they moved held: `held`, Planner::propose's held_waypoints); the node reads
 // the profile's latest weights from learner_node (get_weights), scores motions by w . phi with the learner's own
 // features (coactive_learner FeatureExtractor, default settings as learner_node uses them) and improves each seed
 // under that score with the planner core's Planner::propose (STOMP, dense validation, the planner's timing). The

@@ -56,6 +56,11 @@ Status ProposerRos::answer(const coactive_msgs::ProposeTrajectories::Request& re
     return Status::error(StatusCode::kInvalidArgument,
                          "time_budget must be in [0, " + std::to_string(settings_.max_time_budget) + "] s");
   }
+  if (!req.held.empty() && req.held.size() != req.seeds.size()) {
+    return Status::error(StatusCode::kInvalidArgument, "held has " + std::to_string(req.held.size()) + " entries for " +
+                                                           std::to_string(req.seeds.size()) +
+                                                           " seeds (give none or one per seed)");
+  }
   Result<Scene> scene = conversions::sceneFromMsg(req.scene);
   if (!scene.ok()) return scene.status();
   std::vector<Trajectory> seeds;
@@ -96,6 +101,8 @@ Status ProposerRos::answer(const coactive_msgs::ProposeTrajectories::Request& re
   };
   ProposeSettings settings;
   settings.time_budget = req.time_budget > 0.0 ? req.time_budget : settings_.default_time_budget;
+  for (const coactive_msgs::HeldWaypoints& held : req.held)
+    settings.held_waypoints.emplace_back(held.indices.begin(), held.indices.end());
   const ProposeResult proposed = planner_.propose(scene.value(), seeds, score, req.seed, settings);
   if (!proposed.status.ok()) return proposed.status;
   for (const Proposal& p : proposed.proposals) {

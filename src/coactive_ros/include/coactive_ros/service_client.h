@@ -45,6 +45,7 @@ class RosServices : public CoactiveServices {
   /// proposer_node's ~propose (read-only: retried like the other queries).
   Result<std::vector<Trajectory>> proposeTrajectories(const std::string& profile, const Scene& scene,
                                                       const std::vector<Trajectory>& seeds,
+                                                      const std::vector<std::vector<std::size_t>>& held,
                                                       std::uint32_t seed) override;
 
   /// The resolved name of a planner or learner service, e.g. "/coactive_planner/sample_trajectories".
