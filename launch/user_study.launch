@@ -21,6 +21,7 @@
   <arg name="num_candidates" default="80" doc="trajectories sampled per task"/>
   <arg name="max_feedbacks" default="20" doc="feedbacks per task before a user gives up"/>
   <arg name="propose_seeds" default="1" doc="candidates proposer_node improves after every feedback (0: none)"/>
+  <arg name="refine_corrections" default="true" doc="after a correction, propose refinements of the person's corrections (false: from the robot's own candidates, as before)"/>
   <arg name="browse_pages" default="3" doc="'show other paths' a user asks for per ranking when nothing looks better"/>
   <arg name="browse_before_correcting" default="false" doc="look at other paths before trying a correction"/>
   <arg name="protocol" default="paper" doc="how a user judges: paper (any visible improvement) or jnd (by the just-noticeable difference 0.10, confirmed by a second look)"/>
@@ -53,6 +54,7 @@
     <param name="num_candidates" value="$(arg num_candidates)"/>
     <param name="max_feedbacks" value="$(arg max_feedbacks)"/>
     <param name="propose_seeds" value="$(arg propose_seeds)"/>
+    <param name="refine_corrections" value="$(arg refine_corrections)"/>
     <param name="browse_pages" value="$(arg browse_pages)"/>
     <param name="browse_before_correcting" value="$(arg browse_before_correcting)"/>
     <param name="protocol" value="$(arg protocol)"/>

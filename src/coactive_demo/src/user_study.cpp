@@ -191,6 +191,7 @@ Result<std::vector<StudyTaskRow>> runUserStudy(CoactiveServices& services, const
     session_settings.profile = learner_profile;
     session_settings.sampling = settings.sampling;
     session_settings.propose_seeds = settings.propose_seeds;
+    session_settings.refine_corrections = settings.refine_corrections;
     markers::InteractionSession session(services, session_settings);
     const std::vector<int> order = taskOrder(tasks.size(), settings.seed, profile);
     for (std::size_t k = 0; k < order.size(); ++k) {

@@ -53,6 +53,7 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   proposal_seeds_.clear();
   passed_over_seeds_.clear();
   corrections_.clear();
+  refine_next_ = false;
   correction_.reset();
   preview_.reset();
   feedback_count_ = 0;
@@ -70,6 +71,7 @@ std::string InteractionSession::proposeAndRerank() {
   std::vector<Trajectory> seeds;
   std::vector<std::vector<std::size_t>> held;
   proposalSeeds(&seeds, &held);
+  refine_next_ = false;  // one refinement per correction; after other feedback the robot's own candidates again
   if (seeds.empty()) return "";
   Result<std::vector<Trajectory>> proposals = services_.proposeTrajectories(
       settings_.profile, *scene_, seeds, held, settings_.sampling.seed + static_cast<std::uint32_t>(feedback_count_));
@@ -109,25 +111,24 @@ void InteractionSession::proposalSeeds(std::vector<Trajectory>* seeds,
   const auto listed = [](const std::vector<std::string>& ids, const std::string& id) {
     return std::find(ids.begin(), ids.end(), id) != ids.end();
   };
-  const auto candidate = [&](const std::string& id) -> const Trajectory* {
+  const auto candidate = [this](const std::string& id) -> const Trajectory* {
     for (const Trajectory& t : candidates_) {
       if (t.id == id) return &t;
     }
     return nullptr;
   };
-  // The person's corrections of this visit first: refined with what they moved held.
-  for (auto it = corrections_.rbegin(); it != corrections_.rend(); ++it) {
-    if (static_cast<int>(seeds->size()) >= settings_.propose_seeds) break;
-    const Trajectory* t = candidate(it->id);
-    if (t == nullptr || listed(passed_over_seeds_, it->id)) continue;
-    seeds->push_back(*t);
-    held->push_back(it->held);
+  // Right after a correction: that correction, refined with what the person moved held, and nothing else.
+  if (settings_.refine_corrections && refine_next_ && !corrections_.empty()) {
+    if (const Trajectory* t = candidate(corrections_.back().id)) {
+      seeds->push_back(*t);
+      held->push_back(corrections_.back().held);
+    }
   }
   if (!seeds->empty()) return;
   // Otherwise the best of the robot's own candidates. Not proposals, so proposals never feed on proposals; not the
-  // person's corrections (kept ones, and this visit's whose refinement they passed over), which are shown as the
-  // person made them. Not a seed whose proposal the person passed over: optimised again under the updated weights,
-  // it finds what they still like and comes back on top however often the person says it is worse.
+  // person's corrections (kept ones and this visit's), which are shown as the person made them. Not a seed whose
+  // proposal the person passed over: optimised again under the updated weights, it finds what they still like and comes
+  // back on top however often the person says it is worse.
   const auto persons = [&](const std::string& id) {
     return listed(kept_ids_, id) ||
            std::any_of(corrections_.begin(), corrections_.end(), [&](const VisitCorrection& c) { return c.id == id; });
@@ -139,19 +140,20 @@ void InteractionSession::proposalSeeds(std::vector<Trajectory>* seeds,
   held->clear();  // none held: the robot's own candidates are free to change
 }
 
-std::vector<std::size_t> InteractionSession::farthestMoved(const Trajectory& better) const {
+std::vector<std::size_t> InteractionSession::movedMost(const Trajectory& better) const {
   const Trajectory& top = *topTrajectory();
-  std::size_t farthest = 0;
-  double distance = 0.0;
+  if (better.size() < 3) return {};
+  std::vector<double> distance(better.size(), 0.0);
   for (std::size_t i = 1; i + 1 < better.size() && i + 1 < top.size(); ++i) {
-    const double d = (better.waypoints[i].object.translation() - top.waypoints[i].object.translation()).norm();
-    if (d > distance) {
-      distance = d;
-      farthest = i;
-    }
+    distance[i] = (better.waypoints[i].object.translation() - top.waypoints[i].object.translation()).norm();
   }
-  if (farthest == 0) return {};
-  return {farthest};
+  const double farthest = *std::max_element(distance.begin(), distance.end());
+  std::vector<std::size_t> held;
+  if (!(farthest > 0.0)) return held;
+  for (std::size_t i = 1; i + 1 < distance.size(); ++i) {
+    if (distance[i] >= kHeldShareOfFarthest * farthest) held.push_back(i);
+  }
+  return held;
 }
 
 std::string InteractionSession::proposalSeed(const std::vector<Trajectory>& seeds, const std::string& proposal_id) {
@@ -339,6 +341,7 @@ Status InteractionSession::submitCorrection() {
   if (!version.ok()) return version.status();
   passOverShownProposal();
   corrections_.push_back({correction_->corrected.id, correction_->moved});
+  refine_next_ = true;
   candidates_.push_back(correction_->corrected);
   return afterFeedback(version.value(), "interactive");
 }
@@ -368,7 +371,8 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
   }
   passOverShownProposal();  // the push was on the top shown
   better.id = uniqueId(candidates_, better.id);
-  corrections_.push_back({better.id, farthestMoved(better)});
+  corrections_.push_back({better.id, movedMost(better)});
+  refine_next_ = true;
   ++feedback_count_;
   candidates_.push_back(std::move(better));
   correction_.reset();

@@ -240,9 +240,9 @@ TEST_F(SessionTest, ASeedWhoseProposalThePersonPassedOverSeedsNoFurtherProposalT
   EXPECT_NE(services_.propose_seeds[3].at(0), first_seed);
 }
 
-// After the person corrects, the robot refines their corrections, newest first, with the waypoints they moved held
-// (the dragged ones; for a zero-G push the one pushed farthest), and nothing else, until the person passes the
-// refinement over. Corrections kept from earlier visits are shown as made and seed nothing.
+// Right after a correction the robot refines that correction, with the waypoints the person moved held (the dragged
+// ones; for a zero-G push those it moved at least half as far as the farthest), and nothing else; after other
+// feedback its own candidates seed again. Corrections kept from earlier visits are shown as made and seed nothing.
 TEST_F(SessionTest, AfterACorrectionTheRobotRefinesItWithWhatThePersonMovedHeld) {
   SessionSettings s = settings();
   s.propose_seeds = 2;
@@ -257,17 +257,16 @@ TEST_F(SessionTest, AfterACorrectionTheRobotRefinesItWithWhatThePersonMovedHeld)
   EXPECT_EQ(services_.propose_seeds.back(), (std::vector<std::string>{corrected}));
   EXPECT_EQ(services_.propose_held.back(), (std::vector<std::vector<std::size_t>>{{6}}));
   ASSERT_EQ(session.topTrajectory()->id, corrected + "_p") << "the lifted refinement of the correction leads";
-  // A zero-G push on that refinement: the push is refined with the waypoint pushed farthest held; the first
-  // correction, whose refinement the person pushed away from, seeds nothing more this visit.
+  // A zero-G push on that refinement: the push alone is refined, with the waypoints it moved most held.
   Trajectory zero_g = *session.topTrajectory();
   zero_g.id = "pushed";
   zero_g.waypoints[4].object.translation().z() += 0.3;
-  zero_g.waypoints[5].object.translation().z() += 0.1;
+  zero_g.waypoints[5].object.translation().z() += 0.1;  // less than half as far: free
+  zero_g.waypoints[6].object.translation().z() += 0.2;
   ASSERT_TRUE(session.addExternalCorrection(zero_g).ok());
   EXPECT_EQ(services_.propose_seeds.back(), (std::vector<std::string>{"pushed"}));
-  EXPECT_EQ(services_.propose_held.back(), (std::vector<std::vector<std::size_t>>{{4}}));
-  // The person clicks past the push's refinement too: with no correction left to refine, the robot's own
-  // candidates seed again, with nothing held.
+  EXPECT_EQ(services_.propose_held.back(), (std::vector<std::vector<std::size_t>>{{4, 6}}));
+  // A re-rank after it: the robot's own candidates seed again, with nothing held, never the person's corrections.
   ASSERT_EQ(session.topTrajectory()->id, "pushed_p");
   ASSERT_TRUE(session.prefer(2).ok());
   const std::vector<std::string> own = services_.propose_seeds.back();

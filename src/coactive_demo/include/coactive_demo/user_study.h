@@ -42,9 +42,10 @@ struct UserStudySettings {
   bool browse_before_correcting = false;                   ///< DemoUserSettings::browse_before_correcting
   sim::UserProtocol protocol = sim::UserProtocol::kPaper;  ///< DemoUserSettings::protocol
   double judgement_noise = 0.05;
-  std::uint32_t seed = 1;     ///< sampling seed of task k is seed + k; judgement and task order follow it too
-  SamplingSettings sampling;  ///< count and time budget of each task's sample
-  int propose_seeds = 1;      ///< InteractionSession's propose_seeds (0: no proposals)
+  std::uint32_t seed = 1;          ///< sampling seed of task k is seed + k; judgement and task order follow it too
+  SamplingSettings sampling;       ///< count and time budget of each task's sample
+  int propose_seeds = 1;           ///< InteractionSession's propose_seeds (0: no proposals)
+  bool refine_corrections = true;  ///< InteractionSession's refine_corrections
   enum class Correction { kZeroG, kInteractive } correction = Correction::kZeroG;
 
   Status validate() const;

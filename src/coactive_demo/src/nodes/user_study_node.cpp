@@ -2,10 +2,10 @@
 // and proposer_node. Writes ~results_dir/study.csv and summary.md, then exits (0 on success).
 //
 // Parameters (private): task_files (space-separated scene files), profiles (space-separated coactive_sim profiles;
-// empty: all), learner_suffix (e.g. "@baxter"), seed, max_feedbacks, num_candidates, propose_seeds, browse_pages,
-// browse_before_correcting, correction (zero_g | interactive), judgement_noise, results_dir, title, service_timeout
-// (s), base_link / tip_link (the chain whose joint limits s* judges, with the global robot_description and
-// robot_config).
+// empty: all), learner_suffix (e.g. "@baxter"), seed, max_feedbacks, num_candidates, propose_seeds, refine_corrections,
+// browse_pages, browse_before_correcting, correction (zero_g | interactive), judgement_noise, results_dir, title,
+// service_timeout (s), base_link / tip_link (the chain whose joint limits s* judges, with the global robot_description
+// and robot_config).
 #include <ros/ros.h>
 
 #include <chrono>
@@ -44,6 +44,7 @@ Status loadSettings(const ros::NodeHandle& nh, demo::UserStudySettings* s, std::
            ros_params::readInt(nh, "max_feedbacks", 1, 100, &s->max_feedbacks),
            ros_params::readInt(nh, "num_candidates", 2, 200, &count),
            ros_params::readInt(nh, "propose_seeds", 0, 10, &s->propose_seeds),
+           ros_params::readBool(nh, "refine_corrections", &s->refine_corrections),
            ros_params::readInt(nh, "browse_pages", 0, 100, &s->browse_pages),
            ros_params::readBool(nh, "browse_before_correcting", &s->browse_before_correcting),
            demo::readUserProtocol(nh, &s->protocol),

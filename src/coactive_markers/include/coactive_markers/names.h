@@ -27,6 +27,8 @@ constexpr char kRobotNamespaceParam[] = "robot_namespace";      ///< private: ro
 constexpr char kRobotSpeedParam[] = "robot_speed";              ///< private: playback speed factor on the robot
 constexpr char kPreviewIntervalParam[] = "preview_interval";    ///< private: s between live previews of a drag
 constexpr char kProposeSeedsParam[] = "propose_seeds";  ///< private: top candidates sent to proposer_node (0: none)
+/// private bool (true): after a correction, propose refinements of the person's corrections (SessionSettings)
+constexpr char kRefineCorrectionsParam[] = "refine_corrections";
 constexpr char kBaseLinkParam[] = "base_link";  ///< private: planning chain base, the frame ~set_scene resolves into
                                                 ///< (empty: the frame of the task shown)
 

@@ -27,6 +27,9 @@ namespace markers {
 
 /// Paths on show at a time (path_rank_1 .. path_rank_3).
 constexpr std::size_t kShownPaths = 3;
+/// A zero-G push's waypoints that a refinement of it holds: those it moved at least this share as far as the one it
+/// moved farthest (a push held over a stretch moves the stretch about equally; its smooth tails move less).
+constexpr double kHeldShareOfFarthest = 0.5;
 
 struct SessionSettings {
   std::string profile = "default";
@@ -36,13 +39,16 @@ struct SessionSettings {
   /// proposer_node; the improved ones replace the earlier proposals in the candidate set and everything is re-ranked.
   /// A seed whose proposal was the top when the person gave feedback (clicked past it or corrected it) is not sent
   /// again during the visit: optimised under the updated weights it would come back on top however often the
-  /// person said it is worse. Once the person has corrected during the visit, the seeds are their corrections
-  /// instead (newest first, those not passed over), each with the waypoints they moved held (the dragged ones; for
-  /// a zero-G push, the one pushed farthest), and the robot's own candidates seed nothing until none is left:
-  /// right after a push the learned score has learned from one correction, and a proposal optimised from elsewhere
-  /// can outscore the person's motion while being what they pushed the arm away from.
+  /// person said it is worse. Right after a correction, the one seed is that correction instead, with the waypoints
+  /// the person moved held (the dragged ones; for a zero-G push, those it moved at least kHeldShareOfFarthest as far
+  /// as the waypoint it moved farthest): the learned score has then learned from one correction, and a proposal
+  /// optimised from elsewhere can outscore the person's motion while being what they pushed the arm away from.
+  /// After any other feedback the robot's own candidates seed again.
   /// 0: no proposals (and no proposer is needed).
   int propose_seeds = 0;
+  /// false: the person's corrections never seed proposals, the robot's own candidates always do (the behaviour
+  /// before corrections were refined; kept to reproduce earlier runs).
+  bool refine_corrections = true;
 };
 
 class InteractionSession {
@@ -113,8 +119,9 @@ class InteractionSession {
   std::string proposeAndRerank();
   /// The seeds of the next proposals and, for each, the waypoints that stay (SessionSettings::propose_seeds).
   void proposalSeeds(std::vector<Trajectory>* seeds, std::vector<std::vector<std::size_t>>* held) const;
-  /// The interior waypoint of `better` whose held object moved farthest from the top's (none when none moved).
-  std::vector<std::size_t> farthestMoved(const Trajectory& better) const;
+  /// The interior waypoints of `better` whose held object moved from the top's at least kHeldShareOfFarthest as far
+  /// as at the waypoint it moved farthest (none when none moved): where a zero-G push held the wrist.
+  std::vector<std::size_t> movedMost(const Trajectory& better) const;
   /// When the top shown is a proposal, its seed seeds no further proposal this visit (the person passed it over).
   void passOverShownProposal();
   /// The id among `seeds` that `proposal_id` was proposed from ("" when none).
@@ -140,6 +147,7 @@ class InteractionSession {
     std::vector<std::size_t> held;
   };
   std::vector<VisitCorrection> corrections_;  ///< in the order made
+  bool refine_next_ = false;                  ///< the last feedback was a correction not yet refined
   TrajectoryRanking ranking_;
   /// The correction of the top trajectory through `targets` (kIndexOutOfRange, planner errors).
   Result<Correction> deform(std::vector<WaypointTarget> targets, std::vector<std::size_t> moved) const;

@@ -69,6 +69,7 @@ Result<MarkerServerSettings> loadMarkerServerSettings(const ros::NodeHandle& nh)
            readDouble(nh, n::kPreviewIntervalParam, 0.0, 10.0, &s.preview_interval),
            readString(nh, n::kBaseLinkParam, &s.base_link),
            readInt(nh, n::kProposeSeedsParam, 0, 10, &s.session.propose_seeds),
+           readBool(nh, n::kRefineCorrectionsParam, &s.session.refine_corrections),
        }) {
     if (!status.ok()) return status;
   }
