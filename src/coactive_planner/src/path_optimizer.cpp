@@ -274,16 +274,19 @@ class GeometricCostModel {
   }
 
   const Eigen::Isometry3d& grasp() const { return held_->grasp; }
+  /// Whether the costs need the arm points of every waypoint.
+  bool needsArms() const { return weights_.posture > 0.0; }
 
   /// Costs of `path` from the held object's pose (`objects`) and the collision judgement (`colliding`) at every
   /// waypoint.
   Eigen::VectorXd costs(const JointPath& path, const std::vector<Eigen::Isometry3d>& objects,
-                        const std::vector<char>& colliding) const {
+                        const std::vector<ArmPoints>& arms, const std::vector<char>& colliding) const {
     Eigen::VectorXd costs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(path.size()));
     if (path.empty()) return costs;
     const Eigen::Vector3d start_axis = objects.front().rotation().col(2);
     for (std::size_t i = 0; i < path.size(); ++i) {
       double c = waypointCost(path, objects, i, start_axis);
+      if (!arms.empty()) c += weights_.posture * postureCost(arms[i]);
       if (colliding[i]) c += weights_.collision;
       costs[static_cast<Eigen::Index>(i)] = c;
     }
@@ -312,7 +315,17 @@ class GeometricCostModel {
     return localShapeDistance(obstacle.object->shape, obstacle.inverse_pose * point);
   }
 
-  /// Every cost of waypoint i but the collision cost.
+  /// The posture term (GeometricCostWeights::posture) of one waypoint's arm points, unweighted.
+  double postureCost(const ArmPoints& arm) const {
+    const Eigen::Vector3d upper = arm.elbow - arm.shoulder;
+    const double length = upper.norm();
+    const double elevation = length > 1e-9 ? std::asin(std::clamp(upper.z() / length, -1.0, 1.0)) : 0.0;
+    const double reach = length + (arm.wrist - arm.elbow).norm();
+    const double behind = reach > 1e-9 ? (arm.shoulder.x() - arm.wrist.x()) / reach : 0.0;
+    return std::pow(std::max(0.0, elevation - weights_.posture_elevation), 2) + std::pow(std::max(0.0, behind), 2);
+  }
+
+  /// Every cost of waypoint i but the collision and posture costs.
   double waypointCost(const JointPath& path, const std::vector<Eigen::Isometry3d>& objects, std::size_t i,
                       const Eigen::Vector3d& start_axis) const {
     const GeometricCostWeights& w = weights_;
@@ -365,14 +378,19 @@ WaypointCosts geometricCosts(const RobotModel& model, const Scene& scene, const 
                              std::function<bool(const Eigen::VectorXd&)> in_collision) {
   auto cost_model = std::make_shared<const GeometricCostModel>(model, scene, weights);
   return [&model, cost_model, in_collision = std::move(in_collision)](const JointPath& path) {
-    std::vector<Eigen::Isometry3d> objects;
+    std::vector<Eigen::Isometry3d> objects, frames;
+    std::vector<ArmPoints> arms;
     objects.reserve(path.size());
-    for (const Eigen::VectorXd& q : path) objects.push_back(model.toolPose(q) * cost_model->grasp());
+    for (const Eigen::VectorXd& q : path) {
+      model.forwardKinematics(q, &frames);
+      objects.push_back(model.toolPose(frames) * cost_model->grasp());
+      if (cost_model->needsArms()) arms.push_back(model.armPoints(frames));
+    }
     std::vector<char> colliding(path.size(), 0);
     if (in_collision) {
       for (std::size_t i = 0; i < path.size(); ++i) colliding[i] = in_collision(path[i]) ? 1 : 0;
     }
-    return cost_model->costs(path, objects, colliding);
+    return cost_model->costs(path, objects, arms, colliding);
   };
 }
 
@@ -381,13 +399,15 @@ WaypointCosts geometricCosts(const Scene& scene, const GeometricCostWeights& wei
   auto cost_model = std::make_shared<const GeometricCostModel>(model, scene, weights);
   return [&model, &world, cost_model](const JointPath& path) {
     std::vector<Eigen::Isometry3d> objects;
+    std::vector<ArmPoints> arms;
     objects.reserve(path.size());
     std::vector<char> colliding(path.size(), 0);
     for (std::size_t i = 0; i < path.size(); ++i) {
       colliding[i] = world.inCollision(path[i]) ? 1 : 0;
       objects.push_back(model.toolPose(world.lastFrames()) * cost_model->grasp());
+      if (cost_model->needsArms()) arms.push_back(model.armPoints(world.lastFrames()));
     }
-    return cost_model->costs(path, objects, colliding);
+    return cost_model->costs(path, objects, arms, colliding);
   };
 }
 

@@ -593,6 +593,10 @@ Eigen::Isometry3d RobotModel::toolPose(const std::vector<Eigen::Isometry3d>& joi
 ArmPoints RobotModel::armPoints(const Eigen::VectorXd& q) const {
   std::vector<Eigen::Isometry3d> frames;
   forwardKinematics(q, &frames);
+  return armPoints(frames);
+}
+
+ArmPoints RobotModel::armPoints(const std::vector<Eigen::Isometry3d>& frames) const {
   ArmPoints points;
   points.shoulder = frames[data_->shoulder] * data_->shoulder_offset;
   points.elbow = frames[data_->elbow] * data_->elbow_offset;

@@ -95,6 +95,52 @@ TEST_F(PathOptimizerTest, StompLowersItsCostKeepsTheEndpointsAndReturnsOnlyValid
   EXPECT_DOUBLE_EQ(refused.cost, refused.seed_cost);
 }
 
+/// The upper arm's elevation above horizontal at every interior waypoint of `path` (rad).
+std::vector<double> interiorElevations(const RobotModel& model, const JointPath& path) {
+  std::vector<double> elevations;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const ArmPoints arm = model.armPoints(path[i]);
+    const Eigen::Vector3d upper = arm.elbow - arm.shoulder;
+    elevations.push_back(std::asin(upper.z() / upper.norm()));
+  }
+  return elevations;
+}
+
+/// sum of max(0, e - threshold) over `elevations`.
+double excess(const std::vector<double>& elevations, double threshold) {
+  double total = 0.0;
+  for (double e : elevations) total += std::max(0.0, e - threshold);
+  return total;
+}
+
+// The posture cost alone lowers a raised upper arm: with the threshold 0.2 rad below the seed's largest interior
+// elevation, STOMP takes at least 40% off how far the arm rises above it; endpoints kept, every update valid.
+TEST_F(PathOptimizerTest, ThePostureCostLowersARaisedArm) {
+  const JointPath path = seed();
+  ASSERT_EQ(path.size(), 30u);
+  CollisionWorld world(model_, planner_.sharedDisabledPairs(), scene_);
+  const std::vector<double> before = interiorElevations(model_, path);
+  GeometricCostWeights w;
+  w.posture = 50.0;
+  w.posture_elevation = *std::max_element(before.begin(), before.end()) - 0.2;
+  w.smoothness = 0.5;
+  const WaypointCosts costs = geometricCosts(scene_, w, world);
+  const double resolution = planner_.settings().sampler.resolution;
+  CollisionWorld checker(model_, planner_.sharedDisabledPairs(), scene_);
+  std::mt19937 rng(3);
+  const StompResult result = stompOptimize(
+      path, model_, costs, [&](const JointPath& p) { return checkPath(checker, p, resolution).ok(); }, rng);
+  EXPECT_LT(result.cost, result.seed_cost);
+  const double excess_before = excess(before, w.posture_elevation);
+  ASSERT_GT(excess_before, 0.0);
+  // The start is held where it is (0.23 rad here), so the arm can come down only gradually after it.
+  EXPECT_LT(excess(interiorElevations(model_, result.path), w.posture_elevation), 0.6 * excess_before)
+      << "the arm came down";
+  EXPECT_EQ(result.path.front(), path.front());
+  EXPECT_EQ(result.path.back(), path.back());
+  EXPECT_TRUE(checkPath(checker, result.path, resolution).ok());
+}
+
 TEST_F(PathOptimizerTest, CostsOnACollisionWorldAreExactlyTheCallbackCosts) {
   const JointPath path = seed();
   ASSERT_EQ(path.size(), 30u);

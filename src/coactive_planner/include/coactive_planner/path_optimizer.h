@@ -72,9 +72,16 @@ struct GeometricCostWeights {
   double approach = 0.0;         ///< squared horizontal step of the held object within approach_radius of the goal
   double approach_radius = 0.2;  ///< m
   double joint_margin = 0.0;     ///< sum over joints of max(0, 0.1 - distance to the nearer limit / range)^2
-  double length = 0.0;           ///< squared joint step to the next waypoint
-  double smoothness = 0.0;       ///< squared second difference of the joint path
-  double collision = 1e3;        ///< per waypoint in collision (the callback's judgement)
+  /// The arm's posture: max(0, e - posture_elevation)^2 + max(0, b)^2, e the upper arm's elevation above horizontal
+  /// (shoulder -> elbow, the model's arm points) [rad], b how far the wrist is behind the shoulder along the base
+  /// frame's +x, over the arm's reach [1]. sample() leaves it off: drawn like the other optional costs (on with
+  /// probability 0.7, weight 2-50, posture_elevation 20-60 degrees) the tasks with a candidate the expert labels 4 or
+  /// more fell from 47 to 43 of 51 (results/eval/analysis.md), so it is there for callers that ask for it.
+  double posture = 0.0;
+  double posture_elevation = 0.6;  ///< rad
+  double length = 0.0;             ///< squared joint step to the next waypoint
+  double smoothness = 0.0;         ///< squared second difference of the joint path
+  double collision = 1e3;          ///< per waypoint in collision (the callback's judgement)
 
   /// Random weights for one candidate: each of clearance, height, overhang and approach is on with probability 0.7,
   /// with a log-uniform weight; margins and targets uniform; tilt, joint margin, length and smoothness always on,

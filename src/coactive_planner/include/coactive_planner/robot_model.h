@@ -142,6 +142,8 @@ class RobotModel {
   /// The same from the frames forwardKinematics gave for q (exactly the same value, without evaluating them again).
   Eigen::Isometry3d toolPose(const std::vector<Eigen::Isometry3d>& joint_frames) const;
   ArmPoints armPoints(const Eigen::VectorXd& q) const;
+  /// The same from the frames forwardKinematics gave for q.
+  ArmPoints armPoints(const std::vector<Eigen::Isometry3d>& joint_frames) const;
   /// Geometric Jacobian of the tip link origin (rows: linear x y z, angular x y z) in the base frame.
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
   /// The same from the frames forwardKinematics gave for q.
