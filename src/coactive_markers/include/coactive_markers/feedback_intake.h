@@ -37,13 +37,16 @@ class FeedbackIntake {
   /// The markers shown now and their frame; until the first call (or with `shown` empty) everything is rejected
   /// as "no task loaded".
   void show(const MarkerRegistry& shown, const std::string& frame_id);
-  /// The screened messages received since the last drain, oldest first, superseded drag poses left out.
-  std::vector<visualization_msgs::InteractiveMarkerFeedback> drain();
+  /// The screened messages received since the last drain, oldest first, superseded drag poses left out (their
+  /// number in `superseded`, when given).
+  std::vector<visualization_msgs::InteractiveMarkerFeedback> drain(std::uint32_t* superseded = nullptr);
   /// Screens and queues one message as the subscriber does (for tests and callers with their own transport).
   void receive(const visualization_msgs::InteractiveMarkerFeedback& feedback);
 
   std::uint32_t received() const { return received_; }
   std::uint32_t rejected() const { return rejected_; }
+  /// Of the received messages, those rejected on arrival (never queued): handled as soon as they came.
+  std::uint32_t rejectedOnArrival() const { return rejected_on_arrival_; }
   std::string lastRejection() const;
   /// Counts a rejection found later, by the owner (a message that no longer fits when it is drained).
   void countRejection(const std::string& reason);
@@ -66,6 +69,7 @@ class FeedbackIntake {
   int silenced_in_window_ = 0;
   std::atomic<std::uint32_t> received_{0};
   std::atomic<std::uint32_t> rejected_{0};
+  std::atomic<std::uint32_t> rejected_on_arrival_{0};
 };
 
 }  // namespace markers

@@ -96,6 +96,9 @@ class MarkerServer {
   void showPendingPreview();
   void redraw();
   void publishDisplayState();
+  /// DisplayState.feedback_messages: the messages handled so far (those rejected on arrival, those drained and
+  /// handled, and drag poses a later one superseded), never one still waiting in the intake.
+  std::uint32_t handledMessages() const { return handled_ + intake_.rejectedOnArrival(); }
 
   ros::NodeHandle nh_;
   ros::NodeHandle private_nh_;
@@ -120,6 +123,7 @@ class MarkerServer {
   std::size_t task_index_ = 0;  ///< of the last task file shown
   std::string task_source_;     ///< the task file shown, or "set_scene" for a scene given at run time
   std::uint64_t drawn_revision_ = ~std::uint64_t{0};
+  std::uint32_t handled_ = 0;  ///< drained messages handled or superseded (handledMessages)
   ros::WallTime animation_start_;
   coactive_msgs::DisplayState state_;
 };

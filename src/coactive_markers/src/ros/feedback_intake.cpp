@@ -55,6 +55,7 @@ void FeedbackIntake::receive(const InteractiveMarkerFeedback& feedback) {
     return;
   }
   ++rejected_;
+  ++rejected_on_arrival_;
   last_rejection_ = rejected->reason;
   const ros::WallTime now = ros::WallTime::now();
   if ((now - log_window_).toSec() >= 1.0) {
@@ -71,7 +72,7 @@ void FeedbackIntake::receive(const InteractiveMarkerFeedback& feedback) {
   }
 }
 
-std::vector<InteractiveMarkerFeedback> FeedbackIntake::drain() {
+std::vector<InteractiveMarkerFeedback> FeedbackIntake::drain(std::uint32_t* superseded) {
   std::deque<InteractiveMarkerFeedback> batch;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -87,6 +88,7 @@ std::vector<InteractiveMarkerFeedback> FeedbackIntake::drain() {
     if (pose_event) moved_later.insert(it->marker_name);
     kept.push_back(std::move(*it));
   }
+  if (superseded) *superseded = static_cast<std::uint32_t>(batch.size() - kept.size());
   return std::vector<InteractiveMarkerFeedback>(std::make_move_iterator(kept.rbegin()),
                                                 std::make_move_iterator(kept.rend()));
 }

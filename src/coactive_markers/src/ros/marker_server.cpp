@@ -179,15 +179,19 @@ Status MarkerServer::loadTaskFrom(std::size_t index) {
 
 void MarkerServer::onDrainTimer(const ros::TimerEvent&) {
   const std::uint32_t rejected = intake_.rejected();
-  for (const visualization_msgs::InteractiveMarkerFeedback& feedback : intake_.drain()) handleFeedback(feedback);
+  std::uint32_t superseded = 0;
+  const std::vector<visualization_msgs::InteractiveMarkerFeedback> batch = intake_.drain(&superseded);
+  handled_ += superseded;  // a later pose of the same drag replaces them
+  for (const visualization_msgs::InteractiveMarkerFeedback& feedback : batch) handleFeedback(feedback);
   showPendingPreview();
   if (intake_.rejected() != rejected || intake_.rejected() != state_.rejected_messages ||
-      intake_.received() != state_.feedback_messages) {
+      handledMessages() != state_.feedback_messages) {
     publishDisplayState();
   }
 }
 
 void MarkerServer::handleFeedback(const visualization_msgs::InteractiveMarkerFeedback& feedback) {
+  ++handled_;  // counted before any state is published for it
   const FeedbackCommand command =
       session_.hasTask()
           ? parseFeedback(feedback, display_.registry, session_.scene().frame_id)
@@ -317,7 +321,7 @@ void MarkerServer::redraw() {
 
 void MarkerServer::publishDisplayState() {
   state_.header.stamp = ros::Time::now();
-  state_.feedback_messages = intake_.received();
+  state_.feedback_messages = handledMessages();
   state_.rejected_messages = intake_.rejected();
   state_.last_rejection = intake_.lastRejection();
   state_.revision = static_cast<std::uint32_t>(drawn_revision_);
