@@ -52,8 +52,8 @@ Status InteractionSession::startTask(const Scene& scene, std::uint32_t seed) {
   proposed_ids_.clear();
   proposal_seeds_.clear();
   passed_over_seeds_.clear();
-  corrections_.clear();
-  refine_next_ = false;
+  corrected_ids_.clear();
+  to_refine_.reset();
   correction_.reset();
   preview_.reset();
   feedback_count_ = 0;
@@ -71,7 +71,7 @@ std::string InteractionSession::proposeAndRerank() {
   std::vector<Trajectory> seeds;
   std::vector<std::vector<std::size_t>> held;
   proposalSeeds(&seeds, &held);
-  refine_next_ = false;  // one refinement per correction; after other feedback the robot's own candidates again
+  to_refine_.reset();  // one refinement per correction; after other feedback the robot's own candidates again
   if (seeds.empty()) return "";
   Result<std::vector<Trajectory>> proposals = services_.proposeTrajectories(
       settings_.profile, *scene_, seeds, held, settings_.sampling.seed + static_cast<std::uint32_t>(feedback_count_));
@@ -118,10 +118,10 @@ void InteractionSession::proposalSeeds(std::vector<Trajectory>* seeds,
     return nullptr;
   };
   // Right after a correction: that correction, refined with what the person moved held, and nothing else.
-  if (settings_.refine_corrections && refine_next_ && !corrections_.empty()) {
-    if (const Trajectory* t = candidate(corrections_.back().id)) {
+  if (settings_.refine_corrections && to_refine_) {
+    if (const Trajectory* t = candidate(to_refine_->id)) {
       seeds->push_back(*t);
-      held->push_back(corrections_.back().held);
+      held->push_back(to_refine_->held);
     }
   }
   if (!seeds->empty()) return;
@@ -129,10 +129,7 @@ void InteractionSession::proposalSeeds(std::vector<Trajectory>* seeds,
   // person's corrections (kept ones and this visit's), which are shown as the person made them. Not a seed whose
   // proposal the person passed over: optimised again under the updated weights, it finds what they still like and comes
   // back on top however often the person says it is worse.
-  const auto persons = [&](const std::string& id) {
-    return listed(kept_ids_, id) ||
-           std::any_of(corrections_.begin(), corrections_.end(), [&](const VisitCorrection& c) { return c.id == id; });
-  };
+  const auto persons = [&](const std::string& id) { return listed(kept_ids_, id) || listed(corrected_ids_, id); };
   for (std::size_t i = 0; i < ranking_.order.size() && static_cast<int>(seeds->size()) < settings_.propose_seeds; ++i) {
     const Trajectory& t = candidates_[ranking_.order[i]];
     if (!listed(proposed_ids_, t.id) && !persons(t.id) && !listed(passed_over_seeds_, t.id)) seeds->push_back(t);
@@ -340,8 +337,8 @@ Status InteractionSession::submitCorrection() {
                                                            correction_->corrected, FeedbackType::kInteractive);
   if (!version.ok()) return version.status();
   passOverShownProposal();
-  corrections_.push_back({correction_->corrected.id, correction_->moved});
-  refine_next_ = true;
+  corrected_ids_.push_back(correction_->corrected.id);
+  to_refine_ = Refinement{correction_->corrected.id, correction_->moved};
   candidates_.push_back(correction_->corrected);
   return afterFeedback(version.value(), "interactive");
 }
@@ -371,8 +368,8 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
   }
   passOverShownProposal();  // the push was on the top shown
   better.id = uniqueId(candidates_, better.id);
-  corrections_.push_back({better.id, movedMost(better)});
-  refine_next_ = true;
+  corrected_ids_.push_back(better.id);
+  to_refine_ = Refinement{better.id, movedMost(better)};
   ++feedback_count_;
   candidates_.push_back(std::move(better));
   correction_.reset();

@@ -6,7 +6,6 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <optional>
 
 #include "coactive_planner/detour.h"
 
@@ -71,9 +70,10 @@ std::vector<int> heldRows(const std::vector<std::size_t>& held, int m) {
 
 /// Smooth noise and updates held at zero on some interior rows H: P = I - C_:H C_HH^-1 S_H for the noise
 /// covariance C = R^-1, so P v is v conditioned on being 0 at H (the smooth noise given that the held waypoints do not
-/// move); the rows H are then set to exactly 0 (P leaves rounding errors there).
+/// move); the rows H are then set to exactly 0 (P leaves rounding errors there). With no rows it changes nothing.
 struct Hold {
   Hold(const SmoothNoise& smooth, std::vector<int> held_rows) : rows(std::move(held_rows)) {
+    if (rows.empty()) return;
     const Eigen::Index m = smooth.covariance.rows();
     const Eigen::Index k = static_cast<Eigen::Index>(rows.size());
     Eigen::MatrixXd c_h(m, k), c_hh(k, k);
@@ -88,6 +88,7 @@ struct Hold {
   /// `values` (interior rows x any columns) held.
   template <typename Matrix>
   void apply(Matrix* values) const {
+    if (rows.empty()) return;
     *values = projection * *values;
     for (int row : rows) values->row(row).setZero();
   }
@@ -105,10 +106,10 @@ void clampToLimits(const RobotModel& model, JointPath* path) {
 }
 
 /// The STOMP update from the rollouts' noise and per-waypoint costs: per waypoint, the noise weighted by
-/// exp(-h * normalised cost), then smoothed (and, with a `hold` projection, kept at zero on the held waypoints).
+/// exp(-h * normalised cost), then smoothed and kept at zero on the held waypoints.
 JointPath stompUpdate(const JointPath& path, const std::vector<std::vector<Eigen::VectorXd>>& noise,
                       const std::vector<Eigen::VectorXd>& costs, const SmoothNoise& smooth, double sensitivity,
-                      const Hold* hold) {
+                      const Hold& hold) {
   const int m = static_cast<int>(path.size()) - 2;
   const int dof = static_cast<int>(path.front().size());
   const std::size_t k = noise.size();
@@ -131,7 +132,7 @@ JointPath stompUpdate(const JointPath& path, const std::vector<std::vector<Eigen
     }
   }
   Eigen::MatrixXd step = smooth.smoothing * raw;
-  if (hold != nullptr) hold->apply(&step);
+  hold.apply(&step);
   JointPath next = path;
   for (int i = 0; i < m; ++i) next[i + 1] += step.row(i).transpose();
   return next;
@@ -158,10 +159,7 @@ StompResult stompOptimize(const JointPath& seed, const RobotModel& model, const 
   const int m = static_cast<int>(seed.size()) - 2;
   const int dof = static_cast<int>(seed.front().size());
   const SmoothNoise& smooth = smoothNoise(m);
-  const std::vector<int> held_rows = heldRows(settings.held_waypoints, m);
-  const std::optional<Hold> hold =
-      held_rows.empty() ? std::nullopt : std::optional<Hold>(std::in_place, smooth, held_rows);
-  const Hold* hold_or_null = hold ? &*hold : nullptr;
+  const Hold hold(smooth, heldRows(settings.held_waypoints, m));
   // Buffers of every iteration, refilled in place.
   std::vector<std::vector<Eigen::VectorXd>> noise(settings.rollouts, std::vector<Eigen::VectorXd>(dof));
   std::vector<Eigen::VectorXd> rollout_costs(settings.rollouts);
@@ -175,7 +173,7 @@ StompResult stompOptimize(const JointPath& seed, const RobotModel& model, const 
       for (std::size_t i = 0; i < rollout.size(); ++i) rollout[i] = result.path[i];
       for (int j = 0; j < dof; ++j) {
         smooth.draw(sd, rng, &noise[r][j]);
-        if (hold_or_null != nullptr) hold_or_null->apply(&noise[r][j]);
+        hold.apply(&noise[r][j]);
         for (int i = 0; i < m; ++i) rollout[i + 1][j] += noise[r][j][i];
       }
       clampToLimits(model, &rollout);
@@ -191,7 +189,7 @@ StompResult stompOptimize(const JointPath& seed, const RobotModel& model, const 
     }
     JointPath best_rollout;
     if (best >= 0) best_rollout = rollouts[best];
-    JointPath update = stompUpdate(result.path, noise, rollout_costs, smooth, settings.sensitivity, hold_or_null);
+    JointPath update = stompUpdate(result.path, noise, rollout_costs, smooth, settings.sensitivity, hold);
     clampToLimits(model, &update);
     const double update_cost = costs(update).sum();
     // The better of the update and the best rollout, if it improves on the path and may replace it.

@@ -141,13 +141,13 @@ class InteractionSession {
   std::vector<std::string> proposed_ids_;
   std::map<std::string, std::string> proposal_seeds_;  ///< proposal id -> the id of the seed it was proposed from
   std::vector<std::string> passed_over_seeds_;         ///< seeds whose proposal was on top when feedback came
-  /// A correction made during this visit of the task, and the waypoints a refinement of it keeps.
-  struct VisitCorrection {
+  std::vector<std::string> corrected_ids_;             ///< the corrections made during this visit of the task
+  /// The last feedback's correction, not yet refined: its id and the waypoints its refinement keeps.
+  struct Refinement {
     std::string id;
     std::vector<std::size_t> held;
   };
-  std::vector<VisitCorrection> corrections_;  ///< in the order made
-  bool refine_next_ = false;                  ///< the last feedback was a correction not yet refined
+  std::optional<Refinement> to_refine_;
   TrajectoryRanking ranking_;
   /// The correction of the top trajectory through `targets` (kIndexOutOfRange, planner errors).
   Result<Correction> deform(std::vector<WaypointTarget> targets, std::vector<std::size_t> moved) const;
