@@ -21,6 +21,7 @@
   <arg name="num_candidates" default="80" doc="trajectories sampled per task"/>
   <arg name="max_feedbacks" default="20" doc="feedbacks per task before a user gives up"/>
   <arg name="propose_seeds" default="1" doc="candidates proposer_node improves after every feedback (0: none)"/>
+  <arg name="propose_iterations" default="0" doc="STOMP iterations a proposal call shares out over its seeds (proposer_node ~iterations_per_call; 0: 10 per seed)"/>
   <arg name="refine_corrections" default="true" doc="after a correction, propose refinements of the person's corrections (false: from the robot's own candidates, as before)"/>
   <arg name="browse_pages" default="3" doc="'show other paths' a user asks for per ranking when nothing looks better"/>
   <arg name="browse_before_correcting" default="false" doc="look at other paths before trying a correction"/>
@@ -43,6 +44,7 @@
   <node pkg="coactive_proposer" type="proposer_node" name="coactive_proposer" output="log">
     <param name="base_link" value="$(arg base_link)"/>
     <param name="tip_link" value="$(arg tip_link)"/>
+    <param name="iterations_per_call" value="$(arg propose_iterations)"/>
   </node>
   <node pkg="coactive_demo" type="user_study_node" name="user_study" output="screen" required="$(arg required)">
     <param name="task_files" value="$(arg task_files)"/>

@@ -350,6 +350,7 @@ Status InteractionSession::afterFeedback(std::uint64_t version, const std::strin
   ++revision_;
   Status ranked = rerank();
   if (!ranked.ok()) {
+    to_refine_.reset();  // no proposal round follows this correction, and the next feedback is not right after it
     return Status::error(ranked.code, "feedback accepted (version " + std::to_string(version) +
                                           ") but the re-rank failed: " + ranked.message);
   }
@@ -377,7 +378,10 @@ Status InteractionSession::addExternalCorrection(Trajectory better) {
   ++revision_;
   const std::string id = candidates_.back().id;
   Status ranked = rerank();
-  if (!ranked.ok()) return ranked;
+  if (!ranked.ok()) {
+    to_refine_.reset();
+    return ranked;
+  }
   return Status::success("external correction " + id + " added" + proposeAndRerank());
 }
 

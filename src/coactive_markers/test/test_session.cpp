@@ -286,6 +286,28 @@ TEST_F(SessionTest, AfterACorrectionTheRobotRefinesItWithWhatThePersonMovedHeld)
   EXPECT_TRUE(services_.propose_held.back().empty());
 }
 
+// A correction whose re-rank fails gets no refinement round; the next feedback is not "right after" it, so the
+// robot's own candidates seed that round, not the stale correction.
+TEST_F(SessionTest, ACorrectionWhoseRerankFailedIsNotRefinedLater) {
+  SessionSettings s = settings();
+  s.propose_seeds = 2;
+  InteractionSession session(services_, s);
+  ASSERT_TRUE(session.startTask(scene_, 1).ok());
+  Trajectory zero_g = *session.topTrajectory();
+  zero_g.id = "pushed";
+  zero_g.waypoints[4].object.translation().z() += 0.3;
+  const std::size_t rounds_before = services_.propose_seeds.size();
+  services_.fail_rank = true;
+  EXPECT_EQ(session.addExternalCorrection(zero_g).code, StatusCode::kInternalError);
+  EXPECT_EQ(services_.propose_seeds.size(), rounds_before) << "no proposal round without a ranking";
+  services_.fail_rank = false;
+  ASSERT_TRUE(session.showOtherPaths().ok());
+  ASSERT_TRUE(session.prefer(4).ok());
+  ASSERT_GT(services_.propose_seeds.size(), rounds_before);
+  for (const std::string& id : services_.propose_seeds.back()) EXPECT_NE(id, "pushed");
+  EXPECT_TRUE(services_.propose_held.back().empty());
+}
+
 TEST_F(SessionTest, PreferOnTopOrHiddenRankSendsNothing) {
   ASSERT_TRUE(session_.startTask(scene_, 1).ok());
   EXPECT_EQ(session_.prefer(1).code, StatusCode::kIndexOutOfRange);

@@ -1,5 +1,7 @@
 // Planner::propose: planning for a learned preference (planner.h, ProposeSettings).
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <random>
 
 #include "coactive_planner/path_tools.h"
@@ -21,6 +23,18 @@ Status checkHeld(const std::vector<std::size_t>& held, const JointPath& path, co
   return Status::success();
 }
 
+/// The STOMP schedule of each seed: the call's iterations shared out over its seeds, never fewer than stomp's own,
+/// the noise decay stretched so that the last iteration's noise is that of stomp's schedule.
+StompSettings seedSchedule(const ProposeSettings& settings, std::size_t seeds) {
+  StompSettings stomp = settings.stomp;
+  const int share = settings.iterations_per_call / static_cast<int>(std::max<std::size_t>(seeds, 1));
+  if (share > stomp.iterations && stomp.iterations > 0) {
+    stomp.noise_decay = std::pow(stomp.noise_decay, static_cast<double>(stomp.iterations) / share);
+    stomp.iterations = share;
+  }
+  return stomp;
+}
+
 }  // namespace
 
 ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>& seeds, const TrajectoryScore& score,
@@ -35,6 +49,10 @@ ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>
   }
   if (seeds.empty() || !score) {
     result.status = Status::error(StatusCode::kInvalidArgument, "propose needs seeds and a score");
+    return result;
+  }
+  if (settings.iterations_per_call < 0) {
+    result.status = Status::error(StatusCode::kInvalidArgument, "iterations_per_call must be >= 0");
     return result;
   }
   if (!settings.held_waypoints.empty() && settings.held_waypoints.size() != seeds.size()) {
@@ -66,6 +84,7 @@ ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>
     return score(makeTrajectory(impl.model, prepared.value(), path, scaling));
   };
   std::mt19937 rng(seed);
+  const StompSettings schedule = seedSchedule(settings, paths.size());
   for (std::size_t i = 0; i < paths.size() && std::chrono::steady_clock::now() < deadline; ++i) {
     const double seed_score = scoreOf(paths[i]);
     const WaypointCosts costs = [&](const JointPath& path) {
@@ -75,7 +94,7 @@ ProposeResult Planner::propose(const Scene& scene, const std::vector<Trajectory>
     const PathAcceptance accept = [&](const JointPath& path) {
       return std::chrono::steady_clock::now() < deadline && checkPath(world, path, resolution).ok();
     };
-    StompSettings stomp = settings.stomp;
+    StompSettings stomp = schedule;
     if (!settings.held_waypoints.empty()) stomp.held_waypoints = settings.held_waypoints[i];
     const StompResult optimised = stompOptimize(paths[i], impl.model, costs, accept, rng, stomp);
     if (optimised.accepted_updates == 0) continue;

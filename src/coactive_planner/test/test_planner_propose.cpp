@@ -132,6 +132,43 @@ TEST_F(ProposeTest, HeldWaypointsStayExactlyAndTheRestImproves) {
   EXPECT_NE(mismatched.status.message.find("held_waypoints"), std::string::npos) << mismatched.status.message;
 }
 
+// With iterations_per_call 60 the call's iterations are shared out over its seeds: one seed is searched six times as
+// long and ends better over the fixture's six seeds (the low carry saturates on this scene, so by little: 0.61
+// against 0.54 of gain in all); six or more seeds keep STOMP's own ten iterations each, exactly as without it.
+TEST_F(ProposeTest, OneSeedGetsTheIterationsOfTheWholeCall) {
+  const std::vector<Trajectory> given = seeds(6);
+  ProposeSettings shared = generous();
+  shared.iterations_per_call = 60;
+  const ProposeSettings per_seed = generous();
+  int better = 0;
+  double gain_shared = 0.0, gain_per_seed = 0.0;
+  for (const Trajectory& seed : given) {
+    const ProposeResult a = planner_.propose(scene_, {seed}, lowCarry, 5, shared);
+    const ProposeResult b = planner_.propose(scene_, {seed}, lowCarry, 5, per_seed);
+    ASSERT_TRUE(a.status.ok() && b.status.ok()) << a.status.toString() << " / " << b.status.toString();
+    const double score_a = a.proposals.empty() ? lowCarry(seed) : a.proposals[0].score;
+    const double score_b = b.proposals.empty() ? lowCarry(seed) : b.proposals[0].score;
+    better += score_a > score_b ? 1 : 0;
+    gain_shared += score_a - lowCarry(seed);
+    gain_per_seed += score_b - lowCarry(seed);
+  }
+  EXPECT_GE(better, 3) << "of 6 seeds";
+  EXPECT_GT(gain_shared, gain_per_seed);
+
+  const ProposeResult all_a = planner_.propose(scene_, given, lowCarry, 5, shared);
+  const ProposeResult all_b = planner_.propose(scene_, given, lowCarry, 5, per_seed);
+  ASSERT_EQ(all_a.proposals.size(), all_b.proposals.size());
+  for (std::size_t i = 0; i < all_a.proposals.size(); ++i) {
+    for (std::size_t j = 0; j < all_a.proposals[i].trajectory.size(); ++j) {
+      EXPECT_EQ(all_a.proposals[i].trajectory.waypoints[j].positions,
+                all_b.proposals[i].trajectory.waypoints[j].positions);
+    }
+  }
+  ProposeSettings bad = generous();
+  bad.iterations_per_call = -1;
+  EXPECT_EQ(planner_.propose(scene_, {given[0]}, lowCarry, 5, bad).status.code, StatusCode::kInvalidArgument);
+}
+
 TEST_F(ProposeTest, AScoreThatCannotImproveGivesNoProposal) {
   const ProposeResult flat = planner_.propose(
       scene_, seeds(2), [](const Trajectory&) { return 1.0; }, 1, generous());

@@ -64,6 +64,12 @@ using TrajectoryScore = std::function<double(const Trajectory& trajectory)>;
 /// collision-checked and within the limits.
 struct ProposeSettings {
   StompSettings stomp{10, 8, 0.08, 0.9, 10.0};
+  /// STOMP iterations the call spends over all its seeds: each seed gets max(stomp.iterations,
+  /// iterations_per_call / seeds), with stomp.noise_decay stretched to noise_decay^(stomp.iterations / iterations)
+  /// so that the noise ends where stomp's own schedule ends (e.g. 60: one seed 60 iterations, six or more stomp's
+  /// 10). 0 (the default): stomp.iterations for every seed. 60 was tried as the default and not kept: the online
+  /// study's satisfied shares fell (results/eval/analysis.md, "the proposer spends its budget on one seed").
+  int iterations_per_call = 0;
   double time_budget = 0.45;  ///< s for the whole call (every seed); seeds not reached in time give no proposal
   double min_gain = 1e-9;     ///< a proposal scores more than this above its seed
   /// Empty, or one list per seed (same order): interior waypoint indices of that seed that stay exactly as they are

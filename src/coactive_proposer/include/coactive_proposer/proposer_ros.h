@@ -9,7 +9,8 @@
 // stay the learner's.
 //
 // The node reads the same parameters as planner_node (robot_description, ~base_link, ~tip_link, the robot config),
-// so both plan for the same robot, plus ~max_seeds (10) and ~default_time_budget (0.45 s; at most 5 s).
+// so both plan for the same robot, plus ~max_seeds (10), ~default_time_budget (0.45 s; at most 5 s) and
+// ~iterations_per_call (0: STOMP's 10 iterations per seed; N: N shared out over a call's seeds, ProposeSettings).
 // A profile without learned weights (UNKNOWN_PROFILE at the learner, or version 0) gives OK and no proposals: an
 // all-zero score prefers nothing.
 // Threading: one call at a time (the global queue, ros::spin), scored on that thread with the node's one
@@ -28,8 +29,9 @@ namespace coactive {
 struct ProposerSettings {
   int max_seeds = 10;
   double default_time_budget = 0.45;  ///< s
-  double max_time_budget = 5.0;       ///< s
-  double learner_timeout = 5.0;       ///< s to wait for learner_node's get_weights
+  int iterations_per_call = ProposeSettings().iterations_per_call;
+  double max_time_budget = 5.0;  ///< s
+  double learner_timeout = 5.0;  ///< s to wait for learner_node's get_weights
   std::size_t max_request_bytes = 16u << 20;
 };
 

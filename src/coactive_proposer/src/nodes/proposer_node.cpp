@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
     status = coactive::ros_params::readDouble(private_nh, "default_time_budget", 0.01, settings.max_time_budget,
                                               &settings.default_time_budget);
   }
+  if (status.ok()) {
+    status = coactive::ros_params::readInt(private_nh, "iterations_per_call", 0, 10000, &settings.iterations_per_call);
+  }
   coactive::Result<coactive::RobotModel> model =
       status.ok() ? coactive::RobotModel::fromUrdf(config->robot_description, config->base_link, config->tip_link,
                                                    config->model_options)

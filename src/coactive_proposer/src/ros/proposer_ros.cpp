@@ -101,6 +101,7 @@ Status ProposerRos::answer(const coactive_msgs::ProposeTrajectories::Request& re
   };
   ProposeSettings settings;
   settings.time_budget = req.time_budget > 0.0 ? req.time_budget : settings_.default_time_budget;
+  settings.iterations_per_call = settings_.iterations_per_call;
   for (const coactive_msgs::HeldWaypoints& held : req.held)
     settings.held_waypoints.emplace_back(held.indices.begin(), held.indices.end());
   const ProposeResult proposed = planner_.propose(scene.value(), seeds, score, req.seed, settings);
