@@ -6,8 +6,10 @@
 // planner's STOMP, every accepted path densely valid) and prints the best label that reaches: when even that stays
 // below 4, no motion near the candidates is acceptable and the task's layout is what is wrong. It also prints what
 // every motion must pay at its fixed start and goal (sstar_diagnosis.h, endpointBound): when that alone is below the
-// profile's satisfied score, the task is proved unsatisfiable for that profile. A diagnosis tool only; its paths are
-// never cached or used as candidates.
+// profile's satisfied score, the task is proved unsatisfiable for that profile. `--diagnose-seeds`,
+// `--diagnose-iterations` and `--diagnose-rollouts` set how hard it searches (default 5, 40, 10): the default's
+// "does not satisfy" is not a proof, a longer search finds more. A diagnosis tool only; its paths are never cached or
+// used as candidates.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -119,14 +121,37 @@ struct DiagnosisCount {
   int diagnosed = 0, acceptable = 0, satisfied = 0, proved_unsatisfiable = 0;
 };
 
-/// --diagnose: the best label STOMP under the profile's s* reaches from the five candidates s* likes best (one line
-/// per task; "satisfied" when it reaches the profile's satisfied score, the user study's stopping point).
+/// How hard --diagnose searches: from the `seeds` candidates s* likes best, STOMP with these iterations and rollouts.
+struct DiagnosisEffort {
+  int seeds = 5;
+  StompSettings stomp{40, 10};
+};
+
+/// The largest weighted penalties of `t` under `expert` (at most three, each above kPaysAtAll), e.g. "arm_posture
+/// 0.05, detour 0.04"; empty when it pays none.
+std::string largestPenalties(const SimulatedExpert& expert, const Scene& scene, const Trajectory& t) {
+  const PenaltyBreakdown b = expert.evaluate(scene, t);
+  std::vector<std::pair<double, int>> terms;
+  for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(b.cost(i), i);
+  std::sort(terms.rbegin(), terms.rend());
+  std::string text;
+  char number[32];
+  for (int k = 0; k < 3 && terms[k].first > kPaysAtAll; ++k) {
+    std::snprintf(number, sizeof number, " %.2f", terms[k].first);
+    text += (text.empty() ? "" : ", ") + std::string(penaltyName(static_cast<Penalty>(terms[k].second))) + number;
+  }
+  return text;
+}
+
+/// --diagnose: the best label STOMP under the profile's s* reaches from the candidates s* likes best (one line per
+/// task; "satisfied" when it reaches the profile's satisfied score, the user study's stopping point; what the best
+/// path found still pays the most).
 void diagnose(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
               const Planner& planner, const UserProfile& profile, const JointLimitTable& limits,
-              DiagnosisCount* count) {
+              const DiagnosisEffort& effort, DiagnosisCount* count) {
   const SimulatedExpert expert(profile, limits);
-  const SstarDiagnosis d =
-      optimiseForExpert(task.scene, trajectories, planner, expert, static_cast<std::uint32_t>(fnv1a(task.name)));
+  const SstarDiagnosis d = optimiseForExpert(task.scene, trajectories, planner, expert,
+                                             static_cast<std::uint32_t>(fnv1a(task.name)), effort.seeds, effort.stomp);
   const bool satisfied = d.optimised >= profile.satisfied_score;
   const std::string verdict = profile.name == kExpertProfile
                                   ? std::string()
@@ -147,10 +172,11 @@ void diagnose(const std::string& setting, const TaskInfo& task, const std::vecto
     forced = "; every motion pays at least " + std::string(number) + " at its ends (" + forced + ")" +
              (proved ? ": proved unsatisfiable for " + profile.name : "");
   }
-  std::printf("%s/%s: best label %d (s* %.2f); s*-optimised %d (s* %.2f)%s%s%s\n", setting.c_str(), task.name.c_str(),
+  const std::string left = d.best.waypoints.empty() ? "" : largestPenalties(expert, task.scene, d.best);
+  std::printf("%s/%s: best label %d (s* %.2f); s*-optimised %d (s* %.2f)%s%s%s%s\n", setting.c_str(), task.name.c_str(),
               likertLabel(d.best_candidate), d.best_candidate, likertLabel(d.optimised), d.optimised,
               likertLabel(d.optimised) >= 4 ? "" : ": no acceptable motion near the candidates", verdict.c_str(),
-              forced.c_str());
+              left.empty() ? "" : ("; it pays " + left).c_str(), forced.c_str());
   ++count->diagnosed;
   if (likertLabel(d.optimised) >= 4) ++count->acceptable;
   if (satisfied) ++count->satisfied;
@@ -162,13 +188,17 @@ void diagnose(const std::string& setting, const TaskInfo& task, const std::vecto
 int main(int argc, char** argv) {
   try {
     const CliArgs args(argc, argv, {"--missing-only", "--explain", "--diagnose", "--help"},
-                       {"--repo", "--cache", "--settings", "--count", "--seed", "--budget", "--task", "--profile"});
+                       {"--repo", "--cache", "--settings", "--count", "--seed", "--budget", "--task", "--profile",
+                        "--diagnose-seeds", "--diagnose-iterations", "--diagnose-rollouts"});
     if (args.has("--help")) {
       std::cout
           << "usage: coactive_candidates [--repo DIR] [--cache DIR] [--settings grocery,household] [--count N]\n"
              "                           [--seed S] [--budget SECONDS] [--task NAME] [--missing-only] [--explain]\n"
-             "                           [--diagnose] [--profile NAME]\n"
-             "  --profile NAME: whose s* --explain and --diagnose use (default: the expert, careful)\n";
+             "                           [--diagnose] [--profile NAME] [--diagnose-seeds N]\n"
+             "                           [--diagnose-iterations N] [--diagnose-rollouts N]\n"
+             "  --profile NAME: whose s* --explain and --diagnose use (default: the expert, careful)\n"
+             "  --diagnose-seeds/-iterations/-rollouts: how hard --diagnose searches (default 5, 40, 10; e.g.\n"
+             "    20, 150, 16 for a thorough search, about 15 s per task)\n";
       return 0;
     }
     const std::string repo = args.get("--repo", std::filesystem::current_path().string());
@@ -179,6 +209,13 @@ int main(int argc, char** argv) {
 
     Result<UserProfile> profile = userProfileByName(args.get("--profile", kExpertProfile));
     if (!profile.ok()) throw std::runtime_error(profile.status().toString());
+    DiagnosisEffort effort;
+    effort.seeds = args.getInt("--diagnose-seeds", effort.seeds);
+    effort.stomp.iterations = args.getInt("--diagnose-iterations", effort.stomp.iterations);
+    effort.stomp.rollouts = args.getInt("--diagnose-rollouts", effort.stomp.rollouts);
+    if (effort.seeds < 1 || effort.stomp.iterations < 1 || effort.stomp.rollouts < 1) {
+      throw std::invalid_argument("--diagnose-seeds, --diagnose-iterations and --diagnose-rollouts must be >= 1");
+    }
     int failures = 0;
     DiagnosisCount count;
     for (const std::string& setting : CliArgs::list(args.get("--settings", "grocery,household"))) {
@@ -201,7 +238,7 @@ int main(int argc, char** argv) {
         if (args.has("--explain")) explain(setting, task, trajectories, profile.value(), limits);
         if (args.has("--diagnose")) {
           diagnose(setting, task, trajectories, *pool.value()->planner(task.scene.robot), profile.value(), limits,
-                   &count);
+                   effort, &count);
         }
         std::fflush(stdout);
       };
