@@ -1,7 +1,9 @@
 // coactive_candidates: samples the evaluation's candidate sets once per task with the planner library and caches
 // them (results/cache/<setting>/<task>.cand). `make candidates` runs it; `--missing-only` keeps up-to-date files.
 // `--explain` prints, per task, the expert's labels of the set and what costs its best candidate the most: a
-// diagnosis of why a task has no acceptable candidate (it reads s*, so it is never part of sampling).
+// diagnosis of why a task has no acceptable candidate (it reads s*, so it is never part of sampling); then how many
+// tasks have a candidate labelled 4 or more. With `--seed S --cache DIR` that count is taken at another sampling
+// seed without touching the evaluation's cache (it varies with the seed: results/eval/analysis.md).
 // `--diagnose` goes further: it optimises the five candidates s* likes best with s* itself as the cost (the
 // planner's STOMP, every accepted path densely valid) and prints the best label that reaches: when even that stays
 // below 4, no motion near the candidates is acceptable and the task's layout is what is wrong. It also prints what
@@ -74,8 +76,15 @@ std::string nearestLimit(const Trajectory& t, const Scene& scene, const JointLim
 /// One line per task: label counts, the best candidate's s*, generator and its three largest weighted penalties,
 /// each with the stretch of waypoints where it occurs (joint_limits: the joint nearest a limit); then the best s* each
 /// generator reached, and how many candidates pay each penalty at all (whether it tells the candidates apart).
+/// --explain's totals over the tasks: those with a candidate labelled 4 or more, and those whose candidates are all
+/// label 1 (issue 12's counts; the evaluation report gives them for the expert at the committed sampling seed).
+struct ExplainCount {
+  int explained = 0, all_label_1 = 0;
+  std::vector<std::string> without_label_4;
+};
+
 void explain(const std::string& setting, const TaskInfo& task, const std::vector<Trajectory>& trajectories,
-             const UserProfile& profile, const JointLimitTable& limits) {
+             const UserProfile& profile, const JointLimitTable& limits, ExplainCount* count) {
   const SimulatedExpert expert(profile, limits);
   std::array<int, 5> labels{};
   PenaltyBreakdown best;
@@ -95,6 +104,9 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
     }
   }
   if (best_trajectory == nullptr) return;
+  ++count->explained;
+  if (labels[3] + labels[4] == 0) count->without_label_4.push_back(setting + "/" + task.name);
+  if (labels[0] == static_cast<int>(trajectories.size())) ++count->all_label_1;
   std::vector<std::pair<double, int>> terms;
   for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(best.cost(i), i);
   std::sort(terms.rbegin(), terms.rend());
@@ -218,6 +230,7 @@ int main(int argc, char** argv) {
     }
     int failures = 0;
     DiagnosisCount count;
+    ExplainCount explained;
     for (const std::string& setting : CliArgs::list(args.get("--settings", "grocery,household"))) {
       Result<std::vector<TaskInfo>> tasks = loadTaskSuite(repo + "/tasks/" + setting);
       if (!tasks.ok()) throw std::runtime_error(tasks.status().toString());
@@ -235,7 +248,7 @@ int main(int argc, char** argv) {
       // --explain and --diagnose of one task's candidate set.
       const auto inspect = [&](const TaskInfo& task, const std::vector<Trajectory>& trajectories) {
         const JointLimitTable& limits = pool.value()->limits(task.scene.robot);
-        if (args.has("--explain")) explain(setting, task, trajectories, profile.value(), limits);
+        if (args.has("--explain")) explain(setting, task, trajectories, profile.value(), limits, &explained);
         if (args.has("--diagnose")) {
           diagnose(setting, task, trajectories, *pool.value()->planner(task.scene.robot), profile.value(), limits,
                    effort, &count);
@@ -280,6 +293,15 @@ int main(int argc, char** argv) {
                     result.trajectories.size(), seconds);
         inspect(task, trajectories);
       }
+    }
+    if (args.has("--explain")) {
+      std::printf("candidates: %d of %d tasks have one labelled 4 or more by %s; %d are all label 1",
+                  explained.explained - static_cast<int>(explained.without_label_4.size()), explained.explained,
+                  profile->name.c_str(), explained.all_label_1);
+      for (std::size_t i = 0; i < explained.without_label_4.size(); ++i) {
+        std::printf("%s%s", i == 0 ? "; without: " : ", ", explained.without_label_4[i].c_str());
+      }
+      std::printf("\n");
     }
     if (args.has("--diagnose")) {
       std::printf("s*-optimised: %d of %d tasks reach label 4 or more\n", count.acceptable, count.diagnosed);
