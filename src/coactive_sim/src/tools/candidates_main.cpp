@@ -73,6 +73,14 @@ std::string nearestLimit(const Trajectory& t, const Scene& scene, const JointLim
   return text;
 }
 
+/// (weighted penalty, Penalty index) of every penalty of `b`, the largest first.
+std::vector<std::pair<double, int>> largestFirst(const PenaltyBreakdown& b) {
+  std::vector<std::pair<double, int>> terms;
+  for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(b.cost(i), i);
+  std::sort(terms.rbegin(), terms.rend());
+  return terms;
+}
+
 /// One line per task: label counts, the best candidate's s*, generator and its three largest weighted penalties,
 /// each with the stretch of waypoints where it occurs (joint_limits: the joint nearest a limit); then the best s* each
 /// generator reached, and how many candidates pay each penalty at all (whether it tells the candidates apart).
@@ -107,9 +115,7 @@ void explain(const std::string& setting, const TaskInfo& task, const std::vector
   ++count->explained;
   if (labels[3] + labels[4] == 0) count->without_label_4.push_back(setting + "/" + task.name);
   if (labels[0] == static_cast<int>(trajectories.size())) ++count->all_label_1;
-  std::vector<std::pair<double, int>> terms;
-  for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(best.cost(i), i);
-  std::sort(terms.rbegin(), terms.rend());
+  const std::vector<std::pair<double, int>> terms = largestFirst(best);
   std::printf("%s/%s: labels %d/%d/%d/%d/%d, best s* %.2f (%s):", setting.c_str(), task.name.c_str(), labels[0],
               labels[1], labels[2], labels[3], labels[4], best.score, best_trajectory->generator.c_str());
   const std::array<std::vector<double>, kNumPenalties> where = expert.waypointCosts(task.scene, *best_trajectory);
@@ -142,10 +148,7 @@ struct DiagnosisEffort {
 /// The largest weighted penalties of `t` under `expert` (at most three, each above kPaysAtAll), e.g. "arm_posture
 /// 0.05, detour 0.04"; empty when it pays none.
 std::string largestPenalties(const SimulatedExpert& expert, const Scene& scene, const Trajectory& t) {
-  const PenaltyBreakdown b = expert.evaluate(scene, t);
-  std::vector<std::pair<double, int>> terms;
-  for (int i = 0; i < kNumPenalties; ++i) terms.emplace_back(b.cost(i), i);
-  std::sort(terms.rbegin(), terms.rend());
+  const std::vector<std::pair<double, int>> terms = largestFirst(expert.evaluate(scene, t));
   std::string text;
   char number[32];
   for (int k = 0; k < 3 && terms[k].first > kPaysAtAll; ++k) {
