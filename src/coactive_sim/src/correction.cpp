@@ -158,10 +158,32 @@ int asideDirection(const Shape& held, const std::vector<Aabb>& hazards, const Tr
   return best;
 }
 
-/// Penalties a hand can fix by moving the object, in Penalty order.
-bool fixable(Penalty penalty) {
+/// Penalties a hand can fix by moving the object, in Penalty order (insert_approach with
+/// CorrectionSettings::insert_approach).
+bool fixable(Penalty penalty, const CorrectionSettings& settings) {
   return penalty == Penalty::kTilt || penalty == Penalty::kHumanClearance || penalty == Penalty::kAboveHazard ||
-         penalty == Penalty::kLiftHeight || penalty == Penalty::kDetour;
+         penalty == Penalty::kLiftHeight || penalty == Penalty::kDetour ||
+         (penalty == Penalty::kInsertApproach && settings.insert_approach);
+}
+
+/// insert_approach: the stretch with the waypoint before its first one prepended (the start of the first sideways
+/// step into the slot), when that is an interior waypoint.
+std::vector<std::size_t> withStepStart(std::vector<std::size_t> stretch) {
+  if (!stretch.empty() && stretch.front() >= 2) stretch.insert(stretch.begin(), stretch.front() - 1);
+  return stretch;
+}
+
+/// insert_approach: per waypoint of `stretch` (in order), the height above the goal on the vertical line through it
+/// that the person brings the object to: its distance from the goal, never above the one before it.
+std::vector<double> lineHeights(const Trajectory& top, const std::vector<std::size_t>& stretch) {
+  const Eigen::Vector3d goal = top.waypoints.back().object.translation();
+  std::vector<double> heights;
+  double ceiling = std::numeric_limits<double>::infinity();
+  for (std::size_t j : stretch) {
+    ceiling = std::min(ceiling, (top.waypoints[j].object.translation() - goal).norm());
+    heights.push_back(ceiling);
+  }
+  return heights;
 }
 
 /// The object pose that fixes `penalty` at waypoint j (cost = that penalty's weighted per-waypoint cost there).
@@ -209,6 +231,10 @@ ObjectTargets segmentFixes(const SimulatedExpert& expert, const CorrectionSettin
   for (std::size_t j = 1; j + 1 < top.size(); ++j) {
     if (!cost.empty() && cost[j] > 0.0) stretch.push_back(j);
   }
+  const bool approach = penalty == static_cast<int>(Penalty::kInsertApproach);
+  if (approach) stretch = withStepStart(std::move(stretch));
+  const std::vector<double> heights = approach ? lineHeights(top, stretch) : std::vector<double>{};
+  const Eigen::Vector3d goal = top.waypoints.back().object.translation();
   const std::size_t k =
       settings.max_segment_targets == 0
           ? stretch.size()
@@ -218,8 +244,14 @@ ObjectTargets segmentFixes(const SimulatedExpert& expert, const CorrectionSettin
   const int side = aside ? asideDirection(scene.held.shape, around, top, stretch) : 0;
   ObjectTargets fixes;
   for (std::size_t t = 0; t < k; ++t) {
-    const std::size_t j = stretch[(2 * t + 1) * stretch.size() / (2 * k)];
+    const std::size_t at = (2 * t + 1) * stretch.size() / (2 * k);
+    const std::size_t j = stretch[at];
     const Eigen::Isometry3d& object = top.waypoints[j].object;
+    if (approach) {
+      const Eigen::Vector3d on_line = goal + Eigen::Vector3d(0.0, 0.0, heights[at]);
+      fixes.emplace_back(j, moved(object, capped(on_line - object.translation(), cap)));
+      continue;
+    }
     if (!aside) {
       fixes.emplace_back(j, fixedPose(scene, top, j, static_cast<Penalty>(penalty), cost[j], breakdown.weight[penalty],
                                       expert.profile(), cap));
@@ -359,7 +391,7 @@ CorrectionSimulator::Attempts CorrectionSimulator::attempts(const Scene& scene, 
   if (settings_.style == CorrectionStyle::kSegment) {
     for (int i = 0; i < kNumPenalties; ++i) {
       const double cost = breakdown.cost(i);
-      if (!fixable(static_cast<Penalty>(i)) || cost <= 0.0) continue;
+      if (!fixable(static_cast<Penalty>(i), settings_) || cost <= 0.0) continue;
       const double p = judgement.perceive(cost, rng);
       if (p > 0.0) perceived.emplace_back(p, i);
     }

@@ -75,6 +75,7 @@ Status EvalSettings::validate() const {
   if (seeds.empty()) return error("seeds", "must not be empty");
   if (threads < 1) return error("threads", "must be >= 1");
   if (study_seeds < 1 || correction_seeds < 0) return error("study_seeds / correction_seeds", "out of range");
+  if (correction_ranker.empty()) return error("correction_ranker", "must name a ranker");
   if (mmp_grid_seeds < 1 || mmp_pretrained_seeds < 0)
     return error("mmp_grid_seeds / mmp_pretrained_seeds", "out of range");
   for (double c : mmp_c) {
@@ -482,9 +483,11 @@ void feedbackSession(const SuiteJobs& c, const EvalTask& task, std::uint32_t see
   std::mt19937 rng = seeded("feedback_types/" + c.setting + "/" + task.info.name + "/" + std::to_string(seed) + "/" +
                             feedback + suffix);
   const SessionResult session = runSession(ranker, task, spec, *c.settings, rng, corrector, extractor);
-  appendCurve(&slot.curves, sessionRow("feedback_types", c.setting, "", "tpp", feedback, task, seed, spec.protocol),
+  // A variant ranker's curve is its own series (same random stream as TPP's): "zero_g@tpp_scaled".
+  const std::string series = ranker.name() == "tpp" ? feedback : feedback + "@" + ranker.name();
+  appendCurve(&slot.curves, sessionRow("feedback_types", c.setting, "", "tpp", series, task, seed, spec.protocol),
               session);
-  slot.meters.emplace_back(c.setting + "|" + feedback + "|" + protocol, session.meter);
+  slot.meters.emplace_back(c.setting + "|" + series + "|" + protocol, session.meter);
 }
 
 void feedbackTypesJob(const SuiteJobs& c, int ti, std::size_t si, Slot& slot) {
@@ -506,7 +509,7 @@ void feedbackTypesJob(const SuiteJobs& c, int ti, std::size_t si, Slot& slot) {
   if (c.backend == nullptr || static_cast<int>(si) >= c.settings->correction_seeds) return;
   const WaypointCorrector corrector = c.backend->corrector_for(task);
   std::unique_ptr<FeatureExtractor> extractor = c.backend->make_extractor();
-  std::unique_ptr<Ranker> ranker = c.rankers->make("tpp");
+  std::unique_ptr<Ranker> ranker = c.rankers->make(c.settings->correction_ranker);
   if (!corrector || !extractor || !ranker) return;
   spec.correction = true;
   feedbackSession(c, task, seed, spec, kZeroG, *ranker, &corrector, extractor.get(), slot);

@@ -392,7 +392,13 @@ void renderHeader(std::ostream& md, const EvalResults& results, const EvalSettin
              ? "when no variant of the costliest penalty's fix looks better, the next penalty's, then the worst "
                "waypoint's moves are tried"
              : "when no variant of the costliest penalty's fix looks better, there is no feedback")
-     << " (`--correction-fallback " << (settings.correction.next_penalty ? "next" : "none") << "`).\n"
+     << " (`--correction-fallback " << (settings.correction.next_penalty ? "next" : "none") << "`); "
+     << (settings.correction.insert_approach ? "a sideways approach into a slot is lined up above it"
+                                             : "a sideways approach into a slot is left alone")
+     << " (`--correction-approach " << (settings.correction.insert_approach ? "vertical" : "none") << "`)"
+     << (settings.correction_ranker == "tpp" ? std::string()
+                                             : "; the zero-G curve teaches `" + settings.correction_ranker + "`")
+     << ".\n"
      << "- Wall time: " << fmt(context.wall_seconds, 1) << " s for the whole command (" << fmt(results.seconds, 1)
      << " s in the experiments) on " << context.threads << " threads.\n"
      << "- The expert is the simulated user profile `" << kExpertProfile

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "coactive_sim/correction.h"
 
@@ -380,6 +381,53 @@ TEST(Correction, NoisyUsersMostlyImproveAndAreReproducible) {
   }
   EXPECT_GT(better, 90);
   EXPECT_EQ(truly_better, better);
+}
+
+// A person who sees an object slide sideways into its slot lines it up above the slot and lowers it straight in:
+// the sideways steps near the goal, and the waypoint where the first of them starts, go onto the vertical line through
+// the goal, each at its distance from the goal. Without insert_approach (the protocol before) nothing is fixable.
+TEST(Correction, ASidewaysInsertionIsLinedUpAboveTheSlot) {
+  Scene slot = cupScene();
+  slot.held.attributes = AttributeSet();  // only the always-on penalties and insert_approach count
+  slot.activity = Activity::kInsert;
+  const Trajectory top = carry(-1);  // along y at z = 0.1: every step into the slot is horizontal
+  slot.goal = top.waypoints.back().object;
+  const int approach = static_cast<int>(Penalty::kInsertApproach);
+  const PenaltyBreakdown before = careful().evaluate(slot, top);
+  ASSERT_GT(before.cost(approach), 0.5);
+  CorrectionSettings settings;
+  settings.judgement_noise = 0.0;
+  std::mt19937 rng(4);
+  const CorrectionSimulator::Attempts tries = CorrectionSimulator(careful(), settings).attempts(slot, top, before, rng);
+  ASSERT_EQ(tries.penalty, approach);
+  ASSERT_FALSE(tries.requests.empty());
+  const CorrectionRequest& fix = tries.requests.front();
+  // Waypoints 16-18 end steps within 0.15 m of the goal (0.12, 0.08, 0.04 m); 15 (0.16 m) starts the first one.
+  std::vector<std::size_t> moved;
+  for (const WaypointTarget& t : fix.targets) moved.push_back(t.waypoint);
+  EXPECT_EQ(moved, (std::vector<std::size_t>{15, 16, 17, 18}));
+  const Eigen::Vector3d goal = slot.goal.translation();
+  double previous = std::numeric_limits<double>::infinity();
+  for (const WaypointTarget& t : fix.targets) {
+    const Eigen::Vector3d p = (t.tool_pose * kGrasp).translation();
+    EXPECT_NEAR((p - goal).head<2>().norm(), 0.0, 1e-9) << "waypoint " << t.waypoint << " above the slot";
+    const double distance = (top.waypoints[t.waypoint].object.translation() - goal).norm();
+    EXPECT_NEAR(p.z() - goal.z(), distance, 1e-9) << "at its distance from the goal";
+    EXPECT_LE(p.z(), previous) << "coming down";
+    previous = p.z();
+  }
+  const Trajectory fixed = moveWaypoint(top, fix).value();
+  const PenaltyBreakdown after = careful().evaluate(slot, fixed);
+  EXPECT_LT(after.cost(approach), 1e-9) << "straight down into the slot";
+  EXPECT_GT(after.score, before.score);
+  const CorrectionResponse r = CorrectionSimulator(careful(), settings).respond(slot, top, moveWaypoint, rng);
+  ASSERT_EQ(r.outcome, FeedbackResponse::Outcome::kBetter);
+  EXPECT_EQ(r.penalty, approach);
+
+  settings.insert_approach = false;
+  std::mt19937 rng2(4);
+  EXPECT_EQ(CorrectionSimulator(careful(), settings).attempts(slot, top, before, rng2).penalty, -1)
+      << "the protocol before: nothing a hand fixes, so the worst-waypoint moves";
 }
 
 }  // namespace

@@ -6,12 +6,15 @@
 // Two styles (CorrectionSettings::style):
 // - kSegment (default; how people correct): the user perceives which of their penalties costs the top most
 //   (weight * penalty + eps, among the penalties a hand can fix: tilt, human clearance, above a hazard, lift
-//   height, detour), finds the stretch of the motion where it happens (the waypoints where that penalty's
-//   per-waypoint cost is positive, SimulatedExpert::waypointCosts) and moves the waypoints of that stretch (every
-//   one, or up to max_segment_targets) together, each by what fixes it there: the object turned upright; moved
+//   height, detour, insert approach), finds the stretch of the motion where it happens (the waypoints where that
+//   penalty's per-waypoint cost is positive, SimulatedExpert::waypointCosts) and moves the waypoints of that stretch
+//   (every one, or up to max_segment_targets) together, each by what fixes it there: the object turned upright; moved
 //   horizontally away from the nearest human by the missing clearance; pushed aside off the hazard's footprint, the
 //   whole stretch one way (hazard_aside; the other side is one more variant); lowered onto the surface below by the
-//   excess height; moved towards the straight start-goal line. Each displacement is capped at max_translation.
+//   excess height; moved towards the straight start-goal line; for insert_approach (with insert_approach), the
+//   sideways steps into the slot and the waypoint where the first of them starts, each moved onto the vertical line
+//   through the goal at its distance from the goal (never above the one before it), so the object comes straight
+//   down. Each displacement is capped at max_translation.
 //   Variants: that correction scaled by 0.6 and 1.4, and random_targets ones with random offsets added. One
 //   CorrectionRequest per variant (all its waypoints at once). When no fixable penalty is perceived, the worst-waypoint
 //   style below is used. With next_penalty (default), a user none of whose variants looks better than the top tries
@@ -77,6 +80,10 @@ struct CorrectionSettings {
   /// perceived, then to the worst-waypoint moves (`coactive_eval --correction-fallback next`, default since
   /// 2026-12-21's fifth session). false: one stage only (`none`, the protocol before), whose random draws it repeats.
   bool next_penalty = true;
+  /// kSegment: insert_approach is a penalty a hand can fix, by lining the object up above the slot (`coactive_eval
+  /// --correction-approach vertical`, default since 2026-12-21's eighth session). false: it is not (`none`, the
+  /// protocol before).
+  bool insert_approach = true;
   bool stop_when_satisfied = false;
   double satisfied_score = -0.10;
 

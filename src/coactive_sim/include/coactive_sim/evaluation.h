@@ -59,6 +59,9 @@ struct EvalSettings {
   int study_max_rounds = 20;  ///< user study: feedback rounds before a user gives up on a task
   int study_seeds = 2;        ///< user study: how many of `seeds` it uses
   int correction_seeds = 1;   ///< Fig. 8 zero-G curve: how many of `seeds` it uses (planner calls are slow)
+  /// The ranker the Fig. 8 zero-G curve teaches (a RankerRegistry name; `coactive_eval --correction-ranker`):
+  /// "tpp", the paper's perceptron and the protocol's, or a variant to compare with.
+  std::string correction_ranker = "tpp";
   /// MMP-online's regularisation grid; C is chosen in hindsight (the paper's unfair advantage for MMP-online): the
   /// value with the best Table 1 mean nDCG on the first mmp_grid_seeds seeds, per setting.
   std::vector<double> mmp_c = {0.01, 0.1, 1.0, 10.0, 100.0};

@@ -64,8 +64,8 @@ bool twoWayFlag(const CliArgs& args, const std::string& flag, const std::string&
 }
 
 /// The zero-G / interactive correction protocol from --correction-style, --correction-contact,
-/// --correction-hazard, --correction-targets and --correction-fallback (std::runtime_error naming the flag for an
-/// unknown value).
+/// --correction-hazard, --correction-targets, --correction-fallback and --correction-approach (std::runtime_error
+/// naming the flag for an unknown value).
 void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction) {
   const std::string style = args.get("--correction-style", correctionStyleName(CorrectionStyle::kSegment));
   if (style == correctionStyleName(CorrectionStyle::kSegment)) {
@@ -88,6 +88,10 @@ void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction)
   // When no variant of the costliest penalty's fix looks better: the next penalty, then the worst-waypoint moves
   // (default since 2026-12-21's fifth session), or no feedback (the protocol before it).
   correction->next_penalty = twoWayFlag(args, "--correction-fallback", "next", "none", correction->next_penalty);
+  // Whether the person lines an insertion up above its slot (default since 2026-12-21's eighth session), or leaves
+  // a sideways approach alone (the protocol before it).
+  correction->insert_approach =
+      twoWayFlag(args, "--correction-approach", "vertical", "none", correction->insert_approach);
 }
 
 }  // namespace
@@ -95,18 +99,19 @@ void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction)
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   try {
-    const CliArgs args(
-        argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
-        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only", "--rounds",
-         "--correction-seeds", "--correction-style", "--correction-contact", "--correction-hazard",
-         "--correction-targets", "--correction-fallback", "--feature-scales", "--protocols"});
+    const CliArgs args(argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
+                       {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only",
+                        "--rounds", "--correction-seeds", "--correction-style", "--correction-contact",
+                        "--correction-hazard", "--correction-targets", "--correction-fallback", "--correction-approach",
+                        "--correction-ranker", "--feature-scales", "--protocols"});
     if (args.has("--help")) {
       std::cout
           << "usage: coactive_eval [--repo DIR] [--cache DIR] [--out DIR] [--raw DIR] [--settings LIST]\n"
              "                     [--seeds N] [--threads N] [--rounds N] [--correction-seeds N] [--no-corrections]\n"
              "                     [--correction-style segment|worst_waypoint] [--correction-contact stop|refuse]\n"
              "                     [--correction-hazard aside|edge] [--correction-targets N]\n"
-             "                     [--correction-fallback next|none]\n"
+             "                     [--correction-fallback next|none] [--correction-approach vertical|none]\n"
+             "                     [--correction-ranker tpp|tpp_scaled|...]\n"
              "                     [--protocols paper,jnd] [--feature-scales FILE] [--write-feature-scales]\n"
              "                     [--only table1,generalisation,feedback_types,user_study]\n";
       return 0;
@@ -121,6 +126,8 @@ int main(int argc, char** argv) {
     settings.rounds = args.getInt("--rounds", settings.rounds);
     // Fig. 8's zero-G / interactive curve uses the first N seeds (1 by default: each round calls the planner).
     settings.correction_seeds = args.getInt("--correction-seeds", settings.correction_seeds);
+    // ... teaching TPP (the protocol's) or a variant of it (a comparison; its series is "zero_g@<ranker>").
+    settings.correction_ranker = args.get("--correction-ranker", settings.correction_ranker);
     const int seeds = args.getInt("--seeds", static_cast<int>(settings.seeds.size()));
     settings.seeds.clear();
     for (int s = 1; s <= seeds; ++s) settings.seeds.push_back(static_cast<std::uint32_t>(s));
@@ -178,6 +185,9 @@ int main(int argc, char** argv) {
     const CorrectionBackend backend = plannerBackend(*pool.value());
     RankerRegistry rankers = RankerRegistry::standard();
     setUpFeatureScales(args, repo, suites, candidates.str(), &rankers);
+    if (!rankers.has(settings.correction_ranker)) {
+      throw std::runtime_error("--correction-ranker: no ranker named '" + settings.correction_ranker + "'");
+    }
     const auto run_start = std::chrono::steady_clock::now();
     EvalResults results = runEvaluation(suites, rankers, settings, args.has("--no-corrections") ? nullptr : &backend,
                                         [&](int done, int total) { progressBar(done, total, run_start); });
