@@ -36,7 +36,7 @@ target_link_libraries(coactive_sim_users PUBLIC coactive_planner_core coactive_c
 # Evaluation harness: task suites, candidate cache, the paper's protocol over coactive_learner's rankers, the report.
 # It links the learner; the users library above must not.
 add_library(coactive_sim_eval src/task_suite.cpp src/candidate_cache.cpp src/rankers.cpp src/evaluation.cpp
-  src/report.cpp src/planner_backend.cpp src/sstar_diagnosis.cpp)
+  src/report.cpp src/planner_backend.cpp src/sstar_diagnosis.cpp src/linear_ceiling.cpp)
 target_include_directories(coactive_sim_eval PUBLIC include)
 target_link_libraries(coactive_sim_eval PUBLIC coactive_sim_users coactive_learner coactive_planner_core yaml-cpp
   Threads::Threads)
@@ -96,6 +96,8 @@ library=$<TARGET_FILE:coactive_sim_users>
   catkin_add_gtest(test_sstar_diagnosis test/test_sstar_diagnosis.cpp)
   target_compile_definitions(test_sstar_diagnosis PRIVATE COACTIVE_REPO_DIR="${BAXTER_SIM_PACKAGE_REAL_DIR}/../..")
   target_link_libraries(test_sstar_diagnosis coactive_sim_eval GTest::gtest_main)
+  catkin_add_gtest(test_linear_ceiling test/test_linear_ceiling.cpp)
+  target_link_libraries(test_linear_ceiling coactive_sim_eval GTest::gtest_main)
   catkin_add_gtest(test_baxter_sim test/test_baxter_sim.cpp)
   target_compile_definitions(test_baxter_sim PRIVATE COACTIVE_REPO_DIR="${BAXTER_SIM_PACKAGE_REAL_DIR}/../..")
   target_link_libraries(test_baxter_sim coactive_baxter_sim GTest::gtest_main)

@@ -9,6 +9,7 @@
 
 #include "cli_args.h"
 #include "coactive_learner/tpp_variants.h"
+#include "coactive_sim/linear_ceiling.h"
 #include "coactive_sim/planner_backend.h"
 #include "coactive_sim/report.h"
 
@@ -94,12 +95,47 @@ void readCorrectionProtocol(const CliArgs& args, CorrectionSettings* correction)
       twoWayFlag(args, "--correction-approach", "vertical", "none", correction->insert_approach);
 }
 
+/// --linear-ceiling: per setting and user, what one linear score on the paper's features fitted to the user's own
+/// labels gives at the start of every task, and planning for it (coactive_sim/linear_ceiling.h); one line per task,
+/// then the totals.
+void printLinearCeilings(const std::map<std::string, std::vector<EvalTask>>& suites, const PlannerPool& pool,
+                         const CorrectionBackend& backend) {
+  const std::unique_ptr<FeatureExtractor> extractor = backend.make_extractor();
+  const CeilingProposer proposer = [&](const EvalTask& task, const std::vector<Trajectory>& seeds,
+                                       const TrajectoryScore& score) {
+    std::vector<Trajectory> out;
+    const Planner* planner = pool.planner(task.info.scene.robot);
+    if (planner == nullptr) return out;
+    const ProposeResult proposed =
+        planner->propose(task.info.scene, seeds, score, static_cast<std::uint32_t>(fnv1a(task.info.name)));
+    for (const Proposal& p : proposed.proposals) out.push_back(p.trajectory);
+    return out;
+  };
+  for (const auto& [setting, tasks] : suites) {
+    for (int p = 0; p < static_cast<int>(userProfiles().size()); ++p) {
+      const Result<LinearCeilingResult> r = linearCeiling(tasks, p, CeilingSettings{}, &proposer, extractor.get());
+      if (!r.ok()) throw std::runtime_error(r.status().toString());
+      const std::string& user = userProfiles()[p].name;
+      for (const CeilingTask& t : r->tasks) {
+        std::printf("%s %s: best %.2f, top under the fitted w %.2f, with planning for it %.2f\n", user.c_str(),
+                    t.task.c_str(), t.best, t.top, t.proposed);
+      }
+      std::printf(
+          "linear ceiling, %s, %s (satisfied at s* >= %.2f; C %g): a candidate satisfies on %d of %zu tasks; "
+          "the top under the fitted w on %d; the top or planning for it on %d\n",
+          setting.c_str(), user.c_str(), r->satisfied_score, r->c, r->satisfiable(), r->tasks.size(), r->topSatisfies(),
+          r->proposedSatisfies());
+      std::fflush(stdout);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   try {
-    const CliArgs args(argc, argv, {"--no-corrections", "--write-feature-scales", "--help"},
+    const CliArgs args(argc, argv, {"--no-corrections", "--write-feature-scales", "--linear-ceiling", "--help"},
                        {"--repo", "--cache", "--out", "--raw", "--settings", "--seeds", "--threads", "--only",
                         "--rounds", "--correction-seeds", "--correction-style", "--correction-contact",
                         "--correction-hazard", "--correction-targets", "--correction-fallback", "--correction-approach",
@@ -113,7 +149,9 @@ int main(int argc, char** argv) {
              "                     [--correction-fallback next|none] [--correction-approach vertical|none]\n"
              "                     [--correction-ranker tpp|tpp_scaled|...]\n"
              "                     [--protocols paper,jnd] [--feature-scales FILE] [--write-feature-scales]\n"
-             "                     [--only table1,generalisation,feedback_types,user_study]\n";
+             "                     [--only table1,generalisation,feedback_types,user_study] [--linear-ceiling]\n"
+             "  --linear-ceiling: per user, what one linear score fitted to their own labels gives at the start of\n"
+             "    every task, and planning for it; prints and exits without the evaluation (linear_ceiling.h)\n";
       return 0;
     }
     const std::string repo = args.get("--repo", std::filesystem::current_path().string());
@@ -187,6 +225,10 @@ int main(int argc, char** argv) {
     setUpFeatureScales(args, repo, suites, candidates.str(), &rankers);
     if (!rankers.has(settings.correction_ranker)) {
       throw std::runtime_error("--correction-ranker: no ranker named '" + settings.correction_ranker + "'");
+    }
+    if (args.has("--linear-ceiling")) {
+      printLinearCeilings(suites, *pool.value(), backend);
+      return 0;
     }
     const auto run_start = std::chrono::steady_clock::now();
     EvalResults results = runEvaluation(suites, rankers, settings, args.has("--no-corrections") ? nullptr : &backend,
