@@ -2,27 +2,26 @@
 
 #include <algorithm>
 #include <limits>
-#include <numeric>
 
+#include "coactive_learner/ranker.h"
 #include "coactive_learner/svm_rankers.h"
+#include "coactive_learner/tpp.h"
 #include "coactive_sim/expert.h"
 
 namespace coactive {
 namespace sim {
 namespace {
 
-/// The top candidate of every task under `weights` and the user's s* of it.
-std::vector<CeilingTask> topsUnder(const std::vector<EvalTask>& tasks, int profile, const Eigen::VectorXd& weights) {
+/// The top candidate of every task under `ranker` (coactive_learner's rank(), ties as the learner breaks them) and
+/// the user's s* of it.
+std::vector<CeilingTask> topsUnder(const std::vector<EvalTask>& tasks, int profile, const Ranker& ranker) {
   std::vector<CeilingTask> out;
   for (const EvalTask& task : tasks) {
     const std::vector<double>& scores = task.scores[profile];
-    const Eigen::VectorXd learned = task.candidates.features() * weights;
-    Eigen::Index top = 0;
-    learned.maxCoeff(&top);
     CeilingTask line;
     line.task = task.info.setting + "/" + task.info.name;
     line.best = *std::max_element(scores.begin(), scores.end());
-    line.top = scores[static_cast<std::size_t>(top)];
+    line.top = scores[rank(ranker, task.candidates).order.front()];
     line.proposed = line.top;
     out.push_back(std::move(line));
   }
@@ -44,15 +43,12 @@ std::pair<int, double> quality(const std::vector<CeilingTask>& lines, double sat
 void proposeForWeights(const std::vector<EvalTask>& tasks, int profile, const CeilingSettings& settings,
                        const CeilingProposer& proposer, FeatureExtractor& extractor, LinearCeilingResult* result) {
   const UserProfile& user = userProfiles()[profile];
+  LinearRanker ranker;
+  if (!ranker.setWeights(result->weights).ok()) return;
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     const EvalTask& task = tasks[t];
     if (task.candidates.trajectories().size() != task.candidates.size()) continue;  // features without trajectories
-    const Eigen::VectorXd learned = task.candidates.features() * result->weights;
-    std::vector<std::size_t> order(task.candidates.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return learned[static_cast<Eigen::Index>(a)] > learned[static_cast<Eigen::Index>(b)];
-    });
+    const std::vector<std::uint32_t> order = rank(ranker, task.candidates).order;
     std::vector<Trajectory> seeds;
     for (std::size_t k = 0; k < order.size() && static_cast<int>(k) < settings.seeds; ++k) {
       seeds.push_back(task.candidates.trajectories()[order[k]]);
@@ -124,13 +120,12 @@ Result<LinearCeilingResult> linearCeiling(const std::vector<EvalTask>& tasks, in
       last = fitted.status();
       continue;
     }
-    const Eigen::VectorXd& w = fitted.value()->weights();
-    std::vector<CeilingTask> lines = topsUnder(tasks, profile, w);
+    std::vector<CeilingTask> lines = topsUnder(tasks, profile, *fitted.value());
     const std::pair<int, double> q = quality(lines, result.satisfied_score);
     if (q > best) {
       best = q;
       result.c = c;
-      result.weights = w;
+      result.weights = fitted.value()->weights();
       result.tasks = std::move(lines);
     }
   }
