@@ -9,7 +9,7 @@ category: manipulation_centric
 activity: insert
 joint_names: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
 start: [0.0822, -0.502271, 0.199854, 1.352186, -0.259109, 0.746293, -0.413739]
-goal: {position: [0.52, 0.3, 0.055], rpy: [0, 0, -1.570796]}
+goal: {position: [0.52, 0.33, -0.055], rpy: [0, 0, -1.570796]}
 held_object:
   name: tomatoes
   type: tomatoes
@@ -25,5 +25,9 @@ objects:
   - {id: glass_bowl, type: bowl, shape: {type: cylinder, dimensions: [0.09, 0.08]}, pose: {position: [0.58, -0.27, -0.08]}, attributes: [fragile]}
   - {id: hot_soup, type: pot, shape: {type: cylinder, dimensions: [0.07, 0.12]}, pose: {position: [0.90, -0.72, -0.06]}, attributes: [hot, liquid]}
   - {id: barcode_scanner, type: scanner, shape: {type: box, dimensions: [0.12, 0.12, 0.16]}, pose: {position: [0.50, -0.92, -0.04]}, attributes: [electronic]}
-  - {id: shopping_bag, type: bag, shape: {type: box, dimensions: [0.26, 0.16, 0.12]}, pose: {position: [0.52, 0.30, -0.06]}}
+  - {id: shopping_bag, type: bag, shape: {type: box, dimensions: [0.28, 0.20, 0.01]}, pose: {position: [0.52, 0.33, -0.115]}}
+  - {id: shopping_bag_wall_near, type: bag, shape: {type: box, dimensions: [0.30, 0.01, 0.10]}, pose: {position: [0.52, 0.225, -0.07]}}
+  - {id: shopping_bag_wall_far, type: bag, shape: {type: box, dimensions: [0.30, 0.01, 0.10]}, pose: {position: [0.52, 0.435, -0.07]}}
+  - {id: shopping_bag_wall_back, type: bag, shape: {type: box, dimensions: [0.01, 0.20, 0.10]}, pose: {position: [0.375, 0.33, -0.07]}}
+  - {id: shopping_bag_wall_front, type: bag, shape: {type: box, dimensions: [0.01, 0.20, 0.10]}, pose: {position: [0.665, 0.33, -0.07]}}
   - {id: flowers, type: flower_vase, shape: {type: cylinder, dimensions: [0.05, 0.30]}, pose: {position: [0.90, 0.28, 0.03]}, attributes: [fragile]}

@@ -58,7 +58,7 @@ def main(root, extra):
                 '- One learner profile for all tasks, so the weights learned on a task carry over to the next '
                 'tasks (their first rows start from them).\n'
                 '- The default tasks are ones whose candidate sets (40 sampled trajectories) hold a trajectory this '
-                'person accepts; in 3 of the 16 grocery tasks (g11, g12, g14) no sampled candidate reaches label 4, '
+                'person accepts; in 2 of the 16 grocery tasks (g11, g12) no sampled candidate reaches label 4, '
                 'so no re-rank feedback can satisfy the person there (results/eval/report.md).\n'
                 '- The person sees three paths (the top and two lower ranks), so re-rank clicks are '
                 'click-one-to-replace-top over the two lower ones; when neither looks better they push the wrist '

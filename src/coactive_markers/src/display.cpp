@@ -303,6 +303,23 @@ Marker shapeMarker(const Shape& shape, const Eigen::Isometry3d& pose, const Rgba
   return m;
 }
 
+namespace {
+
+/// Whether `object` is drawn as a part of another scene object: its id is that object's id, '_' and more
+/// (laptop_screen of laptop, shopping_bag_wall_near of shopping_bag).
+bool isPartOfAnother(const Scene& scene, const SceneObject& object) {
+  for (const SceneObject& other : scene.objects) {
+    const std::string& whole = other.id;
+    if (whole.size() + 1 < object.id.size() && object.id.compare(0, whole.size(), whole) == 0 &&
+        object.id[whole.size()] == '_') {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 visualization_msgs::MarkerArray sceneMarkers(const Scene& scene, const DisplaySettings& settings) {
   visualization_msgs::MarkerArray array;
   Marker clear;
@@ -316,7 +333,7 @@ visualization_msgs::MarkerArray sceneMarkers(const Scene& scene, const DisplaySe
     m.ns = "objects";
     m.id = id;
     array.markers.push_back(m);
-    if (settings.show_labels) {
+    if (settings.show_labels && !isPartOfAnother(scene, object)) {
       Marker label;
       label.header.frame_id = scene.frame_id;
       label.ns = "labels";

@@ -1,6 +1,8 @@
 // Marker construction: path colours and names per rank, menus, waypoint markers, the correction overlay, the scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "coactive_core/testing.h"
 #include "coactive_markers/display.h"
 
@@ -187,6 +189,29 @@ TEST(Colors, MostSafetyRelevantAttributeWins) {
   SceneObject plain_table;
   plain_table.is_table = true;
   EXPECT_FLOAT_EQ(objectColor(plain_table).r, kTableColor.r);
+}
+
+TEST(SceneMarkers, PartsOfAnObjectAreDrawnWithoutLabelsOfTheirOwn) {
+  Scene scene = makeScene();
+  ASSERT_GE(scene.objects.size(), 2u);
+  SceneObject wall = scene.objects[1];
+  wall.id = scene.objects[1].id + "_wall_near";
+  SceneObject namesake = scene.objects[1];
+  namesake.id = scene.objects[1].id + "x";  // shares the prefix without the '_': an object of its own
+  scene.objects.push_back(wall);
+  scene.objects.push_back(namesake);
+  const visualization_msgs::MarkerArray array = sceneMarkers(scene, DisplaySettings{});
+  std::vector<std::string> labels;
+  int shapes = 0;
+  for (const auto& m : array.markers) {
+    if (m.ns == "labels") labels.push_back(m.text.substr(0, m.text.find(' ')));
+    if (m.ns == "objects") ++shapes;
+  }
+  EXPECT_EQ(shapes, static_cast<int>(scene.objects.size()));  // every part is drawn
+  EXPECT_EQ(labels.size(), scene.objects.size() - 1);
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), wall.id), 0);
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), namesake.id), 1);
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), scene.objects[1].id), 1);
 }
 
 TEST(SceneMarkers, ShapesSizedAndColouredByAttribute) {
