@@ -305,15 +305,39 @@ Marker shapeMarker(const Shape& shape, const Eigen::Isometry3d& pose, const Rgba
 
 namespace {
 
-/// Whether `object` is drawn as a part of another scene object: its id is that object's id, '_' and more
-/// (laptop_screen of laptop, shopping_bag_wall_near of shopping_bag).
+/// Half sizes along the scene axes of the box around `shape` placed with `rotation`.
+Eigen::Vector3d worldHalfExtents(const Shape& shape, const Eigen::Matrix3d& rotation) {
+  Eigen::Vector3d local;
+  switch (shape.type) {
+    case Shape::Type::kBox:
+      local = 0.5 * shape.dimensions;
+      break;
+    case Shape::Type::kCylinder:
+      local << shape.dimensions.x(), shape.dimensions.x(), 0.5 * shape.dimensions.y();
+      break;
+    case Shape::Type::kSphere:
+    default:
+      local = Eigen::Vector3d::Constant(shape.dimensions.x());
+      break;
+  }
+  return rotation.cwiseAbs() * local;
+}
+
+/// Whether `object` is drawn as a part of another scene object: its id is that object's id, '_' and more, it has
+/// the same type, and their bounding boxes touch (laptop_screen of laptop, shopping_bag_wall_near of shopping_bag;
+/// not desk_lamp of desk, nor diner_end, a second diner across the table).
 bool isPartOfAnother(const Scene& scene, const SceneObject& object) {
+  constexpr double kTouching = 0.01;  // m between the boxes
   for (const SceneObject& other : scene.objects) {
     const std::string& whole = other.id;
-    if (whole.size() + 1 < object.id.size() && object.id.compare(0, whole.size(), whole) == 0 &&
-        object.id[whole.size()] == '_') {
-      return true;
+    if (whole.size() + 1 >= object.id.size() || object.id.compare(0, whole.size(), whole) != 0 ||
+        object.id[whole.size()] != '_' || other.type != object.type) {
+      continue;
     }
+    const Eigen::Vector3d gap = (object.pose.translation() - other.pose.translation()).cwiseAbs() -
+                                worldHalfExtents(object.shape, object.pose.rotation()) -
+                                worldHalfExtents(other.shape, other.pose.rotation());
+    if (gap.maxCoeff() <= kTouching) return true;
   }
   return false;
 }

@@ -198,8 +198,13 @@ TEST(SceneMarkers, PartsOfAnObjectAreDrawnWithoutLabelsOfTheirOwn) {
   wall.id = scene.objects[1].id + "_wall_near";
   SceneObject namesake = scene.objects[1];
   namesake.id = scene.objects[1].id + "x";  // shares the prefix without the '_': an object of its own
-  scene.objects.push_back(wall);
-  scene.objects.push_back(namesake);
+  SceneObject apart = scene.objects[1];     // the id of a part, but it stands elsewhere (a second diner)
+  apart.id = scene.objects[1].id + "_end";
+  apart.pose.translation().x() += 5.0;
+  SceneObject other_kind = scene.objects[1];  // the id of a part, another type (the desk's desk_lamp)
+  other_kind.id = scene.objects[1].id + "_lamp";
+  other_kind.type = scene.objects[1].type + "_lamp";
+  for (const SceneObject& o : {wall, namesake, apart, other_kind}) scene.objects.push_back(o);
   const visualization_msgs::MarkerArray array = sceneMarkers(scene, DisplaySettings{});
   std::vector<std::string> labels;
   int shapes = 0;
@@ -210,7 +215,9 @@ TEST(SceneMarkers, PartsOfAnObjectAreDrawnWithoutLabelsOfTheirOwn) {
   EXPECT_EQ(shapes, static_cast<int>(scene.objects.size()));  // every part is drawn
   EXPECT_EQ(labels.size(), scene.objects.size() - 1);
   EXPECT_EQ(std::count(labels.begin(), labels.end(), wall.id), 0);
-  EXPECT_EQ(std::count(labels.begin(), labels.end(), namesake.id), 1);
+  for (const SceneObject* own : {&namesake, &apart, &other_kind}) {
+    EXPECT_EQ(std::count(labels.begin(), labels.end(), own->id), 1) << own->id;
+  }
   EXPECT_EQ(std::count(labels.begin(), labels.end(), scene.objects[1].id), 1);
 }
 

@@ -113,7 +113,8 @@ Display buildDisplay(const Scene& scene, const ShownPaths& shown, const std::opt
 
 /// The static scene: a DELETEALL, then one shape per scene object coloured by attribute (namespace "objects"),
 /// labels ("labels") and the held object translucent at its goal ("goal"). An object whose id is another object's id,
-/// '_' and more (laptop_screen, shopping_bag_wall_near) is a part of that object and gets no label of its own.
+/// '_' and more, of the same type and touching it (laptop_screen, shopping_bag_wall_near) is a part of that object
+/// and gets no label of its own.
 visualization_msgs::MarkerArray sceneMarkers(const Scene& scene, const DisplaySettings& settings);
 
 /// The held object at `object_pose` (namespace "held_object"), for the animation.
