@@ -39,6 +39,28 @@ double Shape::boundingRadius() const {
   return 0.0;
 }
 
+Eigen::Vector3d Shape::worldHalfExtents(const Eigen::Matrix3d& rotation) const {
+  Eigen::Vector3d extent = Eigen::Vector3d::Zero();
+  switch (type) {
+    case Type::kBox:
+      extent = rotation.cwiseAbs() * (0.5 * dimensions);
+      break;
+    case Type::kCylinder: {
+      const Eigen::Vector3d axis = rotation.col(2);
+      const double radius = dimensions.x();
+      const double half_length = 0.5 * dimensions.y();
+      for (int i = 0; i < 3; ++i) {
+        extent[i] = std::abs(axis[i]) * half_length + radius * std::sqrt(std::max(0.0, 1.0 - axis[i] * axis[i]));
+      }
+      break;
+    }
+    case Type::kSphere:
+      extent.setConstant(dimensions.x());
+      break;
+  }
+  return extent;
+}
+
 double Shape::verticalHalfExtent(const Eigen::Matrix3d& rotation) const {
   // Row 2 of the rotation gives the world z component of each local axis.
   const Eigen::Vector3d up = rotation.row(2).transpose();

@@ -305,24 +305,6 @@ Marker shapeMarker(const Shape& shape, const Eigen::Isometry3d& pose, const Rgba
 
 namespace {
 
-/// Half sizes along the scene axes of the box around `shape` placed with `rotation`.
-Eigen::Vector3d worldHalfExtents(const Shape& shape, const Eigen::Matrix3d& rotation) {
-  Eigen::Vector3d local;
-  switch (shape.type) {
-    case Shape::Type::kBox:
-      local = 0.5 * shape.dimensions;
-      break;
-    case Shape::Type::kCylinder:
-      local << shape.dimensions.x(), shape.dimensions.x(), 0.5 * shape.dimensions.y();
-      break;
-    case Shape::Type::kSphere:
-    default:
-      local = Eigen::Vector3d::Constant(shape.dimensions.x());
-      break;
-  }
-  return rotation.cwiseAbs() * local;
-}
-
 /// Whether `object` is drawn as a part of another scene object: its id is that object's id, '_' and more, it has
 /// the same type, and their bounding boxes touch (laptop_screen of laptop, shopping_bag_wall_near of shopping_bag;
 /// not desk_lamp of desk, nor diner_end, a second diner across the table).
@@ -335,8 +317,8 @@ bool isPartOfAnother(const Scene& scene, const SceneObject& object) {
       continue;
     }
     const Eigen::Vector3d gap = (object.pose.translation() - other.pose.translation()).cwiseAbs() -
-                                worldHalfExtents(object.shape, object.pose.rotation()) -
-                                worldHalfExtents(other.shape, other.pose.rotation());
+                                object.shape.worldHalfExtents(object.pose.rotation()) -
+                                other.shape.worldHalfExtents(other.pose.rotation());
     if (gap.maxCoeff() <= kTouching) return true;
   }
   return false;

@@ -173,10 +173,10 @@ std::vector<std::size_t> withStepStart(std::vector<std::size_t> stretch) {
   return stretch;
 }
 
-/// insert_approach: per waypoint of `stretch` (in order), the height above the goal on the vertical line through it
+/// insert_approach: per waypoint of `stretch` (in order), the height above `goal` on the vertical line through it
 /// that the person brings the object to: its distance from the goal, never above the one before it.
-std::vector<double> lineHeights(const Trajectory& top, const std::vector<std::size_t>& stretch) {
-  const Eigen::Vector3d goal = top.waypoints.back().object.translation();
+std::vector<double> lineHeights(const Trajectory& top, const std::vector<std::size_t>& stretch,
+                                const Eigen::Vector3d& goal) {
   std::vector<double> heights;
   double ceiling = std::numeric_limits<double>::infinity();
   for (std::size_t j : stretch) {
@@ -233,8 +233,8 @@ ObjectTargets segmentFixes(const SimulatedExpert& expert, const CorrectionSettin
   }
   const bool approach = penalty == static_cast<int>(Penalty::kInsertApproach);
   if (approach) stretch = withStepStart(std::move(stretch));
-  const std::vector<double> heights = approach ? lineHeights(top, stretch) : std::vector<double>{};
   const Eigen::Vector3d goal = top.waypoints.back().object.translation();
+  const std::vector<double> heights = approach ? lineHeights(top, stretch, goal) : std::vector<double>{};
   const std::size_t k =
       settings.max_segment_targets == 0
           ? stretch.size()

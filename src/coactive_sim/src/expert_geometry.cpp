@@ -13,25 +13,7 @@ constexpr int kMaxCoverSpheres = 32;
 }  // namespace
 
 Aabb worldAabb(const Shape& shape, const Eigen::Isometry3d& pose) {
-  const Eigen::Matrix3d r = pose.rotation();
-  Eigen::Vector3d extent = Eigen::Vector3d::Zero();
-  switch (shape.type) {
-    case Shape::Type::kBox:
-      extent = r.cwiseAbs() * (0.5 * shape.dimensions);
-      break;
-    case Shape::Type::kCylinder: {
-      const Eigen::Vector3d axis = r.col(2);
-      const double radius = shape.dimensions.x();
-      const double half_length = 0.5 * shape.dimensions.y();
-      for (int i = 0; i < 3; ++i) {
-        extent[i] = std::abs(axis[i]) * half_length + radius * std::sqrt(std::max(0.0, 1.0 - axis[i] * axis[i]));
-      }
-      break;
-    }
-    case Shape::Type::kSphere:
-      extent.setConstant(shape.dimensions.x());
-      break;
-  }
+  const Eigen::Vector3d extent = shape.worldHalfExtents(pose.rotation());
   const Eigen::Vector3d centre = pose.translation();
   return {centre - extent, centre + extent};
 }

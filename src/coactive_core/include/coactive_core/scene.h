@@ -38,6 +38,8 @@ struct Shape {
   double boundingRadius() const;
   /// Half extent along the world vertical when placed with rotation `rotation`.
   double verticalHalfExtent(const Eigen::Matrix3d& rotation) const;
+  /// Half sizes, along the world axes, of the smallest axis-aligned box around the shape placed with `rotation`.
+  Eigen::Vector3d worldHalfExtents(const Eigen::Matrix3d& rotation) const;
   /// kInvalidShape unless every used dimension is finite and positive.
   Status validate(const std::string& where) const;
 };
